@@ -52,7 +52,7 @@ pub struct MakeArgs {
     #[arg(short, long, value_name = "FILE")]
     pub output: PathBuf,
     /// Box edge lengths X,Y,Z in metres.
-    #[arg(long, value_name = "X,Y,Z", value_delimiter = ',', num_args = 3, default_values_t = [0.05, 0.05, 0.05])]
+    #[arg(long, value_name = "X,Y,Z", value_delimiter = ',', default_values_t = [0.05, 0.05, 0.05])]
     pub size: Vec<f64>,
     /// Radius in metres (sphere 0.03, cylinder 0.03, capsule 0.02 by default).
     #[arg(long)]
@@ -238,6 +238,12 @@ fn make(a: MakeArgs) -> CliResult {
     let rings = a.rings.max(1);
     let mesh = match a.shape {
         Shape::Box => {
+            if a.size.len() != 3 {
+                return Err(input(format!(
+                    "--size needs three lengths X,Y,Z, got {}",
+                    a.size.len()
+                )));
+            }
             for (axis, v) in ["x", "y", "z"].iter().zip(&a.size) {
                 positive(&format!("size ({axis})"), *v)?;
             }

@@ -364,7 +364,8 @@ fn null_vector(a: [[f64; 6]; 5]) -> Option<Wrench> {
             }
         }
         let l = norm(&r);
-        if !(l > 1e-10 * l0) {
+        // Also rejects NaN lengths.
+        if l.is_nan() || l <= 1e-10 * l0 {
             return None;
         }
         q[i] = r.map(|x| x / l);

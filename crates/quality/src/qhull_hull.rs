@@ -31,7 +31,7 @@ pub fn hull_summary(wrenches: &[Wrench]) -> HullSummary {
         .capture_stderr(true)
         .capture_stdout(true)
         .qhull_args(["Qt"])
-        .and_then(|b| Ok(b.build_from_iter(wrenches.iter().map(|w| w.to_vec()))));
+        .map(|b| b.build_from_iter(wrenches.iter().map(|w| w.to_vec())));
     let qh = match built {
         Ok(Ok(qh)) => qh,
         _ => return DEGENERATE,

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The main job on built-in example data: make a bottle, report it, score grasps on it.
+# Writes into ./demo-output (or $1).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cargo build --release --quiet -p graspkit-cli
+gk=target/release/graspkit
+out=${1:-demo-output}
+mkdir -p "$out"
+set -x
+$gk mesh make bottle -o "$out/bottle.stl"
+$gk mesh info "$out/bottle.stl"
+$gk quality examples/bottle_three_finger_grasp.json
+$gk quality examples/parallel_jaw_grasp.json --json
+$gk quality examples/tetrahedron_grasp.json --json
