@@ -161,8 +161,9 @@ pub fn max_distance(mesh: &Mesh, center: Vec3) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// A sphere enclosing all vertices, by Ritter's algorithm followed by growth passes:
-/// within a few percent of the minimal radius, O(n). Centre in O, radius in metres.
+/// A sphere enclosing all vertices: the smaller of Ritter's sphere and the sphere about the
+/// bounding-box centre (which wins on symmetric objects). Within a few percent of the
+/// minimal radius, O(n). Centre in O, radius in metres.
 pub fn bounding_sphere(mesh: &Mesh) -> (Vec3, f64) {
     let v = mesh.vertices();
     let far = |from: Vec3| {
@@ -188,7 +189,14 @@ pub fn bounding_sphere(mesh: &Mesh) -> (Vec3, f64) {
     }
     // Guard against rounding leaving a vertex a hair outside.
     radius = radius.max(max_distance(mesh, center));
-    (center, radius)
+    let (lo, hi) = mesh.bounding_box();
+    let box_center = 0.5 * (lo + hi);
+    let box_radius = max_distance(mesh, box_center);
+    if box_radius < radius {
+        (box_center, box_radius)
+    } else {
+        (center, radius)
+    }
 }
 
 /// Principal axes of the surface (area-weighted PCA, independent of tessellation density).

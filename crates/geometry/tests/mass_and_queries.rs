@@ -278,3 +278,13 @@ fn capsule_volume_converges_to_the_analytic_value() {
     let exact = PI * r * r * l + 4.0 / 3.0 * PI * r.powi(3);
     assert!(rel(v, exact) < 1e-5);
 }
+
+#[test]
+fn bottle_bounding_sphere_is_the_minimal_one() {
+    let b = shapes::bottle(shapes::BottleSize::default(), 64, 16);
+    let (c, r) = mass::bounding_sphere(&b);
+    // The minimal sphere passes through the bottom rim and the shoulder-free top is inside.
+    let minimal = (0.035f64.powi(2) + 0.115f64.powi(2)).sqrt();
+    assert!((r - minimal).abs() < 1e-12, "{r} vs {minimal}");
+    assert!(c.distance(Vec3::new(0.0, 0.0, 0.115)) < 1e-12);
+}
