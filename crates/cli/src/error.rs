@@ -38,7 +38,21 @@ pub type CliResult<T = ()> = Result<T, CliError>;
 
 /// Prints a value as pretty JSON on stdout.
 pub fn print_json(value: &serde_json::Value) -> CliResult {
-    let s = serde_json::to_string_pretty(value).map_err(|e| CliError::Internal(e.into()))?;
-    println!("{s}");
-    Ok(())
+    let mut s = serde_json::to_string_pretty(value).map_err(|e| CliError::Internal(e.into()))?;
+    s.push('\n');
+    emit(&s)
+}
+
+/// Writes results to stdout. A closed pipe (`graspkit … | head`) ends the output quietly
+/// instead of panicking as `println!` would.
+pub fn emit(text: &str) -> CliResult {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(CliError::Internal(anyhow::anyhow!(
+            "cannot write to stdout: {e}"
+        ))),
+    }
 }

@@ -1,10 +1,11 @@
 //! `graspkit mesh info` and `graspkit mesh make`.
 
-use crate::error::{CliResult, input, print_json};
+use crate::error::{CliResult, emit, input, print_json};
 use clap::{Args, Subcommand, ValueEnum};
 use graspkit_geometry::{mass, shapes, validate, write_mesh};
 use graspkit_spatial::{Vec3, Xyz};
 use serde_json::json;
+use std::fmt::Write as _;
 use std::path::PathBuf;
 
 #[derive(Subcommand)]
@@ -162,19 +163,23 @@ fn info(a: InfoArgs) -> CliResult {
         }));
     }
     let v = |p: Vec3| format!("({:.6}, {:.6}, {:.6})", p.x, p.y, p.z);
-    println!("file                 {}", a.file.display());
-    println!("vertices             {}", report.vertices);
-    println!(
+    let mut out = String::new();
+    let _ = writeln!(out, "file                 {}", a.file.display());
+    let _ = writeln!(out, "vertices             {}", report.vertices);
+    let _ = writeln!(
+        out,
         "triangles            {} ({} degenerate)",
         report.triangles, report.degenerate_triangles
     );
-    println!("boundary edges       {}", report.boundary_edges);
-    println!("non-manifold edges   {}", report.non_manifold_edges);
-    println!(
+    let _ = writeln!(out, "boundary edges       {}", report.boundary_edges);
+    let _ = writeln!(out, "non-manifold edges   {}", report.non_manifold_edges);
+    let _ = writeln!(
+        out,
         "watertight           {}",
         if report.watertight { "yes" } else { "no" }
     );
-    println!(
+    let _ = writeln!(
+        out,
         "orientation          {}",
         if report.orientation_consistent {
             "consistent"
@@ -182,38 +187,45 @@ fn info(a: InfoArgs) -> CliResult {
             "inconsistent"
         }
     );
-    println!(
+    let _ = writeln!(
+        out,
         "bounding box         {} .. {} m",
         v(report.bbox_min),
         v(report.bbox_max)
     );
-    println!("area                 {:.6e} m²", mesh.area());
-    println!(
+    let _ = writeln!(out, "area                 {:.6e} m²", mesh.area());
+    let _ = writeln!(
+        out,
         "volume               {:.6e} m³ (from {})",
         mp.volume,
         mp.source.as_str()
     );
-    println!(
+    let _ = writeln!(
+        out,
         "mass                 {:.6} kg at {} kg/m³",
         mp.mass, mp.density
     );
-    println!("centre of mass       {} m", v(mp.center_of_mass));
+    let _ = writeln!(out, "centre of mass       {} m", v(mp.center_of_mass));
     for (i, row) in inertia.iter().enumerate() {
         let label = if i == 0 { "inertia (kg·m², CoM)" } else { "" };
-        println!(
+        let _ = writeln!(
+            out,
             "{label:<21}[{:+.6e} {:+.6e} {:+.6e}]",
             row[0], row[1], row[2]
         );
     }
-    println!(
+    let _ = writeln!(
+        out,
         "rho                  {rho:.6} m (torque scale {:.4} 1/m)",
         if rho > 0.0 { 1.0 / rho } else { 0.0 }
     );
-    println!(
+    let _ = writeln!(
+        out,
         "bounding sphere      {} r = {sphere_radius:.6} m",
         v(sphere_center)
     );
-    println!(
+    let _ = writeln!(
+        out,
         "principal axes       {} {} {}",
         v(pca.axes[0]),
         v(pca.axes[1]),
@@ -222,7 +234,7 @@ fn info(a: InfoArgs) -> CliResult {
     for w in &warnings {
         eprintln!("warning: {w}");
     }
-    Ok(())
+    emit(&out)
 }
 
 fn make(a: MakeArgs) -> CliResult {

@@ -1,11 +1,12 @@
 //! `graspkit quality`: score a grasp given as contacts in a JSON file.
 
-use crate::error::{CliResult, input, print_json};
+use crate::error::{CliResult, emit, input, print_json};
 use clap::Args;
 use graspkit_quality::{Contact, DEFAULT_EDGES, DEFAULT_MU, evaluate};
 use graspkit_spatial::{Vec3, Xyz};
 use serde::Deserialize;
 use serde_json::json;
+use std::fmt::Write as _;
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -108,16 +109,19 @@ pub fn run(a: QualityArgs) -> CliResult {
             "rank": q.rank,
         }));
     }
-    println!(
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
         "contacts        {} (mu {mu}, {edges} cone edges)",
         contacts.len()
     );
-    println!("wrenches        {} (rank {})", q.wrenches, q.rank);
-    println!(
+    let _ = writeln!(out, "wrenches        {} (rank {})", q.wrenches, q.rank);
+    let _ = writeln!(
+        out,
         "force closure   {}",
         if q.force_closure { "yes" } else { "no" }
     );
-    println!("epsilon (L1)    {:.6}", q.epsilon);
-    println!("GWS volume      {:.6e}", q.volume);
-    Ok(())
+    let _ = writeln!(out, "epsilon (L1)    {:.6}", q.epsilon);
+    let _ = writeln!(out, "GWS volume      {:.6e}", q.volume);
+    emit(&out)
 }

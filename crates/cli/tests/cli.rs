@@ -265,3 +265,62 @@ fn box_size_needs_three_values() {
         "three lengths",
     );
 }
+
+/// Regression: `graspkit mesh info … | head` used to panic with "failed printing to stdout".
+#[test]
+fn closed_stdout_pipe_is_not_a_panic() {
+    let path = tmp("pipe_sphere.stl");
+    assert!(
+        graspkit(&[
+            "mesh",
+            "make",
+            "sphere",
+            "--segments",
+            "400",
+            "--rings",
+            "200",
+            "-o",
+            path.to_str().unwrap()
+        ])
+        .status
+        .success()
+    );
+    for args in [
+        &["mesh", "info", path.to_str().unwrap()][..],
+        &["mesh", "info", path.to_str().unwrap(), "--json"],
+    ] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_graspkit"))
+            .args(args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take()); // the reader goes away before any output is written
+        let out = child.wait_with_output().unwrap();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!stderr.contains("panicked"), "{stderr}");
+        assert!(out.status.success(), "{stderr}");
+    }
+}
+
+#[test]
+fn human_readable_reports_go_to_stdout() {
+    let path = tmp("table_box.stl");
+    assert!(
+        graspkit(&["mesh", "make", "box", "-o", path.to_str().unwrap()])
+            .status
+            .success()
+    );
+    let out = graspkit(&["mesh", "info", path.to_str().unwrap()]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        text.contains("watertight           yes") && text.contains("rho"),
+        "{text}"
+    );
+    let q = graspkit(&[
+        "quality",
+        examples().join("tetrahedron_grasp.json").to_str().unwrap(),
+    ]);
+    let text = String::from_utf8(q.stdout).unwrap();
+    assert!(text.contains("epsilon (L1)    0.343027"), "{text}");
+}
