@@ -189,7 +189,15 @@ pub fn boundary_distance<S: SupportMap>(set: &S) -> (Outcome, Stats) {
                 }
             }
             v[5] = p;
-            let Some((nrm, off)) = oriented_plane(&verts, &v, &interior) else {
+            let pencil = pencil_plane(
+                &verts,
+                &v,
+                &gf.n,
+                &facets[outside as usize].n,
+                &interior,
+                tol,
+            );
+            let Some((nrm, off)) = pencil.or_else(|| oriented_plane(&verts, &v, &interior)) else {
                 return (Outcome::Numerical, stats);
             };
             let new_id = facets.len() as u32;
@@ -331,6 +339,42 @@ fn reject(v: &Wrench, basis: &[Wrench]) -> Wrench {
 
 /// Unit normal and offset of the hyperplane through six vertices, oriented away from
 /// `interior`. `None` when the vertices are (numerically) affinely dependent.
+/// The hyperplane through a horizon ridge and the new vertex `v[5]`, from the pencil of
+/// hyperplanes through the ridge: every normal orthogonal to the ridge is a combination of
+/// the normals `n_g` (visible facet) and `n_o` (facet across the ridge), and
+/// `n = (n_o·dp) n_g − (n_g·dp) n_o` with `dp = p − r0` also contains p. O(6) work instead of
+/// a Gram–Schmidt; accepted only if all six vertices lie on it within `tol`, otherwise the
+/// caller recomputes from scratch (nearly parallel normals, accumulated rounding).
+fn pencil_plane(
+    verts: &[Wrench],
+    v: &[u32; 6],
+    n_g: &Wrench,
+    n_o: &Wrench,
+    interior: &Wrench,
+    tol: f64,
+) -> Option<(Wrench, f64)> {
+    let r0 = verts[v[0] as usize];
+    let dp = sub(&verts[v[5] as usize], &r0);
+    let (a, b) = (dot(n_o, &dp), dot(n_g, &dp));
+    let mut n: Wrench = std::array::from_fn(|k| a * n_g[k] - b * n_o[k]);
+    let l = norm(&n);
+    if l.is_nan() || l <= 1e-6 * norm(&dp) {
+        return None;
+    }
+    n.iter_mut().for_each(|x| *x /= l);
+    let mut d = dot(&n, &r0);
+    for &i in &v[1..] {
+        if (dot(&n, &verts[i as usize]) - d).abs() > 1e-3 * tol {
+            return None;
+        }
+    }
+    if dot(&n, interior) > d {
+        n.iter_mut().for_each(|x| *x = -*x);
+        d = -d;
+    }
+    Some((n, d))
+}
+
 fn oriented_plane(verts: &[Wrench], v: &[u32; 6], interior: &Wrench) -> Option<(Wrench, f64)> {
     let p0 = verts[v[0] as usize];
     let mut a = [[0.0f64; 6]; 5];
@@ -349,9 +393,9 @@ fn oriented_plane(verts: &[Wrench], v: &[u32; 6], interior: &Wrench) -> Option<(
 /// A unit vector orthogonal to the five rows, or `None` if they are (numerically) linearly
 /// dependent. Modified Gram–Schmidt turns the rows into an orthonormal basis; the normal is the
 /// coordinate axis with the largest component outside that span minus its projection,
-/// orthogonalised twice ("twice is enough") so it is orthogonal to working precision. Written out because it
-/// runs for every new facet: a 5×6 system on the stack is far cheaper than a general
-/// decomposition.
+/// orthogonalised twice ("twice is enough") so it is orthogonal to working precision.
+/// Written out because it runs for many facets: a 5×6 system on the stack is far cheaper
+/// than a general decomposition.
 fn null_vector(a: [[f64; 6]; 5]) -> Option<Wrench> {
     let mut q = [[0.0f64; 6]; 5];
     for i in 0..5 {
