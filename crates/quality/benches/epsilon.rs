@@ -47,6 +47,12 @@ fn force_closure_pretest(bencher: divan::Bencher, k: usize) {
     bencher.bench(|| graspkit_quality::force_closure_pretest(divan::black_box(&w)));
 }
 
+#[divan::bench(args = CONTACTS)]
+fn force_closure_lp(bencher: divan::Bencher, k: usize) {
+    let w = wrenches(k);
+    bencher.bench(|| graspkit_quality::force_closure_lp(divan::black_box(&w)));
+}
+
 #[divan::bench(args = [2, 3, 4])]
 fn linf_epsilon(bencher: divan::Bencher, k: usize) {
     let w = wrenches(k);

@@ -1,7 +1,14 @@
+//! Work done by the expanding-polytope epsilon on the benchmark grasps (support queries,
+//! vertices added, facets created) next to the size of the full Qhull hull. With `LOOP=1`
+//! it also evaluates the 4-contact grasp 2000 times, for profiling:
+//!
+//! `LOOP=1 valgrind --tool=callgrind target/release/examples/epa_stats`
+
 use graspkit_quality::expanding_polytope::boundary_distance;
 use graspkit_quality::support::ConvexHullOf;
 use graspkit_quality::*;
 use graspkit_spatial::Vec3;
+
 fn main() {
     let golden = std::f64::consts::PI * (3.0 - 5f64.sqrt());
     for k in [3usize, 4, 6] {
@@ -16,19 +23,12 @@ fn main() {
             })
             .collect();
         let w = primitive_wrenches(&contacts, Vec3::ZERO, 20.0, 8);
-        let (o, s) = boundary_distance(&ConvexHullOf(&w));
-        println!(
-            "{k}: {o:?} {s:?} qhull facets {}",
-            qhull_hull::hull_summary(&w).facets
-        );
+        let (outcome, stats) = boundary_distance(&ConvexHullOf(&w));
+        let facets = qhull_hull::hull_summary(&w).facets;
+        println!("{k} contacts: {outcome:?} {stats:?}; full Qhull hull: {facets} facets");
         if k == 4 && std::env::var("LOOP").is_ok() {
-            let mut acc = 0.0;
-            for _ in 0..2000 {
-                acc += epsilon_l1(&w);
-            }
-            println!("{acc}");
+            let total: f64 = (0..2000).map(|_| epsilon_l1(&w)).sum();
+            println!("{total}");
         }
     }
 }
-#[allow(dead_code)]
-fn unused() {}

@@ -4,7 +4,8 @@
 //!   linearised Coulomb cones, with the fixed tangent basis of CONVENTIONS.md.
 //! - [`primitive_wrenches`], [`grasp_map`], [`wrench_rank`].
 //! - [`epsilon_l1`] (fast, exact), [`epsilon_l1_qhull`] (reference, full hull),
-//!   [`epsilon_linf`], [`gws_volume`], [`force_closure_pretest`].
+//!   [`epsilon_linf`], [`gws_volume`], [`force_closure_pretest`] (cheap, necessary
+//!   condition), [`force_closure_lp`] (exact, by linear programming, independent of hulls).
 //! - [`evaluate`]: everything the CLI reports for a grasp, as a [`GraspQuality`].
 //! - [`SupportMap`] and [`expanding_polytope::boundary_distance`]: the exact ball-in-convex-set
 //!   algorithm behind the epsilons, usable on any 6-D set given by its support mapping.
@@ -26,6 +27,7 @@
 pub mod contact;
 pub mod epsilon;
 pub mod expanding_polytope;
+pub mod force_closure_lp;
 pub mod qhull_hull;
 pub mod support;
 pub mod wrench;
@@ -34,6 +36,7 @@ pub use contact::{Contact, DEFAULT_EDGES, DEFAULT_MU, friction_cone_edges, tange
 pub use epsilon::{
     epsilon_l1, epsilon_l1_qhull, epsilon_linf, force_closure_pretest, gws_volume, minkowski_points,
 };
+pub use force_closure_lp::{LpForceClosure, force_closure_lp};
 pub use support::SupportMap;
 pub use wrench::{Wrench, grasp_map, primitive_wrenches, wrench_rank};
 

@@ -122,6 +122,24 @@ fn all_contacts_on_one_side_are_not_force_closure() {
     assert_eq!(epsilon_l1(&w), 0.0);
     assert_eq!(epsilon_l1_qhull(&w), 0.0);
     assert!(!force_closure_pretest(&w));
+    let lp = force_closure_lp(&w).unwrap();
+    assert!(!lp.is_force_closure(0.0));
+}
+
+#[test]
+fn linear_programming_confirms_the_analytic_cases() {
+    let w = primitive_wrenches(&tetrahedron_contacts(0.5), Vec3::ZERO, 1.0, 8);
+    let lp = force_closure_lp(&w).unwrap();
+    assert_eq!(lp.rank, 6);
+    // By symmetry all 32 wrenches can carry the same weight: the margin is 1/32.
+    assert!((lp.margin.unwrap() - 1.0 / 32.0).abs() < 1e-7, "{lp:?}");
+    let pinch = [
+        Contact::new(Vec3::new(0.04, 0.0, 0.0), Vec3::new(-1.0, 0.0, 0.0), 0.5),
+        Contact::new(Vec3::new(-0.04, 0.0, 0.0), Vec3::new(1.0, 0.0, 0.0), 0.5),
+    ];
+    let lp = force_closure_lp(&primitive_wrenches(&pinch, Vec3::ZERO, 25.0, 8)).unwrap();
+    assert_eq!(lp.rank, 5);
+    assert!(!lp.is_force_closure(0.0));
 }
 
 #[test]
@@ -198,6 +216,25 @@ proptest! {
         // The pre-test never rejects a force-closure grasp.
         if fast > 0.0 {
             prop_assert!(force_closure_pretest(&w));
+        }
+    }
+
+    #[test]
+    fn linear_programming_agrees_on_force_closure((contacts, scale, edges) in grasp_strategy()) {
+        // An independent method: positive spanning by LP (microlp), no hull involved.
+        let w = primitive_wrenches(&contacts, Vec3::ZERO, scale, edges);
+        let eps = epsilon_l1(&w);
+        let lp = force_closure_lp(&w).expect("the LP solves");
+        // Away from the boundary the two verdicts must agree; right at it (tiny epsilon or
+        // margin) either answer is within tolerance.
+        if eps > 1e-6 {
+            prop_assert!(lp.is_force_closure(0.0), "epsilon {} but LP {:?}", eps, lp);
+        }
+        if lp.is_force_closure(1e-6) {
+            prop_assert!(eps > 0.0, "LP {:?} but epsilon 0", lp);
+        }
+        if lp.margin.is_none() || lp.rank < 6 {
+            prop_assert_eq!(eps, 0.0);
         }
     }
 
