@@ -1,0 +1,117 @@
+//! A Robotiq 2F-85-like parallel jaw: the collision envelope, not the CAD.
+//!
+//! Mount frame E at the flange, +z toward the fingers. Housing 75 × 90 × 100 mm (x, y, z)
+//! from the flange; two fingers slide along ±y (the real linkage keeps the pads parallel);
+//! pads 22 mm wide (x), 38 mm long (z), 6 mm thick, centred 150 mm from the flange; behind
+//! each pad a 14 mm finger body reaches back to the housing. Joint value `q` is the
+//! distance from the grasp plane to each pad's inner face: 0–42.5 mm, i.e. a 0–85 mm opening.
+//! G is midway between the pad centres: `X_EG` = 150 mm along +z.
+
+use crate::model::*;
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::Pose;
+use parry3d_f64::shape::SharedShape;
+
+/// Half the maximum opening, metres.
+pub const MAX_Q: f64 = 0.0425;
+const PAD_Z: f64 = 0.15;
+
+fn cuboid(center: Vec3, half: Vec3) -> Collision {
+    Collision {
+        X_LS: Pose::from_translation(center),
+        shape: SharedShape::cuboid(half.x, half.y, half.z),
+    }
+}
+
+fn finger(name: &str, side: f64) -> Link {
+    Link {
+        name: name.into(),
+        collision: vec![
+            // Pad: inner face on the link's y = 0 plane.
+            cuboid(
+                Vec3::new(0.0, side * 0.003, PAD_Z),
+                Vec3::new(0.011, 0.003, 0.019),
+            ),
+            // Finger body behind the pad, from the housing (z = 0.1) to the pad tip.
+            cuboid(
+                Vec3::new(0.0, side * 0.013, 0.1345),
+                Vec3::new(0.011, 0.007, 0.0345),
+            ),
+        ],
+    }
+}
+
+fn pad_grid(link: usize, side: f64) -> Vec<VirtualContact> {
+    let mut v = Vec::new();
+    for x in [-0.008, 0.0, 0.008] {
+        for dz in [-0.016, -0.008, 0.0, 0.008, 0.016] {
+            v.push(VirtualContact {
+                link,
+                p_L: Vec3::new(x, 0.0, PAD_Z + dz),
+                n_L: Vec3::new(0.0, -side, 0.0),
+            });
+        }
+    }
+    v
+}
+
+pub fn robotiq_2f85() -> Gripper {
+    let base = Link {
+        name: "base".into(),
+        collision: vec![cuboid(
+            Vec3::new(0.0, 0.0, 0.05),
+            Vec3::new(0.0375, 0.045, 0.05),
+        )],
+    };
+    let links = vec![
+        base,
+        finger("left_finger", 1.0),
+        finger("right_finger", -1.0),
+    ];
+    let joint = |name: &str, child: usize, axis: Vec3, mimic: Option<Mimic>| Joint {
+        name: name.into(),
+        kind: JointKind::Prismatic,
+        parent: 0,
+        child,
+        X_PJ: Pose::IDENTITY,
+        axis,
+        lower: 0.0,
+        upper: MAX_Q,
+        mimic,
+        closing_velocity: -1.0,
+    };
+    let joints = vec![
+        joint("left_finger_joint", 1, Vec3::Y, None),
+        joint(
+            "right_finger_joint",
+            2,
+            Vec3::NEG_Y,
+            Some(Mimic {
+                joint: 0,
+                multiplier: 1.0,
+                offset: 0.0,
+            }),
+        ),
+    ];
+    let eigengrasps = Eigengrasps {
+        mean: vec![0.5 * MAX_Q, 0.5 * MAX_Q],
+        basis: vec![vec![1.0, 1.0]],
+        bounds: vec![(-0.5 * MAX_Q, 0.5 * MAX_Q)],
+    };
+    let mut pads = pad_grid(1, 1.0);
+    pads.extend(pad_grid(2, -1.0));
+    let sets = vec![ContactSet {
+        name: "pinch".into(),
+        contacts: pads,
+    }];
+    Gripper::new(
+        "robotiq-2f85",
+        "robotiq-2f85",
+        links,
+        joints,
+        Pose::from_translation(Vec3::new(0.0, 0.0, PAD_Z)),
+        eigengrasps,
+        sets,
+    )
+    .expect("the built-in robotiq-2f85 is valid")
+}

@@ -1,0 +1,218 @@
+//! Closing the hand ("auto-grasp"): drive each actuated joint (with its mimic joints) along
+//! its closing velocity until one of the links it moves touches the object or the joint
+//! reaches its limit.
+//!
+//! Couplings are rigid: a joint and its mimics stop together when any of their links
+//! touches (a rigidly coupled parallel jaw does not keep closing its second finger; the
+//! object is not pushed). Groups whose links only translate (prismatic joints) get the
+//! exact time of impact from a linear shape cast; other groups step along the motion and
+//! bisect the first contact to 1e-7 of the travel.
+
+use crate::collision::{colliding_links, link_collides};
+use crate::kinematics::link_poses_in_object;
+use crate::model::{Gripper, JointKind};
+use graspkit_geometry::MeshQuery;
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::Pose;
+use parry3d_f64::query::{self, ShapeCastOptions};
+
+/// The outcome of closing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Closing {
+    /// Final joint values (one per joint).
+    pub q: Vec<f64>,
+    /// Links that stopped on the object.
+    pub touching: Vec<usize>,
+    /// Links already overlapping the object at the pre-shape (closing was not attempted).
+    pub blocked_at_start: Vec<usize>,
+}
+
+/// Steps used to find the first contact of a non-translating group before bisection.
+const STEPS: usize = 64;
+
+/// Closes every actuated joint from `q0` for the gripper at `X_OG` against the object.
+pub fn close(gripper: &Gripper, X_OG: &Pose, q0: &[f64], object: &MeshQuery) -> Closing {
+    let mut q = q0.to_vec();
+    gripper.clamp(&mut q);
+    let blocked = colliding_links(gripper, X_OG, &q, object);
+    if !blocked.is_empty() {
+        return Closing {
+            q,
+            touching: vec![],
+            blocked_at_start: blocked,
+        };
+    }
+    let mut touching = Vec::new();
+    let actuated: Vec<usize> = gripper.actuated_joints().collect();
+    for a in actuated {
+        let c_a = gripper.joints[a].closing_velocity;
+        if c_a == 0.0 {
+            continue;
+        }
+        // The group: the joint and its mimics, each with its rate.
+        let group: Vec<(usize, f64)> = gripper
+            .joints
+            .iter()
+            .enumerate()
+            .filter_map(|(j, joint)| match joint.mimic {
+                _ if j == a => Some((j, c_a)),
+                Some(m) if m.joint == a => Some((j, m.multiplier * c_a)),
+                _ => None,
+            })
+            .collect();
+        let s_max = group
+            .iter()
+            .filter(|(_, c)| *c != 0.0)
+            .map(|&(j, c)| {
+                let joint = &gripper.joints[j];
+                let room = if c > 0.0 {
+                    joint.upper - q[j]
+                } else {
+                    joint.lower - q[j]
+                };
+                (room / c).max(0.0)
+            })
+            .fold(f64::INFINITY, f64::min);
+        if !(s_max > 0.0 && s_max.is_finite()) {
+            continue;
+        }
+        let moving = moving_links(gripper, &group);
+        let at = |s: f64| {
+            let mut qs = q.clone();
+            for &(j, c) in &group {
+                qs[j] = q[j] + s * c;
+            }
+            qs
+        };
+        let translating = group
+            .iter()
+            .all(|&(j, _)| gripper.joints[j].kind == JointKind::Prismatic);
+        let hit = if translating {
+            translation_time_of_impact(gripper, X_OG, &q, &group, &moving, s_max, object)
+        } else {
+            stepped_time_of_impact(gripper, X_OG, &moving, s_max, object, &at)
+        };
+        match hit {
+            Some((s, links)) => {
+                q = at(s);
+                touching.extend(links);
+            }
+            None => q = at(s_max),
+        }
+        gripper.apply_mimic(&mut q);
+    }
+    touching.sort_unstable();
+    touching.dedup();
+    Closing {
+        q,
+        touching,
+        blocked_at_start: vec![],
+    }
+}
+
+/// Links moved by any joint of the group (the group joints' children and their descendants).
+fn moving_links(gripper: &Gripper, group: &[(usize, f64)]) -> Vec<usize> {
+    (0..gripper.links.len())
+        .filter(|&l| {
+            let mut cur = l;
+            while let Some(j) = gripper.parent_joint(cur) {
+                if group.iter().any(|&(g, _)| g == j) {
+                    return true;
+                }
+                cur = gripper.joints[j].parent;
+            }
+            false
+        })
+        .collect()
+}
+
+/// Exact first contact for links that translate: each link's velocity per unit travel is
+/// the sum over group joints in its chain of `axis_O * rate`.
+fn translation_time_of_impact(
+    gripper: &Gripper,
+    X_OG: &Pose,
+    q: &[f64],
+    group: &[(usize, f64)],
+    moving: &[usize],
+    s_max: f64,
+    object: &MeshQuery,
+) -> Option<(f64, Vec<usize>)> {
+    let poses = link_poses_in_object(gripper, X_OG, q);
+    let mut best: Option<(f64, Vec<usize>)> = None;
+    for &l in moving {
+        let mut v = Vec3::ZERO;
+        let mut cur = l;
+        while let Some(j) = gripper.parent_joint(cur) {
+            let joint = &gripper.joints[j];
+            if let Some(&(_, c)) = group.iter().find(|&&(g, _)| g == j) {
+                let X_OJ = poses[joint.parent] * joint.X_PJ;
+                v += X_OJ.rotation * joint.axis * c;
+            }
+            cur = joint.parent;
+        }
+        for col in &gripper.links[l].collision {
+            let X_OS = poses[l] * col.X_LS;
+            let options = ShapeCastOptions {
+                max_time_of_impact: s_max,
+                stop_at_penetration: true,
+                ..ShapeCastOptions::default()
+            };
+            let Ok(Some(hit)) = query::cast_shapes(
+                &X_OS,
+                v,
+                col.shape.as_ref(),
+                &Pose::IDENTITY,
+                Vec3::ZERO,
+                object.shape(),
+                options,
+            ) else {
+                continue;
+            };
+            let s = hit.time_of_impact;
+            match &mut best {
+                Some((b, links)) if (s - *b).abs() <= 1e-9 => links.push(l),
+                Some((b, _)) if s > *b => {}
+                _ => best = Some((s, vec![l])),
+            }
+        }
+    }
+    best
+}
+
+/// First contact by stepping and bisection, for groups that rotate.
+fn stepped_time_of_impact(
+    gripper: &Gripper,
+    X_OG: &Pose,
+    moving: &[usize],
+    s_max: f64,
+    object: &MeshQuery,
+    at: &dyn Fn(f64) -> Vec<f64>,
+) -> Option<(f64, Vec<usize>)> {
+    let hits = |s: f64| -> Vec<usize> {
+        let poses = link_poses_in_object(gripper, X_OG, &at(s));
+        moving
+            .iter()
+            .copied()
+            .filter(|&l| link_collides(gripper, l, &poses[l], object))
+            .collect()
+    };
+    let mut free = 0.0;
+    for k in 1..=STEPS {
+        let s = s_max * k as f64 / STEPS as f64;
+        if hits(s).is_empty() {
+            free = s;
+            continue;
+        }
+        let mut blocked = s;
+        while blocked - free > 1e-7 * s_max {
+            let mid = 0.5 * (free + blocked);
+            if hits(mid).is_empty() {
+                free = mid
+            } else {
+                blocked = mid
+            }
+        }
+        return Some((free, hits(blocked)));
+    }
+    None
+}

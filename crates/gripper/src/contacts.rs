@@ -1,0 +1,109 @@
+//! Contacts between a posed gripper and the object, in the object frame.
+//!
+//! For each touching link: the exact closest contact of each of its shapes with the object
+//! (parry3d `contact`; the normal is the object's inward surface normal there), then the link's virtual contacts that lie on the surface (within
+//! `face_tolerance`) and face it; candidates within `cluster_radius` of an accepted contact
+//! are dropped, so a flat pad on a face gives a spread of contacts (resisting torsion) while
+//! a pad touching a curved surface, or a finely triangulated scan, gives one contact per
+//! touch instead of a cloud of near-duplicates.
+
+use crate::kinematics::link_poses_in_object;
+use crate::model::Gripper;
+use graspkit_geometry::MeshQuery;
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::Pose;
+use parry3d_f64::query;
+
+/// A contact on the object: point `p_OC` (metres) and unit normal into the object, in O.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GraspContact {
+    pub link: usize,
+    pub point: Vec3,
+    pub normal: Vec3,
+}
+
+/// Tolerances of contact extraction, metres.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactOptions {
+    /// A shape closer than this to the object touches it.
+    pub touch_tolerance: f64,
+    /// A virtual contact closer than this to the surface is in contact.
+    pub face_tolerance: f64,
+    /// Contacts closer than this to an accepted one are merged into it.
+    pub cluster_radius: f64,
+}
+
+impl Default for ContactOptions {
+    fn default() -> Self {
+        ContactOptions {
+            touch_tolerance: 1e-4,
+            face_tolerance: 1e-4,
+            cluster_radius: 3e-3,
+        }
+    }
+}
+
+/// Contacts of `links` (normally the links that stopped on the object) with the object.
+pub fn extract_contacts(
+    gripper: &Gripper,
+    X_OG: &Pose,
+    q: &[f64],
+    links: &[usize],
+    object: &MeshQuery,
+    options: &ContactOptions,
+) -> Vec<GraspContact> {
+    let poses = link_poses_in_object(gripper, X_OG, q);
+    let mut accepted: Vec<GraspContact> = Vec::new();
+    for &l in links {
+        for col in &gripper.links[l].collision {
+            let X_OS = poses[l] * col.X_LS;
+            if let Ok(Some(c)) = query::contact(
+                &X_OS,
+                col.shape.as_ref(),
+                &Pose::IDENTITY,
+                object.shape(),
+                options.touch_tolerance,
+            ) {
+                let far = accepted
+                    .iter()
+                    .all(|a| a.point.distance(c.point2) > options.cluster_radius);
+                if c.dist <= options.touch_tolerance && far {
+                    // The normal is the object's (inward) at the contact: parry's contact
+                    // normal flips when the shapes touch exactly at a mesh vertex.
+                    let normal = -object.closest_point(c.point2).normal;
+                    accepted.push(GraspContact {
+                        link: l,
+                        point: c.point2,
+                        normal,
+                    });
+                }
+            }
+        }
+    }
+    let mut candidates = Vec::new();
+    for set in &gripper.contact_sets {
+        for vc in set.contacts.iter().filter(|vc| links.contains(&vc.link)) {
+            let X_OL = poses[vc.link];
+            let p = X_OL * vc.p_L;
+            let n = X_OL.rotation * vc.n_L;
+            let cp = object.closest_point(p);
+            // The pad must face the surface: its outward normal against the outward surface normal.
+            if cp.distance <= options.face_tolerance && n.dot(-cp.normal) > 0.5 {
+                candidates.push(GraspContact {
+                    link: vc.link,
+                    point: cp.point,
+                    normal: -cp.normal,
+                });
+            }
+        }
+    }
+    for c in candidates {
+        if accepted
+            .iter()
+            .all(|a| a.point.distance(c.point) > options.cluster_radius)
+        {
+            accepted.push(c);
+        }
+    }
+    accepted
+}

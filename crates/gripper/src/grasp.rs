@@ -1,0 +1,126 @@
+//! Evaluating one grasp: pose the gripper, optionally close it, extract contacts, score.
+
+use crate::close::close;
+use crate::contacts::{ContactOptions, GraspContact, extract_contacts};
+use crate::kinematics::link_poses_in_object;
+use crate::model::Gripper;
+use graspkit_geometry::MeshQuery;
+use graspkit_quality::{Contact, GraspQuality, evaluate};
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::Pose;
+use parry3d_f64::query;
+
+/// What the object is to the quality metric.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObjectFrame {
+    /// Torque reference (centre of mass) in O, metres.
+    pub center: Vec3,
+    /// 1/rho, 1/metres.
+    pub torque_scale: f64,
+    pub mu: f64,
+    pub edges: usize,
+}
+
+/// The result of [`evaluate_grasp`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct GraspEvaluation {
+    /// Final joint values.
+    pub q: Vec<f64>,
+    pub contacts: Vec<GraspContact>,
+    pub quality: GraspQuality,
+    /// Links penetrating the object by more than 0.1 mm at the end (for a closed grasp:
+    /// those that were already overlapping at the pre-shape).
+    pub collision: Vec<usize>,
+}
+
+/// Penetration deeper than this (metres) counts as collision, not contact.
+pub const PENETRATION_TOLERANCE: f64 = 1e-4;
+
+/// Poses the gripper at `X_OG` with joint values `q0`; if `close_hand`, closes it first.
+/// Contacts are those of links touching the object; quality is the foundation's epsilon.
+pub fn evaluate_grasp(
+    gripper: &Gripper,
+    object: &MeshQuery,
+    frame: &ObjectFrame,
+    X_OG: &Pose,
+    q0: &[f64],
+    close_hand: bool,
+) -> GraspEvaluation {
+    let options = ContactOptions::default();
+    let (q, touching) = if close_hand {
+        let c = close(gripper, X_OG, q0, object);
+        (c.q, c.touching)
+    } else {
+        let mut q = q0.to_vec();
+        gripper.clamp(&mut q);
+        let touching = touching_links(gripper, X_OG, &q, object, options.touch_tolerance);
+        (q, touching)
+    };
+    let contacts = extract_contacts(gripper, X_OG, &q, &touching, object, &options);
+    let quality_contacts: Vec<Contact> = contacts
+        .iter()
+        .map(|c| Contact::new(c.point, c.normal, frame.mu))
+        .collect();
+    let quality = evaluate(
+        &quality_contacts,
+        frame.center,
+        frame.torque_scale,
+        frame.edges,
+    );
+    let collision = penetrating_links(gripper, X_OG, &q, object);
+    GraspEvaluation {
+        q,
+        contacts,
+        quality,
+        collision,
+    }
+}
+
+/// Links within `tolerance` of the object (touching or overlapping).
+pub fn touching_links(
+    gripper: &Gripper,
+    X_OG: &Pose,
+    q: &[f64],
+    object: &MeshQuery,
+    tolerance: f64,
+) -> Vec<usize> {
+    let poses = link_poses_in_object(gripper, X_OG, q);
+    (0..gripper.links.len())
+        .filter(|&l| {
+            gripper.links[l].collision.iter().any(|c| {
+                let X_OS = poses[l] * c.X_LS;
+                query::distance(&X_OS, c.shape.as_ref(), &Pose::IDENTITY, object.shape())
+                    .is_ok_and(|d| d.distance <= tolerance)
+            })
+        })
+        .collect()
+}
+
+/// Links penetrating the object deeper than [`PENETRATION_TOLERANCE`] (or, for a closed
+/// object, with a shape centre inside it).
+pub fn penetrating_links(
+    gripper: &Gripper,
+    X_OG: &Pose,
+    q: &[f64],
+    object: &MeshQuery,
+) -> Vec<usize> {
+    let poses = link_poses_in_object(gripper, X_OG, q);
+    (0..gripper.links.len())
+        .filter(|&l| {
+            gripper.links[l].collision.iter().any(|c| {
+                let X_OS = poses[l] * c.X_LS;
+                let deep = query::contact(
+                    &X_OS,
+                    c.shape.as_ref(),
+                    &Pose::IDENTITY,
+                    object.shape(),
+                    0.0,
+                )
+                .ok()
+                .flatten()
+                .is_some_and(|k| k.dist < -PENETRATION_TOLERANCE);
+                deep || (object.is_closed() && object.contains(X_OS.translation).unwrap_or(false))
+            })
+        })
+        .collect()
+}

@@ -1,0 +1,34 @@
+//! Gripper models and what they do to an object.
+//!
+//! - [`Gripper`] ([`model`]): links with collision shapes, revolute/prismatic/fixed joints
+//!   with limits and mimic couplings, the grasp frame `X_EG`, eigengrasps and named virtual
+//!   contact sets. [`Gripper::new`] validates a description (cycles, dangling mimics,
+//!   inverted or non-finite limits, …).
+//! - [`kinematics`]: link poses `X_EL` / `X_OL` from joint values; [`Gripper::posture`]
+//!   from eigengrasp amplitudes.
+//! - [`collision`]: links overlapping the object, minimum distance.
+//! - [`close`](close::close): the auto-grasp — joints move along their closing velocities
+//!   until their links touch.
+//! - [`contacts`]: contacts on the object (point, inward normal, link) with clustering.
+//! - [`grasp`]: pose, close, extract, score with the Ferrari–Canny epsilon.
+//! - [`builtin`]: grippers shipped with graspkit (`robotiq-2f85`).
+//!
+//! Frames: E is the mount (flange) frame and the root link's frame; G the grasp frame
+//! (+z approach, +y closing); a grasp is `X_OG`, the gripper in the object frame O.
+
+pub mod builtin;
+pub mod close;
+pub mod collision;
+pub mod contacts;
+pub mod error;
+pub mod grasp;
+pub mod kinematics;
+pub mod model;
+
+pub use contacts::{ContactOptions, GraspContact};
+pub use error::GripperError;
+pub use grasp::{GraspEvaluation, ObjectFrame, evaluate_grasp};
+pub use model::{
+    Collision, ContactSet, Eigengrasps, Gripper, Joint, JointKind, Link, Mimic, VirtualContact,
+};
+pub use parry3d_f64::math::{Pose, Rotation};

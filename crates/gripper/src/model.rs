@@ -1,0 +1,383 @@
+//! The gripper model: a kinematic tree of links and joints with couplings, the grasp frame,
+//! eigengrasps and virtual contacts.
+
+use crate::error::GripperError;
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::Pose;
+use parry3d_f64::shape::SharedShape;
+
+/// One collision shape of a link, at `X_LS` (shape frame S in link frame L, metres).
+#[derive(Clone)]
+pub struct Collision {
+    pub X_LS: Pose,
+    pub shape: SharedShape,
+}
+
+/// A rigid body of the gripper.
+#[derive(Clone)]
+pub struct Link {
+    pub name: String,
+    pub collision: Vec<Collision>,
+}
+
+/// How a joint moves its child link.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointKind {
+    /// Rotation about `axis` by the joint value (radians).
+    Revolute,
+    /// Translation along `axis` by the joint value (metres).
+    Prismatic,
+    /// No motion.
+    Fixed,
+}
+
+impl JointKind {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            JointKind::Revolute => "revolute",
+            JointKind::Prismatic => "prismatic",
+            JointKind::Fixed => "fixed",
+        }
+    }
+}
+
+/// A coupled joint: `q = multiplier * q_master + offset` (URDF `<mimic>`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mimic {
+    /// Index of the master joint in [`Gripper::joints`].
+    pub joint: usize,
+    pub multiplier: f64,
+    pub offset: f64,
+}
+
+/// A joint between a parent and a child link.
+#[derive(Clone, Debug)]
+pub struct Joint {
+    pub name: String,
+    pub kind: JointKind,
+    pub parent: usize,
+    pub child: usize,
+    /// Joint frame J in the parent link frame P at zero joint value.
+    pub X_PJ: Pose,
+    /// Unit axis in J.
+    pub axis: Vec3,
+    /// Limits (radians or metres), `lower <= upper`.
+    pub lower: f64,
+    pub upper: f64,
+    pub mimic: Option<Mimic>,
+    /// Rate of change of this joint while the hand closes, relative to the other joints
+    /// of the hand (sign gives the closing direction; 0: does not move when closing).
+    /// Ignored for mimic joints, which follow their master.
+    pub closing_velocity: f64,
+}
+
+/// A preset contact point on a link: `p_L` (metres) with outward unit normal `n_L`, in the
+/// link frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VirtualContact {
+    pub link: usize,
+    pub p_L: Vec3,
+    pub n_L: Vec3,
+}
+
+/// A named set of virtual contacts (e.g. `pinch` on fingertips, `envelope` on phalanges).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactSet {
+    pub name: String,
+    pub contacts: Vec<VirtualContact>,
+}
+
+/// Eigengrasps: the joint posture `p = p_m + Σ a_i e_i` from amplitudes `a` (the
+/// "Reconfigurable Grasp Planning Pipeline" paper, Eq. 13), over all joints (mimic joints
+/// are then overwritten from their masters).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Eigengrasps {
+    pub mean: Vec<f64>,
+    pub basis: Vec<Vec<f64>>,
+    /// Amplitude bounds per eigengrasp.
+    pub bounds: Vec<(f64, f64)>,
+}
+
+/// A gripper: links (index 0 is the root, whose frame is the mount frame E), joints in
+/// an order where every parent comes before its child, the grasp frame `X_EG`, and grasp
+/// metadata.
+#[derive(Clone)]
+pub struct Gripper {
+    pub name: String,
+    pub links: Vec<Link>,
+    pub joints: Vec<Joint>,
+    /// Grasp frame G in the mount frame E (CONVENTIONS.md: +z approach, +y closing).
+    pub X_EG: Pose,
+    pub eigengrasps: Eigengrasps,
+    pub contact_sets: Vec<ContactSet>,
+    /// `parent_joint[l]`: the joint whose child is link l (None for the root).
+    parent_joint: Vec<Option<usize>>,
+}
+
+impl Gripper {
+    /// Checks the description and builds the gripper. `source` (a file or built-in name)
+    /// appears in errors. Joints may come in any order; they are sorted parent-first.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        source: &str,
+        name: &str,
+        links: Vec<Link>,
+        mut joints: Vec<Joint>,
+        X_EG: Pose,
+        eigengrasps: Eigengrasps,
+        contact_sets: Vec<ContactSet>,
+    ) -> Result<Gripper, GripperError> {
+        if links.is_empty() {
+            return Err(GripperError::new(
+                source,
+                "links",
+                "a gripper needs at least one link",
+            ));
+        }
+        let n = links.len();
+        for (i, l) in links.iter().enumerate() {
+            if links[..i].iter().any(|o| o.name == l.name) {
+                return Err(GripperError::new(
+                    source,
+                    format!("link '{}'", l.name),
+                    "duplicate link name",
+                ));
+            }
+        }
+        let mut parent_joint = vec![None; n];
+        for (j, joint) in joints.iter().enumerate() {
+            let el = || format!("joint '{}'", joint.name);
+            if joints[..j].iter().any(|o| o.name == joint.name) {
+                return Err(GripperError::new(source, el(), "duplicate joint name"));
+            }
+            if joint.parent >= n || joint.child >= n {
+                return Err(GripperError::new(
+                    source,
+                    el(),
+                    "parent or child link does not exist",
+                ));
+            }
+            if joint.child == 0 {
+                return Err(GripperError::new(
+                    source,
+                    el(),
+                    format!("the root link '{}' cannot be a child", links[0].name),
+                ));
+            }
+            if parent_joint[joint.child].is_some() {
+                return Err(GripperError::new(
+                    source,
+                    el(),
+                    format!("link '{}' has two parent joints", links[joint.child].name),
+                ));
+            }
+            parent_joint[joint.child] = Some(j);
+            if !(joint.lower.is_finite() && joint.upper.is_finite()) {
+                return Err(GripperError::new(
+                    source,
+                    el(),
+                    format!(
+                        "limits must be finite, got [{}, {}]",
+                        joint.lower, joint.upper
+                    ),
+                ));
+            }
+            if joint.lower > joint.upper {
+                return Err(GripperError::new(
+                    source,
+                    el(),
+                    format!(
+                        "inverted limits: lower {} > upper {}",
+                        joint.lower, joint.upper
+                    ),
+                ));
+            }
+            if joint.kind != JointKind::Fixed {
+                let len = joint.axis.length();
+                if !(len.is_finite() && (len - 1.0).abs() < 1e-6) {
+                    return Err(GripperError::new(
+                        source,
+                        el(),
+                        "the axis must be a unit vector",
+                    ));
+                }
+            }
+            if !joint.X_PJ.is_finite() || !joint.closing_velocity.is_finite() {
+                return Err(GripperError::new(
+                    source,
+                    el(),
+                    "origin and closing velocity must be finite",
+                ));
+            }
+            if let Some(m) = joint.mimic {
+                if m.joint >= joints.len() || m.joint == j {
+                    return Err(GripperError::new(
+                        source,
+                        el(),
+                        "mimic refers to a joint that does not exist",
+                    ));
+                }
+                if joints[m.joint].mimic.is_some() {
+                    return Err(GripperError::new(
+                        source,
+                        el(),
+                        format!(
+                            "mimics '{}', which is itself a mimic joint",
+                            joints[m.joint].name
+                        ),
+                    ));
+                }
+                if !(m.multiplier.is_finite() && m.offset.is_finite()) {
+                    return Err(GripperError::new(
+                        source,
+                        el(),
+                        "mimic multiplier and offset must be finite",
+                    ));
+                }
+            }
+        }
+        // Every non-root link must hang from the root (this also rules out cycles).
+        for (l, link) in links.iter().enumerate().skip(1) {
+            let mut cur = l;
+            let mut steps = 0;
+            while let Some(j) = parent_joint[cur] {
+                cur = joints[j].parent;
+                steps += 1;
+                if steps > n {
+                    return Err(GripperError::new(
+                        source,
+                        format!("link '{}'", link.name),
+                        "the joints form a cycle",
+                    ));
+                }
+            }
+            if cur != 0 {
+                return Err(GripperError::new(
+                    source,
+                    format!("link '{}'", link.name),
+                    format!("not connected to the root link '{}'", links[0].name),
+                ));
+            }
+        }
+        // Sort joints parent-first (depth of the child link), remapping mimic indices.
+        let depth = |l: usize| {
+            let mut d = 0;
+            let mut cur = l;
+            while let Some(j) = parent_joint[cur] {
+                cur = joints[j].parent;
+                d += 1;
+            }
+            d
+        };
+        let mut order: Vec<usize> = (0..joints.len()).collect();
+        order.sort_by_key(|&j| depth(joints[j].child));
+        let mut new_index = vec![0; joints.len()];
+        for (new, &old) in order.iter().enumerate() {
+            new_index[old] = new;
+        }
+        let mut sorted: Vec<Joint> = order.iter().map(|&j| joints[j].clone()).collect();
+        for joint in &mut sorted {
+            if let Some(m) = &mut joint.mimic {
+                m.joint = new_index[m.joint];
+            }
+        }
+        joints.clear();
+        let joints = sorted;
+        let mut parent_joint = vec![None; n];
+        for (j, joint) in joints.iter().enumerate() {
+            parent_joint[joint.child] = Some(j);
+        }
+        let dof = joints.len();
+        if eigengrasps.mean.len() != dof || eigengrasps.basis.iter().any(|e| e.len() != dof) {
+            return Err(GripperError::new(
+                source,
+                "eigengrasps",
+                format!("mean and every basis vector need {dof} entries (one per joint)"),
+            ));
+        }
+        if eigengrasps.bounds.len() != eigengrasps.basis.len() {
+            return Err(GripperError::new(
+                source,
+                "eigengrasps",
+                "one amplitude bound per eigengrasp",
+            ));
+        }
+        for set in &contact_sets {
+            if let Some(c) = set.contacts.iter().find(|c| c.link >= n) {
+                return Err(GripperError::new(
+                    source,
+                    format!("contact set '{}'", set.name),
+                    format!("link index {} does not exist", c.link),
+                ));
+            }
+        }
+        Ok(Gripper {
+            name: name.to_string(),
+            links,
+            joints,
+            X_EG,
+            eigengrasps,
+            contact_sets,
+            parent_joint,
+        })
+    }
+
+    pub fn link_index(&self, name: &str) -> Option<usize> {
+        self.links.iter().position(|l| l.name == name)
+    }
+
+    pub fn joint_index(&self, name: &str) -> Option<usize> {
+        self.joints.iter().position(|j| j.name == name)
+    }
+
+    /// The joint whose child is `link` (None for the root).
+    pub fn parent_joint(&self, link: usize) -> Option<usize> {
+        self.parent_joint[link]
+    }
+
+    /// Overwrites mimic joints from their masters.
+    pub fn apply_mimic(&self, q: &mut [f64]) {
+        for (j, joint) in self.joints.iter().enumerate() {
+            if let Some(m) = joint.mimic {
+                q[j] = m.multiplier * q[m.joint] + m.offset;
+            }
+        }
+    }
+
+    /// Clamps every joint to its limits, then applies couplings.
+    pub fn clamp(&self, q: &mut [f64]) {
+        for (v, joint) in q.iter_mut().zip(&self.joints) {
+            *v = v.clamp(joint.lower, joint.upper);
+        }
+        self.apply_mimic(q);
+    }
+
+    /// Joint values from eigengrasp amplitudes: `p_m + Σ a_i e_i`, amplitudes clamped to
+    /// their bounds, joints to their limits, couplings applied.
+    pub fn posture(&self, amplitudes: &[f64]) -> Vec<f64> {
+        let eg = &self.eigengrasps;
+        let mut q = eg.mean.clone();
+        for ((e, a), (lo, hi)) in eg.basis.iter().zip(amplitudes).zip(&eg.bounds) {
+            let a = a.clamp(*lo, *hi);
+            for (qj, ej) in q.iter_mut().zip(e) {
+                *qj += a * ej;
+            }
+        }
+        self.clamp(&mut q);
+        q
+    }
+
+    /// Joints that are driven directly (not fixed, not mimic).
+    pub fn actuated_joints(&self) -> impl Iterator<Item = usize> + '_ {
+        self.joints
+            .iter()
+            .enumerate()
+            .filter(|(_, j)| j.kind != JointKind::Fixed && j.mimic.is_none())
+            .map(|(i, _)| i)
+    }
+
+    /// The contact set called `name`.
+    pub fn contact_set(&self, name: &str) -> Option<&ContactSet> {
+        self.contact_sets.iter().find(|s| s.name == name)
+    }
+}
