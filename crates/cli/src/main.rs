@@ -2,6 +2,7 @@
 //! calls the libraries and prints; see the library crates for the methods.
 
 mod error;
+mod gripper_cmd;
 mod mesh_cmd;
 mod quality_cmd;
 
@@ -16,7 +17,7 @@ use error::CliError;
     long_about = "Robot grasp analysis: object meshes, contacts and the Ferrari-Canny grasp quality.\n\n\
         Units are SI (metres, radians, newtons). Results go to stdout (JSON with --json), \
         messages to stderr. Exit codes: 0 success, 2 bad input or usage, 1 internal failure.",
-    after_help = "Examples:\n  graspkit mesh make bottle -o bottle.stl\n  graspkit mesh info bottle.stl\n  graspkit quality contacts.json --json"
+    after_help = "Examples:\n  graspkit mesh make bottle -o bottle.stl\n  graspkit mesh info bottle.stl\n  graspkit quality contacts.json --json\n  graspkit gripper list\n  graspkit grasp eval --object box.stl --gripper robotiq-2f85 --pose pose.json --close"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -30,6 +31,12 @@ enum Command {
     Mesh(mesh_cmd::MeshCommand),
     /// Score a grasp given as contacts: force closure, Ferrari-Canny epsilon, GWS volume.
     Quality(quality_cmd::QualityArgs),
+    /// Built-in grippers: list them, show their model.
+    #[command(subcommand)]
+    Gripper(gripper_cmd::GripperCommand),
+    /// Evaluate a gripper pose on an object: close the hand, contacts, quality.
+    #[command(subcommand)]
+    Grasp(gripper_cmd::GraspCommand),
 }
 
 fn main() {
@@ -37,6 +44,8 @@ fn main() {
     let result = match cli.command {
         Command::Mesh(cmd) => mesh_cmd::run(cmd),
         Command::Quality(args) => quality_cmd::run(args),
+        Command::Gripper(cmd) => gripper_cmd::run_gripper(cmd),
+        Command::Grasp(cmd) => gripper_cmd::run_grasp(cmd),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

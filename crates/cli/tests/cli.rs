@@ -324,3 +324,117 @@ fn human_readable_reports_go_to_stdout() {
     let text = String::from_utf8(q.stdout).unwrap();
     assert!(text.contains("epsilon (L1)    0.343027"), "{text}");
 }
+
+#[test]
+fn grasp_eval_closes_the_parallel_jaw_on_a_box() {
+    let object = tmp("grasp_box.stl");
+    assert!(
+        graspkit(&[
+            "mesh",
+            "make",
+            "box",
+            "--size",
+            "0.06,0.05,0.12",
+            "-o",
+            object.to_str().unwrap()
+        ])
+        .status
+        .success()
+    );
+    let pose = examples().join("box_top_grasp_pose.json");
+    let out = json(&graspkit(&[
+        "grasp",
+        "eval",
+        "--object",
+        object.to_str().unwrap(),
+        "--gripper",
+        "robotiq-2f85",
+        "--pose",
+        pose.to_str().unwrap(),
+        "--close",
+        "--json",
+    ]));
+    let opening = out["joints"]["left_finger_joint"].as_f64().unwrap()
+        + out["joints"]["right_finger_joint"].as_f64().unwrap();
+    assert!((opening - 0.05).abs() < 5e-4, "{opening}");
+    assert_eq!(out["quality"]["force_closure"], true);
+    assert!(out["collision"].as_array().unwrap().is_empty());
+    let contacts = out["contacts"].as_array().unwrap();
+    assert!(contacts.len() >= 4);
+    for c in contacts {
+        assert!((c["point"]["y"].as_f64().unwrap().abs() - 0.025).abs() < 1e-6);
+        assert!(c["link"].as_str().unwrap().ends_with("finger"));
+    }
+    // Without --close the fully open jaw touches nothing.
+    let open = json(&graspkit(&[
+        "grasp",
+        "eval",
+        "--object",
+        object.to_str().unwrap(),
+        "--gripper",
+        "robotiq-2f85",
+        "--pose",
+        pose.to_str().unwrap(),
+        "--json",
+    ]));
+    assert!(open["contacts"].as_array().unwrap().is_empty());
+    assert_eq!(open["quality"]["epsilon"], 0.0);
+}
+
+#[test]
+fn gripper_list_and_show() {
+    let list = json(&graspkit(&["gripper", "list", "--json"]));
+    assert!(
+        list.as_array()
+            .unwrap()
+            .iter()
+            .any(|g| g["name"] == "robotiq-2f85")
+    );
+    let show = json(&graspkit(&["gripper", "show", "robotiq-2f85", "--json"]));
+    assert_eq!(show["joints"][1]["mimic"]["joint"], "left_finger_joint");
+    assert!((show["X_EG"]["position"]["z"].as_f64().unwrap() - 0.15).abs() < 1e-12);
+    assert_user_error(
+        &graspkit(&["gripper", "show", "teapot-hand"]),
+        "unknown gripper 'teapot-hand'",
+    );
+}
+
+#[test]
+fn bad_pose_files_exit_2_naming_the_field() {
+    let object = tmp("pose_box.stl");
+    assert!(
+        graspkit(&["mesh", "make", "box", "-o", object.to_str().unwrap()])
+            .status
+            .success()
+    );
+    let cases = [
+        (
+            r#"{"position": {"x": 0, "y": 0, "z": 0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 2}}"#,
+            "norm is 2",
+        ),
+        (
+            r#"{"position": {"x": 0, "y": 0, "z": 0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}, "joints": {"elbow": 1}}"#,
+            "joints.elbow",
+        ),
+        (
+            r#"{"position": {"x": 0, "y": 0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}"#,
+            "missing field `z`",
+        ),
+    ];
+    for (i, (text, what)) in cases.iter().enumerate() {
+        let pose = tmp(&format!("pose{i}.json"));
+        std::fs::write(&pose, text).unwrap();
+        let out = graspkit(&[
+            "grasp",
+            "eval",
+            "--object",
+            object.to_str().unwrap(),
+            "--gripper",
+            "robotiq-2f85",
+            "--pose",
+            pose.to_str().unwrap(),
+        ]);
+        assert_user_error(&out, what);
+        assert_user_error(&out, pose.to_str().unwrap());
+    }
+}

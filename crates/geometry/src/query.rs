@@ -111,6 +111,23 @@ impl MeshQuery {
         }
     }
 
+    /// The surface point nearest to `p_OQ` if it is within `max_distance` (metres). Much
+    /// cheaper than [`Self::closest_point`] when the answer is "no": the BVH prunes every
+    /// node farther than `max_distance`.
+    pub fn closest_point_within(&self, p_OQ: Vec3, max_distance: f64) -> Option<ClosestPoint> {
+        let proj = self
+            .shape
+            .project_local_point_with_max_dist(p_OQ, false, max_distance)?;
+        let id = proj.subshape as usize;
+        let distance = proj.point.distance(p_OQ);
+        (distance <= max_distance).then(|| ClosestPoint {
+            point: proj.point,
+            normal: self.normals[id],
+            triangle: self.original[id],
+            distance,
+        })
+    }
+
     /// Whether `p_OQ` lies inside the closed surface.
     pub fn contains(&self, p_OQ: Vec3) -> Result<bool, MeshError> {
         self.require_closed()?;

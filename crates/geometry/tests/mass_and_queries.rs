@@ -198,6 +198,11 @@ fn closest_point_and_signed_distance_on_a_sphere() {
     assert!(cp.normal.dot(p.normalize()) > 0.999);
     assert!((cp.distance - (p.length() - r)).abs() < 2e-5);
     assert!(q.signed_distance(p).unwrap() > 0.0);
+    assert!(q.closest_point_within(p, 0.01).is_none());
+    let near = q
+        .closest_point_within(p.normalize() * (r + 1e-4), 1e-3)
+        .unwrap();
+    assert!((near.distance - q.closest_point(p.normalize() * (r + 1e-4)).distance).abs() < 1e-15);
     assert!((q.signed_distance(Vec3::new(0.0, 0.0, 0.01)).unwrap() + 0.04).abs() < 2e-5);
     assert!(q.contains(Vec3::new(0.01, 0.01, 0.01)).unwrap());
     assert!(!q.contains(Vec3::new(0.06, 0.0, 0.0)).unwrap());

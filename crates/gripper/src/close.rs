@@ -9,6 +9,7 @@
 //! bisect the first contact to 1e-7 of the travel.
 
 use crate::collision::{colliding_links, link_collides};
+use crate::contacts::GraspContact;
 use crate::kinematics::link_poses_in_object;
 use crate::model::{Gripper, JointKind};
 use graspkit_geometry::MeshQuery;
@@ -23,9 +24,15 @@ pub struct Closing {
     pub q: Vec<f64>,
     /// Links that stopped on the object.
     pub touching: Vec<usize>,
+    /// Where they touch, when the closing computed it exactly (translating links): the
+    /// first-contact points on the object with its inward normal, in O.
+    pub touches: Vec<GraspContact>,
     /// Links already overlapping the object at the pre-shape (closing was not attempted).
     pub blocked_at_start: Vec<usize>,
 }
+
+/// Travel to the first contact, and each touching link with its contact point (if known).
+type FirstContact = (f64, Vec<(usize, Option<Vec3>)>);
 
 /// Steps used to find the first contact of a non-translating group before bisection.
 const STEPS: usize = 64;
@@ -39,10 +46,12 @@ pub fn close(gripper: &Gripper, X_OG: &Pose, q0: &[f64], object: &MeshQuery) -> 
         return Closing {
             q,
             touching: vec![],
+            touches: vec![],
             blocked_at_start: blocked,
         };
     }
     let mut touching = Vec::new();
+    let mut touches = Vec::new();
     let actuated: Vec<usize> = gripper.actuated_joints().collect();
     for a in actuated {
         let c_a = gripper.joints[a].closing_velocity;
@@ -91,11 +100,22 @@ pub fn close(gripper: &Gripper, X_OG: &Pose, q0: &[f64], object: &MeshQuery) -> 
             translation_time_of_impact(gripper, X_OG, &q, &group, &moving, s_max, object)
         } else {
             stepped_time_of_impact(gripper, X_OG, &moving, s_max, object, &at)
+                .map(|(s, links)| (s, links.into_iter().map(|l| (l, None)).collect()))
         };
         match hit {
             Some((s, links)) => {
                 q = at(s);
-                touching.extend(links);
+                for (l, witness) in links {
+                    touching.push(l);
+                    if let Some(point) = witness {
+                        let normal = -object.closest_point(point).normal;
+                        touches.push(GraspContact {
+                            link: l,
+                            point,
+                            normal,
+                        });
+                    }
+                }
             }
             None => q = at(s_max),
         }
@@ -106,6 +126,7 @@ pub fn close(gripper: &Gripper, X_OG: &Pose, q0: &[f64], object: &MeshQuery) -> 
     Closing {
         q,
         touching,
+        touches,
         blocked_at_start: vec![],
     }
 }
@@ -127,7 +148,8 @@ fn moving_links(gripper: &Gripper, group: &[(usize, f64)]) -> Vec<usize> {
 }
 
 /// Exact first contact for links that translate: each link's velocity per unit travel is
-/// the sum over group joints in its chain of `axis_O * rate`.
+/// the sum over group joints in its chain of `axis_O * rate`. Returns the travel and, per
+/// touching link, the contact point on the object (the cast's witness, in O).
 fn translation_time_of_impact(
     gripper: &Gripper,
     X_OG: &Pose,
@@ -136,9 +158,9 @@ fn translation_time_of_impact(
     moving: &[usize],
     s_max: f64,
     object: &MeshQuery,
-) -> Option<(f64, Vec<usize>)> {
+) -> Option<FirstContact> {
     let poses = link_poses_in_object(gripper, X_OG, q);
-    let mut best: Option<(f64, Vec<usize>)> = None;
+    let mut best: Option<FirstContact> = None;
     for &l in moving {
         let mut v = Vec3::ZERO;
         let mut cur = l;
@@ -169,10 +191,16 @@ fn translation_time_of_impact(
                 continue;
             };
             let s = hit.time_of_impact;
+            // The object does not move, so its witness is already in O.
+            let touch = (l, Some(hit.witness2));
             match &mut best {
-                Some((b, links)) if (s - *b).abs() <= 1e-9 => links.push(l),
+                Some((b, links)) if (s - *b).abs() <= 1e-9 => {
+                    if !links.iter().any(|(k, _)| *k == l) {
+                        links.push(touch);
+                    }
+                }
                 Some((b, _)) if s > *b => {}
-                _ => best = Some((s, vec![l])),
+                _ => best = Some((s, vec![touch])),
             }
         }
     }

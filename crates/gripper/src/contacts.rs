@@ -44,17 +44,23 @@ impl Default for ContactOptions {
 }
 
 /// Contacts of `links` (normally the links that stopped on the object) with the object.
+/// `known` are exact touch points already found (by [`crate::close::close`]); links without
+/// one get theirs from parry's shape–mesh contact query.
 pub fn extract_contacts(
     gripper: &Gripper,
     X_OG: &Pose,
     q: &[f64],
     links: &[usize],
+    known: &[GraspContact],
     object: &MeshQuery,
     options: &ContactOptions,
 ) -> Vec<GraspContact> {
     let poses = link_poses_in_object(gripper, X_OG, q);
-    let mut accepted: Vec<GraspContact> = Vec::new();
-    for &l in links {
+    let mut accepted: Vec<GraspContact> = known.to_vec();
+    for &l in links
+        .iter()
+        .filter(|&&l| !known.iter().any(|k| k.link == l))
+    {
         for col in &gripper.links[l].collision {
             let X_OS = poses[l] * col.X_LS;
             if let Ok(Some(c)) = query::contact(
@@ -86,9 +92,11 @@ pub fn extract_contacts(
             let X_OL = poses[vc.link];
             let p = X_OL * vc.p_L;
             let n = X_OL.rotation * vc.n_L;
-            let cp = object.closest_point(p);
+            let Some(cp) = object.closest_point_within(p, options.face_tolerance) else {
+                continue;
+            };
             // The pad must face the surface: its outward normal against the outward surface normal.
-            if cp.distance <= options.face_tolerance && n.dot(-cp.normal) > 0.5 {
+            if n.dot(-cp.normal) > 0.5 {
                 candidates.push(GraspContact {
                     link: vc.link,
                     point: cp.point,

@@ -47,16 +47,16 @@ pub fn evaluate_grasp(
     close_hand: bool,
 ) -> GraspEvaluation {
     let options = ContactOptions::default();
-    let (q, touching) = if close_hand {
+    let (q, touching, known) = if close_hand {
         let c = close(gripper, X_OG, q0, object);
-        (c.q, c.touching)
+        (c.q, c.touching, c.touches)
     } else {
         let mut q = q0.to_vec();
         gripper.clamp(&mut q);
         let touching = touching_links(gripper, X_OG, &q, object, options.touch_tolerance);
-        (q, touching)
+        (q, touching, vec![])
     };
-    let contacts = extract_contacts(gripper, X_OG, &q, &touching, object, &options);
+    let contacts = extract_contacts(gripper, X_OG, &q, &touching, &known, object, &options);
     let quality_contacts: Vec<Contact> = contacts
         .iter()
         .map(|c| Contact::new(c.point, c.normal, frame.mu))

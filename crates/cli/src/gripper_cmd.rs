@@ -1,0 +1,292 @@
+//! `graspkit gripper list|show` and `graspkit grasp eval`.
+
+use crate::error::{CliError, CliResult, emit, input, print_json};
+use clap::{Args, Subcommand};
+use graspkit_geometry::{MeshQuery, mass, validate};
+use graspkit_gripper::{Gripper, JointKind, ObjectFrame, Pose, builtin, evaluate_grasp};
+use graspkit_quality::{DEFAULT_EDGES, DEFAULT_MU};
+use graspkit_spatial::{QuatXyzw, Vec3, Xyz};
+use serde::Deserialize;
+use serde_json::json;
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+#[derive(Subcommand)]
+pub enum GripperCommand {
+    /// List the built-in grippers.
+    #[command(after_help = "Examples:\n  graspkit gripper list\n  graspkit gripper list --json")]
+    List {
+        #[arg(long)]
+        json: bool,
+    },
+    /// Show a gripper's links, joints, grasp frame, eigengrasps and contact sets.
+    #[command(
+        after_help = "Examples:\n  graspkit gripper show robotiq-2f85\n  graspkit gripper show robotiq-2f85 --json"
+    )]
+    Show {
+        name: String,
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+#[derive(Subcommand)]
+pub enum GraspCommand {
+    /// Pose a gripper at X_OG on an object, optionally close it, and score the contacts.
+    Eval(EvalArgs),
+}
+
+#[derive(Args)]
+#[command(
+    after_help = "POSE.json (X_OG: the grasp frame G in the object frame O; joints optional, default fully open):\n  \
+{\"position\": {\"x\": 0, \"y\": 0, \"z\": 0.03}, \"orientation\": {\"x\": 1, \"y\": 0, \"z\": 0, \"w\": 0},\n   \
+\"joints\": {\"left_finger_joint\": 0.0425}}\n\n\
+Examples:\n  graspkit grasp eval --object box.stl --gripper robotiq-2f85 --pose pose.json --close\n  \
+graspkit grasp eval --object mug.obj --gripper robotiq-2f85 --pose pose.json --close --mu 0.4 --json"
+)]
+pub struct EvalArgs {
+    /// Object mesh (.stl, .obj, .ply), metres.
+    #[arg(long)]
+    pub object: PathBuf,
+    /// Built-in gripper name (see `graspkit gripper list`).
+    #[arg(long)]
+    pub gripper: String,
+    /// Grasp pose file (JSON), see below.
+    #[arg(long)]
+    pub pose: PathBuf,
+    /// Close the hand from the given joints until its links touch the object.
+    #[arg(long)]
+    pub close: bool,
+    /// Multiply the object's coordinates by S first.
+    #[arg(long, default_value_t = 1.0)]
+    pub scale: f64,
+    /// Friction coefficient.
+    #[arg(long, default_value_t = DEFAULT_MU)]
+    pub mu: f64,
+    /// Friction cone edges.
+    #[arg(long, default_value_t = DEFAULT_EDGES)]
+    pub edges: usize,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PoseFile {
+    position: Xyz,
+    orientation: QuatXyzw,
+    #[serde(default)]
+    joints: BTreeMap<String, f64>,
+}
+
+fn find(name: &str) -> CliResult<Gripper> {
+    builtin::builtin(name).ok_or_else(|| {
+        input(format!(
+            "unknown gripper '{name}': built-in grippers are {}",
+            builtin::NAMES.join(", ")
+        ))
+    })
+}
+
+pub fn run_gripper(cmd: GripperCommand) -> CliResult {
+    match cmd {
+        GripperCommand::List { json } => {
+            let rows: Vec<_> = builtin::NAMES
+                .iter()
+                .filter_map(|n| builtin::builtin(n))
+                .collect();
+            if json {
+                return print_json(&json!(
+                    rows.iter()
+                        .map(|g| json!({
+                            "name": g.name,
+                            "links": g.links.len(),
+                            "joints": g.joints.len(),
+                            "actuated": g.actuated_joints().count(),
+                            "eigengrasps": g.eigengrasps.basis.len(),
+                        }))
+                        .collect::<Vec<_>>()
+                ));
+            }
+            let mut out = String::new();
+            for g in rows {
+                let _ = writeln!(
+                    out,
+                    "{:<16} {} links, {} joints ({} actuated), {} eigengrasps",
+                    g.name,
+                    g.links.len(),
+                    g.joints.len(),
+                    g.actuated_joints().count(),
+                    g.eigengrasps.basis.len()
+                );
+            }
+            emit(&out)
+        }
+        GripperCommand::Show { name, json } => {
+            let g = find(&name)?;
+            let v = describe(&g);
+            if json {
+                return print_json(&v);
+            }
+            let s = serde_json::to_string_pretty(&v).map_err(|e| CliError::Internal(e.into()))?;
+            emit(&(s + "\n"))
+        }
+    }
+}
+
+fn describe(g: &Gripper) -> serde_json::Value {
+    let pose = |p: &Pose| json!({"position": Xyz::from(p.translation), "orientation": QuatXyzw::from(p.rotation)});
+    json!({
+        "name": g.name,
+        "X_EG": pose(&g.X_EG),
+        "links": g.links.iter().map(|l| json!({"name": l.name, "collision_shapes": l.collision.len()})).collect::<Vec<_>>(),
+        "joints": g.joints.iter().map(|j| json!({
+            "name": j.name,
+            "type": j.kind.as_str(),
+            "parent": g.links[j.parent].name,
+            "child": g.links[j.child].name,
+            "axis": Xyz::from(j.axis),
+            "lower": j.lower,
+            "upper": j.upper,
+            "mimic": j.mimic.map(|m| json!({"joint": g.joints[m.joint].name, "multiplier": m.multiplier, "offset": m.offset})),
+            "closing_velocity": j.closing_velocity,
+        })).collect::<Vec<_>>(),
+        "eigengrasps": {"mean": g.eigengrasps.mean, "basis": g.eigengrasps.basis, "bounds": g.eigengrasps.bounds},
+        "contact_sets": g.contact_sets.iter().map(|s| json!({"name": s.name, "contacts": s.contacts.len()})).collect::<Vec<_>>(),
+    })
+}
+
+/// Every actuated joint at the limit its closing motion moves away from; mimics follow.
+fn fully_open(g: &Gripper) -> Vec<f64> {
+    let mut q: Vec<f64> = g
+        .joints
+        .iter()
+        .map(|j| {
+            if j.kind == JointKind::Fixed {
+                0.0
+            } else if j.closing_velocity < 0.0 {
+                j.upper
+            } else {
+                j.lower
+            }
+        })
+        .collect();
+    g.apply_mimic(&mut q);
+    q
+}
+
+pub fn run_grasp(cmd: GraspCommand) -> CliResult {
+    let GraspCommand::Eval(a) = cmd;
+    let g = find(&a.gripper)?;
+    if !(a.scale.is_finite() && a.scale > 0.0) {
+        return Err(input(format!(
+            "--scale must be a positive number, got {}",
+            a.scale
+        )));
+    }
+    if !(a.mu.is_finite() && a.mu >= 0.0) || !(3..=256).contains(&a.edges) {
+        return Err(input("--mu must be >= 0 and --edges between 3 and 256"));
+    }
+    let name = a.pose.display().to_string();
+    let text = std::fs::read_to_string(&a.pose).map_err(|e| input(format!("{name}: {e}")))?;
+    let pose: PoseFile = serde_json::from_str(&text).map_err(|e| input(format!("{name}: {e}")))?;
+    if !pose.position.is_finite() {
+        return Err(input(format!(
+            "{name}: position has a non-finite component"
+        )));
+    }
+    let rotation = pose
+        .orientation
+        .to_unit()
+        .map_err(|e| input(format!("{name}: orientation: {e}")))?;
+    let X_OG = Pose::from_parts(Vec3::from(pose.position), rotation);
+    let mut q = fully_open(&g);
+    for (joint, value) in &pose.joints {
+        let j = g.joint_index(joint).ok_or_else(|| {
+            let known: Vec<_> = g.joints.iter().map(|j| j.name.as_str()).collect();
+            input(format!(
+                "{name}: joints.{joint}: no such joint in {} (joints: {})",
+                g.name,
+                known.join(", ")
+            ))
+        })?;
+        if !value.is_finite() {
+            return Err(input(format!(
+                "{name}: joints.{joint}: value must be finite"
+            )));
+        }
+        q[j] = *value;
+    }
+    g.clamp(&mut q);
+    let mut mesh = graspkit_geometry::load_mesh(&a.object)?;
+    if a.scale != 1.0 {
+        mesh = mesh.scaled(a.scale);
+    }
+    let report = validate(&mesh);
+    let mut warnings = report.warnings.clone();
+    let mp = mass::mass_properties(&mesh, &report, mass::DEFAULT_DENSITY, &mut warnings);
+    let rho = mass::max_distance(&mesh, mp.center_of_mass);
+    let object = MeshQuery::new(&mesh, &report);
+    let frame = ObjectFrame {
+        center: mp.center_of_mass,
+        torque_scale: 1.0 / rho,
+        mu: a.mu,
+        edges: a.edges,
+    };
+    let r = evaluate_grasp(&g, &object, &frame, &X_OG, &q, a.close);
+    let joints: BTreeMap<&str, f64> = g
+        .joints
+        .iter()
+        .zip(&r.q)
+        .map(|(j, v)| (j.name.as_str(), *v))
+        .collect();
+    let link = |l: usize| g.links[l].name.as_str();
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
+    if a.json {
+        return print_json(&json!({
+            "contacts": r.contacts.iter().map(|c| json!({"link": link(c.link), "point": Xyz::from(c.point), "normal": Xyz::from(c.normal)})).collect::<Vec<_>>(),
+            "quality": {"epsilon": r.quality.epsilon, "volume": r.quality.volume, "force_closure": r.quality.force_closure},
+            "joints": joints,
+            "collision": r.collision.iter().map(|&l| link(l)).collect::<Vec<_>>(),
+        }));
+    }
+    let mut out = String::new();
+    let _ = writeln!(out, "contacts        {}", r.contacts.len());
+    for c in &r.contacts {
+        let _ = writeln!(
+            out,
+            "  {:<14} at ({:.5}, {:.5}, {:.5}) m, normal ({:.3}, {:.3}, {:.3})",
+            link(c.link),
+            c.point.x,
+            c.point.y,
+            c.point.z,
+            c.normal.x,
+            c.normal.y,
+            c.normal.z
+        );
+    }
+    let _ = writeln!(
+        out,
+        "force closure   {}",
+        if r.quality.force_closure { "yes" } else { "no" }
+    );
+    let _ = writeln!(out, "epsilon (L1)    {:.6}", r.quality.epsilon);
+    let _ = writeln!(out, "GWS volume      {:.6e}", r.quality.volume);
+    for (j, v) in &joints {
+        let _ = writeln!(out, "joint           {j} = {v:.6}");
+    }
+    let collision: Vec<_> = r.collision.iter().map(|&l| link(l)).collect();
+    let _ = writeln!(
+        out,
+        "collision       {}",
+        if collision.is_empty() {
+            "none".to_string()
+        } else {
+            collision.join(", ")
+        }
+    );
+    emit(&out)
+}
