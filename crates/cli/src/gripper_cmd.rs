@@ -185,7 +185,7 @@ pub fn run_grasp(cmd: GraspCommand) -> CliResult {
             a.scale
         )));
     }
-    if !(a.mu.is_finite() && a.mu >= 0.0) || !(3..=256).contains(&a.edges) {
+    if !(a.mu.is_finite() && a.mu >= 0.0 && (3..=256).contains(&a.edges)) {
         return Err(input("--mu must be >= 0 and --edges between 3 and 256"));
     }
     let name = a.pose.display().to_string();
