@@ -8,7 +8,8 @@
 //! - [`mass`]: volume, centre of mass and inertia (exact for closed meshes, convex hull
 //!   otherwise), `rho`, bounding sphere, principal axes.
 //! - [`MeshQuery`]: BVH queries — closest point with normal, first and all ray hits,
-//!   inside/outside and signed distance.
+//!   inside/outside and signed distance; [`OrientedBox`] overlap and time of impact
+//!   ([`box_query`]).
 //! - [`sample_surface`]: seeded area-weighted surface samples.
 //! - [`shapes`]: box, sphere, cylinder, capsule and bottle meshes.
 //!
@@ -22,6 +23,7 @@
 //! assert!((m.volume - 0.006).abs() < 1e-15);
 //! ```
 
+pub mod box_query;
 pub mod error;
 pub mod io;
 pub mod mass;
@@ -32,6 +34,7 @@ pub mod shapes;
 pub mod validate;
 mod weld;
 
+pub use box_query::{BoxHit, OrientedBox};
 pub use error::MeshError;
 pub use io::{MeshFormat, load_mesh, parse_mesh, write_mesh};
 pub use mass::{MassProperties, MassSource, PrincipalAxes};

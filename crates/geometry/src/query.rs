@@ -189,6 +189,12 @@ impl MeshQuery {
         }
     }
 
+    /// Outward unit normal of triangle `id` of [`Self::shape`] (parry's numbering, which
+    /// skips degenerate triangles), and its index in the original mesh.
+    pub fn shape_triangle(&self, id: u32) -> (Vec3, usize) {
+        (self.normals[id as usize], self.original[id as usize])
+    }
+
     /// The underlying parry3d mesh, for queries this type does not wrap.
     pub fn shape(&self) -> &TriMesh {
         &self.shape

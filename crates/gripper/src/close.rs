@@ -12,7 +12,7 @@ use crate::collision::{colliding_links, link_collides};
 use crate::contacts::GraspContact;
 use crate::kinematics::link_poses_in_object;
 use crate::model::{Gripper, JointKind};
-use graspkit_geometry::MeshQuery;
+use graspkit_geometry::{MeshQuery, OrientedBox};
 use graspkit_spatial::Vec3;
 use parry3d_f64::math::Pose;
 use parry3d_f64::query::{self, ShapeCastOptions};
@@ -174,25 +174,42 @@ fn translation_time_of_impact(
         }
         for col in &gripper.links[l].collision {
             let X_OS = poses[l] * col.X_LS;
-            let options = ShapeCastOptions {
-                max_time_of_impact: s_max,
-                stop_at_penetration: true,
-                ..ShapeCastOptions::default()
+            // Later shapes only matter if they touch no later than the best so far.
+            let limit = best.as_ref().map_or(s_max, |(b, _)| (b + 1e-9).min(s_max));
+            let hit = match col.shape.as_cuboid() {
+                Some(cuboid) => object
+                    .cast_box(
+                        &OrientedBox {
+                            X_OB: X_OS,
+                            half: cuboid.half_extents,
+                        },
+                        v,
+                        limit,
+                    )
+                    .map(|h| (h.t, h.point)),
+                None => {
+                    let options = ShapeCastOptions {
+                        max_time_of_impact: limit,
+                        stop_at_penetration: true,
+                        ..ShapeCastOptions::default()
+                    };
+                    query::cast_shapes(
+                        &X_OS,
+                        v,
+                        col.shape.as_ref(),
+                        &Pose::IDENTITY,
+                        Vec3::ZERO,
+                        object.shape(),
+                        options,
+                    )
+                    .ok()
+                    .flatten()
+                    .map(|h| (h.time_of_impact, h.witness2))
+                }
             };
-            let Ok(Some(hit)) = query::cast_shapes(
-                &X_OS,
-                v,
-                col.shape.as_ref(),
-                &Pose::IDENTITY,
-                Vec3::ZERO,
-                object.shape(),
-                options,
-            ) else {
-                continue;
-            };
-            let s = hit.time_of_impact;
+            let Some((s, witness)) = hit else { continue };
             // The object does not move, so its witness is already in O.
-            let touch = (l, Some(hit.witness2));
+            let touch = (l, Some(witness));
             match &mut best {
                 Some((b, links)) if (s - *b).abs() <= 1e-9 => {
                     if !links.iter().any(|(k, _)| *k == l) {

@@ -2,7 +2,7 @@
 
 use crate::kinematics::link_poses_in_object;
 use crate::model::Gripper;
-use graspkit_geometry::MeshQuery;
+use graspkit_geometry::{MeshQuery, OrientedBox};
 use parry3d_f64::bounding_volume::BoundingVolume;
 use parry3d_f64::math::Pose;
 use parry3d_f64::query;
@@ -29,13 +29,30 @@ pub fn link_collides(gripper: &Gripper, l: usize, X_OL: &Pose, object: &MeshQuer
     let object_aabb = object.shape().local_aabb();
     gripper.links[l].collision.iter().any(|c| {
         let X_OS = *X_OL * c.X_LS;
-        if !c.shape.compute_aabb(&X_OS).intersects(&object_aabb) {
+        let aabb = c.shape.compute_aabb(&X_OS);
+        if !aabb.intersects(&object_aabb) {
             return false;
         }
-        let surface =
-            query::intersection_test(&X_OS, c.shape.as_ref(), &Pose::IDENTITY, object.shape())
-                .is_ok_and(|i| i.intersecting);
-        surface || (object.is_closed() && object.contains(X_OS.translation).unwrap_or(false))
+        let surface = match c.shape.as_cuboid() {
+            // Boxes (pads, phalanges, palms) take the oriented-box path: far cheaper near
+            // finely tessellated objects than parry's general composite test.
+            Some(cuboid) => object.box_touches_surface(&OrientedBox {
+                X_OB: X_OS,
+                half: cuboid.half_extents,
+            }),
+            None => {
+                query::intersection_test(&X_OS, c.shape.as_ref(), &Pose::IDENTITY, object.shape())
+                    .is_ok_and(|i| i.intersecting)
+            }
+        };
+        if surface {
+            return true;
+        }
+        // No surface crossing: the shape is either outside or entirely inside, and it can
+        // only be inside if its box is (which skips the costly point query most of the time).
+        object.is_closed()
+            && object_aabb.contains(&aabb)
+            && object.contains(X_OS.translation).unwrap_or(false)
     })
 }
 
