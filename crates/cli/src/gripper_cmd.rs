@@ -22,10 +22,14 @@ pub enum GripperCommand {
     },
     /// Show a gripper's links, joints, grasp frame, eigengrasps and contact sets.
     #[command(
-        after_help = "Examples:\n  graspkit gripper show robotiq-2f85\n  graspkit gripper show robotiq-2f85 --json"
+        after_help = "Examples:\n  graspkit gripper show robotiq-2f85\n  graspkit gripper show panda-hand --json\n  graspkit gripper show my_hand.urdf --sidecar my_hand.yaml"
     )]
     Show {
+        /// Built-in name, or a .urdf file.
         name: String,
+        /// Grasp-metadata sidecar of a URDF (default: the URDF path with .yaml).
+        #[arg(long)]
+        sidecar: Option<PathBuf>,
         #[arg(long)]
         json: bool,
     },
@@ -49,9 +53,12 @@ pub struct EvalArgs {
     /// Object mesh (.stl, .obj, .ply), metres.
     #[arg(long)]
     pub object: PathBuf,
-    /// Built-in gripper name (see `graspkit gripper list`).
+    /// Built-in gripper name (see `graspkit gripper list`) or a .urdf file.
     #[arg(long)]
     pub gripper: String,
+    /// Grasp-metadata sidecar of a URDF gripper (default: the URDF path with .yaml).
+    #[arg(long)]
+    pub sidecar: Option<PathBuf>,
     /// Grasp pose file (JSON), see below.
     #[arg(long)]
     pub pose: PathBuf,
@@ -80,13 +87,26 @@ struct PoseFile {
     joints: BTreeMap<String, f64>,
 }
 
-fn find(name: &str) -> CliResult<Gripper> {
-    builtin::builtin(name).ok_or_else(|| {
-        input(format!(
-            "unknown gripper '{name}': built-in grippers are {}",
-            builtin::NAMES.join(", ")
-        ))
-    })
+/// A built-in gripper by name, or a URDF file with its sidecar (`--sidecar`, default: the
+/// URDF's path with extension `.yaml`).
+fn find(name: &str, sidecar: Option<&PathBuf>) -> CliResult<Gripper> {
+    if let Some(g) = builtin::builtin(name) {
+        return Ok(g);
+    }
+    let path = PathBuf::from(name);
+    if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
+    {
+        let side = sidecar
+            .cloned()
+            .unwrap_or_else(|| path.with_extension("yaml"));
+        return graspkit_gripper::urdf::load_gripper_files(&path, &side, &[]).map_err(input);
+    }
+    Err(input(format!(
+        "unknown gripper '{name}': built-in grippers are {}, or give a .urdf file (with --sidecar)",
+        builtin::NAMES.join(", ")
+    )))
 }
 
 pub fn run_gripper(cmd: GripperCommand) -> CliResult {
@@ -123,8 +143,12 @@ pub fn run_gripper(cmd: GripperCommand) -> CliResult {
             }
             emit(&out)
         }
-        GripperCommand::Show { name, json } => {
-            let g = find(&name)?;
+        GripperCommand::Show {
+            name,
+            sidecar,
+            json,
+        } => {
+            let g = find(&name, sidecar.as_ref())?;
             let v = describe(&g);
             if json {
                 return print_json(&v);
@@ -178,7 +202,7 @@ fn fully_open(g: &Gripper) -> Vec<f64> {
 
 pub fn run_grasp(cmd: GraspCommand) -> CliResult {
     let GraspCommand::Eval(a) = cmd;
-    let g = find(&a.gripper)?;
+    let g = find(&a.gripper, a.sidecar.as_ref())?;
     if !(a.scale.is_finite() && a.scale > 0.0) {
         return Err(input(format!(
             "--scale must be a positive number, got {}",

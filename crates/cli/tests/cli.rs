@@ -438,3 +438,48 @@ fn bad_pose_files_exit_2_naming_the_field() {
         assert_user_error(&out, pose.to_str().unwrap());
     }
 }
+
+#[test]
+fn urdf_grippers_load_from_files_and_report_sidecar_errors() {
+    let dir = tmp("urdf_gripper");
+    std::fs::create_dir_all(&dir).unwrap();
+    let assets = Path::new(env!("CARGO_MANIFEST_DIR")).join("../gripper/assets/franka_panda_hand");
+    for f in [
+        "panda_hand.urdf",
+        "panda_hand.yaml",
+        "hand.obj",
+        "finger.obj",
+    ] {
+        std::fs::copy(assets.join(f), dir.join(f)).unwrap();
+    }
+    let urdf = dir.join("panda_hand.urdf");
+    let show = json(&graspkit(&[
+        "gripper",
+        "show",
+        urdf.to_str().unwrap(),
+        "--json",
+    ]));
+    assert_eq!(show["name"], "panda-hand");
+    let bad = dir.join("bad.yaml");
+    std::fs::write(
+        &bad,
+        std::fs::read_to_string(dir.join("panda_hand.yaml"))
+            .unwrap()
+            .replace("link: panda_leftfinger", "link: panda_thumb"),
+    )
+    .unwrap();
+    let out = graspkit(&[
+        "gripper",
+        "show",
+        urdf.to_str().unwrap(),
+        "--sidecar",
+        bad.to_str().unwrap(),
+    ]);
+    assert_user_error(&out, "no link 'panda_thumb'");
+    assert_user_error(&out, "bad.yaml");
+    std::fs::remove_file(dir.join("finger.obj")).unwrap();
+    assert_user_error(
+        &graspkit(&["gripper", "show", urdf.to_str().unwrap()]),
+        "mesh 'finger.obj' not found",
+    );
+}

@@ -11,7 +11,8 @@
 //!   until their links touch.
 //! - [`contacts`]: contacts on the object (point, inward normal, link) with clustering.
 //! - [`grasp`]: pose, close, extract, score with the Ferrari–Canny epsilon.
-//! - [`builtin`]: grippers shipped with graspkit (`robotiq-2f85`).
+//! - [`urdf`]: a gripper from a URDF and a YAML sidecar of grasp metadata.
+//! - [`builtin`]: grippers shipped with graspkit (`robotiq-2f85`, `panda-hand`).
 //!
 //! Frames: E is the mount (flange) frame and the root link's frame; G the grasp frame
 //! (+z approach, +y closing); a grasp is `X_OG`, the gripper in the object frame O.
@@ -24,6 +25,7 @@ pub mod error;
 pub mod grasp;
 pub mod kinematics;
 pub mod model;
+pub mod urdf;
 
 pub use contacts::{ContactOptions, GraspContact};
 pub use error::GripperError;

@@ -9,7 +9,7 @@
 //! Frames follow monogram notation: `p_OC` is point C measured in frame O, `X_OG` the pose
 //! of frame G measured in O. All lengths are metres, angles radians.
 
-pub use glam::{DMat3 as Mat3, DQuat as Quat, DVec3 as Vec3};
+pub use glam::{DMat3 as Mat3, DQuat as Quat, DVec3 as Vec3, EulerRot};
 use serde::{Deserialize, Serialize};
 
 /// A vector or point written as `{x, y, z}` (metres for points, unitless for directions).

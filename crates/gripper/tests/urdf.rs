@@ -1,0 +1,226 @@
+//! Grippers from URDF + sidecar: the built-in Franka hand, and malformed descriptions.
+
+use graspkit_geometry::{MeshQuery, shapes, validate};
+use graspkit_gripper::urdf::{gripper_from_urdf, load_gripper_files};
+use graspkit_gripper::*;
+use graspkit_spatial::Vec3;
+use std::f64::consts::PI;
+
+#[test]
+fn panda_hand_loads_from_its_urdf_and_closes_on_a_box() {
+    let g = builtin::builtin("panda-hand").unwrap();
+    assert_eq!(g.links.len(), 4); // hand, two fingers, grasp target
+    let j2 = g.joint_index("panda_finger_joint2").unwrap();
+    assert_eq!(
+        g.joints[j2].mimic.unwrap().joint,
+        g.joint_index("panda_finger_joint1").unwrap()
+    );
+    assert_eq!((g.joints[j2].lower, g.joints[j2].upper), (0.0, 0.04));
+    let object = {
+        let m = shapes::cuboid(Vec3::new(0.06, 0.05, 0.12));
+        MeshQuery::new(&m, &validate(&m))
+    };
+    // From above; the hand body reaches 0.066 m past the flange, G is 0.1034 m out: G 20 mm
+    // below the box top leaves the hand clear.
+    let X_OG = Pose::from_parts(
+        Vec3::new(0.0, 0.0, 0.04),
+        Rotation::from_axis_angle(Vec3::X, PI),
+    );
+    let frame = ObjectFrame {
+        center: Vec3::ZERO,
+        torque_scale: 1.0 / 0.078,
+        mu: 0.5,
+        edges: 8,
+    };
+    let r = evaluate_grasp(
+        &g,
+        &object,
+        &frame,
+        &X_OG,
+        &g.posture(&[f64::INFINITY]),
+        true,
+    );
+    assert!(r.collision.is_empty(), "{:?}", r.collision);
+    assert!(r.contacts.len() >= 2, "{:?}", r.contacts);
+    for c in &r.contacts {
+        assert!((c.point.y.abs() - 0.025).abs() < 1e-6, "{c:?}");
+    }
+    let sides: std::collections::HashSet<usize> = r.contacts.iter().map(|c| c.link).collect();
+    assert_eq!(sides.len(), 2, "both fingers touch");
+    assert!(r.quality.force_closure);
+}
+
+const SIDECAR: &str = "name: test\ngrasp_frame:\n  position: {x: 0, y: 0, z: 0.1}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\nclosing: {j1: -1.0}\n";
+
+fn urdf(joints: &str, links: &str) -> String {
+    format!("<robot name=\"t\">\n<link name=\"base\"/>\n{links}\n{joints}\n</robot>")
+}
+
+fn load(urdf_text: &str, sidecar: &str) -> Result<Gripper, GripperError> {
+    gripper_from_urdf("t.urdf", urdf_text, "t.yaml", sidecar, &|name| {
+        Err(format!("mesh '{name}' not found"))
+    })
+}
+
+const J1: &str = "<joint name=\"j1\" type=\"prismatic\"><parent link=\"base\"/><child link=\"a\"/><axis xyz=\"0 1 0\"/><limit lower=\"0\" upper=\"0.04\" effort=\"1\" velocity=\"1\"/></joint>";
+
+#[test]
+fn a_minimal_urdf_loads() {
+    let g = load(&urdf(J1, "<link name=\"a\"><collision><geometry><box size=\"0.02 0.01 0.04\"/></geometry></collision></link>"), SIDECAR).unwrap();
+    assert_eq!(g.joints[0].closing_velocity, -1.0);
+    assert!((g.X_EG.translation.z - 0.1).abs() < 1e-15);
+}
+
+#[test]
+fn malformed_descriptions_name_the_file_and_element() {
+    let a = "<link name=\"a\"/>";
+    let cases: Vec<(String, String, &str)> = vec![
+        (
+            urdf(
+                J1,
+                "<link name=\"a\"><collision><geometry><mesh filename=\"missing.stl\"/></geometry></collision></link>",
+            ),
+            SIDECAR.into(),
+            "mesh 'missing.stl' not found",
+        ),
+        (
+            urdf(&J1.replace("prismatic", "floating"), a),
+            SIDECAR.into(),
+            "unsupported joint type",
+        ),
+        (
+            urdf(&J1.replace("upper=\"0.04\"", "upper=\"NaN\""), a),
+            SIDECAR.into(),
+            "finite",
+        ),
+        (
+            urdf(&J1.replace("lower=\"0\"", "lower=\"1\""), a),
+            SIDECAR.into(),
+            "inverted limits",
+        ),
+        (
+            urdf(
+                &format!(
+                    "{J1}<joint name=\"j2\" type=\"prismatic\"><parent link=\"base\"/><child link=\"b\"/><axis xyz=\"0 1 0\"/><limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/><mimic joint=\"nowhere\"/></joint>"
+                ),
+                "<link name=\"a\"/><link name=\"b\"/>",
+            ),
+            SIDECAR.into(),
+            "mimic refers to joint 'nowhere'",
+        ),
+        (
+            urdf(
+                &format!(
+                    "{J1}<joint name=\"back\" type=\"fixed\"><parent link=\"a\"/><child link=\"base\"/></joint>"
+                ),
+                a,
+            ),
+            SIDECAR.into(),
+            "cycle",
+        ),
+        (
+            urdf(J1, a),
+            format!(
+                "{SIDECAR}contact_sets:\n  pinch:\n    - {{link: ghost, point: {{x: 0, y: 0, z: 0}}, normal: {{x: 0, y: 1, z: 0}}}}\n"
+            ),
+            "contact_sets.pinch[0].link",
+        ),
+        (
+            urdf(J1, a),
+            SIDECAR.replace("j1: -1.0", "elbow: 1.0"),
+            "closing.elbow",
+        ),
+        (
+            urdf(J1, a),
+            SIDECAR.replace("w: 1", "w: 3"),
+            "grasp_frame.orientation",
+        ),
+        (urdf(J1, a), "name: [unclosed".into(), "t.yaml"),
+        (
+            "<robot name=\"t\"><link name=\"base\"".into(),
+            SIDECAR.into(),
+            "t.urdf",
+        ),
+    ];
+    for (u, s, what) in cases {
+        let e = load(&u, &s)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_else(|| panic!("expected an error about {what}"));
+        assert!(e.contains(what), "expected '{what}' in: {e}");
+        assert!(e.starts_with("t.urdf") || e.starts_with("t.yaml"), "{e}");
+    }
+}
+
+#[test]
+fn a_thousand_link_chain_loads_without_trouble() {
+    let mut links = String::new();
+    let mut joints = String::new();
+    for i in 0..1000 {
+        let parent = if i == 0 {
+            "base".to_string()
+        } else {
+            format!("l{}", i - 1)
+        };
+        links.push_str(&format!("<link name=\"l{i}\"/>"));
+        joints.push_str(&format!("<joint name=\"j{i}\" type=\"revolute\"><parent link=\"{parent}\"/><child link=\"l{i}\"/><origin xyz=\"0 0 0.01\"/><axis xyz=\"1 0 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"));
+    }
+    let side = SIDECAR.replace("j1: -1.0", "j0: 1.0");
+    let g = load(&urdf(&joints, &links), &side).unwrap();
+    assert_eq!(g.links.len(), 1001);
+    let poses = kinematics::link_poses(&g, &vec![0.0; 1000]);
+    assert!((poses[1000].translation.z - 10.0).abs() < 1e-9);
+}
+
+#[test]
+fn files_on_disk_resolve_relative_and_package_paths() {
+    let dir = std::env::temp_dir().join(format!("graspkit-urdf-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("meshes")).unwrap();
+    graspkit_geometry::write_mesh(
+        &shapes::cuboid(Vec3::splat(0.02)),
+        dir.join("meshes/pad.stl"),
+    )
+    .unwrap();
+    let link = |uri: &str| {
+        format!(
+            "<link name=\"a\"><collision><geometry><mesh filename=\"{uri}\"/></geometry></collision></link>"
+        )
+    };
+    for uri in ["meshes/pad.stl", "package://my_gripper/meshes/pad.stl"] {
+        std::fs::write(dir.join("g.urdf"), urdf(J1, &link(uri))).unwrap();
+        std::fs::write(dir.join("g.yaml"), SIDECAR).unwrap();
+        let g = load_gripper_files(&dir.join("g.urdf"), &dir.join("g.yaml"), &[]).unwrap();
+        assert_eq!(g.links[1].collision.len(), 1, "{uri}");
+    }
+    let e = load_gripper_files(&dir.join("nope.urdf"), &dir.join("g.yaml"), &[])
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.contains("nope.urdf"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn panda_virtual_contacts_lie_on_both_pads() {
+    // Closing on a box face-on, every pad point of both fingers is on the face.
+    let g = builtin::builtin("panda-hand").unwrap();
+    let m = shapes::cuboid(Vec3::new(0.06, 0.05, 0.12));
+    let object = MeshQuery::new(&m, &validate(&m));
+    let X_OG = Pose::from_parts(
+        Vec3::new(0.0, 0.0, 0.04),
+        Rotation::from_axis_angle(Vec3::X, PI),
+    );
+    let c = close::close(&g, &X_OG, &g.posture(&[f64::INFINITY]), &object);
+    let options = ContactOptions {
+        cluster_radius: 1e-3,
+        ..ContactOptions::default()
+    };
+    let contacts = contacts::extract_contacts(&g, &X_OG, &c.q, &c.touching, &[], &object, &options);
+    for finger in ["panda_leftfinger", "panda_rightfinger"] {
+        let l = g.link_index(finger).unwrap();
+        assert!(
+            contacts.iter().filter(|c| c.link == l).count() >= 4,
+            "{finger}: {contacts:?}"
+        );
+    }
+}
