@@ -14,3 +14,5 @@ $gk mesh info "$out/bottle.stl"
 $gk quality examples/bottle_three_finger_grasp.json
 $gk quality examples/parallel_jaw_grasp.json --json
 $gk quality examples/tetrahedron_grasp.json --json
+$gk mesh make box --size 0.06,0.05,0.12 -o "$out/box.stl"
+$gk grasp eval --object "$out/box.stl" --gripper robotiq-2f85 --pose examples/box_top_grasp_pose.json --close
