@@ -2,9 +2,11 @@
 //! its closing velocity until one of the links it moves touches the object or the joint
 //! reaches its limit.
 //!
-//! Couplings are rigid: a joint and its mimics stop together when any of their links
-//! touches (a rigidly coupled parallel jaw does not keep closing its second finger; the
-//! object is not pushed). Groups whose links only translate (prismatic joints) get the
+//! Couplings are rigid by default: a joint and its mimics stop together when any of their
+//! links touches (a rigidly coupled parallel jaw does not keep closing its second finger;
+//! the object is not pushed). A mimic joint marked `keeps_closing` (underactuated fingers:
+//! the Barrett breakaway, the Velvet and FROG wrap) goes on alone after a link it does not
+//! move has stopped the group. Groups whose links only translate (prismatic joints) get the
 //! exact time of impact from a linear shape cast; other groups step along the motion and
 //! bisect the first contact to 1e-7 of the travel.
 
@@ -52,6 +54,19 @@ pub fn close(gripper: &Gripper, X_OG: &Pose, q0: &[f64], object: &MeshQuery) -> 
     }
     let mut touching = Vec::new();
     let mut touches = Vec::new();
+    let mut record = |links: Vec<(usize, Option<Vec3>)>, touching: &mut Vec<usize>| {
+        for (l, witness) in links {
+            touching.push(l);
+            if let Some(point) = witness {
+                let normal = -object.closest_point(point).normal;
+                touches.push(GraspContact {
+                    link: l,
+                    point,
+                    normal,
+                });
+            }
+        }
+    };
     let actuated: Vec<usize> = gripper.actuated_joints().collect();
     for a in actuated {
         let c_a = gripper.joints[a].closing_velocity;
@@ -69,57 +84,29 @@ pub fn close(gripper: &Gripper, X_OG: &Pose, q0: &[f64], object: &MeshQuery) -> 
                 _ => None,
             })
             .collect();
-        let s_max = group
-            .iter()
-            .filter(|(_, c)| *c != 0.0)
-            .map(|&(j, c)| {
-                let joint = &gripper.joints[j];
-                let room = if c > 0.0 {
-                    joint.upper - q[j]
-                } else {
-                    joint.lower - q[j]
-                };
-                (room / c).max(0.0)
-            })
-            .fold(f64::INFINITY, f64::min);
-        if !(s_max > 0.0 && s_max.is_finite()) {
+        let Some(links) = close_group(gripper, X_OG, &mut q, &group, object) else {
             continue;
-        }
-        let moving = moving_links(gripper, &group);
-        let at = |s: f64| {
-            let mut qs = q.clone();
-            for &(j, c) in &group {
-                qs[j] = q[j] + s * c;
-            }
-            qs
         };
-        let translating = group
-            .iter()
-            .all(|&(j, _)| gripper.joints[j].kind == JointKind::Prismatic);
-        let hit = if translating {
-            translation_time_of_impact(gripper, X_OG, &q, &group, &moving, s_max, object)
-        } else {
-            stepped_time_of_impact(gripper, X_OG, &moving, s_max, object, &at)
-                .map(|(s, links)| (s, links.into_iter().map(|l| (l, None)).collect()))
-        };
-        match hit {
-            Some((s, links)) => {
-                q = at(s);
-                for (l, witness) in links {
-                    touching.push(l);
-                    if let Some(point) = witness {
-                        let normal = -object.closest_point(point).normal;
-                        touches.push(GraspContact {
-                            link: l,
-                            point,
-                            normal,
-                        });
-                    }
-                }
+        let stopped_by: Vec<usize> = links.iter().map(|(l, _)| *l).collect();
+        record(links, &mut touching);
+        // Underactuation: a coupled joint flagged `keeps_closing` goes on alone when the
+        // link that stopped the group is not one it moves (the distal phalanx wraps on after
+        // the proximal one is blocked).
+        for &(j, c) in &group {
+            if j == a || !gripper.joints[j].keeps_closing || c == 0.0 {
+                continue;
             }
-            None => q = at(s_max),
+            let alone = [(j, c)];
+            if moving_links(gripper, &alone)
+                .iter()
+                .any(|l| stopped_by.contains(l))
+            {
+                continue;
+            }
+            if let Some(links) = close_group(gripper, X_OG, &mut q, &alone, object) {
+                record(links, &mut touching);
+            }
         }
-        gripper.apply_mimic(&mut q);
     }
     touching.sort_unstable();
     touching.dedup();
@@ -128,6 +115,62 @@ pub fn close(gripper: &Gripper, X_OG: &Pose, q0: &[f64], object: &MeshQuery) -> 
         touching,
         touches,
         blocked_at_start: vec![],
+    }
+}
+
+/// Moves the joints of `group` (joint, rate) together from `q` until one of their links
+/// touches the object or a joint reaches its limit; updates `q`. Returns the touching
+/// links (with exact contact points where known), or `None` if nothing was touched.
+fn close_group(
+    gripper: &Gripper,
+    X_OG: &Pose,
+    q: &mut Vec<f64>,
+    group: &[(usize, f64)],
+    object: &MeshQuery,
+) -> Option<Vec<(usize, Option<Vec3>)>> {
+    let s_max = group
+        .iter()
+        .filter(|(_, c)| *c != 0.0)
+        .map(|&(j, c)| {
+            let joint = &gripper.joints[j];
+            let room = if c > 0.0 {
+                joint.upper - q[j]
+            } else {
+                joint.lower - q[j]
+            };
+            (room / c).max(0.0)
+        })
+        .fold(f64::INFINITY, f64::min);
+    if !(s_max > 0.0 && s_max.is_finite()) {
+        return None;
+    }
+    let moving = moving_links(gripper, group);
+    let start = q.clone();
+    let at = |s: f64| {
+        let mut qs = start.clone();
+        for &(j, c) in group {
+            qs[j] = start[j] + s * c;
+        }
+        qs
+    };
+    let translating = group
+        .iter()
+        .all(|&(j, _)| gripper.joints[j].kind == JointKind::Prismatic);
+    let hit = if translating {
+        translation_time_of_impact(gripper, X_OG, &start, group, &moving, s_max, object)
+    } else {
+        stepped_time_of_impact(gripper, X_OG, &moving, s_max, object, &at)
+            .map(|(s, links)| (s, links.into_iter().map(|l| (l, None)).collect()))
+    };
+    match hit {
+        Some((s, links)) => {
+            *q = at(s);
+            Some(links)
+        }
+        None => {
+            *q = at(s_max);
+            None
+        }
     }
 }
 

@@ -69,6 +69,9 @@ pub struct Joint {
     /// of the hand (sign gives the closing direction; 0: does not move when closing).
     /// Ignored for mimic joints, which follow their master.
     pub closing_velocity: f64,
+    /// For a mimic joint: keeps closing on its own after a link it does not move has been
+    /// stopped by the object (underactuated fingers wrapping around an object).
+    pub keeps_closing: bool,
 }
 
 /// A preset contact point on a link: `p_L` (metres) with outward unit normal `n_L`, in the
@@ -116,7 +119,8 @@ pub struct Gripper {
 
 impl Gripper {
     /// Checks the description and builds the gripper. `source` (a file or built-in name)
-    /// appears in errors. Joints may come in any order; they are sorted parent-first.
+    /// appears in errors. Joints may come in any order; they are sorted parent-first (mimic
+    /// indices and eigengrasp vectors, given in the caller's order, follow the sort).
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         source: &str,
@@ -302,6 +306,13 @@ impl Gripper {
                 "one amplitude bound per eigengrasp",
             ));
         }
+        // Eigengrasp vectors are given in the caller's joint order: follow the sort.
+        let permute = |v: &[f64]| -> Vec<f64> { order.iter().map(|&old| v[old]).collect() };
+        let eigengrasps = Eigengrasps {
+            mean: permute(&eigengrasps.mean),
+            basis: eigengrasps.basis.iter().map(|e| permute(e)).collect(),
+            bounds: eigengrasps.bounds,
+        };
         for set in &contact_sets {
             if let Some(c) = set.contacts.iter().find(|c| c.link >= n) {
                 return Err(GripperError::new(

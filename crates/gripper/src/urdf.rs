@@ -29,6 +29,10 @@ pub struct Sidecar {
     /// Closing velocity per actuated joint (joints not named do not move when closing).
     #[serde(default)]
     pub closing: BTreeMap<String, f64>,
+    /// Mimic joints that close on alone after a link they do not move is blocked
+    /// (underactuated fingers).
+    #[serde(default)]
+    pub keeps_closing: Vec<String>,
     #[serde(default)]
     pub eigengrasps: Option<EigengraspSpec>,
     #[serde(default)]
@@ -349,6 +353,7 @@ pub fn gripper_from_urdf(
             upper,
             mimic,
             closing_velocity: 0.0,
+            keeps_closing: false,
         });
     }
     let names: Vec<String> = joints.iter().map(|j| j.name.clone()).collect();
@@ -371,6 +376,17 @@ pub fn gripper_from_urdf(
             ));
         }
         joints[j].closing_velocity = *v;
+    }
+    for name in &side.keeps_closing {
+        let j = joint_index(name, &format!("keeps_closing.{name}"))?;
+        if joints[j].mimic.is_none() {
+            return Err(GripperError::new(
+                sidecar_name,
+                format!("keeps_closing.{name}"),
+                "only a mimic joint can keep closing on its own",
+            ));
+        }
+        joints[j].keeps_closing = true;
     }
     let dof = joints.len();
     let eigengrasps = match &side.eigengrasps {

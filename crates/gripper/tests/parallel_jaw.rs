@@ -169,6 +169,7 @@ fn joint(name: &str, parent: usize, child: usize) -> Joint {
         upper: 1.0,
         mimic: None,
         closing_velocity: 1.0,
+        keeps_closing: false,
     }
 }
 
@@ -210,8 +211,29 @@ fn joints_given_child_first_are_sorted_parent_first() {
         multiplier: 2.0,
         offset: 0.0,
     });
-    let g = simple(vec![second, joint("j1", 0, 1)]).unwrap();
+    let link = |n: &str| Link {
+        name: n.into(),
+        collision: vec![],
+    };
+    // Regression: eigengrasp vectors were left in the caller's order after the sort.
+    let g = Gripper::new(
+        "test.yaml",
+        "test",
+        vec![link("base"), link("a"), link("b")],
+        vec![second, joint("j1", 0, 1)],
+        Pose::IDENTITY,
+        Eigengrasps {
+            mean: vec![0.0, 0.25],
+            basis: vec![vec![0.0, 1.0]],
+            bounds: vec![(-1.0, 1.0)],
+        },
+        vec![],
+    )
+    .unwrap();
     assert_eq!(g.joints[0].name, "j1");
+    assert_eq!(g.eigengrasps.mean, vec![0.25, 0.0]);
+    assert_eq!(g.eigengrasps.basis, vec![vec![1.0, 0.0]]);
+    assert_eq!(g.posture(&[0.5])[0], 0.75);
     assert_eq!(g.joints[1].mimic.unwrap().joint, 0);
     let mut q = vec![0.3, 0.0];
     g.apply_mimic(&mut q);

@@ -1,18 +1,20 @@
 //! Grippers shipped with graspkit, by name.
 
+mod barrett;
 mod panda_hand;
 mod robotiq_2f85;
 
 use crate::model::Gripper;
 
 /// Names of the built-in grippers.
-pub const NAMES: &[&str] = &["robotiq-2f85", "panda-hand"];
+pub const NAMES: &[&str] = &["robotiq-2f85", "panda-hand", "barrett"];
 
 /// A built-in gripper by name.
 pub fn builtin(name: &str) -> Option<Gripper> {
     match name {
         "robotiq-2f85" => Some(robotiq_2f85::robotiq_2f85()),
         "panda-hand" => Some(panda_hand::panda_hand()),
+        "barrett" => Some(barrett::barrett()),
         _ => None,
     }
 }

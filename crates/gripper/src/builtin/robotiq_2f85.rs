@@ -79,6 +79,7 @@ pub fn robotiq_2f85() -> Gripper {
         upper: MAX_Q,
         mimic,
         closing_velocity: -1.0,
+        keeps_closing: false,
     };
     let joints = vec![
         joint("left_finger_joint", 1, Vec3::Y, None),

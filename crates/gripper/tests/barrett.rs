@@ -1,0 +1,88 @@
+//! The three-finger hand: revolute closing with coupled distal joints.
+
+use graspkit_geometry::{MeshQuery, shapes, validate};
+use graspkit_gripper::*;
+use graspkit_spatial::Vec3;
+use std::f64::consts::PI;
+
+#[test]
+fn closing_on_a_sphere_from_above_is_force_closure() {
+    let g = builtin::builtin("barrett").unwrap();
+    let r = 0.035;
+    let m = shapes::sphere(r, 64, 32);
+    let object = MeshQuery::new(&m, &validate(&m));
+    // G 13 cm from the mount; palm top 5 cm above G: G at the centre leaves 15 mm clearance.
+    let X_OG = Pose::from_parts(Vec3::ZERO, Rotation::from_axis_angle(Vec3::X, PI));
+    let q0 = g.posture(&[f64::NEG_INFINITY, 0.0]); // flexion 0, spread 0
+    assert!(collision::colliding_links(&g, &X_OG, &q0, &object).is_empty());
+    let frame = ObjectFrame {
+        center: Vec3::ZERO,
+        torque_scale: 1.0 / r,
+        mu: 0.5,
+        edges: 8,
+    };
+    let result = evaluate_grasp(&g, &object, &frame, &X_OG, &q0, true);
+    let fingers: std::collections::HashSet<&str> = result
+        .contacts
+        .iter()
+        .map(|c| &g.links[c.link].name[..2])
+        .collect();
+    assert_eq!(
+        fingers.len(),
+        3,
+        "every finger touches: {:?}",
+        result.contacts
+    );
+    for c in &result.contacts {
+        assert!((c.point.length() - r).abs() < 1e-3, "on the sphere: {c:?}");
+        assert!(c.normal.dot(-c.point.normalize()) > 0.95, "{c:?}");
+    }
+    assert!(result.collision.is_empty(), "{:?}", result.collision);
+    assert!(result.quality.force_closure);
+    assert!(
+        result.quality.epsilon > 0.1,
+        "epsilon {}",
+        result.quality.epsilon
+    );
+    // Distal joints follow their proximal joint (1/3) until the proximal link is blocked,
+    // then break away and close on: never less than the coupling, and here every finger
+    // wraps so that both of its phalanges touch.
+    for f in ["f1", "f2", "f3"] {
+        let flex = result.q[g.joint_index(&format!("{f}_flex")).unwrap()];
+        let distal = result.q[g.joint_index(&format!("{f}_distal")).unwrap()];
+        assert!(
+            distal >= flex / 3.0 - 1e-12,
+            "{f}: distal {distal} < flex/3 {}",
+            flex / 3.0
+        );
+        assert!(flex > 0.0 && flex < 2.44, "{f} flexed {flex}");
+        let links: std::collections::HashSet<&str> = result
+            .contacts
+            .iter()
+            .map(|c| g.links[c.link].name.as_str())
+            .filter(|n| n.starts_with(f))
+            .collect();
+        assert_eq!(links.len(), 2, "{f} wraps: {links:?}");
+    }
+    eprintln!(
+        "barrett on a 35 mm sphere: {} contacts, epsilon {:.4}",
+        result.contacts.len(),
+        result.quality.epsilon
+    );
+}
+
+#[test]
+fn spread_moves_both_side_fingers_symmetrically() {
+    let g = builtin::builtin("barrett").unwrap();
+    let q = g.posture(&[0.0, 0.6]);
+    assert!((q[g.joint_index("f1_spread").unwrap()] - 0.6).abs() < 1e-15);
+    assert!((q[g.joint_index("f2_spread").unwrap()] + 0.6).abs() < 1e-15);
+    let X_EL = kinematics::link_poses(&g, &q);
+    let tip = |name: &str| X_EL[g.link_index(name).unwrap()].translation;
+    assert!(
+        (tip("f1_distal").x + tip("f2_distal").x).abs() < 1e-12,
+        "{:?} {:?} {q:?}",
+        tip("f1_distal"),
+        tip("f2_distal")
+    );
+}
