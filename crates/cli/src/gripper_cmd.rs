@@ -47,7 +47,8 @@ pub enum GraspCommand {
 {\"position\": {\"x\": 0, \"y\": 0, \"z\": 0.03}, \"orientation\": {\"x\": 1, \"y\": 0, \"z\": 0, \"w\": 0},\n   \
 \"joints\": {\"left_finger_joint\": 0.0425}}\n\n\
 Examples:\n  graspkit grasp eval --object box.stl --gripper robotiq-2f85 --pose pose.json --close\n  \
-graspkit grasp eval --object mug.obj --gripper robotiq-2f85 --pose pose.json --close --mu 0.4 --json"
+graspkit grasp eval --object mug.obj --gripper robotiq-2f85 --pose pose.json --close --mu 0.4 --json\n  \
+graspkit grasp eval --object ball.stl --gripper barrett --pose above.json --approach --close --export scene.obj"
 )]
 pub struct EvalArgs {
     /// Object mesh (.stl, .obj, .ply), metres.
@@ -65,6 +66,15 @@ pub struct EvalArgs {
     /// Close the hand from the given joints until its links touch the object.
     #[arg(long)]
     pub close: bool,
+    /// First move the gripper along +z of G (toward the object) until it touches.
+    #[arg(long)]
+    pub approach: bool,
+    /// Longest approach, metres.
+    #[arg(long, default_value_t = 0.5)]
+    pub approach_distance: f64,
+    /// Write the object, the posed gripper and contact markers to this OBJ file.
+    #[arg(long, value_name = "FILE.obj")]
+    pub export: Option<PathBuf>,
     /// Multiply the object's coordinates by S first.
     #[arg(long, default_value_t = 1.0)]
     pub scale: f64,
@@ -258,7 +268,24 @@ pub fn run_grasp(cmd: GraspCommand) -> CliResult {
         mu: a.mu,
         edges: a.edges,
     };
+    if !(a.approach_distance.is_finite() && a.approach_distance >= 0.0) {
+        return Err(input(
+            "--approach-distance must be a non-negative number of metres",
+        ));
+    }
+    let (X_OG, approached) = if a.approach {
+        let ap = graspkit_gripper::approach::approach(&g, &X_OG, &q, &object, a.approach_distance);
+        (ap.X_OG, Some(ap.distance))
+    } else {
+        (X_OG, None)
+    };
     let r = evaluate_grasp(&g, &object, &frame, &X_OG, &q, a.close);
+    if let Some(path) = &a.export {
+        let text = graspkit_gripper::scene::scene_obj(&mesh, &g, &X_OG, &r.q, &r.contacts);
+        graspkit_geometry::io::write_atomically(path, text.as_bytes())
+            .map_err(|e| input(format!("{}: {e}", path.display())))?;
+        eprintln!("wrote {}", path.display());
+    }
     let joints: BTreeMap<&str, f64> = g
         .joints
         .iter()
@@ -275,6 +302,8 @@ pub fn run_grasp(cmd: GraspCommand) -> CliResult {
             "quality": {"epsilon": r.quality.epsilon, "volume": r.quality.volume, "force_closure": r.quality.force_closure},
             "joints": joints,
             "collision": r.collision.iter().map(|&l| link(l)).collect::<Vec<_>>(),
+            "pose": {"position": Xyz::from(X_OG.translation), "orientation": QuatXyzw::from(X_OG.rotation)},
+            "approach_distance": approached,
         }));
     }
     let mut out = String::new();

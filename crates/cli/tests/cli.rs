@@ -483,3 +483,51 @@ fn urdf_grippers_load_from_files_and_report_sidecar_errors() {
         "mesh 'finger.obj' not found",
     );
 }
+
+#[test]
+fn approach_close_and_export_a_scene() {
+    let object = tmp("approach_ball.stl");
+    assert!(
+        graspkit(&[
+            "mesh",
+            "make",
+            "sphere",
+            "--radius",
+            "0.035",
+            "-o",
+            object.to_str().unwrap()
+        ])
+        .status
+        .success()
+    );
+    let pose = tmp("above.json");
+    std::fs::write(&pose, r#"{"position": {"x": 0, "y": 0, "z": 0.2}, "orientation": {"x": 1, "y": 0, "z": 0, "w": 0}}"#).unwrap();
+    let scene = tmp("scene.obj");
+    let out = json(&graspkit(&[
+        "grasp",
+        "eval",
+        "--object",
+        object.to_str().unwrap(),
+        "--gripper",
+        "barrett",
+        "--pose",
+        pose.to_str().unwrap(),
+        "--approach",
+        "--close",
+        "--export",
+        scene.to_str().unwrap(),
+        "--json",
+    ]));
+    assert_eq!(out["quality"]["force_closure"], true);
+    assert!((out["approach_distance"].as_f64().unwrap() - 0.2145).abs() < 1e-6);
+    let text = std::fs::read_to_string(&scene).unwrap();
+    for group in ["g object", "g palm", "g f1_distal", "g contacts"] {
+        assert!(text.contains(group), "{group} missing");
+    }
+    // The exported scene is itself a loadable mesh file.
+    assert!(
+        graspkit(&["mesh", "info", scene.to_str().unwrap(), "--json"])
+            .status
+            .success()
+    );
+}

@@ -9,7 +9,9 @@
 //! - [`collision`]: links overlapping the object, minimum distance.
 //! - [`close`](close::close): the auto-grasp — joints move along their closing velocities
 //!   until their links touch.
+//! - [`approach`](approach::approach): translate along +z of G until first contact.
 //! - [`contacts`]: contacts on the object (point, inward normal, link) with clustering.
+//! - [`scene`]: object + posed gripper + contact markers as OBJ, for a viewer.
 //! - [`grasp`]: pose, close, extract, score with the Ferrari–Canny epsilon.
 //! - [`urdf`]: a gripper from a URDF and a YAML sidecar of grasp metadata.
 //! - [`builtin`]: grippers shipped with graspkit (`robotiq-2f85`, `panda-hand`).
@@ -17,6 +19,7 @@
 //! Frames: E is the mount (flange) frame and the root link's frame; G the grasp frame
 //! (+z approach, +y closing); a grasp is `X_OG`, the gripper in the object frame O.
 
+pub mod approach;
 pub mod builtin;
 pub mod close;
 pub mod collision;
@@ -25,6 +28,7 @@ pub mod error;
 pub mod grasp;
 pub mod kinematics;
 pub mod model;
+pub mod scene;
 pub mod urdf;
 
 pub use contacts::{ContactOptions, GraspContact};

@@ -86,3 +86,42 @@ fn spread_moves_both_side_fingers_symmetrically() {
         tip("f2_distal")
     );
 }
+
+#[test]
+fn approach_then_close_from_twenty_centimetres_above() {
+    let g = builtin::builtin("barrett").unwrap();
+    let r = 0.035;
+    let m = shapes::sphere(r, 64, 32);
+    let object = MeshQuery::new(&m, &validate(&m));
+    let start = Pose::from_parts(
+        Vec3::new(0.0, 0.0, 0.2),
+        Rotation::from_axis_angle(Vec3::X, PI),
+    );
+    let q0 = g.posture(&[f64::NEG_INFINITY, 0.0]);
+    let ap = approach::approach(&g, &start, &q0, &object, 0.5);
+    assert_eq!(ap.touching, Some(g.link_index("palm").unwrap()));
+    // G starts 0.2 m up; the palm top, 50 mm behind G, stops 0.5 mm above the sphere top.
+    let expected = (0.2 + 0.05 - r) - approach::APPROACH_CLEARANCE;
+    assert!(
+        (ap.distance - expected).abs() < 1e-9,
+        "{} vs {expected}",
+        ap.distance
+    );
+    let frame = ObjectFrame {
+        center: Vec3::ZERO,
+        torque_scale: 1.0 / r,
+        mu: 0.5,
+        edges: 8,
+    };
+    let result = evaluate_grasp(&g, &object, &frame, &ap.X_OG, &q0, true);
+    assert!(result.quality.force_closure, "{result:?}");
+    // Nothing in reach: the full distance, no touch.
+    let far = approach::approach(
+        &g,
+        &Pose::from_translation(Vec3::new(1.0, 0.0, 0.0)),
+        &q0,
+        &object,
+        0.3,
+    );
+    assert_eq!((far.distance, far.touching), (0.3, None));
+}

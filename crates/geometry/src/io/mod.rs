@@ -14,7 +14,7 @@ mod ply;
 mod stl;
 mod write;
 
-pub use write::{write_mesh, write_obj, write_stl_binary};
+pub use write::{write_atomically, write_mesh, write_obj, write_stl_binary};
 
 use crate::error::MeshError;
 use crate::mesh::Mesh;

@@ -1,0 +1,89 @@
+//! Approach: translate the whole gripper along +z of its grasp frame (from the palm toward
+//! the object) until its first contact, as the modular-grasping paper approaches along the
+//! palm normal until the object is hit.
+
+use crate::kinematics::link_poses_in_object;
+use crate::model::Gripper;
+use graspkit_geometry::{MeshQuery, OrientedBox};
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::Pose;
+use parry3d_f64::query::{self, ShapeCastOptions};
+
+/// Where the approach stopped.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Approach {
+    /// The gripper pose after the approach, `X_OG`.
+    pub X_OG: Pose,
+    /// Distance travelled along +z of G, metres.
+    pub distance: f64,
+    /// The link that touched first, if the object was reached within `max_distance`.
+    pub touching: Option<usize>,
+}
+
+/// Clearance left between the first-touching link and the object, metres: a link in exact
+/// contact counts as colliding, which would block the closing that follows.
+pub const APPROACH_CLEARANCE: f64 = 5e-4;
+
+/// Moves the gripper at `X_OG` with joints `q` along +z of G by up to `max_distance`
+/// (metres), stopping [`APPROACH_CLEARANCE`] short of the first contact with the object.
+pub fn approach(
+    gripper: &Gripper,
+    X_OG: &Pose,
+    q: &[f64],
+    object: &MeshQuery,
+    max_distance: f64,
+) -> Approach {
+    let v = X_OG.rotation * Vec3::Z;
+    let poses = link_poses_in_object(gripper, X_OG, q);
+    let mut best: Option<(f64, usize)> = None;
+    for (l, link) in gripper.links.iter().enumerate() {
+        for c in &link.collision {
+            let limit = best.map_or(max_distance, |(b, _)| b);
+            let X_OS = poses[l] * c.X_LS;
+            let t = match c.shape.as_cuboid() {
+                Some(cuboid) => object
+                    .cast_box(
+                        &OrientedBox {
+                            X_OB: X_OS,
+                            half: cuboid.half_extents,
+                        },
+                        v,
+                        limit,
+                    )
+                    .map(|h| h.t),
+                None => {
+                    let options = ShapeCastOptions {
+                        max_time_of_impact: limit,
+                        stop_at_penetration: true,
+                        ..ShapeCastOptions::default()
+                    };
+                    query::cast_shapes(
+                        &X_OS,
+                        v,
+                        c.shape.as_ref(),
+                        &Pose::IDENTITY,
+                        Vec3::ZERO,
+                        object.shape(),
+                        options,
+                    )
+                    .ok()
+                    .flatten()
+                    .map(|h| h.time_of_impact)
+                }
+            };
+            if let Some(t) = t
+                && best.is_none_or(|(b, _)| t < b)
+            {
+                best = Some((t, l));
+            }
+        }
+    }
+    let distance = best.map_or(max_distance, |(t, _)| (t - APPROACH_CLEARANCE).max(0.0));
+    let mut moved = *X_OG;
+    moved.translation += v * distance;
+    Approach {
+        X_OG: moved,
+        distance,
+        touching: best.map(|(_, l)| l),
+    }
+}
