@@ -1,11 +1,12 @@
 //! Contacts between a posed gripper and the object, in the object frame.
 //!
 //! For each touching link: the exact closest contact of each of its shapes with the object
-//! (parry3d `contact`; the normal is the object's inward surface normal there), then the link's virtual contacts that lie on the surface (within
-//! `face_tolerance`) and face it; candidates within `cluster_radius` of an accepted contact
-//! are dropped, so a flat pad on a face gives a spread of contacts (resisting torsion) while
-//! a pad touching a curved surface, or a finely triangulated scan, gives one contact per
-//! touch instead of a cloud of near-duplicates.
+//! (parry3d `contact`; the normal is the object's inward surface normal there), then the
+//! link's virtual contacts that lie on the surface (within `face_tolerance`) and face it.
+//! A candidate within `cluster_radius` of an accepted contact of the same link is dropped
+//! (two links touching one spot are two contacts), so a flat pad on a face gives a spread
+//! of contacts (resisting torsion) while a pad touching a curved surface, or a finely
+//! triangulated scan, gives one contact per touch instead of a cloud of near-duplicates.
 
 use crate::kinematics::link_poses_in_object;
 use crate::model::Gripper;
@@ -72,7 +73,7 @@ pub fn extract_contacts(
             ) {
                 let far = accepted
                     .iter()
-                    .all(|a| a.point.distance(c.point2) > options.cluster_radius);
+                    .all(|a| a.link != l || a.point.distance(c.point2) > options.cluster_radius);
                 if c.dist <= options.touch_tolerance && far {
                     // The normal is the object's (inward) at the contact: parry's contact
                     // normal flips when the shapes touch exactly at a mesh vertex.
@@ -108,7 +109,7 @@ pub fn extract_contacts(
     for c in candidates {
         if accepted
             .iter()
-            .all(|a| a.point.distance(c.point) > options.cluster_radius)
+            .all(|a| a.link != c.link || a.point.distance(c.point) > options.cluster_radius)
         {
             accepted.push(c);
         }

@@ -3,11 +3,12 @@
 mod barrett;
 mod panda_hand;
 mod robotiq_2f85;
+mod velvet;
 
 use crate::model::Gripper;
 
 /// Names of the built-in grippers.
-pub const NAMES: &[&str] = &["robotiq-2f85", "panda-hand", "barrett"];
+pub const NAMES: &[&str] = &["robotiq-2f85", "panda-hand", "barrett", "velvet"];
 
 /// A built-in gripper by name.
 pub fn builtin(name: &str) -> Option<Gripper> {
@@ -15,6 +16,7 @@ pub fn builtin(name: &str) -> Option<Gripper> {
         "robotiq-2f85" => Some(robotiq_2f85::robotiq_2f85()),
         "panda-hand" => Some(panda_hand::panda_hand()),
         "barrett" => Some(barrett::barrett()),
+        "velvet" => Some(velvet::velvet()),
         _ => None,
     }
 }

@@ -1,0 +1,153 @@
+//! A Velvet Fingers-like gripper (two fingers, each a proximal and a distal phalanx on a
+//! palm; one actuated open/close DoF; underactuated distal joints). The collision envelope,
+//! not the CAD.
+//!
+//! Palm 80 × 100 × 40 mm from the mount frame E (+z toward the fingers). Fingers stand on
+//! the palm top at y = ±40 mm and flex about ±x toward each other; phalanges 60 mm
+//! (proximal) and 50 mm (distal) long, 30 mm wide, 20 mm thick. The distal joints follow
+//! the proximal ones at half rate until the proximal phalanx is blocked, then wrap on
+//! (`keeps_closing`): an object at the fingertips is pinched by the distal phalanges, one
+//! deep in the hand is enveloped by both. Contact sets: `pinch` (distal inner faces) and
+//! `envelope` (proximal inner faces and palm). The phalanges' conveyor belts (active
+//! surfaces) are not modelled yet.
+
+use crate::model::*;
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::Pose;
+use parry3d_f64::shape::SharedShape;
+
+const PALM_TOP: f64 = 0.04;
+const PROXIMAL: f64 = 0.06;
+const DISTAL: f64 = 0.05;
+const HALF_THICK: f64 = 0.01;
+
+fn phalanx(name: String, length: f64) -> Link {
+    Link {
+        name,
+        collision: vec![Collision {
+            X_LS: Pose::from_translation(Vec3::new(0.0, 0.0, 0.5 * length)),
+            shape: SharedShape::cuboid(0.015, HALF_THICK, 0.5 * length),
+        }],
+    }
+}
+
+/// Virtual contacts on a phalanx's inner face (link -y side after the finger's yaw).
+fn inner_face(link: usize, length: f64) -> Vec<VirtualContact> {
+    let mut v = Vec::new();
+    for x in [-0.01, 0.01] {
+        for t in [0.25, 0.5, 0.8] {
+            v.push(VirtualContact {
+                link,
+                p_L: Vec3::new(x, -HALF_THICK, t * length),
+                n_L: Vec3::NEG_Y,
+            });
+        }
+    }
+    v
+}
+
+pub fn velvet() -> Gripper {
+    let palm = Link {
+        name: "palm".into(),
+        collision: vec![Collision {
+            X_LS: Pose::from_translation(Vec3::new(0.0, 0.0, 0.5 * PALM_TOP)),
+            shape: SharedShape::cuboid(0.04, 0.05, 0.5 * PALM_TOP),
+        }],
+    };
+    let mut links = vec![palm];
+    let mut joints: Vec<Joint> = Vec::new();
+    let mut pinch = Vec::new();
+    let mut envelope = Vec::new();
+    // Each finger's frame is turned about z so that its local -y faces the other finger.
+    for (side, y, yaw) in [("left", 0.04, 0.0), ("right", -0.04, std::f64::consts::PI)] {
+        let proximal = links.len();
+        links.push(phalanx(format!("{side}_proximal"), PROXIMAL));
+        let distal = links.len();
+        links.push(phalanx(format!("{side}_distal"), DISTAL));
+        let master = if side == "left" {
+            None
+        } else {
+            Some(Mimic {
+                joint: 0,
+                multiplier: 1.0,
+                offset: 0.0,
+            })
+        };
+        joints.push(Joint {
+            name: format!("{side}_proximal_joint"),
+            kind: JointKind::Revolute,
+            parent: 0,
+            child: proximal,
+            X_PJ: Pose::from_parts(
+                Vec3::new(0.0, y, PALM_TOP),
+                parry3d_f64::math::Rotation::from_axis_angle(Vec3::Z, yaw),
+            ),
+            axis: Vec3::X,
+            lower: -0.3,
+            upper: 1.6,
+            mimic: master,
+            closing_velocity: 1.0,
+            keeps_closing: false,
+        });
+        joints.push(Joint {
+            name: format!("{side}_distal_joint"),
+            kind: JointKind::Revolute,
+            parent: proximal,
+            child: distal,
+            X_PJ: Pose::from_translation(Vec3::new(0.0, 0.0, PROXIMAL)),
+            axis: Vec3::X,
+            lower: 0.0,
+            upper: 1.6,
+            mimic: Some(Mimic {
+                joint: 0,
+                multiplier: 0.5,
+                offset: 0.0,
+            }),
+            closing_velocity: 0.0,
+            keeps_closing: true,
+        });
+        pinch.extend(inner_face(distal, DISTAL));
+        envelope.extend(inner_face(proximal, PROXIMAL));
+    }
+    for x in [-0.02, 0.02] {
+        for y in [-0.015, 0.015] {
+            envelope.push(VirtualContact {
+                link: 0,
+                p_L: Vec3::new(x, y, PALM_TOP),
+                n_L: Vec3::Z,
+            });
+        }
+    }
+    let dof = joints.len();
+    let mut basis = vec![0.0; dof];
+    basis[0] = 1.0;
+    let mean: Vec<f64> = joints
+        .iter()
+        .map(|j| if j.mimic.is_none() { 0.65 } else { 0.0 })
+        .collect();
+    let eigengrasps = Eigengrasps {
+        mean,
+        basis: vec![basis],
+        bounds: vec![(-0.95, 0.95)],
+    };
+    let sets = vec![
+        ContactSet {
+            name: "pinch".into(),
+            contacts: pinch,
+        },
+        ContactSet {
+            name: "envelope".into(),
+            contacts: envelope,
+        },
+    ];
+    Gripper::new(
+        "velvet",
+        "velvet",
+        links,
+        joints,
+        Pose::from_translation(Vec3::new(0.0, 0.0, 0.1)),
+        eigengrasps,
+        sets,
+    )
+    .expect("the built-in velvet gripper is valid")
+}
