@@ -111,6 +111,23 @@ impl MeshQuery {
         }
     }
 
+    /// Like [`Self::closest_point`], and whether that point lies inside a triangle (`true`)
+    /// rather than on an edge or a vertex, where the surface normal is not defined.
+    pub fn closest_point_on_face(&self, p_OQ: Vec3) -> (ClosestPoint, bool) {
+        let (proj, feature) = self.shape.project_local_point_and_get_feature(p_OQ);
+        let id = proj.subshape as usize;
+        let cp = ClosestPoint {
+            point: proj.point,
+            normal: self.normals[id],
+            triangle: self.original[id],
+            distance: proj.point.distance(p_OQ),
+        };
+        (
+            cp,
+            matches!(feature, parry3d_f64::shape::FeatureId::Face(_)),
+        )
+    }
+
     /// The surface point nearest to `p_OQ` if it is within `max_distance` (metres). Much
     /// cheaper than [`Self::closest_point`] when the answer is "no": the BVH prunes every
     /// node farther than `max_distance`.

@@ -75,17 +75,27 @@ pub fn extract_contacts(
                     .iter()
                     .all(|a| a.link != l || a.point.distance(c.point2) > options.cluster_radius);
                 if c.dist <= options.touch_tolerance && far {
-                    // The normal is the object's (inward) at the contact: parry's contact
-                    // normal flips when the shapes touch exactly at a mesh vertex.
-                    let normal = -object.closest_point(c.point2).normal;
                     accepted.push(GraspContact {
                         link: l,
                         point: c.point2,
-                        normal,
+                        normal: Vec3::ZERO, // set below
                     });
                 }
             }
         }
+    }
+    // Exact contacts: the object's inward normal where it touches with a face; where it
+    // touches with an edge or vertex that lies inside a face of the link (a box edge against
+    // a pad) the link's face normal is the pushing direction; edge against edge falls back
+    // to the nearest triangle's normal. (parry's contact normal is not used: it flipped for
+    // touches exactly at a mesh vertex.)
+    for c in &mut accepted {
+        let (cp, on_face) = object.closest_point_on_face(c.point);
+        c.normal = if on_face {
+            -cp.normal
+        } else {
+            link_face_normal(gripper, c.link, &poses[c.link], c.point).unwrap_or(-cp.normal)
+        };
     }
     let mut candidates = Vec::new();
     for set in &gripper.contact_sets {
@@ -115,4 +125,30 @@ pub fn extract_contacts(
         }
     }
     accepted
+}
+
+/// Outward normal (in O) of the box face of link `l` that `p_O` lies inside (not on one of
+/// its edges or corners), if any.
+fn link_face_normal(gripper: &Gripper, l: usize, X_OL: &Pose, p_O: Vec3) -> Option<Vec3> {
+    const ON: f64 = 1e-6;
+    for col in &gripper.links[l].collision {
+        let Some(cuboid) = col.shape.as_cuboid() else {
+            continue;
+        };
+        let X_OS = *X_OL * col.X_LS;
+        let p = X_OS.inverse_transform_point(p_O);
+        let h = cuboid.half_extents;
+        for axis in 0..3 {
+            let on_plane = (p[axis].abs() - h[axis]).abs() <= ON;
+            let inside = (0..3)
+                .filter(|&j| j != axis)
+                .all(|j| p[j].abs() < h[j] - ON);
+            if on_plane && inside {
+                let mut n = Vec3::ZERO;
+                n[axis] = p[axis].signum();
+                return Some(X_OS.rotation * n);
+            }
+        }
+    }
+    None
 }

@@ -14,6 +14,8 @@
 //! - [`scene`]: object + posed gripper + contact markers as OBJ, for a viewer.
 //! - [`grasp`]: pose, close, extract, score with the Ferrari–Canny epsilon.
 //! - [`urdf`]: a gripper from a URDF and a YAML sidecar of grasp metadata.
+//! - [`modular`]: grippers generated from a description (chains of identical modules on a
+//!   linear, circular or opposable base).
 //! - [`builtin`]: grippers shipped with graspkit (`robotiq-2f85`, `panda-hand`).
 //!
 //! Frames: E is the mount (flange) frame and the root link's frame; G the grasp frame
@@ -28,6 +30,7 @@ pub mod error;
 pub mod grasp;
 pub mod kinematics;
 pub mod model;
+pub mod modular;
 pub mod scene;
 pub mod urdf;
 

@@ -8,7 +8,7 @@ mod velvet;
 use crate::model::Gripper;
 
 /// Names of the built-in grippers.
-pub const NAMES: &[&str] = &["robotiq-2f85", "panda-hand", "barrett", "velvet"];
+pub const NAMES: &[&str] = &["robotiq-2f85", "panda-hand", "barrett", "velvet", "modular"];
 
 /// A built-in gripper by name.
 pub fn builtin(name: &str) -> Option<Gripper> {
@@ -17,6 +17,13 @@ pub fn builtin(name: &str) -> Option<Gripper> {
         "panda-hand" => Some(panda_hand::panda_hand()),
         "barrett" => Some(barrett::barrett()),
         "velvet" => Some(velvet::velvet()),
+        // The default modular gripper: two opposing fingers of two Y1 modules each.
+        "modular" => crate::modular::modular(&crate::modular::ModularDescription {
+            base: crate::modular::BaseType::Opposable,
+            fingers: vec![2, 2],
+            module: crate::modular::ModuleSpec::Y1,
+        })
+        .ok(),
         _ => None,
     }
 }

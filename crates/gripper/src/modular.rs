@@ -1,0 +1,227 @@
+//! Modular grippers generated from a description: fingers as chains of identical 1-DoF
+//! modules on a base of type linear, circular or opposable (the modular-grasping paper's
+//! Fig. 2–3). The design search (a later issue) enumerates these descriptions.
+
+use crate::error::GripperError;
+use crate::model::*;
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::{Pose, Rotation};
+use parry3d_f64::shape::SharedShape;
+use std::f64::consts::PI;
+
+/// One module: a link `length` long with a square `width` × `width` cross-section and one
+/// revolute joint at its base.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ModuleSpec {
+    /// Metres.
+    pub length: f64,
+    /// Metres.
+    pub width: f64,
+    /// Servo stall torque, N·m.
+    pub torque_limit: f64,
+    /// Kilograms.
+    pub mass: f64,
+    /// Joint range, radians (symmetric about straight).
+    pub range: f64,
+}
+
+impl ModuleSpec {
+    /// The paper's "Y1" module: 80 mm long, 50 × 50 mm, an RC servo (about 1.5 N·m stall
+    /// torque), 60 g, ±90°.
+    pub const Y1: ModuleSpec = ModuleSpec {
+        length: 0.08,
+        width: 0.05,
+        torque_limit: 1.5,
+        mass: 0.06,
+        range: PI / 2.0,
+    };
+}
+
+/// How the fingers stand on the base.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BaseType {
+    /// In one row along x, all bending toward -y.
+    Linear,
+    /// Evenly around a circle, bending toward its centre.
+    Circular,
+    /// Two facing rows (the first half of the fingers at +y, the rest at -y).
+    Opposable,
+}
+
+impl BaseType {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            BaseType::Linear => "linear",
+            BaseType::Circular => "circular",
+            BaseType::Opposable => "opposable",
+        }
+    }
+}
+
+/// A modular gripper: the base layout and the number of modules in each finger.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModularDescription {
+    pub base: BaseType,
+    pub fingers: Vec<usize>,
+    pub module: ModuleSpec,
+}
+
+/// Base plate thickness, metres.
+const BASE_THICKNESS: f64 = 0.02;
+
+/// Generates the gripper: a base plate sized to the layout, each finger a chain of modules
+/// (module joints flex about the finger's local x toward its local -y, all closing at the
+/// same rate), two eigengrasps (all joints together; a curl weighted toward the tip), and
+/// a `modules` contact set on every module's inner face. G sits on the base's axis, one
+/// module length above the plate.
+pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
+    let name = format!(
+        "modular-{}-{}",
+        desc.base.as_str(),
+        desc.fingers
+            .iter()
+            .map(|n| n.to_string())
+            .collect::<Vec<_>>()
+            .join("-")
+    );
+    let m = desc.module;
+    if desc.fingers.is_empty() || desc.fingers.contains(&0) {
+        return Err(GripperError::new(
+            &name,
+            "fingers",
+            "every finger needs at least one module",
+        ));
+    }
+    if desc.fingers.iter().sum::<usize>() > 64 {
+        return Err(GripperError::new(
+            &name,
+            "fingers",
+            "at most 64 modules in all",
+        ));
+    }
+    if !(m.length > 0.0
+        && m.width > 0.0
+        && m.range > 0.0
+        && m.length.is_finite()
+        && m.width.is_finite()
+        && m.range.is_finite())
+    {
+        return Err(GripperError::new(
+            &name,
+            "module",
+            "length, width and range must be positive",
+        ));
+    }
+    let k = desc.fingers.len();
+    // Finger base positions and yaw (so that local -y points where the finger bends).
+    let pitch = m.width * 1.5;
+    let placements: Vec<(Vec3, f64)> = match desc.base {
+        BaseType::Linear => (0..k)
+            .map(|i| {
+                (
+                    Vec3::new((i as f64 - 0.5 * (k - 1) as f64) * pitch, 0.0, 0.0),
+                    0.0,
+                )
+            })
+            .collect(),
+        BaseType::Circular => {
+            let radius = (pitch * k as f64 / (2.0 * PI)).max(m.width);
+            (0..k)
+                .map(|i| {
+                    let a = 2.0 * PI * i as f64 / k as f64;
+                    // Finger at angle a; its local -y must point to the centre: yaw = a - π/2.
+                    (
+                        Vec3::new(radius * a.cos(), radius * a.sin(), 0.0),
+                        a - PI / 2.0,
+                    )
+                })
+                .collect()
+        }
+        BaseType::Opposable => {
+            let front = k.div_ceil(2);
+            let back = k - front;
+            let row = |n: usize, i: usize| (i as f64 - 0.5 * (n as f64 - 1.0)) * pitch;
+            let gap = 1.5 * m.length;
+            (0..front)
+                .map(|i| (Vec3::new(row(front, i), 0.5 * gap, 0.0), 0.0))
+                .chain((0..back).map(|i| (Vec3::new(row(back, i), -0.5 * gap, 0.0), PI)))
+                .collect()
+        }
+    };
+    let (lo, hi) = placements.iter().fold(
+        (Vec3::splat(f64::INFINITY), Vec3::splat(f64::NEG_INFINITY)),
+        |(lo, hi), (p, _)| (lo.min(*p), hi.max(*p)),
+    );
+    let half = 0.5 * (hi - lo) + Vec3::splat(0.5 * m.width);
+    let center = 0.5 * (lo + hi);
+    let base = Link {
+        name: "base".into(),
+        collision: vec![Collision {
+            X_LS: Pose::from_translation(Vec3::new(center.x, center.y, -0.5 * BASE_THICKNESS)),
+            shape: SharedShape::cuboid(half.x, half.y, 0.5 * BASE_THICKNESS),
+        }],
+    };
+    let mut links = vec![base];
+    let mut joints = Vec::new();
+    let mut contacts = Vec::new();
+    let mut curl = Vec::new();
+    for (f, (&n, &(p, yaw))) in desc.fingers.iter().zip(&placements).enumerate() {
+        let mut parent = 0;
+        for i in 0..n {
+            let child = links.len();
+            links.push(Link {
+                name: format!("f{f}_m{i}"),
+                collision: vec![Collision {
+                    X_LS: Pose::from_translation(Vec3::new(0.0, 0.0, 0.5 * m.length)),
+                    shape: SharedShape::cuboid(0.5 * m.width, 0.5 * m.width, 0.5 * m.length),
+                }],
+            });
+            let X_PJ = if i == 0 {
+                Pose::from_parts(p, Rotation::from_axis_angle(Vec3::Z, yaw))
+            } else {
+                Pose::from_translation(Vec3::new(0.0, 0.0, m.length))
+            };
+            joints.push(Joint {
+                name: format!("f{f}_j{i}"),
+                kind: JointKind::Revolute,
+                parent,
+                child,
+                X_PJ,
+                axis: Vec3::X,
+                lower: -m.range,
+                upper: m.range,
+                mimic: None,
+                closing_velocity: 1.0,
+                keeps_closing: false,
+            });
+            curl.push((i + 1) as f64 / n as f64);
+            for t in [0.3, 0.7] {
+                contacts.push(VirtualContact {
+                    link: child,
+                    p_L: Vec3::new(0.0, -0.5 * m.width, t * m.length),
+                    n_L: Vec3::NEG_Y,
+                });
+            }
+            parent = child;
+        }
+    }
+    let dof = joints.len();
+    let eigengrasps = Eigengrasps {
+        mean: vec![0.0; dof],
+        basis: vec![vec![1.0; dof], curl],
+        bounds: vec![(-m.range, m.range), (-m.range, m.range)],
+    };
+    let X_EG = Pose::from_translation(Vec3::new(center.x, center.y, m.length));
+    Gripper::new(
+        &name,
+        &name,
+        links,
+        joints,
+        X_EG,
+        eigengrasps,
+        vec![ContactSet {
+            name: "modules".into(),
+            contacts,
+        }],
+    )
+}

@@ -1,0 +1,86 @@
+//! Modular grippers from descriptions.
+
+use graspkit_geometry::{MeshQuery, shapes, validate};
+use graspkit_gripper::modular::*;
+use graspkit_gripper::*;
+use graspkit_spatial::Vec3;
+use std::f64::consts::PI;
+
+fn desc(base: BaseType, fingers: &[usize]) -> ModularDescription {
+    ModularDescription {
+        base,
+        fingers: fingers.to_vec(),
+        module: ModuleSpec::Y1,
+    }
+}
+
+#[test]
+fn every_base_type_builds_with_one_joint_per_module() {
+    for base in [BaseType::Linear, BaseType::Circular, BaseType::Opposable] {
+        for fingers in [vec![1], vec![2, 3], vec![1, 1, 1, 1]] {
+            let g = modular(&desc(base, &fingers)).unwrap();
+            let modules: usize = fingers.iter().sum();
+            assert_eq!(g.joints.len(), modules);
+            assert_eq!(g.links.len(), modules + 1);
+            assert_eq!(g.actuated_joints().count(), modules);
+            assert_eq!(g.eigengrasps.basis.len(), 2);
+            // Straight fingers: each tip is (modules × 80 mm) above the base plate.
+            let X_EL = kinematics::link_poses(&g, &vec![0.0; modules]);
+            for (f, &n) in fingers.iter().enumerate() {
+                let tip = g.link_index(&format!("f{f}_m{}", n - 1)).unwrap();
+                assert!((X_EL[tip].translation.z - (n - 1) as f64 * 0.08).abs() < 1e-12);
+            }
+        }
+    }
+    assert!(modular(&desc(BaseType::Linear, &[])).is_err());
+    assert!(modular(&desc(BaseType::Linear, &[2, 0])).is_err());
+}
+
+#[test]
+fn circular_fingers_bend_toward_the_centre() {
+    let g = modular(&desc(BaseType::Circular, &[1, 1, 1])).unwrap();
+    let straight = kinematics::link_poses(&g, &[0.0; 3]);
+    let bent = kinematics::link_poses(&g, &[0.5; 3]);
+    for l in 1..4 {
+        let tip = |poses: &[Pose]| poses[l] * Vec3::new(0.0, 0.0, 0.08);
+        let r0 = tip(&straight).truncate().length();
+        let r1 = tip(&bent).truncate().length();
+        assert!(r1 < r0, "finger {l}: {r1} !< {r0}");
+    }
+}
+
+#[test]
+fn opposable_two_by_two_grasps_a_box() {
+    let g = builtin::builtin("modular").unwrap();
+    // 40 mm deep: narrower than the 50 mm modules, so its corners press inside their faces.
+    let m = shapes::cuboid(Vec3::new(0.04, 0.06, 0.05));
+    let object = MeshQuery::new(&m, &validate(&m));
+    // G is one module (80 mm) above the plate; from above, with the 50 mm tall box centred
+    // 35 mm behind G, i.e. between the first modules: they stop on its sides and the tip
+    // modules curl over its top.
+    let X_OG = Pose::from_parts(
+        Vec3::new(0.0, 0.0, -0.035),
+        Rotation::from_axis_angle(Vec3::X, PI),
+    );
+    let q0 = vec![0.0; g.joints.len()];
+    assert!(collision::colliding_links(&g, &X_OG, &q0, &object).is_empty());
+    let frame = ObjectFrame {
+        center: Vec3::ZERO,
+        torque_scale: 1.0 / 0.043,
+        mu: 0.5,
+        edges: 8,
+    };
+    let r = evaluate_grasp(&g, &object, &frame, &X_OG, &q0, true);
+    assert!(r.collision.is_empty(), "{:?}", r.collision);
+    assert!(r.quality.force_closure, "{:?} {:?}", r.quality, r.contacts);
+    let links: std::collections::BTreeSet<&str> = r
+        .contacts
+        .iter()
+        .map(|c| g.links[c.link].name.as_str())
+        .collect();
+    assert_eq!(
+        links.len(),
+        4,
+        "both modules of both fingers touch: {links:?}"
+    );
+}
