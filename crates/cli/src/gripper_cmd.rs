@@ -302,6 +302,7 @@ pub fn run_grasp(cmd: GraspCommand) -> CliResult {
             "quality": {"epsilon": r.quality.epsilon, "volume": r.quality.volume, "force_closure": r.quality.force_closure},
             "joints": joints,
             "collision": r.collision.iter().map(|&l| link(l)).collect::<Vec<_>>(),
+            "self_collision": r.self_collision.iter().map(|&(a, b)| [link(a), link(b)]).collect::<Vec<_>>(),
             "pose": {"position": Xyz::from(X_OG.translation), "orientation": QuatXyzw::from(X_OG.rotation)},
             "approach_distance": approached,
         }));

@@ -10,7 +10,7 @@
 //! exact time of impact from a linear shape cast; other groups step along the motion and
 //! bisect the first contact to 1e-7 of the travel.
 
-use crate::collision::{colliding_links, link_collides};
+use crate::collision::{adjacent, colliding_links, link_collides, links_overlap};
 use crate::contacts::GraspContact;
 use crate::kinematics::link_poses_in_object;
 use crate::model::{Gripper, JointKind};
@@ -276,12 +276,23 @@ fn stepped_time_of_impact(
     object: &MeshQuery,
     at: &dyn Fn(f64) -> Vec<f64>,
 ) -> Option<(f64, Vec<usize>)> {
+    // A moving link is stopped by the object or by another, non-adjacent link of the hand
+    // (fingers meeting or crossing).
+    // Pairs already overlapping at the start (a finger resting on the palm) are left alone.
+    let start = link_poses_in_object(gripper, X_OG, &at(0.0));
+    let checked = |l: usize, o: usize| {
+        o != l && !adjacent(gripper, l, o) && !links_overlap(gripper, l, &start[l], o, &start[o])
+    };
+    let blocked_by_hand = |poses: &[Pose], l: usize| {
+        (0..gripper.links.len())
+            .any(|o| checked(l, o) && links_overlap(gripper, l, &poses[l], o, &poses[o]))
+    };
     let hits = |s: f64| -> Vec<usize> {
         let poses = link_poses_in_object(gripper, X_OG, &at(s));
         moving
             .iter()
             .copied()
-            .filter(|&l| link_collides(gripper, l, &poses[l], object))
+            .filter(|&l| link_collides(gripper, l, &poses[l], object) || blocked_by_hand(&poses, l))
             .collect()
     };
     let mut free = 0.0;
@@ -300,7 +311,14 @@ fn stepped_time_of_impact(
                 blocked = mid
             }
         }
-        return Some((free, hits(blocked)));
+        // Report only the links that met the object; links stopped by the hand itself
+        // stop the joints but make no contact with the object.
+        let poses = link_poses_in_object(gripper, X_OG, &at(blocked));
+        let on_object = hits(blocked)
+            .into_iter()
+            .filter(|&l| link_collides(gripper, l, &poses[l], object))
+            .collect();
+        return Some((free, on_object));
     }
     None
 }

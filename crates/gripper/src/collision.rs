@@ -75,3 +75,50 @@ pub fn min_distance(gripper: &Gripper, X_OG: &Pose, q: &[f64], object: &MeshQuer
     }
     best
 }
+
+/// Whether two links are joined by a joint, directly or through links without collision
+/// geometry (a spread knuckle between palm and finger): such pairs touch by design and are
+/// not checked against each other.
+pub fn adjacent(gripper: &Gripper, a: usize, b: usize) -> bool {
+    // The nearest ancestor that has collision geometry.
+    let solid_parent = |l: usize| {
+        let mut cur = l;
+        while let Some(j) = gripper.parent_joint(cur) {
+            cur = gripper.joints[j].parent;
+            if !gripper.links[cur].collision.is_empty() {
+                return Some(cur);
+            }
+        }
+        None
+    };
+    solid_parent(a) == Some(b) || solid_parent(b) == Some(a)
+}
+
+/// Whether links `a` at `X_Oa` and `b` at `X_Ob` overlap (convex shape pairs, parry).
+pub fn links_overlap(gripper: &Gripper, a: usize, X_Oa: &Pose, b: usize, X_Ob: &Pose) -> bool {
+    gripper.links[a].collision.iter().any(|ca| {
+        let X_OA = *X_Oa * ca.X_LS;
+        let aabb_a = ca.shape.compute_aabb(&X_OA);
+        gripper.links[b].collision.iter().any(|cb| {
+            let X_OB = *X_Ob * cb.X_LS;
+            aabb_a.intersects(&cb.shape.compute_aabb(&X_OB))
+                && query::intersection_test(&X_OA, ca.shape.as_ref(), &X_OB, cb.shape.as_ref())
+                    .is_ok_and(|i| i.intersecting)
+        })
+    })
+}
+
+/// Pairs of non-adjacent links of the gripper that overlap each other at joint values `q`.
+pub fn self_collisions(gripper: &Gripper, q: &[f64]) -> Vec<(usize, usize)> {
+    let poses = crate::kinematics::link_poses(gripper, q);
+    let n = gripper.links.len();
+    let mut pairs = Vec::new();
+    for a in 0..n {
+        for b in a + 1..n {
+            if !adjacent(gripper, a, b) && links_overlap(gripper, a, &poses[a], b, &poses[b]) {
+                pairs.push((a, b));
+            }
+        }
+    }
+    pairs
+}

@@ -31,6 +31,8 @@ pub struct GraspEvaluation {
     /// Links penetrating the object by more than 0.1 mm at the end (for a closed grasp:
     /// those that were already overlapping at the pre-shape).
     pub collision: Vec<usize>,
+    /// Pairs of non-adjacent links of the hand overlapping each other at the end.
+    pub self_collision: Vec<(usize, usize)>,
 }
 
 /// Penetration deeper than this (metres) counts as collision, not contact.
@@ -68,11 +70,13 @@ pub fn evaluate_grasp(
         frame.edges,
     );
     let collision = penetrating_links(gripper, X_OG, &q, object);
+    let self_collision = crate::collision::self_collisions(gripper, &q);
     GraspEvaluation {
         q,
         contacts,
         quality,
         collision,
+        self_collision,
     }
 }
 

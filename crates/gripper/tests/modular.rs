@@ -78,9 +78,12 @@ fn opposable_two_by_two_grasps_a_box() {
         .iter()
         .map(|c| g.links[c.link].name.as_str())
         .collect();
-    assert_eq!(
-        links.len(),
-        4,
-        "both modules of both fingers touch: {links:?}"
+    // Both base modules stop on the box sides; the tips curl under it until they touch the
+    // box or meet each other (self-collision stops them: no crossing).
+    assert!(
+        links.contains("f0_m0") && links.contains("f1_m0"),
+        "{links:?}"
     );
+    assert!(links.len() >= 3, "{links:?}");
+    assert!(r.self_collision.is_empty(), "{:?}", r.self_collision);
 }

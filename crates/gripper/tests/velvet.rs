@@ -72,3 +72,33 @@ fn fingertip_pinch_and_deep_envelope_touch_different_links() {
         pr.quality.epsilon, er.quality.epsilon
     );
 }
+
+#[test]
+fn closing_on_nothing_stops_where_the_fingers_meet() {
+    let g = builtin::builtin("velvet").unwrap();
+    let far = shapes::cuboid(Vec3::splat(0.01));
+    let object = MeshQuery::new(&far, &validate(&far));
+    let X_OG = Pose::from_translation(Vec3::new(1.0, 0.0, 0.0));
+    let q0 = g.posture(&[-1.0]);
+    let c = close::close(&g, &X_OG, &q0, &object);
+    assert!(c.touching.is_empty());
+    let prox = c.q[g.joint_index("left_proximal_joint").unwrap()];
+    assert!(prox > 0.3, "the fingers closed: {:?}", c.q);
+    // Regression: the fingers used to pass through each other.
+    assert!(
+        collision::self_collisions(&g, &c.q).is_empty(),
+        "{:?}",
+        collision::self_collisions(&g, &c.q)
+    );
+    let frame = ObjectFrame {
+        center: Vec3::ZERO,
+        torque_scale: 10.0,
+        mu: 0.5,
+        edges: 8,
+    };
+    assert!(
+        evaluate_grasp(&g, &object, &frame, &X_OG, &q0, true)
+            .self_collision
+            .is_empty()
+    );
+}
