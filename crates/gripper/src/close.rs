@@ -84,27 +84,37 @@ pub fn close(gripper: &Gripper, X_OG: &Pose, q0: &[f64], object: &MeshQuery) -> 
                 _ => None,
             })
             .collect();
-        let Some(links) = close_group(gripper, X_OG, &mut q, &group, object) else {
+        let Some(stop) = close_group(gripper, X_OG, &mut q, &group, object) else {
             continue;
         };
-        let stopped_by: Vec<usize> = links.iter().map(|(l, _)| *l).collect();
-        record(links, &mut touching);
-        // Underactuation: a coupled joint flagged `keeps_closing` goes on alone when the
-        // link that stopped the group is not one it moves (the distal phalanx wraps on after
-        // the proximal one is blocked).
-        for &(j, c) in &group {
-            if j == a || !gripper.joints[j].keeps_closing || c == 0.0 {
-                continue;
-            }
-            let alone = [(j, c)];
-            if moving_links(gripper, &alone)
+        record(stop.on_object, &mut touching);
+        // Underactuation: coupled joints flagged `keeps_closing` go on (together) when the
+        // links that stopped the group are not ones they move (distal phalanges wrap on after
+        // the proximal ones are blocked); each stops when one of its own links is stopped.
+        let moves_any = |j: usize, c: f64, links: &[usize]| {
+            moving_links(gripper, &[(j, c)])
                 .iter()
-                .any(|l| stopped_by.contains(l))
-            {
-                continue;
-            }
-            if let Some(links) = close_group(gripper, X_OG, &mut q, &alone, object) {
-                record(links, &mut touching);
+                .any(|l| links.contains(l))
+        };
+        let mut continuing: Vec<(usize, f64)> = group
+            .iter()
+            .copied()
+            .filter(|&(j, c)| {
+                j != a
+                    && c != 0.0
+                    && gripper.joints[j].keeps_closing
+                    && !moves_any(j, c, &stop.stopped)
+            })
+            .collect();
+        while !continuing.is_empty() {
+            let Some(stop) = close_group(gripper, X_OG, &mut q, &continuing, object) else {
+                break;
+            };
+            record(stop.on_object, &mut touching);
+            let before = continuing.len();
+            continuing.retain(|&(j, c)| !moves_any(j, c, &stop.stopped));
+            if continuing.len() == before {
+                break;
             }
         }
     }
@@ -118,16 +128,24 @@ pub fn close(gripper: &Gripper, X_OG: &Pose, q0: &[f64], object: &MeshQuery) -> 
     }
 }
 
+/// Why a group stopped short of its limits.
+struct GroupStop {
+    /// Links that touch the object, with the contact point where the closing knows it.
+    on_object: Vec<(usize, Option<Vec3>)>,
+    /// Every link that stopped the group (on the object or against another link).
+    stopped: Vec<usize>,
+}
+
 /// Moves the joints of `group` (joint, rate) together from `q` until one of their links
-/// touches the object or a joint reaches its limit; updates `q`. Returns the touching
-/// links (with exact contact points where known), or `None` if nothing was touched.
+/// touches the object or another link of the hand, or a joint reaches its limit; updates
+/// `q`. `None` if the group ran to its limits.
 fn close_group(
     gripper: &Gripper,
     X_OG: &Pose,
     q: &mut Vec<f64>,
     group: &[(usize, f64)],
     object: &MeshQuery,
-) -> Option<Vec<(usize, Option<Vec3>)>> {
+) -> Option<GroupStop> {
     let s_max = group
         .iter()
         .filter(|(_, c)| *c != 0.0)
@@ -157,15 +175,35 @@ fn close_group(
         .iter()
         .all(|&(j, _)| gripper.joints[j].kind == JointKind::Prismatic);
     let hit = if translating {
-        translation_time_of_impact(gripper, X_OG, &start, group, &moving, s_max, object)
+        translation_time_of_impact(gripper, X_OG, &start, group, &moving, s_max, object).map(
+            |(s, links)| {
+                let stopped = links.iter().map(|(l, _)| *l).collect();
+                (
+                    s,
+                    GroupStop {
+                        on_object: links,
+                        stopped,
+                    },
+                )
+            },
+        )
     } else {
-        stepped_time_of_impact(gripper, X_OG, &moving, s_max, object, &at)
-            .map(|(s, links)| (s, links.into_iter().map(|l| (l, None)).collect()))
+        stepped_time_of_impact(gripper, X_OG, &moving, s_max, object, &at).map(
+            |(s, on_object, stopped)| {
+                (
+                    s,
+                    GroupStop {
+                        on_object: on_object.into_iter().map(|l| (l, None)).collect(),
+                        stopped,
+                    },
+                )
+            },
+        )
     };
     match hit {
-        Some((s, links)) => {
+        Some((s, stop)) => {
             *q = at(s);
-            Some(links)
+            Some(stop)
         }
         None => {
             *q = at(s_max);
@@ -275,7 +313,7 @@ fn stepped_time_of_impact(
     s_max: f64,
     object: &MeshQuery,
     at: &dyn Fn(f64) -> Vec<f64>,
-) -> Option<(f64, Vec<usize>)> {
+) -> Option<(f64, Vec<usize>, Vec<usize>)> {
     // A moving link is stopped by the object or by another, non-adjacent link of the hand
     // (fingers meeting or crossing).
     // Pairs already overlapping at the start (a finger resting on the palm) are left alone.
@@ -314,11 +352,13 @@ fn stepped_time_of_impact(
         // Report only the links that met the object; links stopped by the hand itself
         // stop the joints but make no contact with the object.
         let poses = link_poses_in_object(gripper, X_OG, &at(blocked));
-        let on_object = hits(blocked)
-            .into_iter()
+        let stopped = hits(blocked);
+        let on_object = stopped
+            .iter()
+            .copied()
             .filter(|&l| link_collides(gripper, l, &poses[l], object))
             .collect();
-        return Some((free, on_object));
+        return Some((free, on_object, stopped));
     }
     None
 }

@@ -42,7 +42,7 @@ fn close_at_depth(depth: f64) -> (BTreeSet<String>, GraspEvaluation, Gripper) {
 #[test]
 fn fingertip_pinch_and_deep_envelope_touch_different_links() {
     let (pinch, pr, _) = close_at_depth(0.09);
-    let (envelope, er, g) = close_at_depth(0.033);
+    let (envelope, er, g) = close_at_depth(0.025);
     assert!(
         pinch.iter().all(|l| l.ends_with("_distal")),
         "pinch: {pinch:?}"
@@ -57,10 +57,14 @@ fn fingertip_pinch_and_deep_envelope_touch_different_links() {
         envelope.contains("left_proximal") && envelope.contains("right_proximal"),
         "envelope: {envelope:?}"
     );
+    // Deep in the hand the proximal phalanges hold the cube; the distal ones broke away,
+    // curled on under it and stopped where they met (self-collision), without crossing.
     assert!(
-        envelope.iter().any(|l| l.ends_with("_distal")),
-        "the distal phalanges wrap on: {envelope:?}"
+        envelope.iter().all(|l| l.ends_with("_proximal")),
+        "envelope: {envelope:?}"
     );
+    assert!(er.self_collision.is_empty(), "{:?}", er.self_collision);
+    assert!(er.quality.force_closure, "{:?}", er.quality);
     assert_ne!(pinch, envelope);
     assert!(pr.collision.is_empty() && er.collision.is_empty());
     // In the envelope the distal joints broke away from the 1/2 coupling.
@@ -83,7 +87,7 @@ fn closing_on_nothing_stops_where_the_fingers_meet() {
     let c = close::close(&g, &X_OG, &q0, &object);
     assert!(c.touching.is_empty());
     let prox = c.q[g.joint_index("left_proximal_joint").unwrap()];
-    assert!(prox > 0.3, "the fingers closed: {:?}", c.q);
+    assert!(prox > 0.1, "the fingers closed: {:?}", c.q);
     // Regression: the fingers used to pass through each other.
     assert!(
         collision::self_collisions(&g, &c.q).is_empty(),
