@@ -97,3 +97,23 @@ fn evaluate_with_epsilon(bencher: divan::Bencher) {
                 .sum::<f64>()
         });
 }
+
+/// The three-finger hand (revolute joints: stepping and bisection, breakaway, self-collision)
+/// closing on the same sphere from above, with the same jitter.
+#[divan::bench]
+fn close_barrett(bencher: divan::Bencher) {
+    let (_, object, poses) = setup();
+    let g = builtin::builtin("barrett").unwrap();
+    let q0 = g.posture(&[f64::NEG_INFINITY, 0.0]);
+    let poses: Vec<Pose> = poses
+        .iter()
+        .map(|X_OG| {
+            let mut p = *X_OG;
+            p.translation.z -= 0.005; // palm clear of the 30 mm sphere
+            p
+        })
+        .collect();
+    bencher
+        .counter(divan::counter::ItemsCount::new(poses.len()))
+        .bench(|| poses.iter().map(|X_OG| close::close(&g, X_OG, &q0, &object).touching.len()).sum::<usize>());
+}
