@@ -115,5 +115,10 @@ fn close_barrett(bencher: divan::Bencher) {
         .collect();
     bencher
         .counter(divan::counter::ItemsCount::new(poses.len()))
-        .bench(|| poses.iter().map(|X_OG| close::close(&g, X_OG, &q0, &object).touching.len()).sum::<usize>());
+        .bench(|| {
+            poses
+                .iter()
+                .map(|X_OG| close::close(&g, X_OG, &q0, &object).touching.len())
+                .sum::<usize>()
+        });
 }

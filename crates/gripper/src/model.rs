@@ -90,6 +90,21 @@ pub struct ContactSet {
     pub contacts: Vec<VirtualContact>,
 }
 
+/// A driven surface on a link (a conveyor belt): a `length` × `width` rectangle (metres)
+/// centred at `p_L` with outward unit normal `n_L`, moving material along the unit drive
+/// direction `drive_L` (positive belt speed), all in the link frame. Used to pull objects
+/// in or turn them in hand (Velvet Fingers, BOP).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ActiveSurface {
+    pub name: String,
+    pub link: usize,
+    pub p_L: Vec3,
+    pub n_L: Vec3,
+    pub drive_L: Vec3,
+    pub length: f64,
+    pub width: f64,
+}
+
 /// Eigengrasps: the joint posture `p = p_m + Σ a_i e_i` from amplitudes `a` (the
 /// "Reconfigurable Grasp Planning Pipeline" paper, Eq. 13), over all joints (mimic joints
 /// are then overwritten from their masters).
@@ -113,6 +128,8 @@ pub struct Gripper {
     pub X_EG: Pose,
     pub eigengrasps: Eigengrasps,
     pub contact_sets: Vec<ContactSet>,
+    /// Driven surfaces (belts) on links; set with [`Gripper::with_active_surfaces`].
+    pub active_surfaces: Vec<ActiveSurface>,
     /// `parent_joint[l]`: the joint whose child is link l (None for the root).
     parent_joint: Vec<Option<usize>>,
 }
@@ -329,8 +346,51 @@ impl Gripper {
             X_EG,
             eigengrasps,
             contact_sets,
+            active_surfaces: Vec::new(),
             parent_joint,
         })
+    }
+
+    /// Adds active surfaces, checking that their links exist and their frames are sound.
+    pub fn with_active_surfaces(
+        mut self,
+        surfaces: Vec<ActiveSurface>,
+    ) -> Result<Gripper, GripperError> {
+        for a in &surfaces {
+            let el = || format!("active surface '{}'", a.name);
+            if a.link >= self.links.len() {
+                return Err(GripperError::new(
+                    &self.name,
+                    el(),
+                    "its link does not exist",
+                ));
+            }
+            let (n, d) = (a.n_L.length(), a.drive_L.length());
+            if !((n - 1.0).abs() < 1e-6
+                && (d - 1.0).abs() < 1e-6
+                && a.n_L.dot(a.drive_L).abs() < 1e-6)
+            {
+                return Err(GripperError::new(
+                    &self.name,
+                    el(),
+                    "normal and drive must be orthogonal unit vectors",
+                ));
+            }
+            if !(a.length > 0.0
+                && a.width > 0.0
+                && a.length.is_finite()
+                && a.width.is_finite()
+                && a.p_L.is_finite())
+            {
+                return Err(GripperError::new(
+                    &self.name,
+                    el(),
+                    "length and width must be positive, the centre finite",
+                ));
+            }
+        }
+        self.active_surfaces = surfaces;
+        Ok(self)
     }
 
     pub fn link_index(&self, name: &str) -> Option<usize> {

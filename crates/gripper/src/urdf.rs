@@ -37,6 +37,23 @@ pub struct Sidecar {
     pub eigengrasps: Option<EigengraspSpec>,
     #[serde(default)]
     pub contact_sets: BTreeMap<String, Vec<ContactSpec>>,
+    /// Driven belts on links, by name.
+    #[serde(default)]
+    pub active_surfaces: BTreeMap<String, ActiveSurfaceSpec>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ActiveSurfaceSpec {
+    pub link: String,
+    /// Centre of the belt's contact side, link frame, metres.
+    pub center: Xyz,
+    /// Outward unit normal, link frame.
+    pub normal: Xyz,
+    /// Direction the contact side moves at positive speed, link frame (unit, ⟂ normal).
+    pub drive: Xyz,
+    pub length: f64,
+    pub width: f64,
 }
 
 #[derive(Deserialize)]
@@ -460,6 +477,34 @@ pub fn gripper_from_urdf(
         ));
     }
     let X_EG = Pose::from_parts(side.grasp_frame.position.into(), rotation);
+    let mut surfaces = Vec::new();
+    for (name, a) in &side.active_surfaces {
+        let at = format!("active_surfaces.{name}");
+        let link = *seen.get(&a.link).ok_or_else(|| {
+            GripperError::new(
+                sidecar_name,
+                format!("{at}.link"),
+                format!("no link '{}' under '{root}' in {urdf_name}", a.link),
+            )
+        })?;
+        let (n, d) = (Vec3::from(a.normal), Vec3::from(a.drive));
+        if !(n.length() > 1e-9 && d.length() > 1e-9 && n.is_finite() && d.is_finite()) {
+            return Err(GripperError::new(
+                sidecar_name,
+                at,
+                "normal and drive must be non-zero",
+            ));
+        }
+        surfaces.push(ActiveSurface {
+            name: name.clone(),
+            link,
+            p_L: a.center.into(),
+            n_L: n.normalize(),
+            drive_L: d.normalize(),
+            length: a.length,
+            width: a.width,
+        });
+    }
     Gripper::new(
         urdf_name,
         &side.name,
@@ -468,7 +513,9 @@ pub fn gripper_from_urdf(
         X_EG,
         eigengrasps,
         contact_sets,
-    )
+    )?
+    .with_active_surfaces(surfaces)
+    .map_err(|e| GripperError::new(sidecar_name, e.element, e.message))
 }
 
 fn urdf_pose(p: &urdf_rs::Pose) -> Pose {

@@ -65,6 +65,16 @@ fn load(urdf_text: &str, sidecar: &str) -> Result<Gripper, GripperError> {
 const J1: &str = "<joint name=\"j1\" type=\"prismatic\"><parent link=\"base\"/><child link=\"a\"/><axis xyz=\"0 1 0\"/><limit lower=\"0\" upper=\"0.04\" effort=\"1\" velocity=\"1\"/></joint>";
 
 #[test]
+fn sidecar_belts_load() {
+    let side = format!(
+        "{SIDECAR}active_surfaces:\n  belt: {{link: a, center: {{x: 0, y: 0, z: 0.02}}, normal: {{x: 0, y: -1, z: 0}}, drive: {{x: 0, y: 0, z: -1}}, length: 0.05, width: 0.02}}\n"
+    );
+    let g = load(&urdf(J1, "<link name=\"a\"/>"), &side).unwrap();
+    assert_eq!(g.active_surfaces.len(), 1);
+    assert_eq!(g.active_surfaces[0].link, g.link_index("a").unwrap());
+}
+
+#[test]
 fn a_minimal_urdf_loads() {
     let g = load(&urdf(J1, "<link name=\"a\"><collision><geometry><box size=\"0.02 0.01 0.04\"/></geometry></collision></link>"), SIDECAR).unwrap();
     assert_eq!(g.joints[0].closing_velocity, -1.0);
@@ -134,6 +144,25 @@ fn malformed_descriptions_name_the_file_and_element() {
             urdf(J1, a),
             SIDECAR.replace("w: 1", "w: 3"),
             "grasp_frame.orientation",
+        ),
+        (
+            urdf(J1, a),
+            format!("{SIDECAR}keeps_closing: [j1]\n"),
+            "only a mimic joint",
+        ),
+        (
+            urdf(J1, a),
+            format!(
+                "{SIDECAR}active_surfaces:\n  belt: {{link: a, center: {{x: 0, y: 0, z: 0}}, normal: {{x: 0, y: 1, z: 0}}, drive: {{x: 0, y: 1, z: 0}}, length: 0.05, width: 0.02}}\n"
+            ),
+            "orthogonal",
+        ),
+        (
+            urdf(J1, a),
+            format!(
+                "{SIDECAR}active_surfaces:\n  belt: {{link: ghost, center: {{x: 0, y: 0, z: 0}}, normal: {{x: 0, y: 1, z: 0}}, drive: {{x: 0, y: 0, z: 1}}, length: 0.05, width: 0.02}}\n"
+            ),
+            "active_surfaces.belt.link",
         ),
         (urdf(J1, a), "name: [unclosed".into(), "t.yaml"),
         (

@@ -1,6 +1,8 @@
 //! Grippers shipped with graspkit, by name.
 
 mod barrett;
+mod bop;
+mod frog;
 mod panda_hand;
 mod robotiq_2f85;
 mod velvet;
@@ -8,7 +10,15 @@ mod velvet;
 use crate::model::Gripper;
 
 /// Names of the built-in grippers.
-pub const NAMES: &[&str] = &["robotiq-2f85", "panda-hand", "barrett", "velvet", "modular"];
+pub const NAMES: &[&str] = &[
+    "robotiq-2f85",
+    "panda-hand",
+    "barrett",
+    "velvet",
+    "modular",
+    "bop",
+    "frog",
+];
 
 /// A built-in gripper by name.
 pub fn builtin(name: &str) -> Option<Gripper> {
@@ -17,6 +27,8 @@ pub fn builtin(name: &str) -> Option<Gripper> {
         "panda-hand" => Some(panda_hand::panda_hand()),
         "barrett" => Some(barrett::barrett()),
         "velvet" => Some(velvet::velvet()),
+        "bop" => Some(bop::bop()),
+        "frog" => Some(frog::frog()),
         // The default modular gripper: two opposing fingers of two Y1 modules each.
         "modular" => crate::modular::modular(&crate::modular::ModularDescription {
             base: crate::modular::BaseType::Opposable,

@@ -8,8 +8,8 @@
 //! the proximal ones at half rate until the proximal phalanx is blocked, then wrap on
 //! (`keeps_closing`): an object at the fingertips is pinched by the distal phalanges, one
 //! deep in the hand is enveloped by both. Contact sets: `pinch` (distal inner faces) and
-//! `envelope` (proximal inner faces and palm). The phalanges' conveyor belts (active
-//! surfaces) are not modelled yet.
+//! `envelope` (proximal inner faces and palm). A conveyor belt runs along the inner face of
+//! each phalanx (active surfaces), pulling the object toward the palm.
 
 use crate::model::*;
 use graspkit_spatial::Vec3;
@@ -140,6 +140,36 @@ pub fn velvet() -> Gripper {
             contacts: envelope,
         },
     ];
+    // One belt along the inner face of each phalanx; its contact side runs toward the palm
+    // (local -z), pulling the object in.
+    let belts: Vec<ActiveSurface> = [
+        "left_proximal",
+        "left_distal",
+        "right_proximal",
+        "right_distal",
+    ]
+    .iter()
+    .map(|name| {
+        let link = links
+            .iter()
+            .position(|l| l.name == *name)
+            .expect("link exists");
+        let length = if name.ends_with("proximal") {
+            PROXIMAL
+        } else {
+            DISTAL
+        };
+        ActiveSurface {
+            name: format!("{name}_belt"),
+            link,
+            p_L: Vec3::new(0.0, -HALF_THICK, 0.5 * length),
+            n_L: Vec3::NEG_Y,
+            drive_L: Vec3::NEG_Z,
+            length,
+            width: 0.03,
+        }
+    })
+    .collect();
     Gripper::new(
         "velvet",
         "velvet",
@@ -149,5 +179,6 @@ pub fn velvet() -> Gripper {
         eigengrasps,
         sets,
     )
+    .and_then(|g| g.with_active_surfaces(belts))
     .expect("the built-in velvet gripper is valid")
 }
