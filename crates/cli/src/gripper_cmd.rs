@@ -14,6 +14,20 @@ use std::path::PathBuf;
 
 #[derive(Subcommand)]
 pub enum GripperCommand {
+    /// Write a gripper as URDF + grasp-metadata sidecar + meshes into a folder.
+    #[command(
+        after_help = "Examples:\n  graspkit gripper export barrett -o barrett/\n  graspkit gripper show barrett/barrett.urdf"
+    )]
+    Export {
+        /// Built-in name, or a .urdf file.
+        name: String,
+        /// Grasp-metadata sidecar of a URDF (default: the URDF path with .yaml).
+        #[arg(long)]
+        sidecar: Option<PathBuf>,
+        /// Output folder (created if missing).
+        #[arg(short, long, value_name = "DIR")]
+        output: PathBuf,
+    },
     /// List the built-in grippers.
     #[command(after_help = "Examples:\n  graspkit gripper list\n  graspkit gripper list --json")]
     List {
@@ -152,6 +166,20 @@ pub fn run_gripper(cmd: GripperCommand) -> CliResult {
                 );
             }
             emit(&out)
+        }
+        GripperCommand::Export {
+            name,
+            sidecar,
+            output,
+        } => {
+            let g = find(&name, sidecar.as_ref())?;
+            let urdf = graspkit_gripper::export::export_gripper(&g, &output).map_err(input)?;
+            eprintln!(
+                "wrote {} and {}",
+                urdf.display(),
+                urdf.with_extension("yaml").display()
+            );
+            Ok(())
         }
         GripperCommand::Show {
             name,

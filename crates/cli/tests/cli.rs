@@ -531,3 +531,22 @@ fn approach_close_and_export_a_scene() {
             .success()
     );
 }
+
+#[test]
+fn gripper_export_writes_a_loadable_urdf() {
+    let dir = tmp("export_frog");
+    let out = graspkit(&["gripper", "export", "frog", "-o", dir.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let show = json(&graspkit(&[
+        "gripper",
+        "show",
+        dir.join("frog.urdf").to_str().unwrap(),
+        "--json",
+    ]));
+    assert_eq!(show["name"], "frog");
+    assert_eq!(show["links"].as_array().unwrap().len(), 16);
+}

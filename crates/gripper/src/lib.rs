@@ -13,7 +13,8 @@
 //! - [`contacts`]: contacts on the object (point, inward normal, link) with clustering.
 //! - [`scene`]: object + posed gripper + contact markers as OBJ, for a viewer.
 //! - [`grasp`]: pose, close, extract, score with the Ferrari–Canny epsilon.
-//! - [`urdf`]: a gripper from a URDF and a YAML sidecar of grasp metadata.
+//! - [`urdf`]: a gripper from a URDF and a YAML sidecar of grasp metadata; [`export`]: the
+//!   reverse.
 //! - [`modular`]: grippers generated from a description (chains of identical modules on a
 //!   linear, circular or opposable base).
 //! - [`builtin`]: grippers shipped with graspkit (`robotiq-2f85`, `panda-hand`).
@@ -27,6 +28,7 @@ pub mod close;
 pub mod collision;
 pub mod contacts;
 pub mod error;
+pub mod export;
 pub mod grasp;
 pub mod kinematics;
 pub mod model;

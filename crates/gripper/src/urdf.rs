@@ -11,18 +11,18 @@ use graspkit_geometry::Mesh;
 use graspkit_spatial::{QuatXyzw, Vec3, Xyz};
 use parry3d_f64::math::{Pose, Rotation};
 use parry3d_f64::shape::SharedShape;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
 use std::path::{Path, PathBuf};
 
 /// The grasp metadata that URDF cannot express.
-#[derive(Deserialize)]
+#[derive(Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct Sidecar {
     pub name: String,
     /// The link whose frame is the mount frame E (default: the URDF's root). Links outside
     /// its subtree (an arm, say) are ignored.
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub root_link: Option<String>,
     /// `X_EG`: the grasp frame in the root link frame.
     pub grasp_frame: PoseSpec,
@@ -33,7 +33,7 @@ pub struct Sidecar {
     /// (underactuated fingers).
     #[serde(default)]
     pub keeps_closing: Vec<String>,
-    #[serde(default)]
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub eigengrasps: Option<EigengraspSpec>,
     #[serde(default)]
     pub contact_sets: BTreeMap<String, Vec<ContactSpec>>,
@@ -42,7 +42,7 @@ pub struct Sidecar {
     pub active_surfaces: BTreeMap<String, ActiveSurfaceSpec>,
 }
 
-#[derive(Deserialize)]
+#[derive(Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ActiveSurfaceSpec {
     pub link: String,
@@ -56,14 +56,14 @@ pub struct ActiveSurfaceSpec {
     pub width: f64,
 }
 
-#[derive(Deserialize)]
+#[derive(Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct PoseSpec {
     pub position: Xyz,
     pub orientation: QuatXyzw,
 }
 
-#[derive(Deserialize)]
+#[derive(Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct EigengraspSpec {
     /// Mean posture per joint name (joints not named: the middle of their limits).
@@ -73,13 +73,17 @@ pub struct EigengraspSpec {
     pub bounds: Vec<[f64; 2]>,
 }
 
-#[derive(Deserialize)]
+#[derive(Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct ContactSpec {
     pub link: String,
     pub point: Xyz,
     pub normal: Xyz,
 }
+
+/// Most links a gripper may have: hands have tens; thousands means a wrong root link or a
+/// hostile file, and every query's cost grows with the link count.
+pub const MAX_LINKS: usize = 256;
 
 /// Where mesh files come from: a URDF `filename` -> the mesh (or a sentence why not).
 pub type MeshSource<'a> = dyn Fn(&str) -> Result<Mesh, String> + 'a;
@@ -238,6 +242,16 @@ pub fn gripper_from_urdf(
             order.push(child.clone());
             sub_joints.push(j);
         }
+    }
+    if order.len() > MAX_LINKS {
+        return Err(GripperError::new(
+            urdf_name,
+            format!("link '{root}'"),
+            format!(
+                "{} links hang from it; a gripper is limited to {MAX_LINKS}",
+                order.len()
+            ),
+        ));
     }
     let mut links = Vec::with_capacity(order.len());
     for name in &order {

@@ -181,11 +181,10 @@ fn malformed_descriptions_name_the_file_and_element() {
     }
 }
 
-#[test]
-fn a_thousand_link_chain_loads_without_trouble() {
+fn chain(n: usize) -> String {
     let mut links = String::new();
     let mut joints = String::new();
-    for i in 0..1000 {
+    for i in 0..n {
         let parent = if i == 0 {
             "base".to_string()
         } else {
@@ -194,11 +193,21 @@ fn a_thousand_link_chain_loads_without_trouble() {
         links.push_str(&format!("<link name=\"l{i}\"/>"));
         joints.push_str(&format!("<joint name=\"j{i}\" type=\"revolute\"><parent link=\"{parent}\"/><child link=\"l{i}\"/><origin xyz=\"0 0 0.01\"/><axis xyz=\"1 0 0\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>"));
     }
+    urdf(&joints, &links)
+}
+
+#[test]
+fn long_chains_load_and_a_thousand_links_are_refused() {
     let side = SIDECAR.replace("j1: -1.0", "j0: 1.0");
-    let g = load(&urdf(&joints, &links), &side).unwrap();
-    assert_eq!(g.links.len(), 1001);
-    let poses = kinematics::link_poses(&g, &vec![0.0; 1000]);
-    assert!((poses[1000].translation.z - 10.0).abs() < 1e-9);
+    let g = load(&chain(200), &side).unwrap();
+    assert_eq!(g.links.len(), 201);
+    let poses = kinematics::link_poses(&g, &vec![0.0; 200]);
+    assert!((poses[200].translation.z - 2.0).abs() < 1e-9);
+    let e = load(&chain(1000), &side).err().unwrap().to_string();
+    assert!(
+        e.starts_with("t.urdf") && e.contains("1001 links") && e.contains("limited to 256"),
+        "{e}"
+    );
 }
 
 #[test]

@@ -1,0 +1,72 @@
+//! Export every built-in gripper as URDF + sidecar + meshes and load it back.
+
+use graspkit_gripper::urdf::load_gripper_files;
+use graspkit_gripper::*;
+
+#[test]
+fn every_builtin_round_trips_through_urdf_and_sidecar() {
+    let root = std::env::temp_dir().join(format!("graspkit-export-{}", std::process::id()));
+    for name in builtin::NAMES {
+        let g = builtin::builtin(name).unwrap();
+        let dir = root.join(name);
+        let urdf = export::export_gripper(&g, &dir).unwrap();
+        let back = load_gripper_files(&urdf, &urdf.with_extension("yaml"), &[])
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(back.name, g.name);
+        assert_eq!(back.links.len(), g.links.len(), "{name}");
+        assert_eq!(back.joints.len(), g.joints.len(), "{name}");
+        assert_eq!(
+            back.active_surfaces.len(),
+            g.active_surfaces.len(),
+            "{name}"
+        );
+        assert_eq!(
+            back.contact_sets
+                .iter()
+                .map(|s| s.contacts.len())
+                .sum::<usize>(),
+            g.contact_sets
+                .iter()
+                .map(|s| s.contacts.len())
+                .sum::<usize>()
+        );
+        assert!((back.X_EG.translation - g.X_EG.translation).length() < 1e-12);
+        // Same kinematics at a bent posture (joints matched by name: the order may differ).
+        let amplitudes = vec![0.3; g.eigengrasps.basis.len()];
+        let q = g.posture(&amplitudes);
+        let q_back: Vec<f64> = back
+            .joints
+            .iter()
+            .map(|j| q[g.joint_index(&j.name).unwrap()])
+            .collect();
+        let a = kinematics::link_poses(&g, &q);
+        let b = kinematics::link_poses(&back, &q_back);
+        for (l, link) in g.links.iter().enumerate() {
+            let lb = back.link_index(&link.name).unwrap();
+            assert!(
+                (a[l].translation - b[lb].translation).length() < 1e-9,
+                "{name}: {}",
+                link.name
+            );
+            assert!(
+                a[l].rotation.dot(b[lb].rotation).abs() > 1.0 - 1e-12,
+                "{name}: {}",
+                link.name
+            );
+            assert_eq!(back.links[lb].collision.len(), link.collision.len());
+        }
+        for (j, joint) in g.joints.iter().enumerate() {
+            let jb = &back.joints[back.joint_index(&joint.name).unwrap()];
+            assert_eq!(
+                (jb.kind, jb.lower, jb.upper, jb.keeps_closing),
+                (joint.kind, joint.lower, joint.upper, joint.keeps_closing)
+            );
+            assert_eq!(
+                jb.mimic.map(|m| back.joints[m.joint].name.clone()),
+                joint.mimic.map(|m| g.joints[m.joint].name.clone()),
+                "{name} joint {j}"
+            );
+        }
+    }
+    std::fs::remove_dir_all(&root).unwrap();
+}
