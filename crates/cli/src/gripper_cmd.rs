@@ -86,6 +86,10 @@ pub struct EvalArgs {
     /// Longest approach, metres.
     #[arg(long, default_value_t = 0.5)]
     pub approach_distance: f64,
+    /// A scene obstacle mesh in the object frame (a table, a bin wall); repeatable. Links
+    /// that overlap one are reported under `obstacle_collision`.
+    #[arg(long, value_name = "MESH")]
+    pub obstacle: Vec<PathBuf>,
     /// Write the object, the posed gripper and contact markers to this OBJ file.
     #[arg(long, value_name = "FILE.obj")]
     pub export: Option<PathBuf>,
@@ -308,6 +312,17 @@ pub fn run_grasp(cmd: GraspCommand) -> CliResult {
         (X_OG, None)
     };
     let r = evaluate_grasp(&g, &object, &frame, &X_OG, &q, a.close);
+    let mut obstacles = Vec::new();
+    for path in &a.obstacle {
+        let mut m = graspkit_geometry::load_mesh(path)?;
+        if a.scale != 1.0 {
+            m = m.scaled(a.scale);
+        }
+        let report = validate(&m);
+        obstacles.push(MeshQuery::new(&m, &report));
+    }
+    let obstacle_hits =
+        graspkit_gripper::collision::links_hitting_obstacles(&g, &X_OG, &r.q, &obstacles);
     if let Some(path) = &a.export {
         let text = graspkit_gripper::scene::scene_obj(&mesh, &g, &X_OG, &r.q, &r.contacts);
         graspkit_geometry::io::write_atomically(path, text.as_bytes())
@@ -331,6 +346,7 @@ pub fn run_grasp(cmd: GraspCommand) -> CliResult {
             "joints": joints,
             "collision": r.collision.iter().map(|&l| link(l)).collect::<Vec<_>>(),
             "self_collision": r.self_collision.iter().map(|&(a, b)| [link(a), link(b)]).collect::<Vec<_>>(),
+            "obstacle_collision": obstacle_hits.iter().map(|&l| link(l)).collect::<Vec<_>>(),
             "pose": {"position": Xyz::from(X_OG.translation), "orientation": QuatXyzw::from(X_OG.rotation)},
             "approach_distance": approached,
         }));
@@ -370,5 +386,17 @@ pub fn run_grasp(cmd: GraspCommand) -> CliResult {
             collision.join(", ")
         }
     );
+    if !a.obstacle.is_empty() {
+        let hits: Vec<_> = obstacle_hits.iter().map(|&l| link(l)).collect();
+        let _ = writeln!(
+            out,
+            "obstacles       {}",
+            if hits.is_empty() {
+                "clear".to_string()
+            } else {
+                hits.join(", ")
+            }
+        );
+    }
     emit(&out)
 }

@@ -550,3 +550,75 @@ fn gripper_export_writes_a_loadable_urdf() {
     assert_eq!(show["name"], "frog");
     assert_eq!(show["links"].as_array().unwrap().len(), 16);
 }
+
+#[test]
+fn obstacles_are_reported() {
+    let object = tmp("obst_box.stl");
+    assert!(
+        graspkit(&[
+            "mesh",
+            "make",
+            "box",
+            "--size",
+            "0.06,0.05,0.12",
+            "-o",
+            object.to_str().unwrap()
+        ])
+        .status
+        .success()
+    );
+    // A wide slab around the box, 90 mm thick: the open fingers reach into it.
+    let slab = tmp("slab.stl");
+    assert!(
+        graspkit(&[
+            "mesh",
+            "make",
+            "box",
+            "--size",
+            "0.3,0.3,0.09",
+            "-o",
+            slab.to_str().unwrap()
+        ])
+        .status
+        .success()
+    );
+    let pose = examples().join("box_top_grasp_pose.json");
+    let out = json(&graspkit(&[
+        "grasp",
+        "eval",
+        "--object",
+        object.to_str().unwrap(),
+        "--gripper",
+        "robotiq-2f85",
+        "--pose",
+        pose.to_str().unwrap(),
+        "--obstacle",
+        slab.to_str().unwrap(),
+        "--json",
+    ]));
+    let hits: Vec<&str> = out["obstacle_collision"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_str().unwrap())
+        .collect();
+    assert!(
+        hits.contains(&"left_finger") && hits.contains(&"right_finger"),
+        "{hits:?}"
+    );
+    assert_user_error(
+        &graspkit(&[
+            "grasp",
+            "eval",
+            "--object",
+            object.to_str().unwrap(),
+            "--gripper",
+            "robotiq-2f85",
+            "--pose",
+            pose.to_str().unwrap(),
+            "--obstacle",
+            "/no/such.stl",
+        ]),
+        "/no/such.stl",
+    );
+}

@@ -122,3 +122,21 @@ pub fn self_collisions(gripper: &Gripper, q: &[f64]) -> Vec<(usize, usize)> {
     }
     pairs
 }
+
+/// Links of the gripper at `X_OG` with joints `q` overlapping any of the scene `obstacles`
+/// (meshes in the object frame O: a table, a bin wall, a neighbouring object).
+pub fn links_hitting_obstacles(
+    gripper: &Gripper,
+    X_OG: &Pose,
+    q: &[f64],
+    obstacles: &[MeshQuery],
+) -> Vec<usize> {
+    let poses = link_poses_in_object(gripper, X_OG, q);
+    (0..gripper.links.len())
+        .filter(|&l| {
+            obstacles
+                .iter()
+                .any(|o| link_collides(gripper, l, &poses[l], o))
+        })
+        .collect()
+}

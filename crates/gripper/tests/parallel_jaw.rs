@@ -239,3 +239,32 @@ fn joints_given_child_first_are_sorted_parent_first() {
     g.apply_mimic(&mut q);
     assert_eq!(q[1], 0.6);
 }
+
+#[test]
+fn a_table_under_the_object_is_an_obstacle_for_low_grasps() {
+    let g = builtin::builtin("robotiq-2f85").unwrap();
+    // A 1 m × 1 m × 2 cm table whose top is 5 mm below the box bottom (z = -0.06).
+    let table_mesh = shapes::cuboid(Vec3::new(1.0, 1.0, 0.02));
+    let table_mesh = graspkit_geometry::Mesh::new(
+        "table",
+        table_mesh
+            .vertices()
+            .iter()
+            .map(|v| *v + Vec3::new(0.0, 0.0, -0.075))
+            .collect(),
+        table_mesh.triangles().to_vec(),
+    )
+    .unwrap();
+    let table = query(&table_mesh);
+    let q = open(&g);
+    assert!(
+        collision::links_hitting_obstacles(&g, &from_above(0.03), &q, std::slice::from_ref(&table))
+            .is_empty()
+    );
+    // Reaching 80 mm lower puts the pad tips into the table.
+    let low = collision::links_hitting_obstacles(&g, &from_above(-0.05), &q, &[table]);
+    assert!(
+        low.contains(&g.link_index("left_finger").unwrap()),
+        "{low:?}"
+    );
+}
