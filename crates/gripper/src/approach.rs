@@ -2,12 +2,12 @@
 //! the object) until its first contact, as the modular-grasping paper approaches along the
 //! palm normal until the object is hit.
 
+use crate::collision::cast_shape;
 use crate::kinematics::link_poses_in_object;
 use crate::model::Gripper;
-use graspkit_geometry::{MeshQuery, OrientedBox};
+use graspkit_geometry::MeshQuery;
 use graspkit_spatial::Vec3;
 use parry3d_f64::math::Pose;
-use parry3d_f64::query::{self, ShapeCastOptions};
 
 /// Where the approach stopped.
 #[derive(Clone, Debug, PartialEq)]
@@ -40,37 +40,7 @@ pub fn approach(
         for c in &link.collision {
             let limit = best.map_or(max_distance, |(b, _)| b);
             let X_OS = poses[l] * c.X_LS;
-            let t = match c.shape.as_cuboid() {
-                Some(cuboid) => object
-                    .cast_box(
-                        &OrientedBox {
-                            X_OB: X_OS,
-                            half: cuboid.half_extents,
-                        },
-                        v,
-                        limit,
-                    )
-                    .map(|h| h.t),
-                None => {
-                    let options = ShapeCastOptions {
-                        max_time_of_impact: limit,
-                        stop_at_penetration: true,
-                        ..ShapeCastOptions::default()
-                    };
-                    query::cast_shapes(
-                        &X_OS,
-                        v,
-                        c.shape.as_ref(),
-                        &Pose::IDENTITY,
-                        Vec3::ZERO,
-                        object.shape(),
-                        options,
-                    )
-                    .ok()
-                    .flatten()
-                    .map(|h| h.time_of_impact)
-                }
-            };
+            let t = cast_shape(c, &X_OS, v, limit, object).map(|(t, _)| t);
             if let Some(t) = t
                 && best.is_none_or(|(b, _)| t < b)
             {

@@ -10,14 +10,13 @@
 //! exact time of impact from a linear shape cast; other groups step along the motion and
 //! bisect the first contact to 1e-7 of the travel.
 
-use crate::collision::{adjacent, colliding_links, link_collides, links_overlap};
+use crate::collision::{adjacent, cast_shape, colliding_links, link_collides, links_overlap};
 use crate::contacts::GraspContact;
 use crate::kinematics::link_poses_in_object;
 use crate::model::{Gripper, JointKind};
-use graspkit_geometry::{MeshQuery, OrientedBox};
+use graspkit_geometry::MeshQuery;
 use graspkit_spatial::Vec3;
 use parry3d_f64::math::Pose;
-use parry3d_f64::query::{self, ShapeCastOptions};
 
 /// The outcome of closing.
 #[derive(Clone, Debug, PartialEq)]
@@ -257,37 +256,7 @@ fn translation_time_of_impact(
             let X_OS = poses[l] * col.X_LS;
             // Later shapes only matter if they touch no later than the best so far.
             let limit = best.as_ref().map_or(s_max, |(b, _)| (b + 1e-9).min(s_max));
-            let hit = match col.shape.as_cuboid() {
-                Some(cuboid) => object
-                    .cast_box(
-                        &OrientedBox {
-                            X_OB: X_OS,
-                            half: cuboid.half_extents,
-                        },
-                        v,
-                        limit,
-                    )
-                    .map(|h| (h.t, h.point)),
-                None => {
-                    let options = ShapeCastOptions {
-                        max_time_of_impact: limit,
-                        stop_at_penetration: true,
-                        ..ShapeCastOptions::default()
-                    };
-                    query::cast_shapes(
-                        &X_OS,
-                        v,
-                        col.shape.as_ref(),
-                        &Pose::IDENTITY,
-                        Vec3::ZERO,
-                        object.shape(),
-                        options,
-                    )
-                    .ok()
-                    .flatten()
-                    .map(|h| (h.time_of_impact, h.witness2))
-                }
-            };
+            let hit = cast_shape(col, &X_OS, v, limit, object);
             let Some((s, witness)) = hit else { continue };
             // The object does not move, so its witness is already in O.
             let touch = (l, Some(witness));

@@ -140,3 +140,46 @@ pub fn links_hitting_obstacles(
         })
         .collect()
 }
+
+/// First contact of one collision shape, at `X_OS` in O, moving by `t * v` for
+/// `0 <= t <= max_t`, with the object: the travel and the contact point on the object (O).
+/// Boxes take the oriented-box cast; other shapes parry's general shape cast.
+pub fn cast_shape(
+    col: &crate::model::Collision,
+    X_OS: &Pose,
+    v: graspkit_spatial::Vec3,
+    max_t: f64,
+    object: &MeshQuery,
+) -> Option<(f64, graspkit_spatial::Vec3)> {
+    match col.shape.as_cuboid() {
+        Some(cuboid) => object
+            .cast_box(
+                &OrientedBox {
+                    X_OB: *X_OS,
+                    half: cuboid.half_extents,
+                },
+                v,
+                max_t,
+            )
+            .map(|h| (h.t, h.point)),
+        None => {
+            let options = query::ShapeCastOptions {
+                max_time_of_impact: max_t,
+                stop_at_penetration: true,
+                ..query::ShapeCastOptions::default()
+            };
+            query::cast_shapes(
+                X_OS,
+                v,
+                col.shape.as_ref(),
+                &Pose::IDENTITY,
+                graspkit_spatial::Vec3::ZERO,
+                object.shape(),
+                options,
+            )
+            .ok()
+            .flatten()
+            .map(|h| (h.time_of_impact, h.witness2))
+        }
+    }
+}
