@@ -46,13 +46,13 @@ pub fn hull_summary(wrenches: &[Wrench]) -> HullSummary {
     let mut volume = 0.0;
     let mut facets = 0;
     for facet in qh.facets() {
-        let Some(normal) = facet.normal() else {
+        // A facet without a hyperplane carries no offset.
+        if facet.normal().is_none() {
             continue;
-        };
+        }
         facets += 1;
         // Qhull: normal · x + offset <= 0 inside, unit normal.
         epsilon = epsilon.min(-facet.offset());
-        let _ = normal;
         if let Some(vs) = facet.vertices() {
             let pts: Vec<&[f64]> = vs.iter().filter_map(|v| v.point()).collect();
             if pts.len() == 6 {

@@ -77,7 +77,6 @@ pub fn barrett() -> Gripper {
                 Vec3::new(0.011, 0.011, 0.5 * DISTAL),
             )],
         });
-        let spread_joint = joints.len();
         let (spread_lower, spread_upper, spread_mimic) = match name {
             "f1" => (0.0, std::f64::consts::PI, None),
             "f2" => (
@@ -140,7 +139,6 @@ pub fn barrett() -> Gripper {
             // Breakaway: the distal joint closes on after the proximal link is blocked.
             keeps_closing: true,
         });
-        let _ = spread_joint;
         pinch.extend(inner_face(distal, DISTAL, 0.011));
         envelope.extend(inner_face(proximal, PROXIMAL, 0.012));
         envelope.extend(inner_face(distal, DISTAL, 0.011));
