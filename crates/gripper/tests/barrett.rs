@@ -125,3 +125,49 @@ fn approach_then_close_from_twenty_centimetres_above() {
     );
     assert_eq!((far.distance, far.touching), (0.3, None));
 }
+
+#[test]
+fn a_thin_plate_in_the_fingertip_sweep_is_not_tunnelled() {
+    // The coarse closing steps (64 over the joint range: up to ~5 mm at the thumb's tip)
+    // could only skip an obstacle if a step moved a link further than its own thickness plus
+    // the obstacle's. Guard: a 2.2 mm plate across the thumb's (f3) sweep, at 12 offsets.
+    let g = builtin::builtin("barrett").unwrap();
+    let q0 = g.posture(&[f64::NEG_INFINITY, 0.0]);
+    let X_OG = Pose::IDENTITY;
+    let mut tunnelled = 0;
+    for k in 0..12 {
+        let offset = 0.0002 * k as f64;
+        let plate = shapes::cuboid(Vec3::new(0.03, 0.0022, 0.06));
+        let plate = graspkit_geometry::Mesh::new(
+            "plate",
+            plate
+                .vertices()
+                .iter()
+                .map(|v| *v + Vec3::new(0.0, -0.02 - offset, 0.05))
+                .collect(),
+            plate.triangles().to_vec(),
+        )
+        .unwrap();
+        let object = MeshQuery::new(&plate, &validate(&plate));
+        assert!(
+            collision::colliding_links(&g, &X_OG, &q0, &object).is_empty(),
+            "start clear at {offset}"
+        );
+        let c = close::close(&g, &X_OG, &q0, &object);
+        assert!(
+            collision::colliding_links(&g, &X_OG, &c.q, &object).is_empty(),
+            "offset {offset}: {c:?}"
+        );
+        if !c
+            .touching
+            .iter()
+            .any(|&l| g.links[l].name.starts_with("f3"))
+        {
+            tunnelled += 1;
+        }
+    }
+    assert_eq!(
+        tunnelled, 0,
+        "the thumb passed through the plate at {tunnelled} of 12 offsets"
+    );
+}
