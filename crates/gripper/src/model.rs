@@ -13,6 +13,25 @@ pub struct Collision {
     pub shape: SharedShape,
 }
 
+impl Collision {
+    /// A box with half extents `half` (metres) at `X_LS`.
+    pub fn cuboid(X_LS: Pose, half: Vec3) -> Collision {
+        Collision {
+            X_LS,
+            shape: SharedShape::cuboid(half.x, half.y, half.z),
+        }
+    }
+
+    /// A bar `length` long along the link's +z from its origin, with a cross-section of
+    /// `2 half_x` × `2 half_y` (metres): a phalanx, a finger segment, a module.
+    pub fn bar(length: f64, half_x: f64, half_y: f64) -> Collision {
+        Collision::cuboid(
+            Pose::from_translation(Vec3::new(0.0, 0.0, 0.5 * length)),
+            Vec3::new(half_x, half_y, 0.5 * length),
+        )
+    }
+}
+
 /// A rigid body of the gripper.
 #[derive(Clone)]
 pub struct Link {

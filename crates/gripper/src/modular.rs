@@ -6,7 +6,6 @@ use crate::error::GripperError;
 use crate::model::*;
 use graspkit_spatial::Vec3;
 use parry3d_f64::math::{Pose, Rotation};
-use parry3d_f64::shape::SharedShape;
 use std::f64::consts::PI;
 
 /// One module: a link `length` long with a square `width` × `width` cross-section and one
@@ -156,10 +155,10 @@ pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
     let center = 0.5 * (lo + hi);
     let base = Link {
         name: "base".into(),
-        collision: vec![Collision {
-            X_LS: Pose::from_translation(Vec3::new(center.x, center.y, -0.5 * BASE_THICKNESS)),
-            shape: SharedShape::cuboid(half.x, half.y, 0.5 * BASE_THICKNESS),
-        }],
+        collision: vec![Collision::cuboid(
+            Pose::from_translation(Vec3::new(center.x, center.y, -0.5 * BASE_THICKNESS)),
+            Vec3::new(half.x, half.y, 0.5 * BASE_THICKNESS),
+        )],
     };
     let mut links = vec![base];
     let mut joints = Vec::new();
@@ -171,10 +170,7 @@ pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
             let child = links.len();
             links.push(Link {
                 name: format!("f{f}_m{i}"),
-                collision: vec![Collision {
-                    X_LS: Pose::from_translation(Vec3::new(0.0, 0.0, 0.5 * m.length)),
-                    shape: SharedShape::cuboid(0.5 * m.width, 0.5 * m.width, 0.5 * m.length),
-                }],
+                collision: vec![Collision::bar(m.length, 0.5 * m.width, 0.5 * m.width)],
             });
             let X_PJ = if i == 0 {
                 Pose::from_parts(p, Rotation::from_axis_angle(Vec3::Z, yaw))

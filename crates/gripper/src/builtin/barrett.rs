@@ -10,19 +10,11 @@
 use crate::model::*;
 use graspkit_spatial::Vec3;
 use parry3d_f64::math::{Pose, Rotation};
-use parry3d_f64::shape::SharedShape;
 
 const PALM_TOP: f64 = 0.08;
 const PROXIMAL: f64 = 0.07;
 const DISTAL: f64 = 0.056;
 const FLEX_MAX: f64 = 140.0 * std::f64::consts::PI / 180.0;
-
-fn cuboid(center: Vec3, half: Vec3) -> Collision {
-    Collision {
-        X_LS: Pose::from_translation(center),
-        shape: SharedShape::cuboid(half.x, half.y, half.z),
-    }
-}
 
 /// Virtual contacts on the inner face (link -y side) of a phalanx `length` long, `half`
 /// thick.
@@ -40,8 +32,8 @@ fn inner_face(link: usize, length: f64, half: f64) -> Vec<VirtualContact> {
 pub fn barrett() -> Gripper {
     let mut links = vec![Link {
         name: "palm".into(),
-        collision: vec![cuboid(
-            Vec3::new(0.0, 0.0, 0.04),
+        collision: vec![Collision::cuboid(
+            Pose::from_translation(Vec3::new(0.0, 0.0, 0.04)),
             Vec3::new(0.045, 0.045, 0.04),
         )],
     }];
@@ -64,18 +56,12 @@ pub fn barrett() -> Gripper {
         let proximal = links.len();
         links.push(Link {
             name: format!("{name}_proximal"),
-            collision: vec![cuboid(
-                Vec3::new(0.0, 0.0, 0.5 * PROXIMAL),
-                Vec3::new(0.012, 0.012, 0.5 * PROXIMAL),
-            )],
+            collision: vec![Collision::bar(PROXIMAL, 0.012, 0.012)],
         });
         let distal = links.len();
         links.push(Link {
             name: format!("{name}_distal"),
-            collision: vec![cuboid(
-                Vec3::new(0.0, 0.0, 0.5 * DISTAL),
-                Vec3::new(0.011, 0.011, 0.5 * DISTAL),
-            )],
+            collision: vec![Collision::bar(DISTAL, 0.011, 0.011)],
         });
         let (spread_lower, spread_upper, spread_mimic) = match name {
             "f1" => (0.0, std::f64::consts::PI, None),

@@ -9,7 +9,6 @@
 use crate::model::*;
 use graspkit_spatial::Vec3;
 use parry3d_f64::math::{Pose, Rotation};
-use parry3d_f64::shape::SharedShape;
 
 const HOUSING: f64 = 0.06;
 const LENGTH: f64 = 0.086;
@@ -20,10 +19,10 @@ const TILT: f64 = 6.0 * std::f64::consts::PI / 180.0;
 pub fn bop() -> Gripper {
     let housing = Link {
         name: "housing".into(),
-        collision: vec![Collision {
-            X_LS: Pose::from_translation(Vec3::new(0.0, 0.0, 0.5 * HOUSING)),
-            shape: SharedShape::cuboid(0.04, 0.05, 0.5 * HOUSING),
-        }],
+        collision: vec![Collision::cuboid(
+            Pose::from_translation(Vec3::new(0.0, 0.0, 0.5 * HOUSING)),
+            Vec3::new(0.04, 0.05, 0.5 * HOUSING),
+        )],
     };
     let mut links = vec![housing];
     let mut joints = Vec::new();
@@ -40,10 +39,10 @@ pub fn bop() -> Gripper {
         let center = Vec3::new(0.0, side * HALF_THICK, 0.5 * LENGTH);
         links.push(Link {
             name: name.into(),
-            collision: vec![Collision {
-                X_LS: X_LF * Pose::from_translation(center),
-                shape: SharedShape::cuboid(HALF_WIDTH, HALF_THICK, 0.5 * LENGTH),
-            }],
+            collision: vec![Collision::cuboid(
+                X_LF * Pose::from_translation(center),
+                Vec3::new(HALF_WIDTH, HALF_THICK, 0.5 * LENGTH),
+            )],
         });
         joints.push(Joint {
             name: format!("{name}_joint"),

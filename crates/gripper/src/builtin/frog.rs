@@ -19,10 +19,7 @@ const RANGE: f64 = 80.0 * PI / 180.0;
 fn segment(name: String, length: f64) -> Link {
     Link {
         name,
-        collision: vec![Collision {
-            X_LS: Pose::from_translation(Vec3::new(0.0, 0.0, 0.5 * length)),
-            shape: SharedShape::cuboid(0.006, HALF_THICK, 0.5 * length),
-        }],
+        collision: vec![Collision::bar(length, 0.006, HALF_THICK)],
     }
 }
 

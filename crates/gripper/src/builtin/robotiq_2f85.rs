@@ -10,31 +10,23 @@
 use crate::model::*;
 use graspkit_spatial::Vec3;
 use parry3d_f64::math::Pose;
-use parry3d_f64::shape::SharedShape;
 
 /// Half the maximum opening, metres.
 pub const MAX_Q: f64 = 0.0425;
 const PAD_Z: f64 = 0.15;
-
-fn cuboid(center: Vec3, half: Vec3) -> Collision {
-    Collision {
-        X_LS: Pose::from_translation(center),
-        shape: SharedShape::cuboid(half.x, half.y, half.z),
-    }
-}
 
 fn finger(name: &str, side: f64) -> Link {
     Link {
         name: name.into(),
         collision: vec![
             // Pad: inner face on the link's y = 0 plane.
-            cuboid(
-                Vec3::new(0.0, side * 0.003, PAD_Z),
+            Collision::cuboid(
+                Pose::from_translation(Vec3::new(0.0, side * 0.003, PAD_Z)),
                 Vec3::new(0.011, 0.003, 0.019),
             ),
             // Finger body behind the pad, from the housing (z = 0.1) to the pad tip.
-            cuboid(
-                Vec3::new(0.0, side * 0.013, 0.1345),
+            Collision::cuboid(
+                Pose::from_translation(Vec3::new(0.0, side * 0.013, 0.1345)),
                 Vec3::new(0.011, 0.007, 0.0345),
             ),
         ],
@@ -58,8 +50,8 @@ fn pad_grid(link: usize, side: f64) -> Vec<VirtualContact> {
 pub fn robotiq_2f85() -> Gripper {
     let base = Link {
         name: "base".into(),
-        collision: vec![cuboid(
-            Vec3::new(0.0, 0.0, 0.05),
+        collision: vec![Collision::cuboid(
+            Pose::from_translation(Vec3::new(0.0, 0.0, 0.05)),
             Vec3::new(0.0375, 0.045, 0.05),
         )],
     };

@@ -14,7 +14,6 @@
 use crate::model::*;
 use graspkit_spatial::Vec3;
 use parry3d_f64::math::Pose;
-use parry3d_f64::shape::SharedShape;
 
 const PALM_TOP: f64 = 0.04;
 const PROXIMAL: f64 = 0.06;
@@ -24,10 +23,7 @@ const HALF_THICK: f64 = 0.01;
 fn phalanx(name: String, length: f64) -> Link {
     Link {
         name,
-        collision: vec![Collision {
-            X_LS: Pose::from_translation(Vec3::new(0.0, 0.0, 0.5 * length)),
-            shape: SharedShape::cuboid(0.015, HALF_THICK, 0.5 * length),
-        }],
+        collision: vec![Collision::bar(length, 0.015, HALF_THICK)],
     }
 }
 
@@ -49,10 +45,10 @@ fn inner_face(link: usize, length: f64) -> Vec<VirtualContact> {
 pub fn velvet() -> Gripper {
     let palm = Link {
         name: "palm".into(),
-        collision: vec![Collision {
-            X_LS: Pose::from_translation(Vec3::new(0.0, 0.0, 0.5 * PALM_TOP)),
-            shape: SharedShape::cuboid(0.04, 0.05, 0.5 * PALM_TOP),
-        }],
+        collision: vec![Collision::cuboid(
+            Pose::from_translation(Vec3::new(0.0, 0.0, 0.5 * PALM_TOP)),
+            Vec3::new(0.04, 0.05, 0.5 * PALM_TOP),
+        )],
     };
     let mut links = vec![palm];
     let mut joints: Vec<Joint> = Vec::new();
