@@ -88,16 +88,10 @@ pub fn touching_links(
     object: &MeshQuery,
     tolerance: f64,
 ) -> Vec<usize> {
-    let poses = link_poses_in_object(gripper, X_OG, q);
-    (0..gripper.links.len())
-        .filter(|&l| {
-            gripper.links[l].collision.iter().any(|c| {
-                let X_OS = poses[l] * c.X_LS;
-                query::distance(&X_OS, c.shape.as_ref(), &Pose::IDENTITY, object.shape())
-                    .is_ok_and(|d| d.distance <= tolerance)
-            })
-        })
-        .collect()
+    links_with_shape(gripper, X_OG, q, |c, X_OS| {
+        query::distance(X_OS, c.shape.as_ref(), &Pose::IDENTITY, object.shape())
+            .is_ok_and(|d| d.distance <= tolerance)
+    })
 }
 
 /// Links penetrating the object deeper than [`PENETRATION_TOLERANCE`] (or, for a closed
@@ -108,23 +102,30 @@ pub fn penetrating_links(
     q: &[f64],
     object: &MeshQuery,
 ) -> Vec<usize> {
+    links_with_shape(gripper, X_OG, q, |c, X_OS| {
+        let deep = query::contact(X_OS, c.shape.as_ref(), &Pose::IDENTITY, object.shape(), 0.0)
+            .ok()
+            .flatten()
+            .is_some_and(|k| k.dist < -PENETRATION_TOLERANCE);
+        deep || (object.is_closed() && object.contains(X_OS.translation).unwrap_or(false))
+    })
+}
+
+/// Links of the gripper at `X_OG` with joints `q` having a collision shape for which
+/// `hit(shape, X_OS)` holds, `X_OS` being the shape's pose in O.
+fn links_with_shape(
+    gripper: &Gripper,
+    X_OG: &Pose,
+    q: &[f64],
+    hit: impl Fn(&crate::model::Collision, &Pose) -> bool,
+) -> Vec<usize> {
     let poses = link_poses_in_object(gripper, X_OG, q);
     (0..gripper.links.len())
         .filter(|&l| {
-            gripper.links[l].collision.iter().any(|c| {
-                let X_OS = poses[l] * c.X_LS;
-                let deep = query::contact(
-                    &X_OS,
-                    c.shape.as_ref(),
-                    &Pose::IDENTITY,
-                    object.shape(),
-                    0.0,
-                )
-                .ok()
-                .flatten()
-                .is_some_and(|k| k.dist < -PENETRATION_TOLERANCE);
-                deep || (object.is_closed() && object.contains(X_OS.translation).unwrap_or(false))
-            })
+            gripper.links[l]
+                .collision
+                .iter()
+                .any(|c| hit(c, &(poses[l] * c.X_LS)))
         })
         .collect()
 }
