@@ -90,8 +90,9 @@ pub struct EvalArgs {
     /// that overlap one are reported under `obstacle_collision`.
     #[arg(long, value_name = "MESH")]
     pub obstacle: Vec<PathBuf>,
-    /// Write the object, the posed gripper and contact markers to this OBJ file.
-    #[arg(long, value_name = "FILE.obj")]
+    /// Write the object, the posed gripper and contact markers to this file: binary glTF
+    /// (`.glb`, coloured) or Wavefront OBJ (`.obj`), in the object frame, metres.
+    #[arg(long, value_name = "FILE.glb|FILE.obj")]
     pub export: Option<PathBuf>,
     /// Multiply the object's coordinates by S first.
     #[arg(long, default_value_t = 1.0)]
@@ -324,8 +325,22 @@ pub fn run_grasp(cmd: GraspCommand) -> CliResult {
     let obstacle_hits =
         graspkit_gripper::collision::links_hitting_obstacles(&g, &X_OG, &r.q, &obstacles);
     if let Some(path) = &a.export {
-        let text = graspkit_gripper::scene::scene_obj(&mesh, &g, &X_OG, &r.q, &r.contacts);
-        graspkit_geometry::io::write_atomically(path, text.as_bytes())
+        let scene = graspkit_gripper::scene::GraspScene::new(&mesh, &g, &X_OG, &r.q, &r.contacts);
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        let bytes = match ext.as_deref() {
+            Some("glb") => scene.to_glb(),
+            Some("obj") => scene.to_obj().into_bytes(),
+            _ => {
+                return Err(input(format!(
+                    "{}: --export needs a .glb or .obj file name",
+                    path.display()
+                )));
+            }
+        };
+        graspkit_geometry::io::write_atomically(path, &bytes)
             .map_err(|e| input(format!("{}: {e}", path.display())))?;
         eprintln!("wrote {}", path.display());
     }

@@ -530,6 +530,29 @@ fn approach_close_and_export_a_scene() {
             .status
             .success()
     );
+    // The same scene as binary glTF; an unknown extension is refused.
+    for (name, code) in [("scene.glb", 0), ("scene.ply", 2)] {
+        let path = tmp(name);
+        let out = graspkit(&[
+            "grasp",
+            "eval",
+            "--object",
+            object.to_str().unwrap(),
+            "--gripper",
+            "barrett",
+            "--pose",
+            pose.to_str().unwrap(),
+            "--export",
+            path.to_str().unwrap(),
+        ]);
+        assert_eq!(out.status.code(), Some(code), "{name}");
+        if code == 0 {
+            assert_eq!(&std::fs::read(&path).unwrap()[..4], b"glTF");
+        } else {
+            assert!(String::from_utf8_lossy(&out.stderr).contains(".glb or .obj"));
+            assert!(!path.exists());
+        }
+    }
 }
 
 #[test]
