@@ -218,6 +218,8 @@ fn describe(g: &Gripper) -> serde_json::Value {
             "upper": j.upper,
             "mimic": j.mimic.map(|m| json!({"joint": g.joints[m.joint].name, "multiplier": m.multiplier, "offset": m.offset})),
             "closing_velocity": j.closing_velocity,
+            "effort": j.effort,
+            "spring": j.spring.map(|s| json!({"stiffness": s.stiffness, "rest": s.rest})),
         })).collect::<Vec<_>>(),
         "eigengrasps": {"mean": g.eigengrasps.mean, "basis": g.eigengrasps.basis, "bounds": g.eigengrasps.bounds},
         "contact_sets": g.contact_sets.iter().map(|s| json!({"name": s.name, "contacts": s.contacts.len()})).collect::<Vec<_>>(),

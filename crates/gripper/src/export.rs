@@ -3,7 +3,7 @@
 
 use crate::error::GripperError;
 use crate::model::{Gripper, JointKind};
-use crate::urdf::{ActiveSurfaceSpec, ContactSpec, EigengraspSpec, PoseSpec, Sidecar};
+use crate::urdf::{ActiveSurfaceSpec, ContactSpec, EigengraspSpec, PoseSpec, Sidecar, SpringSpec};
 use graspkit_spatial::{EulerRot, QuatXyzw, Vec3, Xyz};
 use parry3d_f64::math::{Pose, Rotation};
 use parry3d_f64::shape::TypedShape;
@@ -116,8 +116,10 @@ pub fn export_gripper(g: &Gripper, dir: &Path) -> Result<PathBuf, GripperError> 
         if j.kind != JointKind::Fixed {
             let _ = write!(
                 urdf,
-                "<limit lower=\"{}\" upper=\"{}\" effort=\"0\" velocity=\"0\"/>",
-                j.lower, j.upper
+                "<limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"0\"/>",
+                j.lower,
+                j.upper,
+                j.effort.unwrap_or(0.0)
             );
         }
         if let Some(m) = j.mimic {
@@ -196,6 +198,18 @@ pub fn export_gripper(g: &Gripper, dir: &Path) -> Result<PathBuf, GripperError> 
                     width: a.width,
                 };
                 (a.name.clone(), spec)
+            })
+            .collect(),
+        springs: g
+            .joints
+            .iter()
+            .filter_map(|j| {
+                let sp = j.spring?;
+                let spec = SpringSpec {
+                    stiffness: sp.stiffness,
+                    rest: sp.rest,
+                };
+                Some((j.name.clone(), spec))
             })
             .collect(),
     };

@@ -40,7 +40,7 @@ pub use contacts::{ContactOptions, GraspContact};
 pub use error::GripperError;
 pub use grasp::{GraspEvaluation, ObjectFrame, evaluate_grasp};
 pub use model::{
-    ActiveSurface, Collision, ContactSet, Eigengrasps, Gripper, Joint, JointKind, Link, Mimic,
-    VirtualContact,
+    ActiveSurface, Collision, ContactSet, Eigengrasps, Gripper, Joint, JointKind, JointSpring,
+    Link, Mimic, VirtualContact,
 };
 pub use parry3d_f64::math::{Pose, Rotation};

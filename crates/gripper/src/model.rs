@@ -91,6 +91,20 @@ pub struct Joint {
     /// For a mimic joint: keeps closing on its own after a link it does not move has been
     /// stopped by the object (underactuated fingers wrapping around an object).
     pub keeps_closing: bool,
+    /// Largest force (N, prismatic) or torque (N·m, revolute) the joint's actuator or
+    /// transmission applies (URDF `<limit effort>`); None when not given.
+    pub effort: Option<f64>,
+    /// A spring acting on the joint (flexures, passive joints of underactuated fingers).
+    pub spring: Option<JointSpring>,
+}
+
+/// A linear spring on a joint: generalised force `-stiffness (q - rest)` (N/m and N for a
+/// prismatic joint, N·m/rad and N·m for a revolute one).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JointSpring {
+    pub stiffness: f64,
+    /// Joint value at which the spring is relaxed (metres or radians).
+    pub rest: f64,
 }
 
 /// A preset contact point on a link: `p_L` (metres) with outward unit normal `n_L`, in the
@@ -247,6 +261,27 @@ impl Gripper {
                     source,
                     el(),
                     "origin and closing velocity must be finite",
+                ));
+            }
+            if let Some(e) = joint.effort
+                && !(e.is_finite() && e > 0.0 && joint.kind != JointKind::Fixed)
+            {
+                return Err(GripperError::new(
+                    source,
+                    el(),
+                    format!("effort must be a positive finite number on a moving joint, got {e}"),
+                ));
+            }
+            if let Some(sp) = joint.spring
+                && !(sp.stiffness.is_finite() && sp.stiffness >= 0.0 && sp.rest.is_finite())
+            {
+                return Err(GripperError::new(
+                    source,
+                    el(),
+                    format!(
+                        "spring stiffness must be finite and >= 0 and its rest finite, got {} and {}",
+                        sp.stiffness, sp.rest
+                    ),
                 ));
             }
             if let Some(m) = joint.mimic {

@@ -189,6 +189,8 @@ pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
                 mimic: None,
                 closing_velocity: 1.0,
                 keeps_closing: false,
+                effort: Some(m.torque_limit),
+                spring: None,
             });
             curl.push((i + 1) as f64 / n as f64);
             for t in [0.3, 0.7] {

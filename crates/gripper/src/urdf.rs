@@ -40,6 +40,19 @@ pub struct Sidecar {
     /// Driven belts on links, by name.
     #[serde(default)]
     pub active_surfaces: BTreeMap<String, ActiveSurfaceSpec>,
+    /// Springs on joints (flexures, passive joints), by joint name.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub springs: BTreeMap<String, SpringSpec>,
+}
+
+#[derive(Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpringSpec {
+    /// N·m/rad (revolute) or N/m (prismatic).
+    pub stiffness: f64,
+    /// Relaxed joint value, radians or metres (default 0).
+    #[serde(default)]
+    pub rest: f64,
 }
 
 #[derive(Deserialize, Serialize)]
@@ -373,6 +386,18 @@ pub fn gripper_from_urdf(
                 })
             }
         };
+        // URDF writes effort="0" for "not given"; a NaN is a typo worth reporting.
+        let effort = match j.limit.effort {
+            e if e.is_nan() || e < 0.0 => {
+                return Err(GripperError::new(
+                    urdf_name,
+                    el(),
+                    format!("limit effort must be a number >= 0, got {e}"),
+                ));
+            }
+            e if e > 0.0 && kind != JointKind::Fixed => Some(e),
+            _ => None,
+        };
         joints.push(Joint {
             name: j.name.clone(),
             kind,
@@ -385,6 +410,8 @@ pub fn gripper_from_urdf(
             mimic,
             closing_velocity: 0.0,
             keeps_closing: false,
+            effort,
+            spring: None,
         });
     }
     let names: Vec<String> = joints.iter().map(|j| j.name.clone()).collect();
@@ -418,6 +445,13 @@ pub fn gripper_from_urdf(
             ));
         }
         joints[j].keeps_closing = true;
+    }
+    for (name, sp) in &side.springs {
+        let j = joint_index(name, &format!("springs.{name}"))?;
+        joints[j].spring = Some(JointSpring {
+            stiffness: sp.stiffness,
+            rest: sp.rest,
+        });
     }
     let dof = joints.len();
     let eigengrasps = match &side.eigengrasps {

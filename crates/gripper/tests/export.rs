@@ -31,6 +31,12 @@ fn every_builtin_round_trips_through_urdf_and_sidecar() {
                 .sum::<usize>()
         );
         assert!((back.X_EG.translation - g.X_EG.translation).length() < 1e-12);
+        // Efforts and springs survive, joint by joint.
+        for j in &g.joints {
+            let b = back.joints.iter().find(|b| b.name == j.name).unwrap();
+            assert_eq!(b.effort, j.effort, "{name} {}", j.name);
+            assert_eq!(b.spring, j.spring, "{name} {}", j.name);
+        }
         // Same kinematics at a bent posture (joints matched by name: the order may differ).
         let amplitudes = vec![0.3; g.eigengrasps.basis.len()];
         let q = g.posture(&amplitudes);

@@ -170,6 +170,8 @@ fn joint(name: &str, parent: usize, child: usize) -> Joint {
         mimic: None,
         closing_velocity: 1.0,
         keeps_closing: false,
+        effort: None,
+        spring: None,
     }
 }
 

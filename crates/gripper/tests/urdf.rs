@@ -78,6 +78,20 @@ fn sidecar_belts_load() {
 fn a_minimal_urdf_loads() {
     let g = load(&urdf(J1, "<link name=\"a\"><collision><geometry><box size=\"0.02 0.01 0.04\"/></geometry></collision></link>"), SIDECAR).unwrap();
     assert_eq!(g.joints[0].closing_velocity, -1.0);
+    assert_eq!(g.joints[0].effort, Some(1.0));
+    assert_eq!(g.joints[0].spring, None);
+    let sprung = load(
+        &urdf(J1, "<link name=\"a\"/>"),
+        &format!("{SIDECAR}springs: {{j1: {{stiffness: 20.5, rest: 0.01}}}}\n"),
+    )
+    .unwrap();
+    assert_eq!(
+        sprung.joints[0].spring,
+        Some(JointSpring {
+            stiffness: 20.5,
+            rest: 0.01
+        })
+    );
     assert!((g.X_EG.translation.z - 0.1).abs() < 1e-15);
 }
 
@@ -163,6 +177,21 @@ fn malformed_descriptions_name_the_file_and_element() {
                 "{SIDECAR}active_surfaces:\n  belt: {{link: ghost, center: {{x: 0, y: 0, z: 0}}, normal: {{x: 0, y: 1, z: 0}}, drive: {{x: 0, y: 0, z: 1}}, length: 0.05, width: 0.02}}\n"
             ),
             "active_surfaces.belt.link",
+        ),
+        (
+            urdf(&J1.replace("effort=\"1\"", "effort=\"NaN\""), a),
+            SIDECAR.into(),
+            "limit effort",
+        ),
+        (
+            urdf(J1, a),
+            format!("{SIDECAR}springs: {{ghost: {{stiffness: 1}}}}\n"),
+            "springs.ghost",
+        ),
+        (
+            urdf(J1, a),
+            format!("{SIDECAR}springs: {{j1: {{stiffness: -1}}}}\n"),
+            "spring stiffness",
         ),
         (urdf(J1, a), "name: [unclosed".into(), "t.yaml"),
         (

@@ -29,6 +29,10 @@ fn inner_face(link: usize, length: f64, half: f64) -> Vec<VirtualContact> {
         .collect()
 }
 
+/// Joint torque (N·m): an assumption sized to a BarrettHand-class fingertip force of about
+/// 15 N at a 0.1 m lever, not a vendor figure.
+const EFFORT: Option<f64> = Some(1.5);
+
 pub fn barrett() -> Gripper {
     let mut links = vec![Link {
         name: "palm".into(),
@@ -92,6 +96,8 @@ pub fn barrett() -> Gripper {
             mimic: spread_mimic,
             closing_velocity: 0.0,
             keeps_closing: false,
+            effort: if name == "f3" { None } else { EFFORT },
+            spring: None,
         });
         let flex = joints.len();
         joints.push(Joint {
@@ -106,6 +112,8 @@ pub fn barrett() -> Gripper {
             mimic: None,
             closing_velocity: 1.0,
             keeps_closing: false,
+            effort: EFFORT,
+            spring: None,
         });
         joints.push(Joint {
             name: format!("{name}_distal"),
@@ -124,6 +132,8 @@ pub fn barrett() -> Gripper {
             closing_velocity: 0.0,
             // Breakaway: the distal joint closes on after the proximal link is blocked.
             keeps_closing: true,
+            effort: EFFORT,
+            spring: None,
         });
         pinch.extend(inner_face(distal, DISTAL, 0.011));
         envelope.extend(inner_face(proximal, PROXIMAL, 0.012));

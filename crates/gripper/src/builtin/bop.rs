@@ -64,6 +64,10 @@ pub fn bop() -> Gripper {
             },
             closing_velocity: -1.0,
             keeps_closing: false,
+            // An assumption (no published figure): 40 N per jaw, graspkit's default
+            // squeeze for parallel jaws.
+            effort: Some(40.0),
+            spring: None,
         });
         let inward = X_LF.rotation * Vec3::new(0.0, -side, 0.0);
         let along = X_LF.rotation * Vec3::Z;

@@ -2,8 +2,8 @@
 //! 30 and 25 mm long, 12 mm wide, 16 mm thick) joined by two flexure joints, all closed by one cable. Here the
 //! flexures are revolute joints 0–80°; the cable is the first finger's base flexure, every
 //! other flexure follows it and keeps closing on its own once a link nearer the palm is
-//! blocked (a cable-driven finger wraps). The flexures' torsion stiffness belongs to the
-//! simulator and is not modelled here.
+//! blocked (a cable-driven finger wraps). Each flexure carries a torsion spring
+//! ([`JointSpring`]) that the simulator uses; the kinematic closing here ignores it.
 
 use crate::model::*;
 use graspkit_spatial::Vec3;
@@ -15,6 +15,13 @@ const RADIUS: f64 = 0.045;
 const LINKS: [f64; 3] = [0.03, 0.03, 0.025];
 const HALF_THICK: f64 = 0.008;
 const RANGE: f64 = 80.0 * PI / 180.0;
+/// A flexure as a torsion spring, N·m/rad, relaxed straight (an assumption for a
+/// silicone flexure about 12 mm wide; the soft-hand papers measure such fingers, not
+/// this number).
+const FLEXURE: JointSpring = JointSpring {
+    stiffness: 0.02,
+    rest: 0.0,
+};
 
 fn segment(name: String, length: f64) -> Link {
     Link {
@@ -69,6 +76,8 @@ pub fn frog() -> Gripper {
                 mimic: None,
                 closing_velocity: 0.0,
                 keeps_closing: false,
+                effort: None,
+                spring: (k > 0).then_some(FLEXURE),
             });
             for t in [0.3, 0.7] {
                 contacts.push(VirtualContact {
@@ -89,6 +98,9 @@ pub fn frog() -> Gripper {
         if j.kind != JointKind::Revolute {
             continue;
         }
+        // Every flexure sees the cable's torque: about 20 N of tension at a 5 mm lever
+        // (an assumption, a small servo pulling the cable).
+        j.effort = Some(0.1);
         if i == master {
             j.closing_velocity = 1.0;
         } else {

@@ -72,6 +72,9 @@ pub fn robotiq_2f85() -> Gripper {
         mimic,
         closing_velocity: -1.0,
         keeps_closing: false,
+        // The 2F-85 data sheet's grip force range is 20–235 N; this is its upper end.
+        effort: Some(235.0),
+        spring: None,
     };
     let joints = vec![
         joint("left_finger_joint", 1, Vec3::Y, None),

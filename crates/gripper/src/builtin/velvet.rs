@@ -19,6 +19,15 @@ const PALM_TOP: f64 = 0.04;
 const PROXIMAL: f64 = 0.06;
 const DISTAL: f64 = 0.05;
 const HALF_THICK: f64 = 0.01;
+/// Torque of the actuated proximal joints, N·m (an assumption: a small geared DC motor
+/// through the finger tendon; the Velvet Fingers papers give no figure).
+const PROXIMAL_TORQUE: f64 = 1.0;
+/// The distal joint's return spring (an assumption): soft enough that the closing torque
+/// folds it once the proximal phalanx is blocked, stiff enough to hold it straight in air.
+const DISTAL_SPRING: JointSpring = JointSpring {
+    stiffness: 0.05,
+    rest: 0.0,
+};
 
 fn phalanx(name: String, length: f64) -> Link {
     Link {
@@ -84,6 +93,8 @@ pub fn velvet() -> Gripper {
             mimic: master,
             closing_velocity: 1.0,
             keeps_closing: false,
+            effort: Some(PROXIMAL_TORQUE),
+            spring: None,
         });
         joints.push(Joint {
             name: format!("{side}_distal_joint"),
@@ -101,6 +112,8 @@ pub fn velvet() -> Gripper {
             }),
             closing_velocity: 0.0,
             keeps_closing: true,
+            effort: None,
+            spring: Some(DISTAL_SPRING),
         });
         pinch.extend(inner_face(distal, DISTAL));
         envelope.extend(inner_face(proximal, PROXIMAL));
