@@ -3,7 +3,7 @@
 use crate::error::{CliError, CliResult, emit, input, print_json};
 use clap::{Args, Subcommand};
 use graspkit_geometry::{MeshQuery, mass, validate};
-use graspkit_gripper::{Gripper, JointKind, ObjectFrame, Pose, builtin, evaluate_grasp};
+use graspkit_gripper::{Gripper, ObjectFrame, Pose, builtin, evaluate_grasp};
 use graspkit_quality::{DEFAULT_EDGES, DEFAULT_MU};
 use graspkit_spatial::{QuatXyzw, Vec3, Xyz};
 use serde::Deserialize;
@@ -118,7 +118,7 @@ struct PoseFile {
 
 /// A built-in gripper by name, or a URDF file with its sidecar (`--sidecar`, default: the
 /// URDF's path with extension `.yaml`).
-fn find(name: &str, sidecar: Option<&PathBuf>) -> CliResult<Gripper> {
+pub fn find(name: &str, sidecar: Option<&PathBuf>) -> CliResult<Gripper> {
     if let Some(g) = builtin::builtin(name) {
         return Ok(g);
     }
@@ -226,25 +226,6 @@ fn describe(g: &Gripper) -> serde_json::Value {
     })
 }
 
-/// Every actuated joint at the limit its closing motion moves away from; mimics follow.
-fn fully_open(g: &Gripper) -> Vec<f64> {
-    let mut q: Vec<f64> = g
-        .joints
-        .iter()
-        .map(|j| {
-            if j.kind == JointKind::Fixed {
-                0.0
-            } else if j.closing_velocity < 0.0 {
-                j.upper
-            } else {
-                j.lower
-            }
-        })
-        .collect();
-    g.apply_mimic(&mut q);
-    q
-}
-
 pub fn run_grasp(cmd: GraspCommand) -> CliResult {
     let GraspCommand::Eval(a) = cmd;
     let g = find(&a.gripper, a.sidecar.as_ref())?;
@@ -270,7 +251,7 @@ pub fn run_grasp(cmd: GraspCommand) -> CliResult {
         .to_unit()
         .map_err(|e| input(format!("{name}: orientation: {e}")))?;
     let X_OG = Pose::from_parts(Vec3::from(pose.position), rotation);
-    let mut q = fully_open(&g);
+    let mut q = g.open_posture();
     for (joint, value) in &pose.joints {
         let j = g.joint_index(joint).ok_or_else(|| {
             let known: Vec<_> = g.joints.iter().map(|j| j.name.as_str()).collect();

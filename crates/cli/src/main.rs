@@ -4,6 +4,7 @@
 mod error;
 mod gripper_cmd;
 mod mesh_cmd;
+mod plan_cmd;
 mod quality_cmd;
 
 use clap::{Parser, Subcommand};
@@ -37,6 +38,8 @@ enum Command {
     /// Evaluate a gripper pose on an object: close the hand, contacts, quality.
     #[command(subcommand)]
     Grasp(gripper_cmd::GraspCommand),
+    /// Plan grasps for an object: SA over eigengrasps, normal-constrained or antipodal.
+    Plan(plan_cmd::PlanArgs),
 }
 
 fn main() {
@@ -46,6 +49,7 @@ fn main() {
         Command::Quality(args) => quality_cmd::run(args),
         Command::Gripper(cmd) => gripper_cmd::run_gripper(cmd),
         Command::Grasp(cmd) => gripper_cmd::run_grasp(cmd),
+        Command::Plan(args) => plan_cmd::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

@@ -40,6 +40,6 @@ pub use io::{MeshFormat, load_mesh, parse_mesh, write_mesh};
 pub use mass::{MassProperties, MassSource, PrincipalAxes};
 pub use mesh::Mesh;
 pub use query::{ClosestPoint, MeshQuery, RayHit};
-pub use sample::{SurfaceSample, sample_surface};
+pub use sample::{SurfaceSample, SurfaceSampler, sample_surface};
 pub use validate::{MeshReport, validate};
 pub use weld::weld_vertices;

@@ -15,33 +15,59 @@ pub struct SurfaceSample {
     pub triangle: usize,
 }
 
+/// Draws points uniformly by area from a mesh's surface with a caller's random source, so
+/// planners can interleave sampling with their own seeded streams.
+pub struct SurfaceSampler<'a> {
+    mesh: &'a Mesh,
+    cumulative: Vec<f64>,
+    total: f64,
+}
+
+impl<'a> SurfaceSampler<'a> {
+    pub fn new(mesh: &'a Mesh) -> SurfaceSampler<'a> {
+        let mut cumulative = Vec::with_capacity(mesh.triangles().len());
+        let mut total = 0.0;
+        for t in 0..mesh.triangles().len() {
+            total += 0.5 * mesh.scaled_normal(t).length();
+            cumulative.push(total);
+        }
+        SurfaceSampler {
+            mesh,
+            cumulative,
+            total,
+        }
+    }
+
+    /// Total surface area, m².
+    pub fn area(&self) -> f64 {
+        self.total
+    }
+
+    /// One point, uniform by area, with its triangle's outward normal.
+    pub fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> SurfaceSample {
+        let target = rng.random::<f64>() * self.total;
+        // First triangle whose cumulative area exceeds the target; zero-area triangles
+        // have the same cumulative value as their predecessor and are never chosen.
+        let t = self
+            .cumulative
+            .partition_point(|&c| c <= target)
+            .min(self.cumulative.len() - 1);
+        let [a, b, c] = self.mesh.corners(t);
+        let (r1, r2): (f64, f64) = (rng.random(), rng.random());
+        let s = r1.sqrt();
+        let point = a * (1.0 - s) + b * (s * (1.0 - r2)) + c * (s * r2);
+        SurfaceSample {
+            point,
+            normal: self.mesh.scaled_normal(t).normalize_or_zero(),
+            triangle: t,
+        }
+    }
+}
+
 /// `n` points distributed uniformly by area over the surface. The same `seed` gives the
 /// same points on every machine (ChaCha8).
 pub fn sample_surface(mesh: &Mesh, n: usize, seed: u64) -> Vec<SurfaceSample> {
-    let mut cumulative = Vec::with_capacity(mesh.triangles().len());
-    let mut total = 0.0;
-    for t in 0..mesh.triangles().len() {
-        total += 0.5 * mesh.scaled_normal(t).length();
-        cumulative.push(total);
-    }
+    let sampler = SurfaceSampler::new(mesh);
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    (0..n)
-        .map(|_| {
-            let target = rng.random::<f64>() * total;
-            // First triangle whose cumulative area exceeds the target; zero-area triangles
-            // have the same cumulative value as their predecessor and are never chosen.
-            let t = cumulative
-                .partition_point(|&c| c <= target)
-                .min(cumulative.len() - 1);
-            let [a, b, c] = mesh.corners(t);
-            let (r1, r2): (f64, f64) = (rng.random(), rng.random());
-            let s = r1.sqrt();
-            let point = a * (1.0 - s) + b * (s * (1.0 - r2)) + c * (s * r2);
-            SurfaceSample {
-                point,
-                normal: mesh.scaled_normal(t).normalize_or_zero(),
-                triangle: t,
-            }
-        })
-        .collect()
+    (0..n).map(|_| sampler.sample(&mut rng)).collect()
 }

@@ -331,3 +331,102 @@ fn stepped_time_of_impact(
     }
     None
 }
+
+/// Rounds of re-centring in [`close_centred`].
+const CENTRING_ROUNDS: usize = 4;
+
+/// Links moved by joint `j` (its child and everything below it).
+fn moved_by(gripper: &Gripper, j: usize) -> Vec<usize> {
+    (0..gripper.links.len())
+        .filter(|&l| {
+            let mut link = l;
+            while let Some(pj) = gripper.parent_joint(link) {
+                if pj == j {
+                    return true;
+                }
+                link = gripper.joints[pj].parent;
+            }
+            false
+        })
+        .collect()
+}
+
+/// Closes a parallel jaw the way a self-centring jaw (or a compliant wrist) does on an
+/// object that is not pushed: [`close`], and when only one jaw reaches the object, move
+/// the whole gripper along the free jaw's closing direction by half that jaw's remaining
+/// gap and close again, up to a few rounds, so both jaws end on the object with the
+/// coupling intact. Returns the final `X_OG` with its closing.
+/// Grippers other than two-jaw prismatic ones get plain [`close`] at `X_OG`.
+pub fn close_centred(
+    gripper: &Gripper,
+    X_OG: &Pose,
+    q0: &[f64],
+    object: &MeshQuery,
+) -> (Pose, Closing) {
+    let jaws: Vec<usize> = (0..gripper.joints.len())
+        .filter(|&j| gripper.joints[j].kind == JointKind::Prismatic)
+        .collect();
+    let mut pose = *X_OG;
+    let mut closing = close(gripper, &pose, q0, object);
+    if jaws.len() != 2 || gripper.jaw_opening(q0).is_none() {
+        return (pose, closing);
+    }
+    let links: Vec<Vec<usize>> = jaws.iter().map(|&j| moved_by(gripper, j)).collect();
+    for _ in 0..CENTRING_ROUNDS {
+        if !closing.blocked_at_start.is_empty() {
+            break;
+        }
+        let touched: Vec<bool> = links
+            .iter()
+            .map(|ls| ls.iter().any(|l| closing.touching.contains(l)))
+            .collect();
+        if touched[0] == touched[1] {
+            break;
+        }
+        let free = if touched[0] { 1 } else { 0 };
+        let k = jaws[free];
+        // The free jaw's closing direction in O, from a small step of the whole closing.
+        let q = &closing.q;
+        let mut ahead = q.clone();
+        for a in gripper.actuated_joints() {
+            ahead[a] += 1e-4 * gripper.joints[a].closing_velocity.signum();
+        }
+        gripper.apply_mimic(&mut ahead);
+        let travel = (ahead[k] - q[k]).abs();
+        if travel == 0.0 {
+            break;
+        }
+        let before = link_poses_in_object(gripper, &pose, q);
+        let after = link_poses_in_object(gripper, &pose, &ahead);
+        let child = gripper.joints[k].child;
+        let v = (after[child].translation - before[child].translation) / travel;
+        if v.length() < 0.5 {
+            break;
+        }
+        let v = v.normalize();
+        let joint = &gripper.joints[k];
+        let remaining = if ahead[k] < q[k] {
+            q[k] - joint.lower
+        } else {
+            joint.upper - q[k]
+        };
+        let gap = links[free]
+            .iter()
+            .flat_map(|&l| gripper.links[l].collision.iter().map(move |c| (l, c)))
+            .filter_map(|(l, c)| cast_shape(c, &(before[l] * c.X_LS), v, remaining, object))
+            .map(|(t, _)| t)
+            .fold(f64::INFINITY, f64::min);
+        if !gap.is_finite() || gap <= 0.0 {
+            break;
+        }
+        let mut moved = pose;
+        moved.translation += 0.5 * gap * v;
+        let next = close(gripper, &moved, q0, object);
+        if !next.blocked_at_start.is_empty() {
+            break;
+        }
+        pose = moved;
+        closing = next;
+    }
+    (pose, closing)
+}

@@ -24,6 +24,13 @@ pub fn colliding_links(
         .collect()
 }
 
+/// Whether any link of the gripper at `X_OG` with joints `q` overlaps the object (stops at
+/// the first one: the planners' inner-loop test).
+pub fn in_collision(gripper: &Gripper, X_OG: &Pose, q: &[f64], object: &MeshQuery) -> bool {
+    let poses = link_poses_in_object(gripper, X_OG, q);
+    (0..gripper.links.len()).any(|l| link_collides(gripper, l, &poses[l], object))
+}
+
 /// Whether link `l` at `X_OL` overlaps the object.
 pub fn link_collides(gripper: &Gripper, l: usize, X_OL: &Pose, object: &MeshQuery) -> bool {
     let object_aabb = object.shape().local_aabb();

@@ -4,7 +4,7 @@ use crate::close::close;
 use crate::contacts::{ContactOptions, GraspContact, extract_contacts};
 use crate::kinematics::link_poses_in_object;
 use crate::model::Gripper;
-use graspkit_geometry::MeshQuery;
+use graspkit_geometry::{MeshQuery, OrientedBox};
 use graspkit_quality::{Contact, GraspQuality, evaluate};
 use graspkit_spatial::Vec3;
 use parry3d_f64::math::Pose;
@@ -38,6 +38,15 @@ pub struct GraspEvaluation {
 /// Penetration deeper than this (metres) counts as collision, not contact.
 pub const PENETRATION_TOLERANCE: f64 = 1e-4;
 
+/// The geometric part of [`GraspEvaluation`]: everything but the quality.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GraspGeometry {
+    pub q: Vec<f64>,
+    pub contacts: Vec<GraspContact>,
+    pub collision: Vec<usize>,
+    pub self_collision: Vec<(usize, usize)>,
+}
+
 /// Poses the gripper at `X_OG` with joint values `q0`; if `close_hand`, closes it first.
 /// Contacts are those of links touching the object; quality is the foundation's epsilon.
 pub fn evaluate_grasp(
@@ -48,6 +57,26 @@ pub fn evaluate_grasp(
     q0: &[f64],
     close_hand: bool,
 ) -> GraspEvaluation {
+    let g = grasp_geometry(gripper, object, X_OG, q0, close_hand);
+    let quality = contacts_quality(&g.contacts, frame);
+    GraspEvaluation {
+        q: g.q,
+        contacts: g.contacts,
+        quality,
+        collision: g.collision,
+        self_collision: g.self_collision,
+    }
+}
+
+/// Closes (if `close_hand`) and extracts contacts, without scoring: for callers that
+/// score in their own way (planners skip the costly wrench-space volume).
+pub fn grasp_geometry(
+    gripper: &Gripper,
+    object: &MeshQuery,
+    X_OG: &Pose,
+    q0: &[f64],
+    close_hand: bool,
+) -> GraspGeometry {
     let options = ContactOptions::default();
     let (q, touching, known) = if close_hand {
         let c = close(gripper, X_OG, q0, object);
@@ -58,26 +87,60 @@ pub fn evaluate_grasp(
         let touching = touching_links(gripper, X_OG, &q, object, options.touch_tolerance);
         (q, touching, vec![])
     };
+    finish_geometry(gripper, object, X_OG, q, touching, known)
+}
+
+fn finish_geometry(
+    gripper: &Gripper,
+    object: &MeshQuery,
+    X_OG: &Pose,
+    q: Vec<f64>,
+    touching: Vec<usize>,
+    known: Vec<GraspContact>,
+) -> GraspGeometry {
+    let options = ContactOptions::default();
     let contacts = extract_contacts(gripper, X_OG, &q, &touching, &known, object, &options);
-    let quality_contacts: Vec<Contact> = contacts
-        .iter()
-        .map(|c| Contact::new(c.point, c.normal, frame.mu))
-        .collect();
-    let quality = evaluate(
-        &quality_contacts,
-        frame.center,
-        frame.torque_scale,
-        frame.edges,
-    );
     let collision = penetrating_links(gripper, X_OG, &q, object);
     let self_collision = crate::collision::self_collisions(gripper, &q);
-    GraspEvaluation {
+    GraspGeometry {
         q,
         contacts,
-        quality,
         collision,
         self_collision,
     }
+}
+
+/// Like [`grasp_geometry`] with closing, for parallel jaws re-centred on the object first
+/// ([`crate::close::close_centred`]); returns the grasp frame it ended at.
+pub fn grasp_geometry_centred(
+    gripper: &Gripper,
+    object: &MeshQuery,
+    X_OG: &Pose,
+    q0: &[f64],
+) -> (Pose, GraspGeometry) {
+    let (pose, c) = crate::close::close_centred(gripper, X_OG, q0, object);
+    (
+        pose,
+        finish_geometry(gripper, object, &pose, c.q, c.touching, c.touches),
+    )
+}
+
+/// The contacts as quality-metric contacts (friction `frame.mu`).
+pub fn quality_contacts(contacts: &[GraspContact], frame: &ObjectFrame) -> Vec<Contact> {
+    contacts
+        .iter()
+        .map(|c| Contact::new(c.point, c.normal, frame.mu))
+        .collect()
+}
+
+/// Epsilon, force closure, volume and rank of the contacts under `frame`.
+pub fn contacts_quality(contacts: &[GraspContact], frame: &ObjectFrame) -> GraspQuality {
+    evaluate(
+        &quality_contacts(contacts, frame),
+        frame.center,
+        frame.torque_scale,
+        frame.edges,
+    )
 }
 
 /// Links within `tolerance` of the object (touching or overlapping).
@@ -102,11 +165,23 @@ pub fn penetrating_links(
     q: &[f64],
     object: &MeshQuery,
 ) -> Vec<usize> {
+    let tol = PENETRATION_TOLERANCE;
     links_with_shape(gripper, X_OG, q, |c, X_OS| {
-        let deep = query::contact(X_OS, c.shape.as_ref(), &Pose::IDENTITY, object.shape(), 0.0)
-            .ok()
-            .flatten()
-            .is_some_and(|k| k.dist < -PENETRATION_TOLERANCE);
+        let deep = match c.shape.as_cuboid() {
+            // A box is in deeper than the tolerance when the surface crosses the box
+            // shrunk by it: the same test as collision, at a fraction of the cost of
+            // parry's penetration query on a mesh.
+            Some(b) if b.half_extents.min_element() > tol => {
+                object.box_touches_surface(&OrientedBox {
+                    X_OB: *X_OS,
+                    half: b.half_extents - Vec3::splat(tol),
+                })
+            }
+            _ => query::contact(X_OS, c.shape.as_ref(), &Pose::IDENTITY, object.shape(), 0.0)
+                .ok()
+                .flatten()
+                .is_some_and(|k| k.dist < -tol),
+        };
         deep || (object.is_closed() && object.contains(X_OS.translation).unwrap_or(false))
     })
 }

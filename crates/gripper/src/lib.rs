@@ -38,7 +38,10 @@ pub mod urdf;
 
 pub use contacts::{ContactOptions, GraspContact};
 pub use error::GripperError;
-pub use grasp::{GraspEvaluation, ObjectFrame, evaluate_grasp};
+pub use grasp::{
+    GraspEvaluation, GraspGeometry, ObjectFrame, contacts_quality, evaluate_grasp, grasp_geometry,
+    grasp_geometry_centred, quality_contacts,
+};
 pub use model::{
     ActiveSurface, Collision, ContactSet, Eigengrasps, Gripper, Joint, JointKind, JointSpring,
     Link, Mimic, VirtualContact,

@@ -492,6 +492,26 @@ impl Gripper {
         q
     }
 
+    /// The hand fully open: every actuated joint at the limit its closing motion moves
+    /// away from (joints that do not close at their lower limit), couplings applied.
+    pub fn open_posture(&self) -> Vec<f64> {
+        let mut q: Vec<f64> = self
+            .joints
+            .iter()
+            .map(|j| {
+                if j.kind == JointKind::Fixed {
+                    0.0
+                } else if j.closing_velocity < 0.0 {
+                    j.upper
+                } else {
+                    j.lower
+                }
+            })
+            .collect();
+        self.apply_mimic(&mut q);
+        q
+    }
+
     /// Joints that are driven directly (not fixed, not mimic).
     pub fn actuated_joints(&self) -> impl Iterator<Item = usize> + '_ {
         self.joints
@@ -504,5 +524,27 @@ impl Gripper {
     /// The contact set called `name`.
     pub fn contact_set(&self, name: &str) -> Option<&ContactSet> {
         self.contact_sets.iter().find(|s| s.name == name)
+    }
+
+    /// For a parallel jaw (every moving joint prismatic, jaws meeting at the lower limits,
+    /// as in every built-in jaw and the Franka hand): the opening at joints `q`, the sum of
+    /// each jaw's travel from its lower limit (metres). None for any other hand.
+    pub fn jaw_opening(&self, q: &[f64]) -> Option<f64> {
+        let moving = || {
+            self.joints
+                .iter()
+                .zip(q)
+                .filter(|(j, _)| j.kind != JointKind::Fixed)
+        };
+        if moving().next().is_none() || moving().any(|(j, _)| j.kind != JointKind::Prismatic) {
+            return None;
+        }
+        Some(moving().map(|(j, v)| v - j.lower).sum())
+    }
+
+    /// The widest jaw opening (metres), for a parallel jaw (see [`Gripper::jaw_opening`]).
+    pub fn max_jaw_opening(&self) -> Option<f64> {
+        let upper: Vec<f64> = self.joints.iter().map(|j| j.upper).collect();
+        self.jaw_opening(&upper)
     }
 }

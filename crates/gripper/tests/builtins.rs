@@ -127,3 +127,21 @@ fn frog_wraps_a_sphere_with_all_five_fingers() {
     assert!(res.quality.epsilon > 0.1, "{:?}", res.quality);
     assert!(res.self_collision.is_empty() && res.collision.is_empty());
 }
+
+#[test]
+fn jaw_openings_match_the_published_strokes() {
+    for (name, stroke) in [("robotiq-2f85", 0.085), ("panda-hand", 0.08), ("bop", 0.12)] {
+        let g = builtin::builtin(name).unwrap();
+        let open = g.max_jaw_opening().unwrap();
+        assert!((open - stroke).abs() < 1e-9, "{name}: {open}");
+        let q = g.posture(&[f64::NEG_INFINITY]);
+        assert!(
+            g.jaw_opening(&q).unwrap().abs() < 1e-9,
+            "{name} closes fully"
+        );
+    }
+    for name in ["barrett", "velvet", "frog"] {
+        let g = builtin::builtin(name).unwrap();
+        assert_eq!(g.max_jaw_opening(), None, "{name} is not a parallel jaw");
+    }
+}

@@ -1,0 +1,176 @@
+//! Running a planner: restarts in fixed-size batches over a thread pool, results merged in
+//! restart order, so the output depends on the seed and the budget, never on the number of
+//! threads (unless a wall-clock limit cuts the run short).
+
+use crate::candidate::Grasp;
+use crate::relevance::{RelevanceOptions, relevant, sort_best_first};
+use crate::{PlanContext, Planner};
+use rayon::prelude::*;
+use std::time::{Duration, Instant};
+
+/// Restarts run between two checks of the stopping rules. Fixed (not tied to the thread
+/// count) so that where a run stops does not depend on the machine.
+pub const BATCH: u64 = 16;
+
+/// When to stop.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Budget {
+    /// Most restarts to run.
+    pub restarts: u64,
+    /// Stop once this many distinct (relevant) force-closure grasps are found, checked
+    /// after each batch of [`BATCH`] restarts; the output keeps the best this many.
+    pub grasps: Option<usize>,
+    /// Stop after this wall time (checked between batches). Cuts the work short, so the
+    /// output then depends on the machine's speed.
+    pub time_limit: Option<Duration>,
+    /// Also keep closed grasps without force closure (ranked after those with it). For
+    /// underactuated hands, whose hard-contact epsilon says little (the Velvet paper).
+    pub keep_without_force_closure: bool,
+}
+
+/// Why the run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StopReason {
+    Restarts,
+    EnoughGrasps,
+    TimeLimit,
+    /// The planner has no restarts left (the normal planner ran out of vertices).
+    Exhausted,
+}
+
+impl StopReason {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            StopReason::Restarts => "restart budget used",
+            StopReason::EnoughGrasps => "enough grasps found",
+            StopReason::TimeLimit => "time limit reached",
+            StopReason::Exhausted => "no restarts left",
+        }
+    }
+}
+
+/// Shown while planning.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Progress {
+    pub restarts_done: u64,
+    pub restarts_total: u64,
+    pub candidates: u64,
+    pub force_closure: usize,
+    pub relevant: usize,
+    pub best_epsilon: f64,
+}
+
+/// The outcome of [`plan`].
+#[derive(Clone, Debug)]
+pub struct PlanReport {
+    /// Distinct force-closure grasps (or closed grasps, with
+    /// `Budget::keep_without_force_closure`), best first, truncated to `Budget::grasps`.
+    pub grasps: Vec<Grasp>,
+    /// Force-closure grasps generated before the relevance filter.
+    pub force_closure: usize,
+    /// Distinct grasps kept after it (before truncation to `Budget::grasps`).
+    pub relevant: usize,
+    /// Closed grasps touching the object, force closure or not.
+    pub closed: usize,
+    /// Pre-grasp states closed and scored.
+    pub candidates: u64,
+    pub restarts: u64,
+    pub stop: StopReason,
+    pub elapsed: Duration,
+}
+
+/// Runs `planner` within `budget` on `threads` threads (None: rayon's default).
+pub fn plan(
+    planner: &dyn Planner,
+    ctx: &PlanContext,
+    budget: &Budget,
+    seed: u64,
+    threads: Option<usize>,
+    relevance: &RelevanceOptions,
+    progress: &(dyn Fn(&Progress) + Sync),
+) -> PlanReport {
+    let start = Instant::now();
+    let limit = planner
+        .restart_limit(ctx)
+        .map_or(budget.restarts, |l| l.min(budget.restarts));
+    let mut pool = rayon::ThreadPoolBuilder::new();
+    if let Some(t) = threads {
+        pool = pool.num_threads(t.max(1));
+    }
+    // Building a pool only fails when the OS refuses threads; run on this one then.
+    let pool = pool.build().ok();
+    // The grasps eligible for output: force closure ones (or all closed ones).
+    let mut force_closure: Vec<Grasp> = Vec::new();
+    let mut kept: Vec<Grasp> = Vec::new();
+    let (mut closed, mut candidates, mut done, mut n_fc) = (0usize, 0u64, 0u64, 0usize);
+    let mut stop = if limit < budget.restarts {
+        StopReason::Exhausted
+    } else {
+        StopReason::Restarts
+    };
+    while done < limit {
+        let end = (done + BATCH).min(limit);
+        let run = || {
+            (done..end)
+                .into_par_iter()
+                .map(|r| planner.restart(ctx, seed, r))
+                .collect::<Vec<_>>()
+        };
+        let outcomes = match &pool {
+            Some(p) => p.install(run),
+            None => run(),
+        };
+        for o in outcomes {
+            candidates += o.candidates;
+            closed += o.grasps.len();
+            n_fc += o.grasps.iter().filter(|g| g.force_closure()).count();
+            let keep_all = budget.keep_without_force_closure;
+            force_closure.extend(
+                o.grasps
+                    .into_iter()
+                    .filter(|g| keep_all || g.force_closure()),
+            );
+        }
+        done = end;
+        sort_best_first(&mut force_closure);
+        kept = relevant(&force_closure, relevance);
+        progress(&Progress {
+            restarts_done: done,
+            restarts_total: limit,
+            candidates,
+            force_closure: n_fc,
+            relevant: kept.len(),
+            best_epsilon: force_closure.first().map_or(0.0, |g| g.epsilon),
+        });
+        if budget.grasps.is_some_and(|n| kept.len() >= n) {
+            stop = StopReason::EnoughGrasps;
+            break;
+        }
+        if done < limit && budget.time_limit.is_some_and(|t| start.elapsed() >= t) {
+            stop = StopReason::TimeLimit;
+            break;
+        }
+    }
+    let relevant = kept.len();
+    if let Some(n) = budget.grasps {
+        kept.truncate(n);
+    }
+    let mut volumes = || {
+        kept.par_iter_mut()
+            .for_each(|g| g.compute_volume(&ctx.frame))
+    };
+    match &pool {
+        Some(p) => p.install(volumes),
+        None => volumes(),
+    }
+    PlanReport {
+        grasps: kept,
+        force_closure: n_fc,
+        relevant,
+        closed,
+        candidates,
+        restarts: done,
+        stop,
+        elapsed: start.elapsed(),
+    }
+}

@@ -1,0 +1,71 @@
+//! The relevance filter (the pipeline paper, §4.1): grasps whose frames are closer than a
+//! distance and, about every axis, an angle are the same grasp to a robot; keep the better.
+
+use crate::candidate::Grasp;
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::{Pose, Rotation};
+
+/// When two grasps count as the same.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RelevanceOptions {
+    /// Largest distance between the grasp frame origins, metres (default 1 cm).
+    pub distance: f64,
+    /// Largest angle between corresponding axes (x with x, y with y, z with z) of the two
+    /// grasp frames, radians (default 20°).
+    pub angle: f64,
+    /// The hand looks the same turned 180° about its approach axis z (a parallel jaw), so
+    /// a grasp also matches its turned twin.
+    pub half_turn_symmetric: bool,
+}
+
+impl Default for RelevanceOptions {
+    fn default() -> Self {
+        RelevanceOptions {
+            distance: 0.01,
+            angle: 20f64.to_radians(),
+            half_turn_symmetric: false,
+        }
+    }
+}
+
+impl RelevanceOptions {
+    /// Whether the grasp frames `a` and `b` are the same grasp.
+    pub fn same(&self, a: &Pose, b: &Pose) -> bool {
+        if (a.translation - b.translation).length() > self.distance {
+            return false;
+        }
+        let cos = self.angle.cos();
+        let close = |rb: Rotation| {
+            [Vec3::X, Vec3::Y, Vec3::Z]
+                .iter()
+                .all(|&e| (a.rotation * e).dot(rb * e) >= cos)
+        };
+        close(b.rotation)
+            || (self.half_turn_symmetric
+                && close(b.rotation * Rotation::from_axis_angle(Vec3::Z, std::f64::consts::PI)))
+    }
+}
+
+/// Orders grasps best first: by epsilon, then lower energy, then (restart, position found;
+/// the sort is stable) so the order never depends on how the work was scheduled.
+pub fn sort_best_first(grasps: &mut [Grasp]) {
+    grasps.sort_by(|a, b| {
+        let energy = |g: &Grasp| g.energy.unwrap_or(f64::INFINITY);
+        b.epsilon
+            .total_cmp(&a.epsilon)
+            .then(energy(a).total_cmp(&energy(b)))
+            .then(a.restart.cmp(&b.restart))
+    });
+}
+
+/// Keeps, from grasps sorted best first, each grasp that is not the same as a better one
+/// already kept (greedy, so every dropped grasp has a better twin among those kept).
+pub fn relevant(grasps: &[Grasp], options: &RelevanceOptions) -> Vec<Grasp> {
+    let mut kept: Vec<Grasp> = Vec::new();
+    for g in grasps {
+        if !kept.iter().any(|k| options.same(&k.X_OG, &g.X_OG)) {
+            kept.push(g.clone());
+        }
+    }
+    kept
+}
