@@ -15,7 +15,7 @@ pub enum MeshCommand {
         after_help = "Examples:\n  graspkit mesh info mug.obj\n  graspkit mesh info part.stl --scale 0.001 --json\n  graspkit mesh info scan.ply --density 700"
     )]
     Info(InfoArgs),
-    /// Write a parametric object (box, sphere, cylinder, capsule, bottle) as STL or OBJ.
+    /// Write a parametric object (box, sphere, cylinder, capsule, bottle, cup) as STL or OBJ.
     #[command(
         after_help = "Examples:\n  graspkit mesh make bottle -o bottle.stl\n  graspkit mesh make box --size 0.05,0.08,0.12 -o box.obj\n  graspkit mesh make cylinder --radius 0.033 --height 0.12 --segments 128 -o can.stl\n  graspkit mesh make capsule --radius 0.02 --length 0.06 -o capsule.stl"
     )]
@@ -44,6 +44,8 @@ pub enum Shape {
     Cylinder,
     Capsule,
     Bottle,
+    /// A mug without its handle: --radius (0.04), --height (0.1), --wall (0.005).
+    Cup,
 }
 
 #[derive(Args)]
@@ -58,9 +60,12 @@ pub struct MakeArgs {
     /// Radius in metres (sphere 0.03, cylinder 0.03, capsule 0.02 by default).
     #[arg(long)]
     pub radius: Option<f64>,
-    /// Cylinder height in metres.
+    /// Cylinder or cup height in metres.
     #[arg(long, default_value_t = 0.1)]
     pub height: f64,
+    /// Cup wall and base thickness, metres.
+    #[arg(long, default_value_t = 0.005)]
+    pub wall: f64,
     /// Capsule: distance between the hemisphere centres, metres.
     #[arg(long, default_value_t = 0.08)]
     pub length: f64,
@@ -290,6 +295,15 @@ fn make(a: MakeArgs) -> CliResult {
                 return Err(input("--neck-radius must not exceed --body-radius"));
             }
             shapes::bottle(size, a.segments, rings)
+        }
+        Shape::Cup => {
+            let r = positive("radius", a.radius.unwrap_or(0.04))?;
+            let h = positive("height", a.height)?;
+            let wall = positive("wall", a.wall)?;
+            if wall >= r || wall >= h {
+                return Err(input("--wall must be thinner than --radius and --height"));
+            }
+            shapes::cup(r, h, wall, a.segments)
         }
     };
     write_mesh(&mesh, &a.output)?;

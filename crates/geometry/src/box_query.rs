@@ -104,6 +104,64 @@ fn may_touch_triangle(b: &OrientedBox, axes: &[Vec3; 3], tri: &[Vec3; 3]) -> boo
 impl MeshQuery {
     /// Whether the box overlaps the mesh surface (not whether it is inside a closed mesh:
     /// combine with [`MeshQuery::contains`] for that).
+    /// Where the mesh lies on the faces of box `b`: the ends of every mesh edge that runs
+    /// within `tol` (metres) of a face of the box, clipped to that face. These bound the
+    /// line and area contacts between a flat pad and the object (an object edge along a
+    /// pad, a cylinder's side along a pad). Each point (in O) comes with the outward unit
+    /// normal of the box face it lies on.
+    pub fn box_face_contacts(&self, b: &OrientedBox, tol: f64) -> Vec<(Vec3, Vec3)> {
+        let mesh = self.shape();
+        let grown = OrientedBox {
+            X_OB: b.X_OB,
+            half: b.half + Vec3::splat(tol),
+        };
+        let h = b.half;
+        let mut out = Vec::new();
+        for leaf in mesh.bvh().leaves(|node| grown.may_overlap(&node.aabb())) {
+            let tri = mesh.triangle(leaf);
+            let v = [tri.a, tri.b, tri.c].map(|p| b.X_OB.inverse_transform_point(p));
+            for (a, c) in [(v[0], v[1]), (v[1], v[2]), (v[2], v[0])] {
+                for axis in 0..3 {
+                    for sign in [-1.0, 1.0] {
+                        let plane = sign * h[axis];
+                        if (a[axis] - plane).abs() > tol || (c[axis] - plane).abs() > tol {
+                            continue;
+                        }
+                        // Liang–Barsky clip of a→c to the face rectangle.
+                        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+                        let d = c - a;
+                        for j in (0..3).filter(|&j| j != axis) {
+                            for (p, q) in [(-d[j], a[j] + h[j]), (d[j], h[j] - a[j])] {
+                                if p == 0.0 {
+                                    if q < 0.0 {
+                                        t0 = 1.0;
+                                        t1 = 0.0;
+                                    }
+                                } else if p < 0.0 {
+                                    t0 = t0.max(q / p);
+                                } else {
+                                    t1 = t1.min(q / p);
+                                }
+                            }
+                        }
+                        if t0 > t1 {
+                            continue;
+                        }
+                        let mut n = Vec3::ZERO;
+                        n[axis] = sign;
+                        let n_O = b.X_OB.rotation * n;
+                        for t in [t0, t1] {
+                            let mut p = a + t * d;
+                            p[axis] = plane;
+                            out.push((b.X_OB * p, n_O));
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+
     pub fn box_touches_surface(&self, b: &OrientedBox) -> bool {
         let mesh = self.shape();
         let cuboid = Cuboid::new(b.half);

@@ -8,6 +8,9 @@ use graspkit_spatial::Vec3;
 use parry3d_f64::query::{PointQuery, Ray, RayCast};
 use parry3d_f64::shape::{Shape, TriMesh, TriMeshFlags};
 
+/// Closer than this to a triangle's edge (metres) is on the edge.
+const ON_EDGE: f64 = 1e-7;
+
 /// The surface point nearest to a query point.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ClosestPoint {
@@ -111,7 +114,8 @@ impl MeshQuery {
         }
     }
 
-    /// Like [`Self::closest_point`], and whether that point lies inside a triangle (`true`)
+    /// Like [`Self::closest_point`], and whether that point lies inside a triangle (`true`,
+    /// more than 1e-7 m from its edges)
     /// rather than on an edge or a vertex, where the surface normal is not defined.
     pub fn closest_point_on_face(&self, p_OQ: Vec3) -> (ClosestPoint, bool) {
         let (proj, feature) = self.shape.project_local_point_and_get_feature(p_OQ);
@@ -122,10 +126,18 @@ impl MeshQuery {
             triangle: self.original[id],
             distance: proj.point.distance(p_OQ),
         };
-        (
-            cp,
-            matches!(feature, parry3d_f64::shape::FeatureId::Face(_)),
-        )
+        // parry reports a face for points a rounding error inside an edge; a face point
+        // must keep clear of the triangle's edges for its normal to be the surface's.
+        let on_face = matches!(feature, parry3d_f64::shape::FeatureId::Face(_)) && {
+            let tri = self.shape.triangle(proj.subshape);
+            let clear = |a: Vec3, b: Vec3| {
+                let ab = b - a;
+                let t = ((cp.point - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
+                (a + t * ab).distance(cp.point) > ON_EDGE
+            };
+            clear(tri.a, tri.b) && clear(tri.b, tri.c) && clear(tri.c, tri.a)
+        };
+        (cp, on_face)
     }
 
     /// The surface point nearest to `p_OQ` if it is within `max_distance` (metres). Much
@@ -143,6 +155,23 @@ impl MeshQuery {
             triangle: self.original[id],
             distance,
         })
+    }
+
+    /// Outward unit normals of every triangle within `tol` (metres) of `p_O`: one at a face
+    /// point, the faces meeting at an edge or a vertex.
+    pub fn face_normals_at(&self, p_O: Vec3, tol: f64) -> Vec<Vec3> {
+        use parry3d_f64::bounding_volume::BoundingVolume;
+        let probe =
+            parry3d_f64::bounding_volume::Aabb::new(p_O - Vec3::splat(tol), p_O + Vec3::splat(tol));
+        self.shape
+            .bvh()
+            .leaves(|node| node.aabb().intersects(&probe))
+            .filter(|&leaf| {
+                let tri = self.shape.triangle(leaf);
+                tri.distance_to_local_point(p_O, true) <= tol
+            })
+            .map(|leaf| self.normals[leaf as usize])
+            .collect()
     }
 
     /// Whether `p_OQ` lies inside the closed surface.

@@ -134,6 +134,31 @@ pub fn capsule(r: f64, length: f64, segments: usize, rings: usize) -> Mesh {
     revolve("capsule", &profile, segments)
 }
 
+/// A cup (a mug without its handle) standing on z = 0: outer radius `r`, height `h`,
+/// wall and base `wall` thick, open at the top (metres). Closed and outward-oriented: the
+/// solid is the wall, so the inside of the cup is outside the mesh.
+///
+/// # Panics
+/// If `wall` is not smaller than `r` and `h` (a programming error: the CLI checks).
+pub fn cup(r: f64, h: f64, wall: f64, segments: usize) -> Mesh {
+    assert!(
+        wall > 0.0 && wall < r && wall < h,
+        "the wall must be thinner than the cup"
+    );
+    revolve(
+        "cup",
+        &[
+            (0.0, 0.0),
+            (r, 0.0),
+            (r, h),
+            (r - wall, h),
+            (r - wall, wall),
+            (0.0, wall),
+        ],
+        segments,
+    )
+}
+
 /// Dimensions of [`bottle`], metres.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BottleSize {

@@ -92,3 +92,39 @@ fn a_box_dropped_on_a_box_lands_on_its_top() {
     assert!(q.cast_box(&b, Vec3::new(0.0, 0.0, 1.0), 1.0).is_none());
     assert!(q.cast_box(&b, Vec3::new(0.0, 0.0, -1.0), 0.1).is_none());
 }
+
+#[test]
+fn a_pad_across_an_edge_reports_the_edge_clipped_to_its_face() {
+    // A 20 × 10 × 4 mm pad lying on the top (z = 0.06) of a 60 × 50 × 120 mm box, centred on
+    // the top's edge at y = 0.025: that edge runs under the pad from x = -0.01 to 0.01.
+    let m = shapes::cuboid(Vec3::new(0.06, 0.05, 0.12));
+    let q = MeshQuery::new(&m, &validate(&m));
+    let pad = OrientedBox {
+        X_OB: Pose::from_translation(Vec3::new(0.0, 0.025, 0.062)),
+        half: Vec3::new(0.01, 0.005, 0.002),
+    };
+    let points = q.box_face_contacts(&pad, 1e-6);
+    assert!(!points.is_empty());
+    for (p, n) in &points {
+        assert!((p.z - 0.06).abs() < 1e-12, "{p}");
+        assert!(
+            p.x.abs() <= 0.01 + 1e-12 && (p.y - 0.025).abs() <= 0.005 + 1e-12,
+            "{p}"
+        );
+        assert_eq!(*n, Vec3::NEG_Z);
+    }
+    for end in [-0.01, 0.01] {
+        assert!(
+            points
+                .iter()
+                .any(|(p, _)| (*p - Vec3::new(end, 0.025, 0.06)).length() < 1e-9),
+            "edge end at x = {end} missing: {points:?}"
+        );
+    }
+    // Lifted 1 mm off the box: nothing.
+    let lifted = OrientedBox {
+        X_OB: Pose::from_translation(Vec3::new(0.0, 0.025, 0.063)),
+        ..pad
+    };
+    assert!(q.box_face_contacts(&lifted, 1e-6).is_empty());
+}

@@ -7,10 +7,15 @@
 //! (two links touching one spot are two contacts), so a flat pad on a face gives a spread
 //! of contacts (resisting torsion) while a pad touching a curved surface, or a finely
 //! triangulated scan, gives one contact per touch instead of a cloud of near-duplicates.
+//! Box links also contribute the ends of their line and area contacts (box corners on an
+//! object face, object edges on a box face). Finally, of the contacts of one link sharing
+//! one normal (an area contact) only the corners of their convex hull are kept: the wrench
+//! of a point inside is a convex combination of the corners' wrenches, so dropping it
+//! leaves the grasp wrench space, and every quality computed from it, unchanged.
 
 use crate::kinematics::link_poses_in_object;
 use crate::model::Gripper;
-use graspkit_geometry::MeshQuery;
+use graspkit_geometry::{MeshQuery, OrientedBox};
 use graspkit_spatial::Vec3;
 use parry3d_f64::math::Pose;
 use parry3d_f64::query;
@@ -93,11 +98,61 @@ pub fn extract_contacts(
         let (cp, on_face) = object.closest_point_on_face(c.point);
         c.normal = if on_face {
             -cp.normal
+        } else if let Some(n) = smooth_inward_normal(object, c.point) {
+            n
         } else {
-            link_face_normal(gripper, c.link, &poses[c.link], c.point).unwrap_or(-cp.normal)
+            link_face_normal(gripper, c.link, &poses[c.link], c.point)
+                .or_else(|| edge_normal(gripper, c.link, &poses[c.link], c.point, object))
+                .unwrap_or(-cp.normal)
         };
     }
+    // The extent of line and area contacts of touching boxes, which a single touch point
+    // leaves out and which decide whether the grasp resists twisting: box corners resting
+    // on an object face (a tilted pad's edge on a face), and object edges lying on a box
+    // face, clipped to it (an object's edge or a cylinder's side along a pad).
     let mut candidates = Vec::new();
+    for &l in links {
+        for col in &gripper.links[l].collision {
+            let Some(cuboid) = col.shape.as_cuboid() else {
+                continue;
+            };
+            let X_OS = poses[l] * col.X_LS;
+            let h = cuboid.half_extents;
+            let pad = OrientedBox {
+                X_OB: X_OS,
+                half: h,
+            };
+            for (point, pad_normal) in object.box_face_contacts(&pad, options.touch_tolerance) {
+                candidates.push(GraspContact {
+                    link: l,
+                    point,
+                    normal: smooth_inward_normal(object, point).unwrap_or(pad_normal),
+                });
+            }
+            for k in 0..8 {
+                let corner = Vec3::new(
+                    if k & 1 == 0 { -h.x } else { h.x },
+                    if k & 2 == 0 { -h.y } else { h.y },
+                    if k & 4 == 0 { -h.z } else { h.z },
+                );
+                let p = X_OS * corner;
+                if object
+                    .closest_point_within(p, options.touch_tolerance)
+                    .is_none()
+                {
+                    continue;
+                }
+                let (cp, on_face) = object.closest_point_on_face(p);
+                if on_face {
+                    candidates.push(GraspContact {
+                        link: l,
+                        point: cp.point,
+                        normal: -cp.normal,
+                    });
+                }
+            }
+        }
+    }
     for set in &gripper.contact_sets {
         for vc in set.contacts.iter().filter(|vc| links.contains(&vc.link)) {
             let X_OL = poses[vc.link];
@@ -124,7 +179,130 @@ pub fn extract_contacts(
             accepted.push(c);
         }
     }
-    accepted
+    hull_of_area_contacts(accepted)
+}
+
+/// Contacts of one link with normals within this angle (radians) share a plane.
+const SAME_NORMAL: f64 = 1e-6;
+
+/// Keeps, of each group of contacts with the same link and normal, the corners of their
+/// convex hull in the plane normal to that normal (collinear points: the two ends). Order:
+/// groups by first appearance, corners counter-clockwise from the lowest.
+fn hull_of_area_contacts(contacts: Vec<GraspContact>) -> Vec<GraspContact> {
+    let mut groups: Vec<Vec<GraspContact>> = Vec::new();
+    for c in contacts {
+        match groups.iter_mut().find(|g| {
+            g[0].link == c.link && g[0].normal.dot(c.normal) >= (1.0 - SAME_NORMAL * SAME_NORMAL)
+        }) {
+            Some(g) => g.push(c),
+            None => groups.push(vec![c]),
+        }
+    }
+    let mut out = Vec::new();
+    for g in groups {
+        if g.len() <= 3 {
+            out.extend(g);
+            continue;
+        }
+        let (u, v) = g[0].normal.any_orthonormal_pair();
+        let mut pts: Vec<(f64, f64, usize)> = g
+            .iter()
+            .enumerate()
+            .map(|(i, c)| (c.point.dot(u), c.point.dot(v), i))
+            .collect();
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+        // Andrew's monotone chain; points closer than 1e-9 m to a hull edge are dropped.
+        let cross = |o: (f64, f64, usize), a: (f64, f64, usize), b: (f64, f64, usize)| {
+            (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0)
+        };
+        let mut hull: Vec<(f64, f64, usize)> = Vec::new();
+        for pass in 0..2 {
+            let start = hull.len();
+            let iter: Box<dyn Iterator<Item = &(f64, f64, usize)>> = if pass == 0 {
+                Box::new(pts.iter())
+            } else {
+                Box::new(pts.iter().rev())
+            };
+            for &p in iter {
+                while hull.len() >= start + 2 && {
+                    let (o, a) = (hull[hull.len() - 2], hull[hull.len() - 1]);
+                    let len = ((a.0 - o.0).powi(2) + (a.1 - o.1).powi(2)).sqrt();
+                    cross(o, a, p) <= 1e-9 * len.max(1e-12)
+                } {
+                    hull.pop();
+                }
+                hull.push(p);
+            }
+            hull.pop();
+        }
+        if hull.is_empty() {
+            hull.push(pts[0]);
+        }
+        out.extend(hull.into_iter().map(|(_, _, i)| g[i]));
+    }
+    out
+}
+
+/// Faces meeting at a point within this angle of each other make a smooth surface there
+/// (a tessellated curve), not an edge.
+const SMOOTH_ANGLE_DEG: f64 = 15.0;
+
+/// Where the object's surface is smooth at `p_O` (its faces there within
+/// [`SMOOTH_ANGLE_DEG`] of each other, as on a tessellated sphere), their mean normal,
+/// pointing into the object; None at a real edge or corner.
+fn smooth_inward_normal(object: &MeshQuery, p_O: Vec3) -> Option<Vec3> {
+    let normals = object.face_normals_at(p_O, 1e-6);
+    let first = *normals.first()?;
+    let cos = SMOOTH_ANGLE_DEG.to_radians().cos();
+    if normals
+        .iter()
+        .all(|a| normals.iter().all(|b| a.dot(*b) >= cos))
+    {
+        let mean: Vec3 = normals.iter().copied().sum();
+        Some(-mean.try_normalize().unwrap_or(first))
+    } else {
+        None
+    }
+}
+
+/// Edge against edge (an object edge leaving a pad across the pad's border): of the box
+/// faces of link `l` through `p_O` and the object faces through it, the most nearly opposed
+/// pair is the one in contact, and its link face pushes. None if no box face passes through.
+fn edge_normal(
+    gripper: &Gripper,
+    l: usize,
+    X_OL: &Pose,
+    p_O: Vec3,
+    object: &MeshQuery,
+) -> Option<Vec3> {
+    const ON: f64 = 1e-6;
+    let object_normals = object.face_normals_at(p_O, ON);
+    let mut best: Option<(f64, Vec3)> = None;
+    for col in &gripper.links[l].collision {
+        let Some(cuboid) = col.shape.as_cuboid() else {
+            continue;
+        };
+        let X_OS = *X_OL * col.X_LS;
+        let p = X_OS.inverse_transform_point(p_O);
+        let h = cuboid.half_extents;
+        for axis in 0..3 {
+            let on_plane = (p[axis].abs() - h[axis]).abs() <= ON;
+            let within = (0..3).all(|j| p[j].abs() <= h[j] + ON);
+            if !(on_plane && within) {
+                continue;
+            }
+            let mut n = Vec3::ZERO;
+            n[axis] = p[axis].signum();
+            let n_O = X_OS.rotation * n;
+            for m in &object_normals {
+                let opposed = -n_O.dot(*m);
+                if best.is_none_or(|(b, _)| opposed > b) {
+                    best = Some((opposed, n_O));
+                }
+            }
+        }
+    }
+    best.map(|(_, n)| n)
 }
 
 /// Outward normal (in O) of the box face of link `l` that `p_O` lies inside (not on one of
@@ -151,4 +329,76 @@ fn link_face_normal(gripper: &Gripper, l: usize, X_OL: &Pose, p_O: Vec3) -> Opti
         }
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use graspkit_quality::Contact;
+    use proptest::prelude::*;
+
+    fn wrenches(cs: &[GraspContact]) -> Vec<graspkit_quality::Wrench> {
+        let q: Vec<Contact> = cs
+            .iter()
+            .map(|c| Contact::new(c.point, c.normal, 0.5))
+            .collect();
+        graspkit_quality::primitive_wrenches(&q, Vec3::ZERO, 1.0 / 0.05, 8)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(40))]
+        #[test]
+        fn the_hull_of_an_area_contact_keeps_the_wrench_space(
+            left in prop::collection::vec((-0.01..0.01f64, -0.02..0.02f64), 4..14),
+            right in prop::collection::vec((-0.01..0.01f64, -0.02..0.02f64), 1..6),
+            dirs in prop::collection::vec(prop::array::uniform6(-1.0..1.0f64), 200),
+        ) {
+            // Two pads on the faces y = ±0.025 of a box, pushing inward.
+            let mut cs: Vec<GraspContact> = left
+                .iter()
+                .map(|&(x, z)| GraspContact { link: 1, point: Vec3::new(x, -0.025, z), normal: Vec3::Y })
+                .collect();
+            cs.extend(right.iter().map(|&(x, z)| GraspContact {
+                link: 2,
+                point: Vec3::new(x, 0.025, z),
+                normal: Vec3::NEG_Y,
+            }));
+            let reduced = hull_of_area_contacts(cs.clone());
+            prop_assert!(reduced.len() <= cs.len());
+            prop_assert!(reduced.iter().all(|r| cs.contains(r)));
+            // Equal convex hulls have equal support functions in every direction.
+            let (full, kept) = (wrenches(&cs), wrenches(&reduced));
+            for d in &dirs {
+                let support = |ws: &[graspkit_quality::Wrench]| {
+                    ws.iter()
+                        .map(|w| (0..6).map(|k| w[k] * d[k]).sum::<f64>())
+                        .fold(f64::NEG_INFINITY, f64::max)
+                };
+                let (a, b) = (support(&full), support(&kept));
+                prop_assert!((a - b).abs() <= 1e-12, "support {a} vs {b}");
+            }
+            let e = |ws: &[graspkit_quality::Wrench]| graspkit_quality::epsilon_l1(ws);
+            prop_assert!((e(&full) - e(&kept)).abs() <= 1e-9);
+        }
+    }
+
+    #[test]
+    fn a_grid_on_a_pad_reduces_to_its_corners() {
+        let mut cs = Vec::new();
+        for i in 0..5 {
+            for j in 0..4 {
+                cs.push(GraspContact {
+                    link: 3,
+                    point: Vec3::new(0.005 * i as f64, 0.01, 0.004 * j as f64),
+                    normal: Vec3::NEG_Y,
+                });
+            }
+        }
+        let reduced = hull_of_area_contacts(cs);
+        assert_eq!(reduced.len(), 4, "{reduced:?}");
+        for c in &reduced {
+            assert!(c.point.x == 0.0 || (c.point.x - 0.02).abs() < 1e-15);
+            assert!(c.point.z == 0.0 || (c.point.z - 0.012).abs() < 1e-15);
+        }
+    }
 }

@@ -1,0 +1,239 @@
+//! The planners on analytic objects: geometry of what they return, determinism, and the
+//! grasp families the paper methods are known for.
+
+use graspkit_geometry::{Mesh, shapes};
+use graspkit_gripper::collision::in_collision;
+use graspkit_gripper::{Gripper, builtin};
+use graspkit_planner::annealing::{Annealing, AnnealingOptions};
+use graspkit_planner::antipodal::{Antipodal, AntipodalOptions};
+use graspkit_planner::normal_constrained::{NormalConstrained, NormalOptions};
+use graspkit_planner::*;
+use graspkit_spatial::Vec3;
+use std::collections::BTreeSet;
+
+fn setup(mesh: Mesh, gripper: &str) -> (PlanObject, Gripper) {
+    (
+        PlanObject::new("test", mesh),
+        builtin::builtin(gripper).unwrap(),
+    )
+}
+
+/// At most 20 grasps back: their wrench-space volumes (Qhull) dominate a small run.
+fn budget(restarts: u64) -> Budget {
+    Budget {
+        restarts,
+        grasps: Some(20),
+        time_limit: None,
+        keep_without_force_closure: false,
+    }
+}
+
+fn run(
+    planner: &dyn Planner,
+    object: &PlanObject,
+    g: &Gripper,
+    set: &str,
+    restarts: u64,
+    threads: usize,
+) -> PlanReport {
+    let ctx = PlanContext::new(
+        object,
+        g,
+        object.frame(0.5, 8),
+        &ContactChoice::Set(set.into()),
+    )
+    .unwrap();
+    let relevance = RelevanceOptions {
+        half_turn_symmetric: g.max_jaw_opening().is_some(),
+        ..Default::default()
+    };
+    plan(
+        planner,
+        &ctx,
+        &budget(restarts),
+        7,
+        Some(threads),
+        &relevance,
+        &|_| {},
+    )
+}
+
+fn antipodal() -> Antipodal {
+    Antipodal {
+        options: AntipodalOptions::default(),
+    }
+}
+
+#[test]
+fn antipodal_grasps_on_a_box_span_two_opposite_faces() {
+    let (object, g) = setup(shapes::cuboid(Vec3::new(0.06, 0.05, 0.12)), "robotiq-2f85");
+    let report = run(&antipodal(), &object, &g, "pinch", 16, 2);
+    assert!(report.grasps.len() >= 10, "{} grasps", report.grasps.len());
+    for gr in &report.grasps {
+        // Jaws at a face-to-face width of the box (only 60 and 50 mm fit the 85 mm jaw).
+        let width = g.jaw_opening(&gr.q).unwrap();
+        assert!(
+            (width - 0.05).abs() < 5e-4 || (width - 0.06).abs() < 5e-4,
+            "width {width}"
+        );
+        // Both fingers touch; the open gripper at the grasp pose is free.
+        let links: BTreeSet<usize> = gr.contacts.iter().map(|c| c.link).collect();
+        assert_eq!(links.len(), 2, "{links:?}");
+        assert!(!in_collision(&g, &gr.X_OG, &gr.pregrasp_q, &object.query));
+        // Closing axis y of G along a box axis: the contact normals are ±y of G.
+        let y = gr.X_OG.rotation * Vec3::Y;
+        for c in &gr.contacts {
+            assert!(c.normal.dot(y).abs() > 1.0 - 1e-6, "{c:?}");
+        }
+        assert!(gr.epsilon > 0.0 && gr.volume.is_some_and(|v| v > 0.0));
+    }
+    // Best first.
+    assert!(
+        report
+            .grasps
+            .windows(2)
+            .all(|w| w[0].epsilon >= w[1].epsilon)
+    );
+}
+
+#[test]
+fn a_box_wider_than_the_jaws_gives_nothing() {
+    let (object, g) = setup(shapes::cuboid(Vec3::new(0.2, 0.2, 0.2)), "robotiq-2f85");
+    let report = run(&antipodal(), &object, &g, "pinch", 8, 1);
+    assert!(report.grasps.is_empty());
+    assert_eq!(report.candidates, 0);
+}
+
+#[test]
+fn the_same_seed_gives_the_same_grasps_on_one_or_two_threads() {
+    let (object, g) = setup(shapes::bottle(Default::default(), 48, 8), "robotiq-2f85");
+    let one = run(&antipodal(), &object, &g, "pinch", 20, 1);
+    let two = run(&antipodal(), &object, &g, "pinch", 20, 2);
+    assert!(!one.grasps.is_empty());
+    assert_eq!(one.grasps, two.grasps);
+    let sa = Annealing {
+        options: AnnealingOptions {
+            steps: 600,
+            ..Default::default()
+        },
+    };
+    let one = run(&sa, &object, &g, "pinch", 4, 1);
+    let two = run(&sa, &object, &g, "pinch", 4, 2);
+    assert_eq!(one.grasps, two.grasps);
+    assert_eq!(one.candidates, two.candidates);
+    // And the grasp files are byte-identical.
+    let ctx_frame = object.frame(0.5, 8);
+    let text = |r: &PlanReport| {
+        records::grasp_file(&object, "bottle.stl", 1.0, &g, &ctx_frame, &r.grasps)
+            .to_text(graspkit_grasp_file::Syntax::Json)
+    };
+    assert_eq!(text(&one), text(&two));
+}
+
+#[test]
+fn annealing_with_the_barrett_hand_finds_force_closure_on_a_sphere_a_box_and_a_cup() {
+    let sa = Annealing {
+        options: AnnealingOptions::default(),
+    };
+    // The cup is the hard one (fingertips on its wall): it gets more restarts.
+    for (name, mesh, restarts) in [
+        ("sphere", shapes::sphere(0.035, 32, 16), 8),
+        ("box", shapes::cuboid(Vec3::new(0.06, 0.05, 0.08)), 8),
+        ("cup", shapes::cup(0.04, 0.1, 0.005, 32), 32),
+    ] {
+        let (object, g) = setup(mesh, "barrett");
+        let report = run(&sa, &object, &g, "pinch", restarts, 2);
+        assert!(report.force_closure > 0, "{name}: no force closure");
+        for gr in &report.grasps {
+            assert!(gr.epsilon > 0.0);
+            assert!(gr.energy.is_some());
+        }
+    }
+}
+
+#[test]
+fn velvet_pinch_and_envelope_grasp_with_different_links() {
+    let (object, g) = setup(shapes::sphere(0.035, 32, 16), "velvet");
+    let planner = NormalConstrained {
+        options: NormalOptions::default(),
+    };
+    let families = |set: &str| {
+        let ctx = PlanContext::new(
+            &object,
+            &g,
+            object.frame(0.5, 8),
+            &ContactChoice::Set(set.into()),
+        )
+        .unwrap();
+        let report = plan(
+            &planner,
+            &ctx,
+            &Budget {
+                keep_without_force_closure: true,
+                ..budget(24)
+            },
+            3,
+            Some(2),
+            &RelevanceOptions::default(),
+            &|_| {},
+        );
+        assert!(!report.grasps.is_empty(), "{set}: nothing feasible");
+        report
+            .grasps
+            .iter()
+            .flat_map(|gr| gr.contacts.iter().map(|c| g.links[c.link].name.clone()))
+            .collect::<BTreeSet<String>>()
+    };
+    let pinch = families("pinch");
+    let envelope = families("envelope");
+    assert!(pinch.iter().all(|l| l.ends_with("distal")), "{pinch:?}");
+    assert!(
+        envelope.iter().any(|l| l.ends_with("proximal")),
+        "{envelope:?}"
+    );
+    assert_ne!(pinch, envelope);
+}
+
+#[test]
+fn a_grasp_count_stops_the_run_early_and_truncates() {
+    let (object, g) = setup(shapes::cuboid(Vec3::new(0.06, 0.05, 0.12)), "robotiq-2f85");
+    let ctx = PlanContext::new(
+        &object,
+        &g,
+        object.frame(0.5, 8),
+        &ContactChoice::Set("pinch".into()),
+    )
+    .unwrap();
+    let report = plan(
+        &antipodal(),
+        &ctx,
+        &Budget {
+            grasps: Some(3),
+            ..budget(1000)
+        },
+        1,
+        Some(2),
+        &RelevanceOptions::default(),
+        &|_| {},
+    );
+    assert_eq!(report.stop, StopReason::EnoughGrasps);
+    assert_eq!(report.grasps.len(), 3);
+    assert!(report.restarts < 1000 && report.restarts.is_multiple_of(driver::BATCH));
+}
+
+#[test]
+fn an_unknown_contact_set_is_named() {
+    let (object, g) = setup(shapes::sphere(0.03, 16, 8), "velvet");
+    let e = PlanContext::new(
+        &object,
+        &g,
+        object.frame(0.5, 8),
+        &ContactChoice::Set("thumb".into()),
+    )
+    .err()
+    .unwrap();
+    assert!(
+        e.contains("thumb") && e.contains("pinch") && e.contains("envelope"),
+        "{e}"
+    );
+}
