@@ -56,7 +56,7 @@ pub struct PlanArgs {
     #[arg(long, value_enum)]
     pub planner: Option<PlannerKind>,
     /// How many distinct grasps to write; planning stops once it has them.
-    #[arg(long, default_value_t = 100)]
+    #[arg(long, default_value_t = 300)]
     pub grasps: usize,
     /// Restarts (SA runs, batches of antipodal samples, surface vertices for normal).
     #[arg(long)]

@@ -9,9 +9,10 @@
 //! triangulated scan, gives one contact per touch instead of a cloud of near-duplicates.
 //! Box links also contribute the ends of their line and area contacts (box corners on an
 //! object face, object edges on a box face). Finally, of the contacts of one link sharing
-//! one normal (an area contact) only the corners of their convex hull are kept: the wrench
-//! of a point inside is a convex combination of the corners' wrenches, so dropping it
-//! leaves the grasp wrench space, and every quality computed from it, unchanged.
+//! one normal (an area contact; within 3°) only the corners of their convex hull are kept:
+//! with equal normals the wrench of a point inside is a convex combination of the
+//! corners' wrenches, so dropping it leaves the grasp wrench space, and every quality
+//! computed from it, unchanged.
 
 use crate::kinematics::link_poses_in_object;
 use crate::model::Gripper;
@@ -182,18 +183,24 @@ pub fn extract_contacts(
     hull_of_area_contacts(accepted)
 }
 
-/// Contacts of one link with normals within this angle (radians) share a plane.
-const SAME_NORMAL: f64 = 1e-6;
+/// Contacts of one link with normals within this angle (radians, 3°) count as one area or
+/// line contact. Exact for flat faces (equal normals); on a tessellated curve (a pad along
+/// a cylinder) the facets around one line differ by a fraction of a degree, and the
+/// contacts dropped inside the group's hull carry normals within this angle of the kept
+/// ones, a small fraction of the friction cone's half-angle (27° at μ = 0.5).
+const SAME_NORMAL: f64 = 3.0 * std::f64::consts::PI / 180.0;
 
-/// Keeps, of each group of contacts with the same link and normal, the corners of their
+/// Keeps, of each group of contacts with the same link and normal (within
+/// [`SAME_NORMAL`]), the corners of their
 /// convex hull in the plane normal to that normal (collinear points: the two ends). Order:
 /// groups by first appearance, corners counter-clockwise from the lowest.
 fn hull_of_area_contacts(contacts: Vec<GraspContact>) -> Vec<GraspContact> {
     let mut groups: Vec<Vec<GraspContact>> = Vec::new();
     for c in contacts {
-        match groups.iter_mut().find(|g| {
-            g[0].link == c.link && g[0].normal.dot(c.normal) >= (1.0 - SAME_NORMAL * SAME_NORMAL)
-        }) {
+        match groups
+            .iter_mut()
+            .find(|g| g[0].link == c.link && g[0].normal.dot(c.normal) >= SAME_NORMAL.cos())
+        {
             Some(g) => g.push(c),
             None => groups.push(vec![c]),
         }

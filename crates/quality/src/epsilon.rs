@@ -31,7 +31,7 @@ pub fn epsilon_l1_qhull(wrenches: &[Wrench]) -> f64 {
 
 /// 6-D volume of the convex hull of the wrenches (Qhull), 0 if not full-dimensional.
 pub fn gws_volume(wrenches: &[Wrench]) -> f64 {
-    hull_summary(wrenches).volume
+    crate::qhull_hull::hull_volume(wrenches)
 }
 
 /// Ferrari–Canny L∞ epsilon: the largest ball inside the Minkowski sum over contacts of

@@ -24,13 +24,26 @@ const DEGENERATE: HullSummary = HullSummary {
 /// volume sum) and reads epsilon as the smallest `-offset` over facets. Degenerate input —
 /// fewer than 7 points, not full-dimensional, non-finite — gives zeros, never an error.
 pub fn hull_summary(wrenches: &[Wrench]) -> HullSummary {
+    summary_with(wrenches, "Qt")
+}
+
+/// The hull's volume alone, built with Qhull's joggled input (`QJ`): always simplicial and
+/// never merging facets, which is about twice as fast on the near-degenerate wrench sets
+/// of area contacts (8.4 vs 15.5 ms for 8 contacts × 8 edges). The joggle moves points by
+/// about 1e-11 of their range: volumes come out within about 1e-9 of the exact `Qt` hull's
+/// (2.8e-10 measured on the unit hypercube), far below their meaning. Epsilon keeps `Qt`.
+pub fn hull_volume(wrenches: &[Wrench]) -> f64 {
+    summary_with(wrenches, "QJ").volume
+}
+
+fn summary_with(wrenches: &[Wrench], option: &str) -> HullSummary {
     if wrenches.len() < 7 || wrenches.iter().flatten().any(|x| !x.is_finite()) {
         return DEGENERATE;
     }
     let built = qhull::Qh::builder()
         .capture_stderr(true)
         .capture_stdout(true)
-        .qhull_args(["Qt"])
+        .qhull_args([option])
         .map(|b| b.build_from_iter(wrenches.iter().map(|w| w.to_vec())));
     let qh = match built {
         Ok(Ok(qh)) => qh,

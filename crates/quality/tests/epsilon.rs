@@ -51,8 +51,10 @@ fn hypercube_of_wrenches_has_epsilon_one() {
         .collect();
     assert!((epsilon_l1(&w) - 1.0).abs() < 1e-12);
     assert!((epsilon_l1_qhull(&w) - 1.0).abs() < 1e-12);
-    // Volume of [-1, 1]^6.
-    assert!((gws_volume(&w) - 64.0).abs() < 1e-9);
+    // Volume of [-1, 1]^6: exact from the merged (`Qt`) hull; the fast volume joggles its
+    // input (`QJ`) and measured 2.8e-10 off relative, so it is held to 1e-8.
+    assert!((graspkit_quality::qhull_hull::hull_summary(&w).volume - 64.0).abs() < 1e-9);
+    assert!((gws_volume(&w) - 64.0).abs() < 1e-8 * 64.0);
 }
 
 #[test]
@@ -71,8 +73,11 @@ fn cross_polytope_has_epsilon_one_over_root_six() {
     let expected = 1.0 / 6f64.sqrt();
     assert!((epsilon_l1(&w) - expected).abs() < 1e-12);
     assert!((epsilon_l1_qhull(&w) - expected).abs() < 1e-12);
-    // Volume of the 6-D cross-polytope: 2^6 / 6!.
-    assert!((gws_volume(&w) - 64.0 / 720.0).abs() < 1e-12);
+    // Volume of the 6-D cross-polytope: 2^6 / 6!. Exact from the merged (`Qt`) hull; the
+    // fast volume joggles its input (`QJ`) and is held to 1e-8 of it.
+    let exact = 64.0 / 720.0;
+    assert!((graspkit_quality::qhull_hull::hull_summary(&w).volume - exact).abs() < 1e-12);
+    assert!((gws_volume(&w) - exact).abs() < 1e-8 * exact);
 }
 
 #[test]
@@ -287,5 +292,17 @@ proptest! {
         let fast = epsilon_l1(&w);
         let reference = epsilon_l1_qhull(&w);
         prop_assert!((fast - reference).abs() < 1e-9, "fast {} qhull {}", fast, reference);
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(60))]
+    #[test]
+    fn joggled_volume_matches_the_merged_hull(
+        pts in prop::collection::vec(prop::array::uniform6(-1.0..1.0f64), 10..40),
+    ) {
+        let exact = graspkit_quality::qhull_hull::hull_summary(&pts).volume;
+        let fast = gws_volume(&pts);
+        prop_assert!((exact - fast).abs() <= 1e-8 * exact.max(1e-12), "{exact} vs {fast}");
     }
 }
