@@ -1,0 +1,108 @@
+//! The relevance filter's invariants.
+
+use graspkit_planner::relevance::{relevant, sort_best_first};
+use graspkit_planner::{Grasp, RelevanceOptions};
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::{Pose, Rotation};
+use proptest::prelude::*;
+use std::f64::consts::PI;
+
+fn grasp(p: [f64; 3], axis: [f64; 3], angle: f64, epsilon: f64, restart: u64) -> Grasp {
+    let a = Vec3::from(axis);
+    let rotation = if a.length() > 1e-3 {
+        Rotation::from_axis_angle(a.normalize(), angle)
+    } else {
+        Rotation::IDENTITY
+    };
+    Grasp {
+        X_OG: Pose::from_parts(Vec3::from(p), rotation),
+        q: vec![],
+        pregrasp_q: vec![],
+        contacts: vec![],
+        epsilon,
+        volume: None,
+        energy: None,
+        planner: "test",
+        seed: 0,
+        restart,
+    }
+}
+
+fn grasps() -> impl Strategy<Value = Vec<Grasp>> {
+    prop::collection::vec(
+        (
+            prop::array::uniform3(-0.02..0.02f64),
+            prop::array::uniform3(-1.0..1.0f64),
+            0.0..PI,
+            0.0..0.3f64,
+        ),
+        0..40,
+    )
+    .prop_map(|v| {
+        v.into_iter()
+            .enumerate()
+            .map(|(i, (p, a, t, e))| grasp(p, a, t, e, i as u64))
+            .collect()
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+    #[test]
+    fn kept_grasps_are_distinct_and_every_dropped_one_has_a_better_twin(
+        mut gs in grasps(), symmetric in any::<bool>()
+    ) {
+        let options = RelevanceOptions { half_turn_symmetric: symmetric, ..Default::default() };
+        sort_best_first(&mut gs);
+        prop_assert!(gs.windows(2).all(|w| w[0].epsilon >= w[1].epsilon));
+        let kept = relevant(&gs, &options);
+        for (i, a) in kept.iter().enumerate() {
+            prop_assert!(gs.contains(a));
+            for b in &kept[i + 1..] {
+                prop_assert!(!options.same(&a.X_OG, &b.X_OG));
+            }
+        }
+        for g in &gs {
+            prop_assert!(kept.iter().any(|k| k.epsilon >= g.epsilon && options.same(&k.X_OG, &g.X_OG)));
+        }
+    }
+
+    #[test]
+    fn sameness_is_symmetric(
+        a in prop::array::uniform3(-0.01..0.01f64), b in prop::array::uniform3(-0.01..0.01f64),
+        ra in prop::array::uniform3(-1.0..1.0f64), rb in prop::array::uniform3(-1.0..1.0f64),
+        ta in 0.0..0.6f64, tb in 0.0..0.6f64, symmetric in any::<bool>(),
+    ) {
+        let options = RelevanceOptions { half_turn_symmetric: symmetric, ..Default::default() };
+        let (x, y) = (grasp(a, ra, ta, 0.0, 0).X_OG, grasp(b, rb, tb, 0.0, 1).X_OG);
+        prop_assert_eq!(options.same(&x, &y), options.same(&y, &x));
+        prop_assert!(options.same(&x, &x));
+    }
+}
+
+#[test]
+fn a_jaw_turned_half_way_about_its_approach_is_the_same_grasp_only_if_symmetric() {
+    let a = grasp([0.0; 3], [0.0, 0.0, 1.0], 0.0, 0.1, 0).X_OG;
+    let b = grasp([0.0; 3], [0.0, 0.0, 1.0], PI, 0.1, 1).X_OG;
+    let jaw = RelevanceOptions {
+        half_turn_symmetric: true,
+        ..Default::default()
+    };
+    assert!(jaw.same(&a, &b));
+    assert!(!RelevanceOptions::default().same(&a, &b));
+    // 15° apart and 8 mm: the same; 25° or 12 mm: not.
+    let near = grasp(
+        [0.008, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        15f64.to_radians(),
+        0.1,
+        2,
+    )
+    .X_OG;
+    let turned = grasp([0.0; 3], [1.0, 0.0, 0.0], 25f64.to_radians(), 0.1, 3).X_OG;
+    let far = grasp([0.012, 0.0, 0.0], [0.0; 3], 0.0, 0.1, 4).X_OG;
+    let d = RelevanceOptions::default();
+    assert!(d.same(&a, &near));
+    assert!(!d.same(&a, &turned));
+    assert!(!d.same(&a, &far));
+}
