@@ -15,14 +15,21 @@ use graspkit_planner::*;
 use graspkit_spatial::Vec3;
 use std::collections::{BTreeMap, BTreeSet};
 
+fn budget(restarts: u64, grasps: Option<usize>, keep_all: bool) -> Budget {
+    Budget {
+        restarts,
+        grasps,
+        time_limit: None,
+        keep_without_force_closure: keep_all,
+    }
+}
+
 fn run(
     planner: &dyn Planner,
     object: &PlanObject,
     g: &Gripper,
     set: &str,
-    restarts: u64,
-    grasps: Option<usize>,
-    keep_all: bool,
+    budget: Budget,
     threads: usize,
 ) -> PlanReport {
     let ctx = PlanContext::new(
@@ -35,12 +42,7 @@ fn run(
     plan(
         planner,
         &ctx,
-        &Budget {
-            restarts,
-            grasps,
-            time_limit: None,
-            keep_without_force_closure: keep_all,
-        },
+        &budget,
         1,
         Some(threads),
         &RelevanceOptions {
@@ -81,18 +83,28 @@ fn main() {
         &bottle,
         &jaw,
         "pinch",
-        128,
-        Some(300),
-        false,
+        budget(128, Some(300), false),
         threads,
     );
     line("bottle, robotiq-2f85, antipodal (default)", &r);
     let default_plan = r;
     let r = run(
-        &antipodal, &bottle, &jaw, "pinch", 128, None, false, threads,
+        &antipodal,
+        &bottle,
+        &jaw,
+        "pinch",
+        budget(128, None, false),
+        threads,
     );
     line("bottle, robotiq-2f85, antipodal, whole budget", &r);
-    let r = run(&sa, &bottle, &jaw, "pinch", 64, Some(300), false, threads);
+    let r = run(
+        &sa,
+        &bottle,
+        &jaw,
+        "pinch",
+        budget(64, Some(300), false),
+        threads,
+    );
     line("bottle, robotiq-2f85, sa (4000 steps)", &r);
     for (steps, restarts) in [(70_000u64, 8u64), (16_000, 32), (2_000, 128)] {
         let p = Annealing {
@@ -101,7 +113,14 @@ fn main() {
                 ..Default::default()
             },
         };
-        let r = run(&p, &bottle, &jaw, "pinch", restarts, None, false, threads);
+        let r = run(
+            &p,
+            &bottle,
+            &jaw,
+            "pinch",
+            budget(restarts, None, false),
+            threads,
+        );
         line(
             &format!("bottle, robotiq-2f85, sa {restarts} × {steps} steps"),
             &r,
@@ -113,7 +132,14 @@ fn main() {
             ..AnnealingOptions::graspit()
         },
     };
-    let r = run(&graspit, &bottle, &jaw, "pinch", 4, None, false, threads);
+    let r = run(
+        &graspit,
+        &bottle,
+        &jaw,
+        "pinch",
+        budget(4, None, false),
+        threads,
+    );
     line("bottle, robotiq-2f85, sa GraspIt! defaults, 4 restarts", &r);
 
     let objects: Vec<(&str, Mesh)> = vec![
@@ -124,7 +150,14 @@ fn main() {
     let barrett = builtin::builtin("barrett").unwrap();
     for (name, mesh) in &objects {
         let o = PlanObject::new(name, mesh.clone());
-        let r = run(&sa, &o, &barrett, "pinch", 64, Some(300), false, threads);
+        let r = run(
+            &sa,
+            &o,
+            &barrett,
+            "pinch",
+            budget(64, Some(300), false),
+            threads,
+        );
         line(&format!("{name}, barrett, sa"), &r);
     }
 
@@ -147,7 +180,7 @@ fn main() {
     for (name, mesh) in &velvet_objects {
         let o = PlanObject::new(name, mesh.clone());
         for set in ["pinch", "envelope"] {
-            let r = run(&normal, &o, &velvet, set, 256, None, true, threads);
+            let r = run(&normal, &o, &velvet, set, budget(256, None, true), threads);
             let mut links: BTreeMap<String, usize> = BTreeMap::new();
             for g in &r.grasps {
                 // Link families: left and right phalanges count as one.
@@ -190,15 +223,20 @@ fn main() {
     println!("\nTop 10 of the default bottle plan analytically sound: {sound}/10");
 
     // Determinism: one thread against all of them.
-    let one = run(&antipodal, &bottle, &jaw, "pinch", 32, Some(50), false, 1);
+    let one = run(
+        &antipodal,
+        &bottle,
+        &jaw,
+        "pinch",
+        budget(32, Some(50), false),
+        1,
+    );
     let all = run(
         &antipodal,
         &bottle,
         &jaw,
         "pinch",
-        32,
-        Some(50),
-        false,
+        budget(32, Some(50), false),
         threads,
     );
     println!(
