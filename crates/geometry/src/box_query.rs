@@ -49,23 +49,44 @@ impl OrientedBox {
             + self.half.z * a[2].dot(d).abs()
     }
 
+    /// The box's axes and projection radii, computed once for many [`Culler::may_overlap`]
+    /// tests against BVH nodes.
+    fn culler(&self) -> Culler {
+        let a = self.axes();
+        let r = Vec3::new(
+            self.half.x * a[0].x.abs() + self.half.y * a[1].x.abs() + self.half.z * a[2].x.abs(),
+            self.half.x * a[0].y.abs() + self.half.y * a[1].y.abs() + self.half.z * a[2].y.abs(),
+            self.half.x * a[0].z.abs() + self.half.y * a[1].z.abs() + self.half.z * a[2].z.abs(),
+        );
+        Culler {
+            o: self.X_OB.translation,
+            a,
+            r,
+            half: self.half,
+        }
+    }
+}
+
+/// An oriented box prepared for culling BVH nodes.
+struct Culler {
+    o: Vec3,
+    a: [Vec3; 3],
+    /// Half extents of the box's own axis-aligned bounds.
+    r: Vec3,
+    half: Vec3,
+}
+
+impl Culler {
     /// False only if an axis of the AABB or of the box separates them (the cross-product
     /// axes are not tried, so "true" may be a false positive: fine for culling).
     fn may_overlap(&self, aabb: &Aabb) -> bool {
         let c = aabb.center();
         let e = aabb.half_extents();
-        let o = self.X_OB.translation;
-        let d = c - o;
-        let a = self.axes();
-        for k in 0..3 {
-            let r = self.half.x * a[0][k].abs()
-                + self.half.y * a[1][k].abs()
-                + self.half.z * a[2][k].abs();
-            if d[k].abs() > e[k] + r {
-                return false;
-            }
+        let d = c - self.o;
+        if (d.abs() - e - self.r).max_element() > 0.0 {
+            return false;
         }
-        for (i, ai) in a.iter().enumerate() {
+        for (i, ai) in self.a.iter().enumerate() {
             let r = e.x * ai.x.abs() + e.y * ai.y.abs() + e.z * ai.z.abs();
             if d.dot(*ai).abs() > self.half[i] + r {
                 return false;
@@ -104,70 +125,79 @@ fn may_touch_triangle(b: &OrientedBox, axes: &[Vec3; 3], tri: &[Vec3; 3]) -> boo
 impl MeshQuery {
     /// Whether the box overlaps the mesh surface (not whether it is inside a closed mesh:
     /// combine with [`MeshQuery::contains`] for that).
-    /// Where the mesh lies on the faces of box `b`: the ends of every mesh edge that runs
-    /// within `tol` (metres) of a face of the box, clipped to that face. These bound the
-    /// line and area contacts between a flat pad and the object (an object edge along a
-    /// pad, a cylinder's side along a pad). Each point (in O) comes with the outward unit
-    /// normal of the box face it lies on.
-    pub fn box_face_contacts(&self, b: &OrientedBox, tol: f64) -> Vec<(Vec3, Vec3)> {
+    /// Where the mesh lies on one face of box `b` (the face normal to box axis `axis`, on
+    /// its `sign` side): the ends of every mesh edge that runs within `tol` (metres) of the
+    /// face, clipped to it. These bound the line and area contacts between a flat pad and
+    /// the object (an object edge along a pad, a cylinder's side along a pad). Points are
+    /// in O; the face's outward unit normal in O comes with the result.
+    pub fn box_face_contacts(
+        &self,
+        b: &OrientedBox,
+        axis: usize,
+        sign: f64,
+        tol: f64,
+    ) -> (Vec<Vec3>, Vec3) {
         let mesh = self.shape();
-        let grown = OrientedBox {
-            X_OB: b.X_OB,
-            half: b.half + Vec3::splat(tol),
-        };
         let h = b.half;
+        let plane = sign.signum() * h[axis];
+        let mut n = Vec3::ZERO;
+        n[axis] = sign.signum();
+        let n_O = b.X_OB.rotation * n;
+        // Only the slab within `tol` of the face can hold such edges.
+        let mut centre = Vec3::ZERO;
+        centre[axis] = plane;
+        let mut half = h + Vec3::splat(tol);
+        half[axis] = tol;
+        let slab = OrientedBox {
+            X_OB: b.X_OB * Pose::from_translation(centre),
+            half,
+        };
         let mut out = Vec::new();
-        for leaf in mesh.bvh().leaves(|node| grown.may_overlap(&node.aabb())) {
+        let cull = slab.culler();
+        for leaf in mesh.bvh().leaves(|node| cull.may_overlap(&node.aabb())) {
             let tri = mesh.triangle(leaf);
             let v = [tri.a, tri.b, tri.c].map(|p| b.X_OB.inverse_transform_point(p));
             for (a, c) in [(v[0], v[1]), (v[1], v[2]), (v[2], v[0])] {
-                for axis in 0..3 {
-                    for sign in [-1.0, 1.0] {
-                        let plane = sign * h[axis];
-                        if (a[axis] - plane).abs() > tol || (c[axis] - plane).abs() > tol {
-                            continue;
-                        }
-                        // Liang–Barsky clip of a→c to the face rectangle.
-                        let (mut t0, mut t1) = (0.0f64, 1.0f64);
-                        let d = c - a;
-                        for j in (0..3).filter(|&j| j != axis) {
-                            for (p, q) in [(-d[j], a[j] + h[j]), (d[j], h[j] - a[j])] {
-                                if p == 0.0 {
-                                    if q < 0.0 {
-                                        t0 = 1.0;
-                                        t1 = 0.0;
-                                    }
-                                } else if p < 0.0 {
-                                    t0 = t0.max(q / p);
-                                } else {
-                                    t1 = t1.min(q / p);
-                                }
+                if (a[axis] - plane).abs() > tol || (c[axis] - plane).abs() > tol {
+                    continue;
+                }
+                // Liang–Barsky clip of a→c to the face rectangle.
+                let (mut t0, mut t1) = (0.0f64, 1.0f64);
+                let d = c - a;
+                for j in (0..3).filter(|&j| j != axis) {
+                    for (p, q) in [(-d[j], a[j] + h[j]), (d[j], h[j] - a[j])] {
+                        if p == 0.0 {
+                            if q < 0.0 {
+                                t0 = 1.0;
+                                t1 = 0.0;
                             }
-                        }
-                        if t0 > t1 {
-                            continue;
-                        }
-                        let mut n = Vec3::ZERO;
-                        n[axis] = sign;
-                        let n_O = b.X_OB.rotation * n;
-                        for t in [t0, t1] {
-                            let mut p = a + t * d;
-                            p[axis] = plane;
-                            out.push((b.X_OB * p, n_O));
+                        } else if p < 0.0 {
+                            t0 = t0.max(q / p);
+                        } else {
+                            t1 = t1.min(q / p);
                         }
                     }
                 }
+                if t0 > t1 {
+                    continue;
+                }
+                for t in [t0, t1] {
+                    let mut p = a + t * d;
+                    p[axis] = plane;
+                    out.push(b.X_OB * p);
+                }
             }
         }
-        out
+        (out, n_O)
     }
 
     pub fn box_touches_surface(&self, b: &OrientedBox) -> bool {
         let mesh = self.shape();
         let cuboid = Cuboid::new(b.half);
         let axes = b.axes();
+        let cull = b.culler();
         mesh.bvh()
-            .leaves(|node| b.may_overlap(&node.aabb()))
+            .leaves(|node| cull.may_overlap(&node.aabb()))
             .any(|leaf| {
                 let tri = mesh.triangle(leaf);
                 may_touch_triangle(b, &axes, &[tri.a, tri.b, tri.c])
@@ -205,8 +235,9 @@ impl MeshQuery {
                     ),
         };
         let swept_axes = swept.axes();
+        let swept_cull = swept.culler();
         let lower_bound = |aabb: &Aabb| {
-            if !swept.may_overlap(aabb) {
+            if !swept_cull.may_overlap(aabb) {
                 return f64::MAX;
             }
             let c = aabb.center();

@@ -103,21 +103,24 @@ fn a_pad_across_an_edge_reports_the_edge_clipped_to_its_face() {
         X_OB: Pose::from_translation(Vec3::new(0.0, 0.025, 0.062)),
         half: Vec3::new(0.01, 0.005, 0.002),
     };
-    let points = q.box_face_contacts(&pad, 1e-6);
+    let (points, n) = q.box_face_contacts(&pad, 2, -1.0, 1e-6);
     assert!(!points.is_empty());
-    for (p, n) in &points {
+    assert_eq!(n, Vec3::NEG_Z);
+    for p in &points {
         assert!((p.z - 0.06).abs() < 1e-12, "{p}");
         assert!(
             p.x.abs() <= 0.01 + 1e-12 && (p.y - 0.025).abs() <= 0.005 + 1e-12,
             "{p}"
         );
-        assert_eq!(*n, Vec3::NEG_Z);
     }
+    // The other faces of the pad hold nothing.
+    assert!(q.box_face_contacts(&pad, 2, 1.0, 1e-6).0.is_empty());
+    assert!(q.box_face_contacts(&pad, 0, 1.0, 1e-6).0.is_empty());
     for end in [-0.01, 0.01] {
         assert!(
             points
                 .iter()
-                .any(|(p, _)| (*p - Vec3::new(end, 0.025, 0.06)).length() < 1e-9),
+                .any(|p| (*p - Vec3::new(end, 0.025, 0.06)).length() < 1e-9),
             "edge end at x = {end} missing: {points:?}"
         );
     }
@@ -126,5 +129,5 @@ fn a_pad_across_an_edge_reports_the_edge_clipped_to_its_face() {
         X_OB: Pose::from_translation(Vec3::new(0.0, 0.025, 0.063)),
         ..pad
     };
-    assert!(q.box_face_contacts(&lifted, 1e-6).is_empty());
+    assert!(q.box_face_contacts(&lifted, 2, -1.0, 1e-6).0.is_empty());
 }

@@ -119,16 +119,44 @@ pub fn extract_contacts(
             };
             let X_OS = poses[l] * col.X_LS;
             let h = cuboid.half_extents;
+            // Only the box faces that carry one of the link's touches (not a finger's body
+            // behind its pad): the face search walks the mesh near the face.
+            let mut faces: Vec<(usize, f64)> = Vec::new();
+            for a in accepted.iter().filter(|a| a.link == l) {
+                let p = X_OS.inverse_transform_point(a.point);
+                if (p.abs() - h).max(Vec3::ZERO).length() > options.touch_tolerance + 1e-6 {
+                    continue;
+                }
+                // The face it lies on: the axis where it is nearest the box's boundary.
+                let axis = (0..3)
+                    .min_by(|&i, &j| (h[i] - p[i].abs()).total_cmp(&(h[j] - p[j].abs())))
+                    .unwrap_or(0);
+                let face = (axis, p[axis].signum());
+                if !faces.contains(&face) {
+                    faces.push(face);
+                }
+            }
             let pad = OrientedBox {
                 X_OB: X_OS,
                 half: h,
             };
-            for (point, pad_normal) in object.box_face_contacts(&pad, options.touch_tolerance) {
-                candidates.push(GraspContact {
-                    link: l,
-                    point,
-                    normal: smooth_inward_normal(object, point).unwrap_or(pad_normal),
-                });
+            let mut face_contacts = Vec::new();
+            for &(axis, sign) in &faces {
+                let (points, n) =
+                    object.box_face_contacts(&pad, axis, sign, options.touch_tolerance);
+                face_contacts.extend(points.into_iter().map(|p| (p, n)));
+            }
+            for (point, pad_normal) in face_contacts {
+                // The normal is settled once the point survives clustering (below): on a
+                // smooth surface it is the surface's, at an object edge the pad's.
+                candidates.push((
+                    GraspContact {
+                        link: l,
+                        point,
+                        normal: pad_normal,
+                    },
+                    true,
+                ));
             }
             for k in 0..8 {
                 let corner = Vec3::new(
@@ -145,11 +173,14 @@ pub fn extract_contacts(
                 }
                 let (cp, on_face) = object.closest_point_on_face(p);
                 if on_face {
-                    candidates.push(GraspContact {
-                        link: l,
-                        point: cp.point,
-                        normal: -cp.normal,
-                    });
+                    candidates.push((
+                        GraspContact {
+                            link: l,
+                            point: cp.point,
+                            normal: -cp.normal,
+                        },
+                        false,
+                    ));
                 }
             }
         }
@@ -164,19 +195,25 @@ pub fn extract_contacts(
             };
             // The pad must face the surface: its outward normal against the outward surface normal.
             if n.dot(-cp.normal) > 0.5 {
-                candidates.push(GraspContact {
-                    link: vc.link,
-                    point: cp.point,
-                    normal: -cp.normal,
-                });
+                candidates.push((
+                    GraspContact {
+                        link: vc.link,
+                        point: cp.point,
+                        normal: -cp.normal,
+                    },
+                    false,
+                ));
             }
         }
     }
-    for c in candidates {
+    for (mut c, settle_normal) in candidates {
         if accepted
             .iter()
             .all(|a| a.link != c.link || a.point.distance(c.point) > options.cluster_radius)
         {
+            if settle_normal && let Some(n) = smooth_inward_normal(object, c.point) {
+                c.normal = n;
+            }
             accepted.push(c);
         }
     }
