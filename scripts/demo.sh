@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The main job on built-in example data: make a bottle, report it, score grasps on it.
+# The main job on built-in example data: make a bottle, report it, score grasps on it,
+# close a gripper on a box, and plan grasps on the bottle and on a ball.
 # Writes into ./demo-output (or $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,10 +10,13 @@ gk=target/release/graspkit
 out=${1:-demo-output}
 mkdir -p "$out"
 set -x
-$gk mesh make bottle -o "$out/bottle.stl"
+$gk mesh make bottle --segments 128 --rings 60 -o "$out/bottle.stl"
 $gk mesh info "$out/bottle.stl"
 $gk quality examples/bottle_three_finger_grasp.json
 $gk quality examples/parallel_jaw_grasp.json --json
 $gk quality examples/tetrahedron_grasp.json --json
 $gk mesh make box --size 0.06,0.05,0.12 -o "$out/box.stl"
-$gk grasp eval --object "$out/box.stl" --gripper robotiq-2f85 --pose examples/box_top_grasp_pose.json --close
+$gk grasp eval --object "$out/box.stl" --gripper robotiq-2f85 --pose examples/box_top_grasp_pose.json --close --export "$out/box_grasp.glb"
+$gk plan --object "$out/bottle.stl" --gripper robotiq-2f85 --out "$out/bottle_grasps.yaml"
+$gk mesh make sphere --radius 0.035 -o "$out/ball.stl"
+$gk plan --object "$out/ball.stl" --gripper barrett --grasps 50 --out "$out/ball_grasps.json"
