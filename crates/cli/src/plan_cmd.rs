@@ -93,6 +93,12 @@ pub struct PlanArgs {
     /// Print the run's summary as JSON on stdout (needs --out).
     #[arg(long)]
     pub json: bool,
+    /// Relevance filter: grasp frames closer than this (metres) may be the same grasp.
+    #[arg(long, default_value_t = 0.01, value_name = "METRES")]
+    pub merge_distance: f64,
+    /// Relevance filter: ... and with every pair of corresponding axes within this angle.
+    #[arg(long, default_value_t = 20.0, value_name = "DEGREES")]
+    pub merge_angle: f64,
     /// Also write closed grasps without force closure (after those with it, by energy):
     /// for underactuated hands, whose hard-contact epsilon mispredicts.
     #[arg(long)]
@@ -122,6 +128,13 @@ pub fn run(a: PlanArgs) -> CliResult {
     }
     if a.time_limit.is_some_and(|t| !(t.is_finite() && t > 0.0)) {
         return Err(input("--time-limit must be a positive number of seconds"));
+    }
+    if !(a.merge_distance.is_finite() && a.merge_distance >= 0.0)
+        || !(a.merge_angle.is_finite() && (0.0..=180.0).contains(&a.merge_angle))
+    {
+        return Err(input(
+            "--merge-distance must be >= 0 metres and --merge-angle between 0 and 180 degrees",
+        ));
     }
     if a.threads == Some(0) {
         return Err(input("--threads must be at least 1"));
@@ -201,8 +214,9 @@ pub fn run(a: PlanArgs) -> CliResult {
         keep_without_force_closure: a.keep_all,
     };
     let relevance = RelevanceOptions {
+        distance: a.merge_distance,
+        angle: a.merge_angle.to_radians(),
         half_turn_symmetric: is_jaw,
-        ..RelevanceOptions::default()
     };
     let bar = if a.quiet {
         ProgressBar::hidden()

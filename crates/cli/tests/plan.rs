@@ -213,6 +213,10 @@ fn bad_requests_exit_2_with_the_reason() {
             vec!["--gripper", "hand-of-god"],
             "unknown gripper 'hand-of-god'",
         ),
+        (
+            vec!["--gripper", "robotiq-2f85", "--merge-angle", "200"],
+            "--merge-angle",
+        ),
     ];
     for (extra, what) in cases {
         let mut args = vec!["plan", "--object", o, "--quiet"];

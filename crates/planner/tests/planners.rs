@@ -237,3 +237,48 @@ fn an_unknown_contact_set_is_named() {
         "{e}"
     );
 }
+
+/// A scan-like bottle: 0.3 mm of vertex noise and one triangle in 50 missing (holes), so
+/// the mesh is open and its normals are rough.
+fn scanned_bottle() -> Mesh {
+    use rand::{Rng, SeedableRng};
+    let clean = shapes::bottle(Default::default(), 96, 40);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    let vertices: Vec<Vec3> = clean
+        .vertices()
+        .iter()
+        .map(|v| {
+            let noise = Vec3::new(rng.random(), rng.random(), rng.random()) - Vec3::splat(0.5);
+            *v + noise * 0.0006
+        })
+        .collect();
+    let triangles: Vec<[u32; 3]> = clean
+        .triangles()
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| i % 50 != 7)
+        .map(|(_, t)| *t)
+        .collect();
+    Mesh::new("scan", vertices, triangles).unwrap()
+}
+
+#[test]
+fn a_noisy_open_scan_still_gives_sound_jaw_grasps() {
+    let mesh = scanned_bottle();
+    let report = graspkit_geometry::validate(&mesh);
+    assert!(!report.watertight, "the scan must be open");
+    let (object, g) = setup(mesh, "robotiq-2f85");
+    let report = run(&antipodal(), &object, &g, "pinch", 32, 2);
+    assert!(report.grasps.len() >= 10, "{} grasps", report.grasps.len());
+    for gr in &report.grasps {
+        let links: BTreeSet<usize> = gr.contacts.iter().map(|c| c.link).collect();
+        assert_eq!(links.len(), 2, "both pads touch");
+        assert!(!in_collision(&g, &gr.X_OG, &gr.pregrasp_q, &object.query));
+        assert!(gr.epsilon > 0.0);
+        assert!(
+            gr.contacts
+                .iter()
+                .all(|c| c.normal.is_finite() && (c.normal.length() - 1.0).abs() < 1e-9)
+        );
+    }
+}
