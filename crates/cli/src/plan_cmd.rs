@@ -129,9 +129,10 @@ pub fn run(a: PlanArgs) -> CliResult {
     if a.time_limit.is_some_and(|t| !(t.is_finite() && t > 0.0)) {
         return Err(input("--time-limit must be a positive number of seconds"));
     }
-    if !(a.merge_distance.is_finite() && a.merge_distance >= 0.0)
-        || !(a.merge_angle.is_finite() && (0.0..=180.0).contains(&a.merge_angle))
-    {
+    let merge_ok = a.merge_distance.is_finite()
+        && a.merge_distance >= 0.0
+        && (0.0..=180.0).contains(&a.merge_angle);
+    if !merge_ok {
         return Err(input(
             "--merge-distance must be >= 0 metres and --merge-angle between 0 and 180 degrees",
         ));
