@@ -1,6 +1,7 @@
 //! `graspkit`: grasp analysis from the command line. This crate only parses arguments,
 //! calls the libraries and prints; see the library crates for the methods.
 
+mod db_cmd;
 mod error;
 mod gripper_cmd;
 mod mesh_cmd;
@@ -40,6 +41,9 @@ enum Command {
     Grasp(gripper_cmd::GraspCommand),
     /// Plan grasps for an object: SA over eigengrasps, normal-constrained or antipodal.
     Plan(plan_cmd::PlanArgs),
+    /// The grasp database: import, export, list and review grasps.
+    #[command(subcommand)]
+    Db(db_cmd::DbCommand),
 }
 
 fn main() {
@@ -50,6 +54,7 @@ fn main() {
         Command::Gripper(cmd) => gripper_cmd::run_gripper(cmd),
         Command::Grasp(cmd) => gripper_cmd::run_grasp(cmd),
         Command::Plan(args) => plan_cmd::run(args),
+        Command::Db(cmd) => db_cmd::run(cmd),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

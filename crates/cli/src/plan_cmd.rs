@@ -87,6 +87,9 @@ pub struct PlanArgs {
     /// Grasp file to write (default: print to stdout).
     #[arg(long, short = 'o')]
     pub out: Option<PathBuf>,
+    /// Also import the grasps into this database (one transaction).
+    #[arg(long)]
+    pub db: Option<PathBuf>,
     /// Syntax of the grasp file (default: from --out's extension, else yaml).
     #[arg(long, value_enum)]
     pub format: Option<FormatKind>,
@@ -250,11 +253,25 @@ pub fn run(a: PlanArgs) -> CliResult {
     bar.finish_and_clear();
     let mesh_name = a.object.display().to_string();
     let file = records::grasp_file(&object, &mesh_name, a.scale, &g, &frame, &report.grasps);
-    match &a.out {
-        Some(path) => file
+    match (&a.out, &a.db) {
+        (Some(path), _) => file
             .write(path, syntax)
             .map_err(|e| input(format!("{}: {e}", path.display())))?,
-        None => crate::error::emit(&file.to_text(syntax))?,
+        (None, None) => crate::error::emit(&file.to_text(syntax))?,
+        (None, Some(_)) => {}
+    }
+    if let Some(db) = &a.db {
+        let mut d = crate::db_cmd::open(db)?;
+        let hash = graspkit_database::sha256_file(&a.object).ok();
+        let r = d
+            .import(
+                &file,
+                &format!("graspkit plan ({})", planner.name()),
+                hash.as_deref(),
+                false,
+            )
+            .map_err(|e| crate::error::CliError::Internal(e.into()))?;
+        eprintln!("imported {} grasps into {}", r.imported, db.display());
     }
     let secs = report.elapsed.as_secs_f64();
     eprintln!(
@@ -271,6 +288,7 @@ pub fn run(a: PlanArgs) -> CliResult {
         report.grasps.len(),
         a.out
             .as_ref()
+            .or(a.db.as_ref())
             .map(|p| format!(" to {}", p.display()))
             .unwrap_or_default()
     );

@@ -1,0 +1,301 @@
+//! `graspkit db` end to end, and an import killed half-way.
+
+use graspkit_database::GraspDb;
+use graspkit_grasp_file::*;
+use graspkit_spatial::{PoseJson, QuatXyzw, Xyz};
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::process::{Command, Output, Stdio};
+use std::time::Duration;
+
+fn graspkit(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_graspkit"))
+        .args(args)
+        .output()
+        .expect("run graspkit")
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("graspkit-db-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+fn s(p: &std::path::Path) -> &str {
+    p.to_str().unwrap()
+}
+
+#[test]
+fn plan_import_review_export() {
+    let object = tmp("box.stl");
+    assert!(
+        graspkit(&[
+            "mesh",
+            "make",
+            "box",
+            "--size",
+            "0.06,0.05,0.12",
+            "-o",
+            s(&object)
+        ])
+        .status
+        .success()
+    );
+    let db = tmp("flow.db");
+    let out = graspkit(&[
+        "plan",
+        "--object",
+        s(&object),
+        "--gripper",
+        "robotiq-2f85",
+        "--grasps",
+        "12",
+        "--quiet",
+        "--db",
+        s(&db),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("imported 12 grasps"),
+        "{}",
+        stderr(&out)
+    );
+    let list = graspkit(&["db", "list", "--db", s(&db), "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&list.stdout).unwrap();
+    assert_eq!(v[0]["name"], "box");
+    assert_eq!(v[0]["grippers"][0]["grasps"], 12);
+    assert_eq!(v[0]["mesh_sha256"].as_str().map(str::len), Some(64));
+    // Reject the two best; the export leaves them out and keeps the order.
+    let exported = tmp("flow.json");
+    assert!(
+        graspkit(&[
+            "db",
+            "export",
+            "--db",
+            s(&db),
+            "--object",
+            "box",
+            "-o",
+            s(&exported)
+        ])
+        .status
+        .success()
+    );
+    let before = GraspFile::read(&exported).unwrap();
+    let (a, b) = (
+        before.grasps[0].id.to_string(),
+        before.grasps[1].id.to_string(),
+    );
+    let out = graspkit(&[
+        "db",
+        "review",
+        "--db",
+        s(&db),
+        "--reject",
+        &a,
+        &b,
+        "--reason",
+        "too close to the edge",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        graspkit(&[
+            "db",
+            "export",
+            "--db",
+            s(&db),
+            "--object",
+            "box",
+            "-o",
+            s(&exported)
+        ])
+        .status
+        .success()
+    );
+    let after = GraspFile::read(&exported).unwrap();
+    assert_eq!(after.grasps.len(), 10);
+    assert_eq!(after.grasps[..], before.grasps[2..]);
+    // Importing the export again doubles the grasps; --replace puts it back.
+    assert!(
+        graspkit(&["db", "import", s(&exported), "--db", s(&db)])
+            .status
+            .success()
+    );
+    let d = GraspDb::open(&db).unwrap();
+    assert_eq!(d.grasps("box", None, true).unwrap().len(), 22);
+    drop(d);
+    assert!(
+        graspkit(&["db", "import", s(&exported), "--db", s(&db), "--replace"])
+            .status
+            .success()
+    );
+    assert_eq!(
+        GraspDb::open(&db)
+            .unwrap()
+            .grasps("box", None, true)
+            .unwrap()
+            .len(),
+        10
+    );
+}
+
+#[test]
+fn bad_database_requests_exit_2() {
+    let db = tmp("bad.db");
+    let junk = tmp("junk.db");
+    std::fs::write(
+        &junk,
+        "this is not sqlite, just text that is long enough to be read as a header....",
+    )
+    .unwrap();
+    let dir = std::env::temp_dir();
+    let bad_file = tmp("bad.yaml");
+    std::fs::write(&bad_file, "format: graspkit.grasps/7\n").unwrap();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec!["db", "export", "--db", s(&db), "--object", "ghost"],
+            "no object 'ghost'",
+        ),
+        (
+            vec!["db", "review", "--db", s(&db), "--accept", "4242"],
+            "no grasp with id 4242",
+        ),
+        (vec!["db", "list", "--db", s(&junk)], "junk.db"),
+        (
+            vec!["db", "import", s(&bad_file), "--db", s(&db)],
+            "bad.yaml",
+        ),
+        (vec!["db", "list", "--db", s(&dir)], "is a directory"),
+    ];
+    for (args, what) in cases {
+        let out = graspkit(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        assert!(
+            stderr(&out).contains(what),
+            "expected '{what}' in {}",
+            stderr(&out)
+        );
+    }
+}
+
+/// 100,000 grasps with two contacts each, written as JSON.
+fn big_file(path: &std::path::Path) -> usize {
+    let n = 100_000;
+    let contact = |y: f64| ContactRecord {
+        link: "pad".into(),
+        point: Xyz { x: 0.0, y, z: 0.1 },
+        normal: Xyz {
+            x: 0.0,
+            y: -y.signum(),
+            z: 0.0,
+        },
+    };
+    let f = GraspFile {
+        format: FORMAT.into(),
+        object: ObjectInfo {
+            name: "big".into(),
+            mesh: "big.stl".into(),
+            scale: 1.0,
+            center_of_mass: Xyz {
+                x: 0.0,
+                y: 0.0,
+                z: 0.0,
+            },
+        },
+        gripper: GripperInfo {
+            name: "robotiq-2f85".into(),
+        },
+        quality_model: None,
+        grasps: (0..n)
+            .map(|i| GraspRecord {
+                id: i as u64,
+                pose: PoseJson {
+                    position: Xyz {
+                        x: 1e-6 * i as f64,
+                        y: 0.0,
+                        z: 0.0,
+                    },
+                    orientation: QuatXyzw {
+                        x: 0.0,
+                        y: 0.0,
+                        z: 0.0,
+                        w: 1.0,
+                    },
+                },
+                joints: BTreeMap::from([("j".to_string(), 0.02)]),
+                width: Some(0.04),
+                pregrasp_width: Some(0.085),
+                quality: QualityRecord {
+                    epsilon: 0.1,
+                    volume: 0.01,
+                    force_closure: true,
+                },
+                energy: None,
+                contacts: vec![contact(0.02), contact(-0.02)],
+                planner: PlannerRecord {
+                    name: "antipodal".into(),
+                    seed: 1,
+                    restart: 0,
+                },
+            })
+            .collect(),
+    };
+    f.write(path, Syntax::Json).unwrap();
+    n
+}
+
+#[test]
+fn an_import_killed_half_way_leaves_the_database_as_it_was() {
+    let file = tmp("big.json");
+    let n = big_file(&file);
+    let mut killed = 0;
+    for (k, delay_ms) in [30u64, 120, 250, 400, 600, 900, 1300]
+        .into_iter()
+        .enumerate()
+    {
+        let db = tmp(&format!("killed{k}.db"));
+        // A first, complete import that must survive whatever happens to the second.
+        let small = tmp("small.yaml");
+        let mut f = GraspFile::read(&file).unwrap();
+        f.grasps.truncate(3);
+        f.object.name = "small".into();
+        f.write(&small, Syntax::Yaml).unwrap();
+        assert!(
+            graspkit(&["db", "import", s(&small), "--db", s(&db)])
+                .status
+                .success()
+        );
+        let mut child = Command::new(env!("CARGO_BIN_EXE_graspkit"))
+            .args(["db", "import", s(&file), "--db", s(&db)])
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .unwrap();
+        std::thread::sleep(Duration::from_millis(delay_ms));
+        // SIGKILL on Unix: no chance to clean up.
+        let _ = child.kill();
+        let status = child.wait().unwrap();
+        if !status.success() {
+            killed += 1;
+        }
+        let d = GraspDb::open(&db).unwrap();
+        assert_eq!(d.integrity_check().unwrap(), "ok");
+        assert_eq!(d.grasps("small", None, true).unwrap().len(), 3);
+        let big = match d.grasps("big", None, true) {
+            Ok(g) => g.len(),
+            Err(_) => 0, // the object row was never committed
+        };
+        assert!(
+            big == 0 || big == n,
+            "partial import after {delay_ms} ms: {big} grasps"
+        );
+    }
+    assert!(
+        killed >= 3,
+        "only {killed} imports were killed before finishing"
+    );
+}

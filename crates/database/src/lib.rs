@@ -1,0 +1,596 @@
+//! The grasp database: an embedded SQLite store (rusqlite, bundled SQLite) of objects,
+//! grippers and grasps, with the human review state the pipeline paper's supervisor
+//! sets. Versioned schema with migrations ([`schema`]), write-ahead logging, foreign keys.
+//! Every import is one transaction: a run killed mid-import leaves the database exactly
+//! as it was. Poses are `X_OG` (grasp frame G in object frame O), metres, unit quaternions.
+
+pub mod schema;
+
+use graspkit_grasp_file::{
+    ContactRecord, FORMAT, GraspFile, GraspRecord, GripperInfo, ObjectInfo, PlannerRecord,
+    QualityModel, QualityRecord,
+};
+use graspkit_spatial::{PoseJson, QuatXyzw, Xyz};
+use rusqlite::{Connection, OptionalExtension, params};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// A database operation that failed, with the database file named.
+#[derive(Debug, thiserror::Error)]
+pub enum DbError {
+    #[error("{path}: {message}")]
+    Sqlite { path: String, message: String },
+    #[error("{path}: schema version {found} is newer than this graspkit's {supported}")]
+    TooNew {
+        path: String,
+        found: i64,
+        supported: i64,
+    },
+    #[error("{path}: no object '{name}' (objects: {known})")]
+    NoObject {
+        path: String,
+        name: String,
+        known: String,
+    },
+    #[error("{path}: no grasp with id {id}")]
+    NoGrasp { path: String, id: i64 },
+}
+
+/// What a human reviewer said of a grasp.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Review {
+    Pending,
+    Accepted,
+    Rejected,
+}
+
+impl Review {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Review::Pending => "pending",
+            Review::Accepted => "accepted",
+            Review::Rejected => "rejected",
+        }
+    }
+
+    fn parse(s: &str) -> Review {
+        match s {
+            "accepted" => Review::Accepted,
+            "rejected" => Review::Rejected,
+            _ => Review::Pending,
+        }
+    }
+}
+
+/// One object in the database with its grasp counts.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ObjectSummary {
+    pub name: String,
+    pub mesh: String,
+    pub mesh_sha256: Option<String>,
+    /// Per gripper: (gripper, grasps, accepted, rejected).
+    pub grippers: Vec<(String, u64, u64, u64)>,
+}
+
+/// A stored grasp: its database id, the record as in a grasp file, and its review.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StoredGrasp {
+    pub id: i64,
+    pub gripper: String,
+    pub record: GraspRecord,
+    pub review: Review,
+    pub review_reason: Option<String>,
+}
+
+/// What an import did.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ImportReport {
+    pub object: String,
+    pub gripper: String,
+    pub imported: u64,
+    /// Grasps of the same object and gripper removed first (`replace`).
+    pub replaced: u64,
+}
+
+/// An open grasp database.
+pub struct GraspDb {
+    conn: Connection,
+    path: String,
+}
+
+impl GraspDb {
+    /// Opens (creating if needed) the database at `path` and brings its schema up to date.
+    pub fn open(path: &Path) -> Result<GraspDb, DbError> {
+        let name = path.display().to_string();
+        let conn = Connection::open(path).map_err(|e| sql(&name, e))?;
+        let mut db = GraspDb { conn, path: name };
+        db.configure()?;
+        db.migrate()?;
+        Ok(db)
+    }
+
+    /// An in-memory database (tests, benchmarks).
+    pub fn in_memory() -> Result<GraspDb, DbError> {
+        let conn = Connection::open_in_memory().map_err(|e| sql(":memory:", e))?;
+        let mut db = GraspDb {
+            conn,
+            path: ":memory:".into(),
+        };
+        db.configure()?;
+        db.migrate()?;
+        Ok(db)
+    }
+
+    fn err(&self) -> impl Fn(rusqlite::Error) -> DbError + '_ {
+        |e| sql(&self.path, e)
+    }
+
+    fn configure(&mut self) -> Result<(), DbError> {
+        // WAL: readers (a selection service) never block the writer, and a crash loses at
+        // most the transaction in flight. NORMAL sync is durable in WAL mode except for
+        // the last transactions on power loss, never corrupting.
+        self.conn
+            .execute_batch(
+                "PRAGMA journal_mode = WAL; PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON; PRAGMA busy_timeout = 5000;",
+            )
+            .map_err(self.err())
+    }
+
+    fn migrate(&mut self) -> Result<(), DbError> {
+        let path = self.path.clone();
+        let tx = self.conn.transaction().map_err(|e| sql(&path, e))?;
+        let version: i64 = tx
+            .query_row("PRAGMA user_version", [], |r| r.get(0))
+            .map_err(|e| sql(&path, e))?;
+        if version > schema::VERSION {
+            return Err(DbError::TooNew {
+                path,
+                found: version,
+                supported: schema::VERSION,
+            });
+        }
+        for m in &schema::MIGRATIONS[version as usize..] {
+            tx.execute_batch(m).map_err(|e| sql(&path, e))?;
+        }
+        tx.pragma_update(None, "user_version", schema::VERSION)
+            .map_err(|e| sql(&path, e))?;
+        tx.commit().map_err(|e| sql(&path, e))
+    }
+
+    /// The schema version of the open database.
+    pub fn version(&self) -> Result<i64, DbError> {
+        self.conn
+            .query_row("PRAGMA user_version", [], |r| r.get(0))
+            .map_err(self.err())
+    }
+
+    /// Imports a grasp file in one transaction (all of it or nothing). The object is
+    /// created or updated (mesh, scale, centre of mass; `mesh_sha256` if given); with
+    /// `replace`, the object's grasps for this gripper are removed first. `source` (the
+    /// file) is recorded. Grasps keep their order; their file ids are not kept (the
+    /// database numbers every grasp itself).
+    pub fn import(
+        &mut self,
+        file: &GraspFile,
+        source: &str,
+        mesh_sha256: Option<&str>,
+        replace: bool,
+    ) -> Result<ImportReport, DbError> {
+        let path = self.path.clone();
+        let e = |err| sql(&path, err);
+        let tx = self.conn.transaction().map_err(e)?;
+        let o = &file.object;
+        tx.execute(
+            "INSERT INTO objects (name, mesh, mesh_sha256, scale, com_x, com_y, com_z)
+             VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)
+             ON CONFLICT (name) DO UPDATE SET mesh = ?2, mesh_sha256 = COALESCE(?3, mesh_sha256),
+                 scale = ?4, com_x = ?5, com_y = ?6, com_z = ?7",
+            params![
+                o.name,
+                o.mesh,
+                mesh_sha256,
+                o.scale,
+                o.center_of_mass.x,
+                o.center_of_mass.y,
+                o.center_of_mass.z
+            ],
+        )
+        .map_err(e)?;
+        let object_id: i64 = tx
+            .query_row("SELECT id FROM objects WHERE name = ?1", [&o.name], |r| {
+                r.get(0)
+            })
+            .map_err(e)?;
+        tx.execute(
+            "INSERT INTO grippers (name) VALUES (?1) ON CONFLICT (name) DO NOTHING",
+            [&file.gripper.name],
+        )
+        .map_err(e)?;
+        let gripper_id: i64 = tx
+            .query_row(
+                "SELECT id FROM grippers WHERE name = ?1",
+                [&file.gripper.name],
+                |r| r.get(0),
+            )
+            .map_err(e)?;
+        let replaced = if replace {
+            tx.execute(
+                "DELETE FROM grasps WHERE object_id = ?1 AND gripper_id = ?2",
+                params![object_id, gripper_id],
+            )
+            .map_err(e)? as u64
+        } else {
+            0
+        };
+        tx.execute(
+            "INSERT INTO imports (source, grasps) VALUES (?1, ?2)",
+            params![source, file.grasps.len() as i64],
+        )
+        .map_err(e)?;
+        let import_id = tx.last_insert_rowid();
+        let qm = file.quality_model.as_ref();
+        {
+            let mut insert = tx
+                .prepare_cached(
+                    "INSERT INTO grasps (object_id, gripper_id, px, py, pz, qx, qy, qz, qw, joints,
+                        width, pregrasp_width, epsilon, volume, force_closure, energy, contacts,
+                        planner, seed, restart, mu, edges, rho, import_id)
+                     VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,
+                        ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24)",
+                )
+                .map_err(e)?;
+            for g in &file.grasps {
+                let p = &g.pose.position;
+                let q = &g.pose.orientation;
+                // Our own plain maps and vectors always serialise.
+                let joints = serde_json::to_string(&g.joints).expect("joints serialise");
+                let contacts = serde_json::to_string(&g.contacts).expect("contacts serialise");
+                insert
+                    .execute(params![
+                        object_id,
+                        gripper_id,
+                        p.x,
+                        p.y,
+                        p.z,
+                        q.x,
+                        q.y,
+                        q.z,
+                        q.w,
+                        joints,
+                        g.width,
+                        g.pregrasp_width,
+                        g.quality.epsilon,
+                        g.quality.volume,
+                        g.quality.force_closure,
+                        g.energy,
+                        contacts,
+                        g.planner.name,
+                        // SQLite integers are signed 64-bit: store the bits.
+                        g.planner.seed as i64,
+                        g.planner.restart as i64,
+                        qm.map(|m| m.mu),
+                        qm.map(|m| m.edges as i64),
+                        qm.map(|m| m.rho),
+                        import_id
+                    ])
+                    .map_err(e)?;
+            }
+        }
+        tx.commit().map_err(e)?;
+        Ok(ImportReport {
+            object: o.name.clone(),
+            gripper: file.gripper.name.clone(),
+            imported: file.grasps.len() as u64,
+            replaced,
+        })
+    }
+
+    /// Every object with its grasp counts per gripper, by name.
+    pub fn objects(&self) -> Result<Vec<ObjectSummary>, DbError> {
+        let mut stmt = self
+            .conn
+            .prepare(
+                "SELECT o.name, o.mesh, o.mesh_sha256, g.name, COUNT(s.id),
+                        SUM(s.review = 'accepted'), SUM(s.review = 'rejected')
+                 FROM objects o
+                 LEFT JOIN grasps s ON s.object_id = o.id
+                 LEFT JOIN grippers g ON g.id = s.gripper_id
+                 GROUP BY o.id, g.id ORDER BY o.name, g.name",
+            )
+            .map_err(self.err())?;
+        let rows = stmt
+            .query_map([], |r| {
+                Ok((
+                    r.get::<_, String>(0)?,
+                    r.get::<_, String>(1)?,
+                    r.get::<_, Option<String>>(2)?,
+                    r.get::<_, Option<String>>(3)?,
+                    r.get::<_, i64>(4)?,
+                    r.get::<_, Option<i64>>(5)?.unwrap_or(0),
+                    r.get::<_, Option<i64>>(6)?.unwrap_or(0),
+                ))
+            })
+            .map_err(self.err())?;
+        let mut out: Vec<ObjectSummary> = Vec::new();
+        for row in rows {
+            let (name, mesh, sha, gripper, n, acc, rej) = row.map_err(self.err())?;
+            if out.last().is_none_or(|o| o.name != name) {
+                out.push(ObjectSummary {
+                    name,
+                    mesh,
+                    mesh_sha256: sha,
+                    grippers: vec![],
+                });
+            }
+            if let (Some(g), Some(o)) = (gripper, out.last_mut()) {
+                o.grippers.push((g, n as u64, acc as u64, rej as u64));
+            }
+        }
+        Ok(out)
+    }
+
+    /// The stored grasps of `object` (for `gripper`, or all), best epsilon first, ties by
+    /// id; rejected grasps only with `include_rejected`.
+    pub fn grasps(
+        &self,
+        object: &str,
+        gripper: Option<&str>,
+        include_rejected: bool,
+    ) -> Result<Vec<StoredGrasp>, DbError> {
+        self.object_id(object)?;
+        let mut stmt = self
+            .conn
+            .prepare_cached(
+                "SELECT s.id, g.name, s.px, s.py, s.pz, s.qx, s.qy, s.qz, s.qw, s.joints, s.width,
+                        s.pregrasp_width, s.epsilon, s.volume, s.force_closure, s.energy,
+                        s.contacts, s.planner, s.seed, s.restart, s.review, s.review_reason
+                 FROM grasps s JOIN objects o ON o.id = s.object_id
+                 JOIN grippers g ON g.id = s.gripper_id
+                 WHERE o.name = ?1 AND (?2 IS NULL OR g.name = ?2)
+                   AND (?3 OR s.review != 'rejected')
+                 ORDER BY s.epsilon DESC, s.id",
+            )
+            .map_err(self.err())?;
+        let rows = stmt
+            .query_map(params![object, gripper, include_rejected], |r| {
+                let joints: String = r.get(9)?;
+                let contacts: String = r.get(16)?;
+                let review: String = r.get(20)?;
+                Ok((
+                    r.get::<_, i64>(0)?,
+                    r.get::<_, String>(1)?,
+                    [r.get::<_, f64>(2)?, r.get(3)?, r.get(4)?],
+                    [r.get::<_, f64>(5)?, r.get(6)?, r.get(7)?, r.get(8)?],
+                    joints,
+                    (r.get::<_, Option<f64>>(10)?, r.get::<_, Option<f64>>(11)?),
+                    (
+                        r.get::<_, f64>(12)?,
+                        r.get::<_, f64>(13)?,
+                        r.get::<_, bool>(14)?,
+                    ),
+                    r.get::<_, Option<f64>>(15)?,
+                    contacts,
+                    (
+                        r.get::<_, String>(17)?,
+                        r.get::<_, i64>(18)?,
+                        r.get::<_, i64>(19)?,
+                    ),
+                    (review, r.get::<_, Option<String>>(21)?),
+                ))
+            })
+            .map_err(self.err())?;
+        let mut out = Vec::new();
+        for row in rows {
+            let (
+                id,
+                gripper,
+                p,
+                q,
+                joints,
+                (width, pre),
+                (eps, vol, fc),
+                energy,
+                contacts,
+                planner,
+                review,
+            ) = row.map_err(self.err())?;
+            let corrupt = |what: &str, e: serde_json::Error| DbError::Sqlite {
+                path: self.path.clone(),
+                message: format!("grasp {id}: stored {what} are not valid JSON: {e}"),
+            };
+            let joints: BTreeMap<String, f64> =
+                serde_json::from_str(&joints).map_err(|e| corrupt("joints", e))?;
+            let contacts: Vec<ContactRecord> =
+                serde_json::from_str(&contacts).map_err(|e| corrupt("contacts", e))?;
+            out.push(StoredGrasp {
+                id,
+                gripper,
+                record: GraspRecord {
+                    id: id as u64,
+                    pose: PoseJson {
+                        position: Xyz {
+                            x: p[0],
+                            y: p[1],
+                            z: p[2],
+                        },
+                        orientation: QuatXyzw {
+                            x: q[0],
+                            y: q[1],
+                            z: q[2],
+                            w: q[3],
+                        },
+                    },
+                    joints,
+                    width,
+                    pregrasp_width: pre,
+                    quality: QualityRecord {
+                        epsilon: eps,
+                        volume: vol,
+                        force_closure: fc,
+                    },
+                    energy,
+                    contacts,
+                    planner: PlannerRecord {
+                        name: planner.0,
+                        seed: planner.1 as u64,
+                        restart: planner.2 as u64,
+                    },
+                },
+                review: Review::parse(&review.0),
+                review_reason: review.1,
+            });
+        }
+        Ok(out)
+    }
+
+    fn object_id(&self, name: &str) -> Result<i64, DbError> {
+        let id: Option<i64> = self
+            .conn
+            .query_row("SELECT id FROM objects WHERE name = ?1", [name], |r| {
+                r.get(0)
+            })
+            .optional()
+            .map_err(self.err())?;
+        id.ok_or_else(|| {
+            let known = self
+                .objects()
+                .map(|os| {
+                    os.into_iter()
+                        .map(|o| o.name)
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                })
+                .unwrap_or_default();
+            DbError::NoObject {
+                path: self.path.clone(),
+                name: name.to_string(),
+                known: if known.is_empty() {
+                    "none".into()
+                } else {
+                    known
+                },
+            }
+        })
+    }
+
+    /// The object's grasps (for `gripper`, or the gripper with most grasps) as a grasp
+    /// file, best first, with database ids as grasp ids; rejected grasps left out.
+    pub fn export(&self, object: &str, gripper: Option<&str>) -> Result<GraspFile, DbError> {
+        let id = self.object_id(object)?;
+        let (mesh, scale, com): (String, f64, [f64; 3]) = self
+            .conn
+            .query_row(
+                "SELECT mesh, scale, com_x, com_y, com_z FROM objects WHERE id = ?1",
+                [id],
+                |r| Ok((r.get(0)?, r.get(1)?, [r.get(2)?, r.get(3)?, r.get(4)?])),
+            )
+            .map_err(self.err())?;
+        let gripper = match gripper {
+            Some(g) => g.to_string(),
+            None => self
+                .conn
+                .query_row(
+                    "SELECT g.name FROM grasps s JOIN grippers g ON g.id = s.gripper_id
+                     WHERE s.object_id = ?1 GROUP BY g.id ORDER BY COUNT(*) DESC, g.name LIMIT 1",
+                    [id],
+                    |r| r.get(0),
+                )
+                .optional()
+                .map_err(self.err())?
+                .unwrap_or_default(),
+        };
+        let quality_model: Option<QualityModel> = self
+            .conn
+            .query_row(
+                "SELECT s.mu, s.edges, s.rho FROM grasps s JOIN grippers g ON g.id = s.gripper_id
+                 WHERE s.object_id = ?1 AND g.name = ?2 AND s.mu IS NOT NULL LIMIT 1",
+                params![id, gripper],
+                |r| {
+                    Ok(QualityModel {
+                        mu: r.get(0)?,
+                        edges: r.get::<_, i64>(1)? as usize,
+                        rho: r.get(2)?,
+                    })
+                },
+            )
+            .optional()
+            .map_err(self.err())?;
+        let grasps = self
+            .grasps(object, Some(&gripper), false)?
+            .into_iter()
+            .map(|s| s.record)
+            .collect();
+        Ok(GraspFile {
+            format: FORMAT.to_string(),
+            object: ObjectInfo {
+                name: object.to_string(),
+                mesh,
+                scale,
+                center_of_mass: Xyz {
+                    x: com[0],
+                    y: com[1],
+                    z: com[2],
+                },
+            },
+            gripper: GripperInfo { name: gripper },
+            quality_model,
+            grasps,
+        })
+    }
+
+    /// Sets the review of the grasps `ids` (one transaction; every id must exist).
+    pub fn review(
+        &mut self,
+        ids: &[i64],
+        review: Review,
+        reason: Option<&str>,
+    ) -> Result<usize, DbError> {
+        let path = self.path.clone();
+        let tx = self.conn.transaction().map_err(|e| sql(&path, e))?;
+        for &id in ids {
+            let n = tx
+                .execute(
+                    "UPDATE grasps SET review = ?1, review_reason = ?2 WHERE id = ?3",
+                    params![review.as_str(), reason, id],
+                )
+                .map_err(|e| sql(&path, e))?;
+            if n == 0 {
+                return Err(DbError::NoGrasp { path, id });
+            }
+        }
+        tx.commit().map_err(|e| sql(&path, e))?;
+        Ok(ids.len())
+    }
+
+    /// SQLite's own consistency check ("ok" when sound).
+    pub fn integrity_check(&self) -> Result<String, DbError> {
+        self.conn
+            .query_row("PRAGMA integrity_check", [], |r| r.get(0))
+            .map_err(self.err())
+    }
+}
+
+/// SHA-256 of a file's bytes, hex: the mesh's content identity.
+pub fn sha256_file(path: &Path) -> std::io::Result<String> {
+    use sha2::Digest;
+    let bytes = std::fs::read(path)?;
+    let digest = sha2::Sha256::digest(&bytes);
+    Ok(digest.iter().map(|b| format!("{b:02x}")).collect())
+}
+
+fn sql(path: &str, e: rusqlite::Error) -> DbError {
+    DbError::Sqlite {
+        path: path.to_string(),
+        message: e.to_string(),
+    }
+}
+
+/// Helpers for tests of schema handling.
+#[doc(hidden)]
+pub mod testing {
+    /// Sets `PRAGMA user_version` directly (a database "from the future").
+    pub fn set_user_version(path: &std::path::Path, version: i64) -> rusqlite::Result<()> {
+        let conn = rusqlite::Connection::open(path)?;
+        conn.pragma_update(None, "user_version", version)
+    }
+}

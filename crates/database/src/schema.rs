@@ -1,0 +1,55 @@
+//! The versioned schema. `PRAGMA user_version` holds the version; each migration takes the
+//! database from version i to i + 1 inside the opening transaction, so a database is
+//! always at one version or the next, never in between.
+
+/// Migration i brings the schema from version i to i + 1.
+pub const MIGRATIONS: &[&str] = &[
+    // 0 → 1: objects, grippers, grasps with review state.
+    "
+    CREATE TABLE objects (
+        id INTEGER PRIMARY KEY,
+        name TEXT NOT NULL UNIQUE,
+        mesh TEXT NOT NULL,
+        mesh_sha256 TEXT,
+        scale REAL NOT NULL,
+        com_x REAL NOT NULL, com_y REAL NOT NULL, com_z REAL NOT NULL
+    );
+    CREATE TABLE grippers (
+        id INTEGER PRIMARY KEY,
+        name TEXT NOT NULL UNIQUE
+    );
+    CREATE TABLE grasps (
+        id INTEGER PRIMARY KEY,
+        object_id INTEGER NOT NULL REFERENCES objects(id) ON DELETE CASCADE,
+        gripper_id INTEGER NOT NULL REFERENCES grippers(id) ON DELETE CASCADE,
+        px REAL NOT NULL, py REAL NOT NULL, pz REAL NOT NULL,
+        qx REAL NOT NULL, qy REAL NOT NULL, qz REAL NOT NULL, qw REAL NOT NULL,
+        joints TEXT NOT NULL,
+        width REAL,
+        pregrasp_width REAL,
+        epsilon REAL NOT NULL,
+        volume REAL NOT NULL,
+        force_closure INTEGER NOT NULL,
+        energy REAL,
+        contacts TEXT NOT NULL,
+        planner TEXT NOT NULL,
+        seed INTEGER NOT NULL,
+        restart INTEGER NOT NULL,
+        mu REAL, edges INTEGER, rho REAL,
+        review TEXT NOT NULL DEFAULT 'pending'
+            CHECK (review IN ('pending', 'accepted', 'rejected')),
+        review_reason TEXT,
+        import_id INTEGER NOT NULL REFERENCES imports(id)
+    );
+    CREATE INDEX grasps_by_object ON grasps (object_id, gripper_id, epsilon DESC);
+    CREATE TABLE imports (
+        id INTEGER PRIMARY KEY,
+        source TEXT NOT NULL,
+        grasps INTEGER NOT NULL,
+        at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now'))
+    );
+    ",
+];
+
+/// The schema version this build writes.
+pub const VERSION: i64 = MIGRATIONS.len() as i64;

@@ -1,0 +1,178 @@
+//! The grasp database: round trips, review, replace, schema versions.
+
+use graspkit_database::*;
+use graspkit_grasp_file::*;
+use graspkit_spatial::{PoseJson, QuatXyzw, Xyz};
+use std::collections::BTreeMap;
+
+fn file(object: &str, gripper: &str, n: usize) -> GraspFile {
+    GraspFile {
+        format: FORMAT.into(),
+        object: ObjectInfo {
+            name: object.into(),
+            mesh: format!("{object}.stl"),
+            scale: 1.0,
+            center_of_mass: Xyz {
+                x: 0.0,
+                y: 0.0,
+                z: 0.05,
+            },
+        },
+        gripper: GripperInfo {
+            name: gripper.into(),
+        },
+        quality_model: Some(QualityModel {
+            mu: 0.5,
+            edges: 8,
+            rho: 0.1,
+        }),
+        grasps: (0..n)
+            .map(|i| GraspRecord {
+                id: i as u64,
+                pose: PoseJson {
+                    position: Xyz {
+                        x: 0.001 * i as f64,
+                        y: 0.0,
+                        z: 0.1,
+                    },
+                    orientation: QuatXyzw {
+                        x: 0.0,
+                        y: 0.0,
+                        z: 0.0,
+                        w: 1.0,
+                    },
+                },
+                joints: BTreeMap::from([("j".to_string(), 0.01 * i as f64)]),
+                width: Some(0.05),
+                pregrasp_width: Some(0.085),
+                quality: QualityRecord {
+                    epsilon: 0.2 - 0.001 * i as f64,
+                    volume: 0.01,
+                    force_closure: true,
+                },
+                energy: (i % 2 == 0).then_some(1.5),
+                contacts: vec![ContactRecord {
+                    link: "left".into(),
+                    point: Xyz {
+                        x: 0.0,
+                        y: 0.025,
+                        z: 0.1,
+                    },
+                    normal: Xyz {
+                        x: 0.0,
+                        y: -1.0,
+                        z: 0.0,
+                    },
+                }],
+                planner: PlannerRecord {
+                    name: "antipodal".into(),
+                    seed: u64::MAX - i as u64,
+                    restart: i as u64,
+                },
+            })
+            .collect(),
+    }
+}
+
+#[test]
+fn a_grasp_file_round_trips_through_the_database() {
+    let mut db = GraspDb::in_memory().unwrap();
+    let f = file("mug", "robotiq-2f85", 25);
+    let r = db.import(&f, "mug.yaml", Some("abc"), false).unwrap();
+    assert_eq!(r.imported, 25);
+    let back = db.export("mug", None).unwrap();
+    assert_eq!(back.object, f.object);
+    assert_eq!(back.gripper, f.gripper);
+    assert_eq!(back.quality_model, f.quality_model);
+    assert_eq!(back.grasps.len(), 25);
+    // Everything but the id survives, in the same (best-first) order; seeds above i64::MAX too.
+    for (a, b) in f.grasps.iter().zip(&back.grasps) {
+        let mut b = b.clone();
+        b.id = a.id;
+        assert_eq!(*a, b);
+    }
+    let objects = db.objects().unwrap();
+    assert_eq!(objects.len(), 1);
+    assert_eq!(objects[0].mesh_sha256.as_deref(), Some("abc"));
+    assert_eq!(
+        objects[0].grippers,
+        vec![("robotiq-2f85".to_string(), 25, 0, 0)]
+    );
+}
+
+#[test]
+fn rejected_grasps_drop_out_of_export_and_selection_lists() {
+    let mut db = GraspDb::in_memory().unwrap();
+    db.import(&file("box", "barrett", 5), "box.yaml", None, false)
+        .unwrap();
+    let all = db.grasps("box", Some("barrett"), false).unwrap();
+    let (best, second) = (all[0].id, all[1].id);
+    db.review(&[best], Review::Rejected, Some("collides with the table"))
+        .unwrap();
+    db.review(&[second], Review::Accepted, None).unwrap();
+    let listed = db.grasps("box", None, false).unwrap();
+    assert_eq!(listed.len(), 4);
+    assert!(listed.iter().all(|g| g.id != best));
+    assert_eq!(listed[0].id, second);
+    assert_eq!(listed[0].review, Review::Accepted);
+    let with_rejected = db.grasps("box", None, true).unwrap();
+    let r = with_rejected.iter().find(|g| g.id == best).unwrap();
+    assert_eq!(r.review, Review::Rejected);
+    assert_eq!(r.review_reason.as_deref(), Some("collides with the table"));
+    assert_eq!(db.export("box", None).unwrap().grasps.len(), 4);
+    assert_eq!(
+        db.objects().unwrap()[0].grippers[0],
+        ("barrett".into(), 5, 1, 1)
+    );
+    // A missing id fails the whole review.
+    let e = db
+        .review(&[second, 999], Review::Rejected, None)
+        .unwrap_err();
+    assert!(e.to_string().contains("no grasp with id 999"), "{e}");
+    assert_eq!(
+        db.grasps("box", None, false).unwrap()[0].review,
+        Review::Accepted
+    );
+}
+
+#[test]
+fn imports_append_or_replace_per_object_and_gripper() {
+    let mut db = GraspDb::in_memory().unwrap();
+    db.import(&file("can", "a", 3), "1", None, false).unwrap();
+    db.import(&file("can", "a", 4), "2", None, false).unwrap();
+    db.import(&file("can", "b", 2), "3", None, false).unwrap();
+    assert_eq!(db.grasps("can", Some("a"), false).unwrap().len(), 7);
+    let r = db.import(&file("can", "a", 1), "4", None, true).unwrap();
+    assert_eq!(r.replaced, 7);
+    assert_eq!(db.grasps("can", Some("a"), false).unwrap().len(), 1);
+    assert_eq!(db.grasps("can", Some("b"), false).unwrap().len(), 2);
+    assert_eq!(db.grasps("can", None, false).unwrap().len(), 3);
+}
+
+#[test]
+fn unknown_objects_are_named_with_the_known_ones() {
+    let mut db = GraspDb::in_memory().unwrap();
+    db.import(&file("mug", "g", 1), "m", None, false).unwrap();
+    let e = db.export("cup", None).unwrap_err().to_string();
+    assert!(e.contains("no object 'cup'") && e.contains("mug"), "{e}");
+}
+
+#[test]
+fn schema_versions_are_checked_and_files_persist() {
+    let dir = std::env::temp_dir().join(format!("graspkit_db_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("g.db");
+    {
+        let mut db = GraspDb::open(&path).unwrap();
+        assert_eq!(db.version().unwrap(), schema::VERSION);
+        db.import(&file("mug", "g", 2), "m", None, false).unwrap();
+    }
+    let db = GraspDb::open(&path).unwrap();
+    assert_eq!(db.grasps("mug", None, false).unwrap().len(), 2);
+    assert_eq!(db.integrity_check().unwrap(), "ok");
+    drop(db);
+    // A database from a newer graspkit is refused, not downgraded.
+    testing::set_user_version(&path, schema::VERSION + 1).unwrap();
+    let e = GraspDb::open(&path).err().unwrap().to_string();
+    assert!(e.contains("is newer than this graspkit"), "{e}");
+}
