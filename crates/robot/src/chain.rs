@@ -1,0 +1,198 @@
+//! A serial chain from a base link B to a tip link T: fixed transforms and 1-DoF joints,
+//! forward kinematics and the geometric Jacobian.
+
+use crate::RobotError;
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::{Pose, Rotation};
+use std::collections::HashMap;
+
+/// How a joint moves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ChainJointKind {
+    /// Radians about the axis.
+    Revolute,
+    /// Metres along the axis.
+    Prismatic,
+}
+
+/// One joint of the chain: its frame J in the previous joint's moving frame (or B) at zero,
+/// its unit axis in J, and limits.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChainJoint {
+    pub name: String,
+    pub kind: ChainJointKind,
+    pub X_PJ: Pose,
+    pub axis: Vec3,
+    pub lower: f64,
+    pub upper: f64,
+}
+
+/// A serial arm: joints from base to tip, then the fixed `X_LT` from the last joint's
+/// moving frame to the tip frame T.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SerialChain {
+    pub name: String,
+    pub base_link: String,
+    pub tip_link: String,
+    pub joints: Vec<ChainJoint>,
+    pub X_LT: Pose,
+}
+
+fn motion(kind: ChainJointKind, axis: Vec3, q: f64) -> Pose {
+    match kind {
+        ChainJointKind::Revolute => Pose::from_rotation(Rotation::from_axis_angle(axis, q)),
+        ChainJointKind::Prismatic => Pose::from_translation(axis * q),
+    }
+}
+
+impl SerialChain {
+    pub fn dof(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// `X_BT`, the tip in the base frame, at joint values `q` (radians or metres).
+    pub fn fk(&self, q: &[f64]) -> Pose {
+        let mut X = Pose::IDENTITY;
+        for (j, &v) in self.joints.iter().zip(q) {
+            X = X * j.X_PJ * motion(j.kind, j.axis, v);
+        }
+        X * self.X_LT
+    }
+
+    /// `X_BT` and the 6 × n geometric Jacobian in B: rows 0–2 the tip's linear velocity,
+    /// rows 3–5 its angular velocity, per unit joint rate.
+    pub fn fk_and_jacobian(&self, q: &[f64]) -> (Pose, nalgebra::DMatrix<f64>) {
+        let n = self.dof();
+        let mut X = Pose::IDENTITY;
+        let mut axes = Vec::with_capacity(n);
+        for (j, &v) in self.joints.iter().zip(q) {
+            X *= j.X_PJ;
+            axes.push((X.rotation * j.axis, X.translation, j.kind));
+            X *= motion(j.kind, j.axis, v);
+        }
+        let X_BT = X * self.X_LT;
+        let mut J = nalgebra::DMatrix::zeros(6, n);
+        for (c, (z, p, kind)) in axes.into_iter().enumerate() {
+            let (lin, ang) = match kind {
+                ChainJointKind::Revolute => (z.cross(X_BT.translation - p), z),
+                ChainJointKind::Prismatic => (z, Vec3::ZERO),
+            };
+            for k in 0..3 {
+                J[(k, c)] = lin[k];
+                J[(3 + k, c)] = ang[k];
+            }
+        }
+        (X_BT, J)
+    }
+
+    /// Whether `q` is within the limits shrunk by `margin` on each side.
+    pub fn within_limits(&self, q: &[f64], margin: f64) -> bool {
+        self.joints
+            .iter()
+            .zip(q)
+            .all(|(j, &v)| v >= j.lower + margin && v <= j.upper - margin)
+    }
+
+    /// The chain from `base` to `tip` of a URDF (`name` appears in errors). Fixed joints
+    /// fold into the transforms; continuous joints get ±π limits.
+    pub fn from_urdf(
+        name: &str,
+        urdf: &str,
+        base: &str,
+        tip: &str,
+    ) -> Result<SerialChain, RobotError> {
+        let err = |m: String| RobotError {
+            source_name: name.to_string(),
+            message: m,
+        };
+        let robot = urdf_rs::read_from_string(urdf).map_err(|e| err(e.to_string()))?;
+        let by_child: HashMap<&str, &urdf_rs::Joint> = robot
+            .joints
+            .iter()
+            .map(|j| (j.child.link.as_str(), j))
+            .collect();
+        if !robot.links.iter().any(|l| l.name == tip) {
+            return Err(err(format!("no link '{tip}'")));
+        }
+        if !robot.links.iter().any(|l| l.name == base) {
+            return Err(err(format!("no link '{base}'")));
+        }
+        // Walk from the tip up to the base.
+        let mut path = Vec::new();
+        let mut link = tip;
+        while link != base {
+            let j = by_child
+                .get(link)
+                .ok_or_else(|| err(format!("'{tip}' is not below '{base}'")))?;
+            path.push(*j);
+            link = j.parent.link.as_str();
+            if path.len() > robot.joints.len() {
+                return Err(err("the joints form a cycle".into()));
+            }
+        }
+        path.reverse();
+        let mut joints = Vec::new();
+        let mut pending = Pose::IDENTITY;
+        for j in path {
+            let X = urdf_pose(&j.origin);
+            let at = format!("joint '{}'", j.name);
+            let kind = match j.joint_type {
+                urdf_rs::JointType::Fixed => {
+                    pending *= X;
+                    continue;
+                }
+                urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
+                    ChainJointKind::Revolute
+                }
+                urdf_rs::JointType::Prismatic => ChainJointKind::Prismatic,
+                _ => {
+                    return Err(err(format!(
+                        "{at}: only revolute, continuous, prismatic and fixed joints form a serial arm"
+                    )));
+                }
+            };
+            let (lower, upper) = if j.joint_type == urdf_rs::JointType::Continuous {
+                (-std::f64::consts::PI, std::f64::consts::PI)
+            } else {
+                (j.limit.lower, j.limit.upper)
+            };
+            if !(lower.is_finite() && upper.is_finite() && lower <= upper) {
+                return Err(err(format!(
+                    "{at}: limits [{lower}, {upper}] must be finite and ordered"
+                )));
+            }
+            let a = Vec3::new(j.axis.xyz[0], j.axis.xyz[1], j.axis.xyz[2]);
+            if !(a.is_finite() && a.length() > 1e-9) {
+                return Err(err(format!(
+                    "{at}: the axis must be a non-zero finite vector"
+                )));
+            }
+            joints.push(ChainJoint {
+                name: j.name.clone(),
+                kind,
+                X_PJ: pending * X,
+                axis: a.normalize(),
+                lower,
+                upper,
+            });
+            pending = Pose::IDENTITY;
+        }
+        if joints.is_empty() {
+            return Err(err(format!("no moving joint between '{base}' and '{tip}'")));
+        }
+        Ok(SerialChain {
+            name: robot.name.clone(),
+            base_link: base.to_string(),
+            tip_link: tip.to_string(),
+            joints,
+            X_LT: pending,
+        })
+    }
+}
+
+fn urdf_pose(p: &urdf_rs::Pose) -> Pose {
+    let [r, pi, y] = p.rpy.0;
+    // URDF rpy: fixed-axis roll about x, then pitch about y, then yaw about z: R = Rz Ry Rx.
+    let rot = Rotation::from_euler(graspkit_spatial::EulerRot::ZYX, y, pi, r);
+    Pose::from_parts(Vec3::new(p.xyz[0], p.xyz[1], p.xyz[2]), rot)
+}
