@@ -158,6 +158,15 @@ impl Mesh {
         self
     }
 
+    /// The same mesh moved rigidly by `X_AM` (its frame M placed in frame A): vertices
+    /// become `X_AM * v`; winding and units are unchanged.
+    pub fn transformed(mut self, X_AM: &parry3d_f64::math::Pose) -> Mesh {
+        for v in &mut self.vertices {
+            *v = *X_AM * *v;
+        }
+        self
+    }
+
     /// The same mesh with every triangle's winding reversed (normals flipped).
     pub fn flipped(mut self) -> Mesh {
         for tri in &mut self.triangles {

@@ -1,0 +1,403 @@
+//! Online grasp selection (the pipeline paper §4.2; the Velvet paper §III-B): stored grasps
+//! of an object seen at `X_BO` (object frame O in the robot's base frame B) go through a
+//! configurable cascade. Scorers add weighted costs; candidates are ranked by total cost;
+//! filters (IK within limits, gripper collision with the scene) are then tried in rank
+//! order, so only as many grasps as needed pay for IK and collision checks. Every grasp in
+//! the answer carries each scorer's contribution, its IK solution, or why it was rejected.
+
+pub mod config;
+pub mod scene;
+
+pub use config::{Heuristic, Mode, RobotSpec, SelectConfig};
+pub use scene::{Scene, SceneFile, SceneObject};
+
+use graspkit_grasp_file::GraspRecord;
+use graspkit_gripper::Gripper;
+use graspkit_gripper::collision::links_hitting_obstacles;
+use graspkit_robot::{IkOptions, SerialChain, rotation_vector};
+use graspkit_spatial::{EulerRot, Vec3};
+use parry3d_f64::math::{Pose, Rotation};
+use std::f64::consts::PI;
+
+/// A configuration that could not be used.
+#[derive(Debug, thiserror::Error)]
+#[error("{file}: {place}: {message}")]
+pub struct ConfigError {
+    pub file: String,
+    pub place: String,
+    pub message: String,
+}
+
+/// Everything selection needs, prepared once (a service keeps it between requests).
+pub struct Selector {
+    pub arm: SerialChain,
+    pub gripper: Gripper,
+    /// `X_TE`: gripper mount in the arm's tip frame.
+    pub X_TE: Pose,
+    /// The arm's current joints (IK starts here).
+    pub current: Vec<f64>,
+    pub heuristics: Vec<Heuristic>,
+    pub mode: Mode,
+}
+
+/// What happened to one grasp.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Verdict {
+    /// Passed every filter; the arm's joints that reach it.
+    Feasible { arm_joints: Vec<f64> },
+    /// Failed a filter: its name and why.
+    Rejected {
+        filter: &'static str,
+        reason: String,
+    },
+    /// Ranked below the answer: not checked.
+    NotEvaluated,
+}
+
+/// One ranked grasp.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ranked {
+    pub grasp_id: u64,
+    /// `X_BG`: the grasp frame in the base frame.
+    pub X_BG: Pose,
+    /// Total weighted cost (lower is better) and each scorer's weighted contribution.
+    pub cost: f64,
+    pub contributions: Vec<(&'static str, f64)>,
+    pub verdict: Verdict,
+}
+
+/// A request: the object's stored grasps, where it is, and the scene.
+pub struct Request<'a> {
+    pub grasps: &'a [GraspRecord],
+    pub X_BO: Pose,
+    /// The reference frame the distance scorers compare with (default: the gripper's grasp
+    /// frame at the current joints).
+    pub reference: Option<Pose>,
+    pub scene: &'a Scene,
+    /// How many feasible grasps to return (`first_feasible` stops at one).
+    pub top: usize,
+}
+
+/// The answer: ranked grasps, best first; feasible ones carry IK solutions.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Selection {
+    pub ranked: Vec<Ranked>,
+    pub reference: Pose,
+}
+
+impl Selection {
+    /// The best feasible grasp.
+    pub fn best(&self) -> Option<&Ranked> {
+        self.ranked
+            .iter()
+            .find(|r| matches!(r.verdict, Verdict::Feasible { .. }))
+    }
+}
+
+/// The home configuration of the built-in arms (Panda's "ready" pose; UR arms upright
+/// with the flange pointing down), used when the configuration gives no current joints.
+pub fn home(arm: &SerialChain) -> Vec<f64> {
+    match arm.dof() {
+        7 => vec![0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785],
+        6 => vec![0.0, -PI / 2.0, PI / 2.0, -PI / 2.0, -PI / 2.0, 0.0],
+        n => arm
+            .joints
+            .iter()
+            .take(n)
+            .map(|j| 0.0f64.clamp(j.lower, j.upper))
+            .collect(),
+    }
+}
+
+fn pose_of(r: &GraspRecord) -> Pose {
+    let p = &r.pose;
+    // Grasp files are validated on read: the quaternion is unit to 1e-3.
+    let q = p
+        .orientation
+        .to_unit()
+        .unwrap_or(graspkit_spatial::Quat::IDENTITY);
+    Pose::from_parts(p.position.into(), q)
+}
+
+impl Selector {
+    /// `X_BG` → the arm tip target `X_BT` = `X_BG` · `X_EG`⁻¹ · `X_TE`⁻¹.
+    pub fn tip_target(&self, X_BG: &Pose) -> Pose {
+        *X_BG * self.gripper.X_EG.inverse() * self.X_TE.inverse()
+    }
+
+    /// The grasp frame at the current joints: `X_BT(q) · X_TE · X_EG`.
+    pub fn current_grasp_frame(&self) -> Pose {
+        self.arm.fk(&self.current) * self.X_TE * self.gripper.X_EG
+    }
+
+    /// Ranks the request's grasps and checks them in order.
+    pub fn select(&self, req: &Request) -> Selection {
+        let reference = req.reference.unwrap_or_else(|| self.current_grasp_frame());
+        let max_energy = req
+            .grasps
+            .iter()
+            .filter_map(|g| g.energy)
+            .fold(0.0f64, f64::max);
+        let best_epsilon = req
+            .grasps
+            .iter()
+            .map(|g| g.quality.epsilon)
+            .fold(0.0f64, f64::max);
+        let X_RB = reference.inverse();
+        let mut ranked: Vec<Ranked> = req
+            .grasps
+            .iter()
+            .map(|g| {
+                let X_BG = req.X_BO * pose_of(g);
+                let X_RG = X_RB * X_BG;
+                let (yaw, pitch, roll) = X_RG.rotation.to_euler(EulerRot::ZYX);
+                let angle = rotation_vector(X_RG.rotation).length();
+                let mut contributions = Vec::new();
+                for h in &self.heuristics {
+                    let (w, cost) = match *h {
+                        Heuristic::EuclideanDistance { weight } => {
+                            (weight, X_RG.translation.length())
+                        }
+                        Heuristic::DepthDistance { weight } => (weight, X_RG.translation.z.abs()),
+                        Heuristic::RollDistance { weight } => (weight, roll.abs() / PI),
+                        Heuristic::PitchDistance { weight } => (weight, pitch.abs() / PI),
+                        Heuristic::YawDistance { weight } => (weight, yaw.abs() / PI),
+                        Heuristic::GraspEnergy { weight } => (
+                            weight,
+                            match (g.energy, max_energy > 0.0) {
+                                (Some(e), true) => e / max_energy,
+                                _ => 0.0,
+                            },
+                        ),
+                        Heuristic::OrientationChange { weight } => (weight, 1.0 - angle.cos()),
+                        Heuristic::Quality { weight } => (
+                            weight,
+                            if best_epsilon > 0.0 {
+                                1.0 - g.quality.epsilon / best_epsilon
+                            } else {
+                                0.0
+                            },
+                        ),
+                        _ => continue,
+                    };
+                    contributions.push((h.name(), w * cost));
+                }
+                Ranked {
+                    grasp_id: g.id,
+                    X_BG,
+                    cost: contributions.iter().map(|c| c.1).sum(),
+                    contributions,
+                    verdict: Verdict::NotEvaluated,
+                }
+            })
+            .collect();
+        ranked.sort_by(|a, b| a.cost.total_cmp(&b.cost).then(a.grasp_id.cmp(&b.grasp_id)));
+        let wanted = match self.mode {
+            Mode::FirstFeasible => 1,
+            Mode::Best => req.top.max(1),
+        };
+        let mut feasible = 0;
+        for (r, g) in ranked.iter_mut().map(|r| {
+            let g = req.grasps.iter().find(|g| g.id == r.grasp_id);
+            (r, g)
+        }) {
+            if feasible >= wanted {
+                break;
+            }
+            let Some(g) = g else { continue };
+            r.verdict = self.check(r, g, req.scene);
+            if matches!(r.verdict, Verdict::Feasible { .. }) {
+                feasible += 1;
+            }
+        }
+        Selection { ranked, reference }
+    }
+
+    /// Runs the filters in their configured order.
+    fn check(&self, r: &Ranked, g: &GraspRecord, scene: &Scene) -> Verdict {
+        let mut arm_joints: Option<Vec<f64>> = None;
+        for h in &self.heuristics {
+            match *h {
+                Heuristic::JointSpaceFilter { margin } => {
+                    let target = self.tip_target(&r.X_BG);
+                    let options = IkOptions {
+                        margin,
+                        attempts: 8,
+                        ..IkOptions::default()
+                    };
+                    match graspkit_robot::solve(&self.arm, &target, Some(&self.current), &options) {
+                        Some(s) => arm_joints = Some(s.q),
+                        None => {
+                            return Verdict::Rejected {
+                                filter: h.name(),
+                                reason: format!(
+                                    "no IK solution within the joint limits minus {margin} rad"
+                                ),
+                            };
+                        }
+                    }
+                }
+                Heuristic::CollisionFilter { pregrasp_offset } => {
+                    let q_grasp = self.joints_of(g);
+                    let q_open = self.gripper.open_posture();
+                    let back = r.X_BG.rotation * Vec3::new(0.0, 0.0, -pregrasp_offset);
+                    let pre = Pose::from_parts(r.X_BG.translation + back, r.X_BG.rotation);
+                    for (what, X, q) in [("pre-grasp", &pre, &q_open), ("grasp", &r.X_BG, &q_grasp)]
+                    {
+                        let hits = links_hitting_obstacles(&self.gripper, X, q, &scene.obstacles);
+                        if !hits.is_empty() {
+                            let hit_obstacles: Vec<&str> = scene
+                                .obstacles
+                                .iter()
+                                .zip(&scene.names)
+                                .filter(|(o, _)| {
+                                    !links_hitting_obstacles(
+                                        &self.gripper,
+                                        X,
+                                        q,
+                                        std::slice::from_ref(o),
+                                    )
+                                    .is_empty()
+                                })
+                                .map(|(_, n)| n.as_str())
+                                .collect();
+                            let links: Vec<&str> = hits
+                                .iter()
+                                .map(|&l| self.gripper.links[l].name.as_str())
+                                .collect();
+                            return Verdict::Rejected {
+                                filter: h.name(),
+                                reason: format!(
+                                    "at the {what} the gripper's {} hits {}",
+                                    links.join(", "),
+                                    hit_obstacles.join(", ")
+                                ),
+                            };
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        Verdict::Feasible {
+            arm_joints: arm_joints.unwrap_or_default(),
+        }
+    }
+
+    /// The grasp's joint values in the gripper's joint order (joints not in the record:
+    /// open).
+    fn joints_of(&self, g: &GraspRecord) -> Vec<f64> {
+        let mut q = self.gripper.open_posture();
+        for (j, v) in self.gripper.joints.iter().zip(q.iter_mut()) {
+            if let Some(x) = g.joints.get(&j.name) {
+                *v = *x;
+            }
+        }
+        q
+    }
+}
+
+/// Reads a `select.yaml`; `name` appears in errors. The robot is resolved by
+/// [`Selector::new`].
+pub fn parse_config(name: &str, text: &str) -> Result<SelectConfig, ConfigError> {
+    let c: SelectConfig = serde_saphyr::from_str(text).map_err(|e| ConfigError {
+        file: name.into(),
+        place: "YAML".into(),
+        message: e.to_string(),
+    })?;
+    for (i, h) in c.heuristics.iter().enumerate() {
+        let bad = match *h {
+            Heuristic::JointSpaceFilter { margin } => !(margin.is_finite() && margin >= 0.0),
+            Heuristic::CollisionFilter { pregrasp_offset } => {
+                !(pregrasp_offset.is_finite() && pregrasp_offset >= 0.0)
+            }
+            Heuristic::EuclideanDistance { weight }
+            | Heuristic::DepthDistance { weight }
+            | Heuristic::RollDistance { weight }
+            | Heuristic::PitchDistance { weight }
+            | Heuristic::YawDistance { weight }
+            | Heuristic::GraspEnergy { weight }
+            | Heuristic::OrientationChange { weight }
+            | Heuristic::Quality { weight } => !weight.is_finite(),
+        };
+        if bad {
+            return Err(ConfigError {
+                file: name.into(),
+                place: format!("heuristics[{i}] ({})", h.name()),
+                message: "margins, offsets and weights must be finite (and not negative)".into(),
+            });
+        }
+    }
+    Ok(c)
+}
+
+impl Selector {
+    /// Builds the selector for `gripper`; `dir` resolves a URDF path in the configuration.
+    pub fn new(
+        name: &str,
+        config: &SelectConfig,
+        gripper: Gripper,
+        dir: &std::path::Path,
+    ) -> Result<Selector, ConfigError> {
+        let err = |place: &str, message: String| ConfigError {
+            file: name.into(),
+            place: place.into(),
+            message,
+        };
+        let arm = match &config.robot {
+            RobotSpec::Builtin { builtin } => match builtin.as_str() {
+                "panda" => graspkit_robot::panda(),
+                "ur10" => graspkit_robot::ur::UR10.chain(),
+                "ur5" => graspkit_robot::ur::UR5.chain(),
+                other => {
+                    return Err(err(
+                        "robot.builtin",
+                        format!("unknown arm '{other}' (built-in: panda, ur5, ur10)"),
+                    ));
+                }
+            },
+            RobotSpec::Urdf {
+                urdf,
+                base_link,
+                tip_link,
+            } => {
+                let path = dir.join(urdf);
+                let text = std::fs::read_to_string(&path)
+                    .map_err(|e| err("robot.urdf", format!("{}: {e}", path.display())))?;
+                SerialChain::from_urdf(&path.display().to_string(), &text, base_link, tip_link)
+                    .map_err(|e| err("robot", e.to_string()))?
+            }
+        };
+        let X_TE = match &config.tool {
+            None => Pose::IDENTITY,
+            Some(t) => {
+                let r: Rotation = t
+                    .orientation
+                    .to_unit()
+                    .map_err(|m| err("tool.orientation", m))?;
+                if !t.position.is_finite() {
+                    return Err(err("tool.position", "must be finite".into()));
+                }
+                Pose::from_parts(t.position.into(), r)
+            }
+        };
+        let current = match &config.current_joints {
+            Some(q) if q.len() == arm.dof() && q.iter().all(|v| v.is_finite()) => q.clone(),
+            Some(q) => {
+                return Err(err(
+                    "current_joints",
+                    format!("needs {} finite values, got {}", arm.dof(), q.len()),
+                ));
+            }
+            None => home(&arm),
+        };
+        Ok(Selector {
+            arm,
+            gripper,
+            X_TE,
+            current,
+            heuristics: config.heuristics.clone(),
+            mode: config.mode,
+        })
+    }
+}

@@ -1,0 +1,118 @@
+//! The scene around the object, in the robot's base frame B: a table, bin walls, the
+//! neighbours in clutter, as boxes, cylinders and meshes at poses.
+
+use graspkit_geometry::{Mesh, MeshQuery, shapes, validate};
+use graspkit_spatial::{PoseJson, Vec3, Xyz};
+use parry3d_f64::math::Pose;
+use serde::Deserialize;
+use std::path::Path;
+
+/// A scene file.
+#[derive(Clone, Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    #[serde(default)]
+    pub objects: Vec<SceneObject>,
+}
+
+/// One obstacle: a named shape at `pose` (`X_BS`, its frame in B; boxes and cylinders are
+/// centred on their frame, cylinders along its z). `type` is `box` (with `size`),
+/// `cylinder` (with `radius` and `height`) or `mesh` (with `path` and optional `scale`).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneObject {
+    #[serde(default)]
+    pub name: Option<String>,
+    #[serde(rename = "type")]
+    pub kind: String,
+    pub pose: PoseJson,
+    #[serde(default)]
+    pub size: Option<Xyz>,
+    #[serde(default)]
+    pub radius: Option<f64>,
+    #[serde(default)]
+    pub height: Option<f64>,
+    #[serde(default)]
+    pub path: Option<String>,
+    #[serde(default)]
+    pub scale: Option<f64>,
+}
+
+/// The scene ready for collision queries: each obstacle as a mesh query in B.
+pub struct Scene {
+    pub names: Vec<String>,
+    pub obstacles: Vec<MeshQuery>,
+}
+
+impl Scene {
+    pub fn empty() -> Scene {
+        Scene {
+            names: vec![],
+            obstacles: vec![],
+        }
+    }
+
+    /// Builds the obstacles; mesh paths are relative to `dir`. Errors name the object.
+    pub fn build(file: &SceneFile, dir: &Path) -> Result<Scene, String> {
+        let mut names = Vec::new();
+        let mut obstacles = Vec::new();
+        for (i, o) in file.objects.iter().enumerate() {
+            let name = o.name.clone().unwrap_or_else(|| format!("objects[{i}]"));
+            let rotation = o
+                .pose
+                .orientation
+                .to_unit()
+                .map_err(|m| format!("{name}: pose.orientation: {m}"))?;
+            if !o.pose.position.is_finite() {
+                return Err(format!("{name}: pose.position must be finite"));
+            }
+            let X_BS = Pose::from_parts(o.pose.position.into(), rotation);
+            let positive = |v: f64, what: &str| {
+                if v.is_finite() && v > 0.0 {
+                    Ok(v)
+                } else {
+                    Err(format!(
+                        "{name}: {what} must be a positive number of metres, got {v}"
+                    ))
+                }
+            };
+            let need = |v: Option<f64>, what: &str| {
+                v.ok_or_else(|| format!("{name}: a {} needs '{what}'", o.kind))
+                    .and_then(|v| positive(v, what))
+            };
+            let mesh: Mesh = match o.kind.as_str() {
+                "box" => {
+                    let size = o
+                        .size
+                        .ok_or_else(|| format!("{name}: a box needs 'size'"))?;
+                    shapes::cuboid(Vec3::new(
+                        positive(size.x, "size.x")?,
+                        positive(size.y, "size.y")?,
+                        positive(size.z, "size.z")?,
+                    ))
+                }
+                "cylinder" => {
+                    shapes::cylinder(need(o.radius, "radius")?, need(o.height, "height")?, 48)
+                }
+                "mesh" => {
+                    let path = o
+                        .path
+                        .as_ref()
+                        .ok_or_else(|| format!("{name}: a mesh needs 'path'"))?;
+                    let p = dir.join(path);
+                    let m = graspkit_geometry::load_mesh(&p).map_err(|e| format!("{name}: {e}"))?;
+                    m.scaled(positive(o.scale.unwrap_or(1.0), "scale")?)
+                }
+                other => {
+                    return Err(format!(
+                        "{name}: unknown type '{other}' (box, cylinder or mesh)"
+                    ));
+                }
+            };
+            let placed = mesh.transformed(&X_BS);
+            obstacles.push(MeshQuery::new(&placed, &validate(&placed)));
+            names.push(name);
+        }
+        Ok(Scene { names, obstacles })
+    }
+}
