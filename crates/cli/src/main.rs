@@ -7,6 +7,7 @@ mod gripper_cmd;
 mod mesh_cmd;
 mod plan_cmd;
 mod quality_cmd;
+mod select_cmd;
 
 use clap::{Parser, Subcommand};
 use error::CliError;
@@ -44,6 +45,8 @@ enum Command {
     /// The grasp database: import, export, list and review grasps.
     #[command(subcommand)]
     Db(db_cmd::DbCommand),
+    /// Pick the best reachable, collision-free stored grasp for an object seen at a pose.
+    Select(select_cmd::SelectArgs),
 }
 
 fn main() {
@@ -55,6 +58,7 @@ fn main() {
         Command::Grasp(cmd) => gripper_cmd::run_grasp(cmd),
         Command::Plan(args) => plan_cmd::run(args),
         Command::Db(cmd) => db_cmd::run(cmd),
+        Command::Select(args) => select_cmd::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

@@ -299,3 +299,110 @@ fn an_import_killed_half_way_leaves_the_database_as_it_was() {
         "only {killed} imports were killed before finishing"
     );
 }
+
+#[test]
+fn select_picks_a_reachable_grasp_and_explains_the_rest() {
+    let object = tmp("sel_box.stl");
+    assert!(
+        graspkit(&[
+            "mesh",
+            "make",
+            "box",
+            "--size",
+            "0.05,0.06,0.12",
+            "-o",
+            s(&object)
+        ])
+        .status
+        .success()
+    );
+    let db = tmp("sel.db");
+    let out = graspkit(&[
+        "plan",
+        "--object",
+        s(&object),
+        "--gripper",
+        "panda-hand",
+        "--grasps",
+        "40",
+        "--quiet",
+        "--db",
+        s(&db),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let config = tmp("select.yaml");
+    std::fs::write(
+        &config,
+        "robot: {builtin: panda}\nheuristics:\n  - {type: joint_space_filter, margin: 0.05}\n  - {type: collision_filter, pregrasp_offset: 0.1}\n  - {type: euclidean_distance, weight: 1.0}\n  - {type: quality, weight: 1.0}\nmode: best\n",
+    )
+    .unwrap();
+    let scene = tmp("table.yaml");
+    std::fs::write(
+        &scene,
+        "objects:\n  - {name: table, type: box, size: {x: 1.2, y: 1.2, z: 0.04}, pose: {position: {x: 0.55, y: 0, z: -0.02}, orientation: {x: 0, y: 0, z: 0, w: 1}}}\n",
+    )
+    .unwrap();
+    let seen = tmp("seen.json");
+    std::fs::write(&seen, r#"{"position": {"x": 0.55, "y": 0, "z": 0.06}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}"#).unwrap();
+    let out = graspkit(&[
+        "select",
+        "--db",
+        s(&db),
+        "--object",
+        "sel_box",
+        "--object-pose",
+        s(&seen),
+        "--config",
+        s(&config),
+        "--scene",
+        s(&scene),
+        "--top",
+        "3",
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["gripper"], "panda-hand");
+    assert_eq!(v["candidates"], 40);
+    let ranked = v["ranked"].as_array().unwrap();
+    let feasible: Vec<_> = ranked
+        .iter()
+        .filter(|r| r["status"] == "feasible")
+        .collect();
+    assert_eq!(feasible.len(), 3);
+    assert_eq!(v["best"], feasible[0]["grasp_id"]);
+    assert_eq!(
+        feasible[0]["detail"]["arm_joints"]
+            .as_array()
+            .unwrap()
+            .len(),
+        7
+    );
+    for r in ranked.iter().filter(|r| r["status"] == "rejected") {
+        assert!(!r["detail"]["reason"].as_str().unwrap().is_empty());
+    }
+    // Bad inputs: an unknown object, a non-unit pose, a broken config.
+    std::fs::write(&seen.with_extension("bad.json"), r#"{"position": {"x": 0, "y": 0, "z": 0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 2}}"#).unwrap();
+    let bad_pose = seen.with_extension("bad.json");
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (
+            vec!["--object", "ghost", "--object-pose", s(&seen)],
+            "no object 'ghost'",
+        ),
+        (
+            vec!["--object", "sel_box", "--object-pose", s(&bad_pose)],
+            "orientation",
+        ),
+    ];
+    for (extra, what) in cases {
+        let mut args = vec!["select", "--db", s(&db), "--config", s(&config)];
+        args.extend(extra);
+        let out = graspkit(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {}", stderr(&out));
+        assert!(
+            stderr(&out).contains(what),
+            "expected '{what}' in {}",
+            stderr(&out)
+        );
+    }
+}
