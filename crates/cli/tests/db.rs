@@ -382,8 +382,8 @@ fn select_picks_a_reachable_grasp_and_explains_the_rest() {
         assert!(!r["detail"]["reason"].as_str().unwrap().is_empty());
     }
     // Bad inputs: an unknown object, a non-unit pose, a broken config.
-    std::fs::write(&seen.with_extension("bad.json"), r#"{"position": {"x": 0, "y": 0, "z": 0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 2}}"#).unwrap();
     let bad_pose = seen.with_extension("bad.json");
+    std::fs::write(&bad_pose, r#"{"position": {"x": 0, "y": 0, "z": 0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 2}}"#).unwrap();
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (
             vec!["--object", "ghost", "--object-pose", s(&seen)],
