@@ -8,6 +8,7 @@ mod mesh_cmd;
 mod plan_cmd;
 mod quality_cmd;
 mod select_cmd;
+mod serve_cmd;
 
 use clap::{Parser, Subcommand};
 use error::CliError;
@@ -47,6 +48,8 @@ enum Command {
     Db(db_cmd::DbCommand),
     /// Pick the best reachable, collision-free stored grasp for an object seen at a pose.
     Select(select_cmd::SelectArgs),
+    /// Serve selection over HTTP/JSON (POST /select, GET /objects, GET /health).
+    Serve(serve_cmd::ServeArgs),
 }
 
 fn main() {
@@ -59,6 +62,7 @@ fn main() {
         Command::Plan(args) => plan_cmd::run(args),
         Command::Db(cmd) => db_cmd::run(cmd),
         Command::Select(args) => select_cmd::run(args),
+        Command::Serve(args) => serve_cmd::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

@@ -4,9 +4,8 @@ use crate::error::{CliResult, emit, input, print_json};
 use crate::gripper_cmd::find;
 use clap::Args;
 use graspkit_selection::{Request, Scene, SceneFile, Selector, Verdict, parse_config};
-use graspkit_spatial::{PoseJson, QuatXyzw, Xyz};
+use graspkit_spatial::PoseJson;
 use parry3d_f64::math::Pose;
-use serde_json::json;
 use std::path::{Path, PathBuf};
 
 #[derive(Args)]
@@ -61,10 +60,6 @@ fn read_pose(path: &Path) -> CliResult<Pose> {
     Ok(Pose::from_parts(p.position.into(), q))
 }
 
-fn pose_json(X: &Pose) -> serde_json::Value {
-    json!({"position": Xyz::from(X.translation), "orientation": QuatXyzw::from(X.rotation)})
-}
-
 pub fn run(a: SelectArgs) -> CliResult {
     let cfg_name = a.config.display().to_string();
     let text = std::fs::read_to_string(&a.config).map_err(|e| input(format!("{cfg_name}: {e}")))?;
@@ -105,34 +100,13 @@ pub fn run(a: SelectArgs) -> CliResult {
     let micros = start.elapsed().as_secs_f64() * 1e6;
     let best = sel.best().map(|r| r.grasp_id);
     if a.json {
-        let ranked: Vec<_> = sel
-            .ranked
-            .iter()
-            .map(|r| {
-                let (status, detail) = match &r.verdict {
-                    Verdict::Feasible { arm_joints } => ("feasible", json!({"arm_joints": arm_joints})),
-                    Verdict::Rejected { filter, reason } => ("rejected", json!({"filter": filter, "reason": reason})),
-                    Verdict::NotEvaluated => ("not_evaluated", json!({})),
-                };
-                json!({
-                    "grasp_id": r.grasp_id,
-                    "cost": r.cost,
-                    "contributions": r.contributions.iter().map(|(n, v)| (n.to_string(), json!(v))).collect::<serde_json::Map<String, serde_json::Value>>(),
-                    "grasp_pose": pose_json(&r.X_BG),
-                    "status": status,
-                    "detail": detail,
-                })
-            })
-            .collect();
-        return print_json(&json!({
-            "object": a.object,
-            "gripper": gripper_name,
-            "best": best,
-            "reference_pose": pose_json(&sel.reference),
-            "candidates": grasps.len(),
-            "micros": micros,
-            "ranked": ranked,
-        }));
+        return print_json(&graspkit_service::selection_json(
+            &a.object,
+            &gripper_name,
+            grasps.len(),
+            micros,
+            &sel,
+        ));
     }
     let mut s = String::new();
     for r in &sel.ranked {
