@@ -2,7 +2,7 @@
 
 use crate::error::{CliError, CliResult, emit, input, print_json};
 use clap::{Args, Subcommand};
-use graspkit_database::{DbError, GraspDb, Review};
+use graspkit_database::{DbError, GraspDb, ObjectProperties, Review};
 use graspkit_grasp_file::{GraspFile, Syntax};
 use serde_json::json;
 use std::path::{Path, PathBuf};
@@ -89,17 +89,45 @@ pub fn open(path: &Path) -> CliResult<GraspDb> {
     })
 }
 
-/// The mesh's content hash, when the grasp file's mesh path (relative to the file) exists.
-pub fn mesh_hash(grasp_file: &Path, mesh: &str) -> Option<String> {
-    let m = Path::new(mesh);
+/// The object's properties for the database from its mesh file: content hash and mass
+/// properties at the file's scale. The mesh path is tried as given and relative to the
+/// grasp file; when it cannot be read, nothing is known (the import goes on).
+pub fn object_properties(grasp_file: &Path, f: &GraspFile) -> ObjectProperties {
+    let m = Path::new(&f.object.mesh);
     let candidates = [
         m.to_path_buf(),
         grasp_file.parent().unwrap_or(Path::new(".")).join(m),
     ];
-    candidates
-        .iter()
-        .find(|p| p.is_file())
-        .and_then(|p| graspkit_database::sha256_file(p).ok())
+    let Some(path) = candidates.iter().find(|p| p.is_file()) else {
+        return ObjectProperties::default();
+    };
+    let mut props = ObjectProperties {
+        mesh_sha256: graspkit_database::sha256_file(path).ok(),
+        ..Default::default()
+    };
+    if let Ok(mesh) = graspkit_geometry::load_mesh(path) {
+        let mesh = mesh.scaled(f.object.scale);
+        props = with_mass(props, &mesh);
+    }
+    props
+}
+
+/// Adds the mesh's mass properties (default density) to `props`.
+pub fn with_mass(mut props: ObjectProperties, mesh: &graspkit_geometry::Mesh) -> ObjectProperties {
+    use graspkit_geometry::mass;
+    let report = graspkit_geometry::validate(mesh);
+    let mp = mass::mass_properties(mesh, &report, mass::DEFAULT_DENSITY, &mut Vec::new());
+    props.volume = Some(mp.volume);
+    props.density = Some(mp.density);
+    props.mass = Some(mp.mass);
+    let i = mp.inertia;
+    props.inertia = Some([
+        [i.x_axis.x, i.y_axis.x, i.z_axis.x],
+        [i.x_axis.y, i.y_axis.y, i.z_axis.y],
+        [i.x_axis.z, i.y_axis.z, i.z_axis.z],
+    ]);
+    props.mass_source = Some(mp.source.as_str().to_string());
+    props
 }
 
 pub fn run(cmd: DbCommand) -> CliResult {
@@ -107,9 +135,9 @@ pub fn run(cmd: DbCommand) -> CliResult {
         DbCommand::Import { file, db, replace } => {
             let f = GraspFile::read(&file).map_err(input)?;
             let mut d = open(&db)?;
-            let hash = mesh_hash(&file, &f.object.mesh);
+            let props = object_properties(&file, &f);
             let r = d
-                .import(&f, &file.display().to_string(), hash.as_deref(), replace)
+                .import(&f, &file.display().to_string(), &props, replace)
                 .map_err(db_error)?;
             eprintln!(
                 "imported {} grasps of {} with {} into {}{}",
@@ -152,6 +180,7 @@ pub fn run(cmd: DbCommand) -> CliResult {
                     "name": o.name,
                     "mesh": o.mesh,
                     "mesh_sha256": o.mesh_sha256,
+                    "mass": o.mass,
                     "grippers": o.grippers.iter().map(|(g, n, a, r)| json!({"gripper": g, "grasps": n, "accepted": a, "rejected": r})).collect::<Vec<_>>(),
                 })).collect::<Vec<_>>()));
             }

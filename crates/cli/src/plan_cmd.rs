@@ -262,12 +262,16 @@ pub fn run(a: PlanArgs) -> CliResult {
     }
     if let Some(db) = &a.db {
         let mut d = crate::db_cmd::open(db)?;
-        let hash = graspkit_database::sha256_file(&a.object).ok();
+        let props = graspkit_database::ObjectProperties {
+            mesh_sha256: graspkit_database::sha256_file(&a.object).ok(),
+            ..Default::default()
+        };
+        let props = crate::db_cmd::with_mass(props, &object.mesh);
         let r = d
             .import(
                 &file,
                 &format!("graspkit plan ({})", planner.name()),
-                hash.as_deref(),
+                &props,
                 false,
             )
             .map_err(|e| crate::error::CliError::Internal(e.into()))?;

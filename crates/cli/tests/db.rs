@@ -69,6 +69,12 @@ fn plan_import_review_export() {
     assert_eq!(v[0]["name"], "box");
     assert_eq!(v[0]["grippers"][0]["grasps"], 12);
     assert_eq!(v[0]["mesh_sha256"].as_str().map(str::len), Some(64));
+    // 60 × 50 × 120 mm at 1000 kg/m³; binary STL keeps coordinates as f32 (7 digits).
+    assert!(
+        (v[0]["mass"].as_f64().unwrap() - 0.36).abs() < 1e-6,
+        "{}",
+        v[0]["mass"]
+    );
     // Reject the two best; the export leaves them out and keeps the order.
     let exported = tmp("flow.json");
     assert!(

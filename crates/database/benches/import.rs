@@ -94,7 +94,7 @@ fn import_100k_grasps(bencher: divan::Bencher) {
         k += 1;
         let path = dir.join(format!("b{k}.db"));
         let mut db = GraspDb::open(&path).unwrap();
-        let r = db.import(&f, "bench", None, false).unwrap();
+        let r = db.import(&f, "bench", &Default::default(), false).unwrap();
         drop(db);
         let _ = std::fs::remove_file(&path);
         r.imported
@@ -105,7 +105,8 @@ fn import_100k_grasps(bencher: divan::Bencher) {
 #[divan::bench]
 fn read_150_grasps(bencher: divan::Bencher) {
     let mut db = GraspDb::in_memory().unwrap();
-    db.import(&file(150), "bench", None, false).unwrap();
+    db.import(&file(150), "bench", &Default::default(), false)
+        .unwrap();
     bencher.bench_local(|| {
         db.grasps("bottle", Some("robotiq-2f85"), false)
             .unwrap()

@@ -68,6 +68,7 @@ pub struct ObjectSummary {
     pub name: String,
     pub mesh: String,
     pub mesh_sha256: Option<String>,
+    pub mass: Option<f64>,
     /// Per gripper: (gripper, grasps, accepted, rejected).
     pub grippers: Vec<(String, u64, u64, u64)>,
 }
@@ -80,6 +81,21 @@ pub struct StoredGrasp {
     pub record: GraspRecord,
     pub review: Review,
     pub review_reason: Option<String>,
+}
+
+/// What is known of an object beyond the grasp file: its mesh's content hash and mass
+/// properties (uniform density), when the mesh was at hand.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ObjectProperties {
+    /// SHA-256 of the mesh file, hex.
+    pub mesh_sha256: Option<String>,
+    /// m³, kg/m³, kg, and the inertia about the centre of mass (kg·m², rows, axes of O).
+    pub volume: Option<f64>,
+    pub density: Option<f64>,
+    pub mass: Option<f64>,
+    pub inertia: Option<[[f64; 3]; 3]>,
+    /// Where the mass properties came from (`mesh` or `convex_hull`).
+    pub mass_source: Option<String>,
 }
 
 /// What an import did.
@@ -173,26 +189,38 @@ impl GraspDb {
         &mut self,
         file: &GraspFile,
         source: &str,
-        mesh_sha256: Option<&str>,
+        props: &ObjectProperties,
         replace: bool,
     ) -> Result<ImportReport, DbError> {
+        let inertia = props
+            .inertia
+            .map(|m| serde_json::to_string(&m).expect("an array serialises"));
         let path = self.path.clone();
         let e = |err| sql(&path, err);
         let tx = self.conn.transaction().map_err(e)?;
         let o = &file.object;
         tx.execute(
-            "INSERT INTO objects (name, mesh, mesh_sha256, scale, com_x, com_y, com_z)
-             VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)
+            "INSERT INTO objects (name, mesh, mesh_sha256, scale, com_x, com_y, com_z,
+                 volume, density, mass, inertia, mass_source)
+             VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)
              ON CONFLICT (name) DO UPDATE SET mesh = ?2, mesh_sha256 = COALESCE(?3, mesh_sha256),
-                 scale = ?4, com_x = ?5, com_y = ?6, com_z = ?7",
+                 scale = ?4, com_x = ?5, com_y = ?6, com_z = ?7,
+                 volume = COALESCE(?8, volume), density = COALESCE(?9, density),
+                 mass = COALESCE(?10, mass), inertia = COALESCE(?11, inertia),
+                 mass_source = COALESCE(?12, mass_source)",
             params![
                 o.name,
                 o.mesh,
-                mesh_sha256,
+                props.mesh_sha256,
                 o.scale,
                 o.center_of_mass.x,
                 o.center_of_mass.y,
-                o.center_of_mass.z
+                o.center_of_mass.z,
+                props.volume,
+                props.density,
+                props.mass,
+                inertia,
+                props.mass_source
             ],
         )
         .map_err(e)?;
@@ -291,7 +319,7 @@ impl GraspDb {
             .conn
             .prepare(
                 "SELECT o.name, o.mesh, o.mesh_sha256, g.name, COUNT(s.id),
-                        SUM(s.review = 'accepted'), SUM(s.review = 'rejected')
+                        SUM(s.review = 'accepted'), SUM(s.review = 'rejected'), o.mass
                  FROM objects o
                  LEFT JOIN grasps s ON s.object_id = o.id
                  LEFT JOIN grippers g ON g.id = s.gripper_id
@@ -308,17 +336,19 @@ impl GraspDb {
                     r.get::<_, i64>(4)?,
                     r.get::<_, Option<i64>>(5)?.unwrap_or(0),
                     r.get::<_, Option<i64>>(6)?.unwrap_or(0),
+                    r.get::<_, Option<f64>>(7)?,
                 ))
             })
             .map_err(self.err())?;
         let mut out: Vec<ObjectSummary> = Vec::new();
         for row in rows {
-            let (name, mesh, sha, gripper, n, acc, rej) = row.map_err(self.err())?;
+            let (name, mesh, sha, gripper, n, acc, rej, mass) = row.map_err(self.err())?;
             if out.last().is_none_or(|o| o.name != name) {
                 out.push(ObjectSummary {
                     name,
                     mesh,
                     mesh_sha256: sha,
+                    mass,
                     grippers: vec![],
                 });
             }
@@ -562,6 +592,28 @@ impl GraspDb {
         Ok(ids.len())
     }
 
+    /// The stored properties of `object`.
+    pub fn object_properties(&self, object: &str) -> Result<ObjectProperties, DbError> {
+        let id = self.object_id(object)?;
+        self.conn
+            .query_row(
+                "SELECT mesh_sha256, volume, density, mass, inertia, mass_source FROM objects WHERE id = ?1",
+                [id],
+                |r| {
+                    let inertia: Option<String> = r.get(4)?;
+                    Ok(ObjectProperties {
+                        mesh_sha256: r.get(0)?,
+                        volume: r.get(1)?,
+                        density: r.get(2)?,
+                        mass: r.get(3)?,
+                        inertia: inertia.and_then(|t| serde_json::from_str(&t).ok()),
+                        mass_source: r.get(5)?,
+                    })
+                },
+            )
+            .map_err(self.err())
+    }
+
     /// SQLite's own consistency check ("ok" when sound).
     pub fn integrity_check(&self) -> Result<String, DbError> {
         self.conn
@@ -592,5 +644,19 @@ pub mod testing {
     pub fn set_user_version(path: &std::path::Path, version: i64) -> rusqlite::Result<()> {
         let conn = rusqlite::Connection::open(path)?;
         conn.pragma_update(None, "user_version", version)
+    }
+
+    /// Creates a database at an old schema `version` (its first migrations only).
+    pub fn create_at_version(path: &std::path::Path, version: usize) -> rusqlite::Result<()> {
+        let conn = rusqlite::Connection::open(path)?;
+        for m in &crate::schema::MIGRATIONS[..version] {
+            conn.execute_batch(m)?;
+        }
+        conn.pragma_update(None, "user_version", version as i64)
+    }
+
+    /// Runs raw SQL (to fill an old-version database in a test).
+    pub fn execute(path: &std::path::Path, sql: &str) -> rusqlite::Result<()> {
+        rusqlite::Connection::open(path)?.execute_batch(sql)
     }
 }

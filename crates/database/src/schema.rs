@@ -49,6 +49,14 @@ pub const MIGRATIONS: &[&str] = &[
         at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now'))
     );
     ",
+    // 1 → 2: the object's mass properties (uniform density), when its mesh was at hand.
+    "
+    ALTER TABLE objects ADD COLUMN volume REAL;
+    ALTER TABLE objects ADD COLUMN density REAL;
+    ALTER TABLE objects ADD COLUMN mass REAL;
+    ALTER TABLE objects ADD COLUMN inertia TEXT;
+    ALTER TABLE objects ADD COLUMN mass_source TEXT;
+    ",
 ];
 
 /// The schema version this build writes.

@@ -78,7 +78,25 @@ fn file(object: &str, gripper: &str, n: usize) -> GraspFile {
 fn a_grasp_file_round_trips_through_the_database() {
     let mut db = GraspDb::in_memory().unwrap();
     let f = file("mug", "robotiq-2f85", 25);
-    let r = db.import(&f, "mug.yaml", Some("abc"), false).unwrap();
+    let props = ObjectProperties {
+        mesh_sha256: Some("abc".into()),
+        volume: Some(1e-4),
+        density: Some(1000.0),
+        mass: Some(0.1),
+        inertia: Some([[1e-5, 0.0, 0.0], [0.0, 2e-5, 0.0], [0.0, 0.0, 3e-5]]),
+        mass_source: Some("mesh".into()),
+    };
+    let r = db.import(&f, "mug.yaml", &props, false).unwrap();
+    assert_eq!(db.object_properties("mug").unwrap(), props);
+    // A later import without properties keeps them.
+    db.import(
+        &file("mug", "robotiq-2f85", 0),
+        "again",
+        &Default::default(),
+        false,
+    )
+    .unwrap();
+    assert_eq!(db.object_properties("mug").unwrap(), props);
     assert_eq!(r.imported, 25);
     let back = db.export("mug", None).unwrap();
     assert_eq!(back.object, f.object);
@@ -103,8 +121,13 @@ fn a_grasp_file_round_trips_through_the_database() {
 #[test]
 fn rejected_grasps_drop_out_of_export_and_selection_lists() {
     let mut db = GraspDb::in_memory().unwrap();
-    db.import(&file("box", "barrett", 5), "box.yaml", None, false)
-        .unwrap();
+    db.import(
+        &file("box", "barrett", 5),
+        "box.yaml",
+        &Default::default(),
+        false,
+    )
+    .unwrap();
     let all = db.grasps("box", Some("barrett"), false).unwrap();
     let (best, second) = (all[0].id, all[1].id);
     db.review(&[best], Review::Rejected, Some("collides with the table"))
@@ -138,11 +161,16 @@ fn rejected_grasps_drop_out_of_export_and_selection_lists() {
 #[test]
 fn imports_append_or_replace_per_object_and_gripper() {
     let mut db = GraspDb::in_memory().unwrap();
-    db.import(&file("can", "a", 3), "1", None, false).unwrap();
-    db.import(&file("can", "a", 4), "2", None, false).unwrap();
-    db.import(&file("can", "b", 2), "3", None, false).unwrap();
+    db.import(&file("can", "a", 3), "1", &Default::default(), false)
+        .unwrap();
+    db.import(&file("can", "a", 4), "2", &Default::default(), false)
+        .unwrap();
+    db.import(&file("can", "b", 2), "3", &Default::default(), false)
+        .unwrap();
     assert_eq!(db.grasps("can", Some("a"), false).unwrap().len(), 7);
-    let r = db.import(&file("can", "a", 1), "4", None, true).unwrap();
+    let r = db
+        .import(&file("can", "a", 1), "4", &Default::default(), true)
+        .unwrap();
     assert_eq!(r.replaced, 7);
     assert_eq!(db.grasps("can", Some("a"), false).unwrap().len(), 1);
     assert_eq!(db.grasps("can", Some("b"), false).unwrap().len(), 2);
@@ -152,7 +180,8 @@ fn imports_append_or_replace_per_object_and_gripper() {
 #[test]
 fn unknown_objects_are_named_with_the_known_ones() {
     let mut db = GraspDb::in_memory().unwrap();
-    db.import(&file("mug", "g", 1), "m", None, false).unwrap();
+    db.import(&file("mug", "g", 1), "m", &Default::default(), false)
+        .unwrap();
     let e = db.export("cup", None).unwrap_err().to_string();
     assert!(e.contains("no object 'cup'") && e.contains("mug"), "{e}");
 }
@@ -165,7 +194,8 @@ fn schema_versions_are_checked_and_files_persist() {
     {
         let mut db = GraspDb::open(&path).unwrap();
         assert_eq!(db.version().unwrap(), schema::VERSION);
-        db.import(&file("mug", "g", 2), "m", None, false).unwrap();
+        db.import(&file("mug", "g", 2), "m", &Default::default(), false)
+            .unwrap();
     }
     let db = GraspDb::open(&path).unwrap();
     assert_eq!(db.grasps("mug", None, false).unwrap().len(), 2);
@@ -175,4 +205,33 @@ fn schema_versions_are_checked_and_files_persist() {
     testing::set_user_version(&path, schema::VERSION + 1).unwrap();
     let e = GraspDb::open(&path).err().unwrap().to_string();
     assert!(e.contains("is newer than this graspkit"), "{e}");
+}
+
+#[test]
+fn a_version_1_database_is_migrated_keeping_its_grasps() {
+    let dir = std::env::temp_dir().join(format!("graspkit_db_mig_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("v1.db");
+    let _ = std::fs::remove_file(&path);
+    testing::create_at_version(&path, 1).unwrap();
+    testing::execute(
+        &path,
+        "INSERT INTO objects (name, mesh, scale, com_x, com_y, com_z) VALUES ('old', 'old.stl', 1, 0, 0, 0);
+         INSERT INTO grippers (name) VALUES ('g');
+         INSERT INTO imports (source, grasps) VALUES ('v1', 1);
+         INSERT INTO grasps (object_id, gripper_id, px, py, pz, qx, qy, qz, qw, joints, epsilon, volume,
+             force_closure, contacts, planner, seed, restart, import_id)
+         VALUES (1, 1, 0, 0, 0.1, 0, 0, 0, 1, '{}', 0.1, 0.01, 1, '[]', 'sa', 1, 0, 1);",
+    )
+    .unwrap();
+    let db = GraspDb::open(&path).unwrap();
+    assert_eq!(db.version().unwrap(), schema::VERSION);
+    const { assert!(schema::VERSION >= 2) };
+    let g = db.grasps("old", None, false).unwrap();
+    assert_eq!(g.len(), 1);
+    assert_eq!(g[0].record.quality.epsilon, 0.1);
+    assert_eq!(
+        db.object_properties("old").unwrap(),
+        ObjectProperties::default()
+    );
 }

@@ -13,6 +13,8 @@ pub struct PlanObject {
     pub query: MeshQuery,
     /// Centre of mass (uniform density; the convex hull's for open meshes), in O.
     pub center_of_mass: Vec3,
+    /// Mass properties at the default density (1000 kg/m³).
+    pub mass: mass::MassProperties,
     /// Largest distance from the centre of mass to a vertex: the torque scale rho, metres.
     pub rho: f64,
     /// Enclosing sphere (centre in O, radius in metres).
@@ -50,6 +52,7 @@ impl PlanObject {
             report,
             query,
             center_of_mass: mp.center_of_mass,
+            mass: mp,
             rho,
             bounding_center,
             bounding_radius,
