@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on built-in example data: make a bottle, report it, score grasps on it,
-# close a gripper on a box, and plan grasps on the bottle and on a ball.
+# close a gripper on a box, plan grasps on the bottle and on a ball, and store a box's
+# grasps in a database and select one for a Panda arm on a table.
 # Writes into ./demo-output (or $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,3 +21,8 @@ $gk grasp eval --object "$out/box.stl" --gripper robotiq-2f85 --pose examples/bo
 $gk plan --object "$out/bottle.stl" --gripper robotiq-2f85 --out "$out/bottle_grasps.yaml"
 $gk mesh make sphere --radius 0.035 -o "$out/ball.stl"
 $gk plan --object "$out/ball.stl" --gripper barrett --grasps 50 --out "$out/ball_grasps.json"
+rm -f "$out"/grasps.db*
+$gk plan --object "$out/box.stl" --gripper panda-hand --grasps 150 --db "$out/grasps.db"
+$gk db list --db "$out/grasps.db"
+$gk select --db "$out/grasps.db" --object box --object-pose examples/box_seen_pose.json \
+    --config examples/select.yaml --scene examples/table_scene.yaml --top 3
