@@ -1,19 +1,13 @@
 //! End-to-end runs of the `graspkit` binary: outputs, exit codes and error messages.
 
+mod common;
+use common::*;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-fn graspkit(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_graspkit"))
-        .args(args)
-        .output()
-        .expect("run graspkit")
-}
-
 fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("graspkit-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    tmp_in("cli", name)
 }
 
 fn examples() -> PathBuf {

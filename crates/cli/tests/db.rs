@@ -1,28 +1,18 @@
 //! `graspkit db` end to end, and an import killed half-way.
 
+mod common;
+use common::*;
+
 use graspkit_database::GraspDb;
 use graspkit_grasp_file::*;
 use graspkit_spatial::{PoseJson, QuatXyzw, Xyz};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Stdio};
 use std::time::Duration;
 
-fn graspkit(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_graspkit"))
-        .args(args)
-        .output()
-        .expect("run graspkit")
-}
-
 fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("graspkit-db-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
+    tmp_in("db", name)
 }
 
 fn s(p: &std::path::Path) -> &str {

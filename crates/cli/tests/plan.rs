@@ -1,20 +1,13 @@
 //! `graspkit plan` end to end: files, determinism, empty results and bad input.
 
+mod common;
+use common::*;
+
 use graspkit_grasp_file::GraspFile;
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn graspkit(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_graspkit"))
-        .args(args)
-        .output()
-        .expect("run graspkit")
-}
 
 fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("graspkit-plan-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    tmp_in("plan", name)
 }
 
 fn make_box(name: &str, size: &str) -> PathBuf {
@@ -30,10 +23,6 @@ fn make_box(name: &str, size: &str) -> PathBuf {
     ]);
     assert!(out.status.success());
     path
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
 #[test]

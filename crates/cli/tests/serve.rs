@@ -1,21 +1,15 @@
 //! `graspkit serve` end to end over real sockets: answers, errors, concurrency, shutdown.
 
+mod common;
+use common::*;
+
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
 
-fn graspkit(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_graspkit"))
-        .args(args)
-        .output()
-        .expect("run graspkit")
-}
-
 fn tmp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("graspkit-serve-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir.join(name)
+    tmp_in("serve", name)
 }
 
 /// One HTTP/1.1 request; returns (status, body).

@@ -23,7 +23,6 @@ use crate::relevance::RelevanceOptions;
 use crate::{PlanContext, Planner, RestartOutcome, restart_rng};
 use graspkit_geometry::SurfaceSampler;
 use graspkit_gripper::collision::in_collision;
-use graspkit_gripper::kinematics::link_poses;
 use graspkit_spatial::{EulerRot, Vec3};
 use parry3d_f64::math::{Pose, Rotation};
 use rand::Rng;
@@ -119,12 +118,9 @@ pub struct Annealing {
 /// Largest distance from G's origin to a virtual contact at the open posture (metres): how
 /// far from the object the grasp frame can be and still have contacts near it.
 fn reach(ctx: &PlanContext) -> f64 {
-    let q = ctx.gripper.open_posture();
-    let poses = link_poses(ctx.gripper, &q);
-    let X_GE = ctx.gripper.X_EG.inverse();
-    ctx.contacts
+    ctx.open_contacts_in_G()
         .iter()
-        .map(|c| (X_GE * poses[c.link] * c.p_L).length())
+        .map(|p| p.length())
         .fold(0.01, f64::max)
 }
 

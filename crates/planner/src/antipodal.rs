@@ -10,7 +10,6 @@
 use crate::{PlanContext, Planner, RestartOutcome, restart_rng};
 use graspkit_geometry::SurfaceSampler;
 use graspkit_gripper::collision::in_collision;
-use graspkit_gripper::kinematics::link_poses;
 use graspkit_spatial::{Mat3, Vec3};
 use parry3d_f64::math::{Pose, Rotation};
 use rand::Rng;
@@ -46,14 +45,7 @@ pub struct Antipodal {
 
 /// Half the spread of the virtual contacts along z of G at the open posture (metres).
 fn contact_depth(ctx: &PlanContext) -> f64 {
-    let q = ctx.gripper.open_posture();
-    let poses = link_poses(ctx.gripper, &q);
-    let X_GE = ctx.gripper.X_EG.inverse();
-    let zs: Vec<f64> = ctx
-        .contacts
-        .iter()
-        .map(|c| (X_GE * poses[c.link] * c.p_L).z)
-        .collect();
+    let zs: Vec<f64> = ctx.open_contacts_in_G().iter().map(|p| p.z).collect();
     let lo = zs.iter().copied().fold(f64::INFINITY, f64::min);
     let hi = zs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     if hi > lo { 0.5 * (hi - lo) } else { 0.005 }

@@ -86,6 +86,20 @@ impl<'a> PlanContext<'a> {
     }
 }
 
+impl PlanContext<'_> {
+    /// The chosen virtual contacts in the grasp frame G with the hand fully open (metres):
+    /// how far and how deep the hand reaches, for placing starts and sizing searches.
+    pub fn open_contacts_in_G(&self) -> Vec<graspkit_spatial::Vec3> {
+        let q = self.gripper.open_posture();
+        let poses = graspkit_gripper::kinematics::link_poses(self.gripper, &q);
+        let X_GE = self.gripper.X_EG.inverse();
+        self.contacts
+            .iter()
+            .map(|c| X_GE * poses[c.link] * c.p_L)
+            .collect()
+    }
+}
+
 /// A grasp planner: independent, seeded restarts, each turning out candidate grasps.
 pub trait Planner: Sync {
     /// Short name written into grasp files (`sa`, `normal`, `antipodal`).

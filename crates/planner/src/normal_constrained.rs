@@ -15,7 +15,6 @@ use crate::energy::{DEFAULT_DISTANCE_SCALE, contact_energy};
 use crate::{PlanContext, Planner, RestartOutcome, restart_rng};
 use graspkit_geometry::SurfaceSampler;
 use graspkit_gripper::collision::in_collision;
-use graspkit_gripper::kinematics::link_poses;
 use graspkit_spatial::{Mat3, Vec3};
 use parry3d_f64::math::{Pose, Rotation};
 use std::f64::consts::PI;
@@ -177,15 +176,8 @@ fn nelder_mead(
 impl NormalConstrained {
     /// The mean height (z of G, metres) of the chosen virtual contacts at the open posture.
     fn contact_height(ctx: &PlanContext) -> f64 {
-        let q = ctx.gripper.open_posture();
-        let poses = link_poses(ctx.gripper, &q);
-        let X_GE = ctx.gripper.X_EG.inverse();
-        let n = ctx.contacts.len().max(1) as f64;
-        ctx.contacts
-            .iter()
-            .map(|c| (X_GE * poses[c.link] * c.p_L).z)
-            .sum::<f64>()
-            / n
+        let ps = ctx.open_contacts_in_G();
+        ps.iter().map(|p| p.z).sum::<f64>() / ps.len().max(1) as f64
     }
 }
 

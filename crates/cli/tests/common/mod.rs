@@ -1,0 +1,24 @@
+//! Helpers shared by the CLI's end-to-end tests.
+#![allow(dead_code)] // each test binary uses its own subset
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+/// Runs the `graspkit` binary under test.
+pub fn graspkit(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_graspkit"))
+        .args(args)
+        .output()
+        .expect("run graspkit")
+}
+
+/// A path in this test process's own temporary folder (`suite` keeps the suites apart).
+pub fn tmp_in(suite: &str, name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("graspkit-{suite}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(name)
+}
+
+pub fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
