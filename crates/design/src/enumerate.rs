@@ -1,0 +1,70 @@
+//! The configurations the design search tries, in the paper's order: total modules
+//! m = 1, 2, …; for each, finger counts from f_min = ⌈m / M⌉ (Eq. 5) up to m; for each
+//! count, the unordered partitions of m into that many fingers of 1..=M modules (largest
+//! finger first, partitions in decreasing lexicographic order); for each partition, every
+//! base layout that applies to its finger count.
+
+use graspkit_gripper::modular::BaseType;
+
+/// One gripper to try: modules per finger (non-increasing) and the base layout.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Configuration {
+    pub fingers: Vec<usize>,
+    pub base: BaseType,
+}
+
+/// The base layouts that apply to `fingers` fingers. One finger has nothing to oppose;
+/// with two, circular and one-opposing-one coincide, so only circular is tried.
+pub fn bases(fingers: usize) -> &'static [BaseType] {
+    match fingers {
+        0 => &[],
+        1 => &[BaseType::Linear],
+        2 => &[BaseType::Linear, BaseType::Circular],
+        _ => &[BaseType::Linear, BaseType::Circular, BaseType::Opposable],
+    }
+}
+
+/// The unordered partitions of `m` into exactly `f` parts, each in 1..=`max_part`, as
+/// non-increasing vectors in decreasing lexicographic order.
+pub fn partitions(m: usize, f: usize, max_part: usize) -> Vec<Vec<usize>> {
+    fn fill(rest: usize, left: usize, cap: usize, cur: &mut Vec<usize>, out: &mut Vec<Vec<usize>>) {
+        if left == 0 {
+            if rest == 0 {
+                out.push(cur.clone());
+            }
+            return;
+        }
+        // Each remaining part is at least 1 and at most `cap`.
+        if rest < left || rest > left * cap {
+            return;
+        }
+        let hi = cap.min(rest - (left - 1));
+        for p in (1..=hi).rev() {
+            cur.push(p);
+            fill(rest - p, left - 1, p, cur, out);
+            cur.pop();
+        }
+    }
+    let mut out = Vec::new();
+    if f > 0 && max_part > 0 {
+        fill(m, f, max_part, &mut Vec::with_capacity(f), &mut out);
+    }
+    out
+}
+
+/// Every configuration with exactly `m` modules and at most `max_per_finger` per finger,
+/// in search order (fewer fingers first).
+pub fn configurations(m: usize, max_per_finger: usize) -> impl Iterator<Item = Configuration> {
+    let max_per_finger = max_per_finger.max(1);
+    let f_min = m.div_ceil(max_per_finger).max(1);
+    (f_min..=m).flat_map(move |f| {
+        partitions(m, f, max_per_finger)
+            .into_iter()
+            .flat_map(move |p| {
+                bases(f).iter().map(move |&base| Configuration {
+                    fingers: p.clone(),
+                    base,
+                })
+            })
+    })
+}

@@ -1,0 +1,121 @@
+//! Module bounds and the enumeration order of the design search.
+
+use graspkit_design::*;
+use graspkit_gripper::modular::{BaseType, ModuleSpec};
+use proptest::prelude::*;
+use std::collections::BTreeSet;
+
+#[test]
+fn y1_bounds() {
+    // m g l / 2 = 0.06 × 9.80665 × 0.08 / 2 = 0.02353 N·m; 1.5 / that = 63.7; √ = 7.98.
+    assert_eq!(modules_per_finger_max(&ModuleSpec::Y1), 7);
+    // The paper's Eq. 1 on a 10 cm enclosing radius with 80 mm modules.
+    assert_eq!(modules_per_finger_min(0.10, 0.08), 2);
+    assert_eq!(modules_per_finger_min(0.08, 0.08), 1);
+    assert_eq!(modules_per_finger_min(0.0, 0.08), 1);
+    assert_eq!(modules_per_finger(2, 7, None), 2);
+    assert_eq!(modules_per_finger(9, 7, None), 7);
+    assert_eq!(modules_per_finger(2, 7, Some(4)), 4);
+    // A servo too weak for even one module still allows one (the search starts there).
+    let weak = ModuleSpec {
+        torque_limit: 0.001,
+        ..ModuleSpec::Y1
+    };
+    assert_eq!(modules_per_finger_max(&weak), 1);
+}
+
+#[test]
+fn the_first_configurations_follow_the_paper() {
+    let got: Vec<(Vec<usize>, BaseType)> = (1..=4)
+        .flat_map(|m| configurations(m, 2))
+        .map(|c| (c.fingers, c.base))
+        .collect();
+    use BaseType::*;
+    let want: Vec<(Vec<usize>, BaseType)> = vec![
+        (vec![1], Linear),
+        (vec![2], Linear),
+        (vec![1, 1], Linear),
+        (vec![1, 1], Circular),
+        (vec![2, 1], Linear),
+        (vec![2, 1], Circular),
+        (vec![1, 1, 1], Linear),
+        (vec![1, 1, 1], Circular),
+        (vec![1, 1, 1], Opposable),
+        (vec![2, 2], Linear),
+        (vec![2, 2], Circular),
+        (vec![2, 1, 1], Linear),
+        (vec![2, 1, 1], Circular),
+        (vec![2, 1, 1], Opposable),
+        (vec![1, 1, 1, 1], Linear),
+        (vec![1, 1, 1, 1], Circular),
+        (vec![1, 1, 1, 1], Opposable),
+    ];
+    assert_eq!(got, want);
+}
+
+/// Every multiset of f parts in 1..=cap summing to m, by brute force.
+fn brute(m: usize, f: usize, cap: usize) -> BTreeSet<Vec<usize>> {
+    let mut out = BTreeSet::new();
+    let mut idx = vec![1usize; f];
+    loop {
+        if idx.iter().sum::<usize>() == m {
+            let mut p = idx.clone();
+            p.sort_unstable_by(|a, b| b.cmp(a));
+            out.insert(p);
+        }
+        let mut k = 0;
+        loop {
+            if k == f {
+                return out;
+            }
+            idx[k] += 1;
+            if idx[k] <= cap {
+                break;
+            }
+            idx[k] = 1;
+            k += 1;
+        }
+    }
+}
+
+proptest! {
+    #[test]
+    fn partitions_are_all_the_multisets_once(m in 1usize..11, f in 1usize..6, cap in 1usize..6) {
+        let ps = partitions(m, f, cap);
+        let set: BTreeSet<Vec<usize>> = ps.iter().cloned().collect();
+        prop_assert_eq!(set.len(), ps.len(), "duplicates");
+        prop_assert_eq!(set, brute(m, f, cap));
+        // Decreasing lexicographic order.
+        prop_assert!(ps.windows(2).all(|w| w[0] > w[1]));
+    }
+
+    #[test]
+    fn configurations_never_exceed_the_finger_bound(m in 1usize..10, cap in 1usize..5) {
+        for c in configurations(m, cap) {
+            prop_assert_eq!(c.fingers.iter().sum::<usize>(), m);
+            prop_assert!(c.fingers.iter().all(|&x| (1..=cap).contains(&x)));
+            prop_assert!(c.fingers.len() >= m.div_ceil(cap));
+        }
+    }
+}
+
+#[test]
+fn every_enumerated_configuration_builds_a_gripper() {
+    use graspkit_gripper::modular::{ModularDescription, modular};
+    for m in 1..=6 {
+        for c in configurations(m, 3) {
+            let desc = ModularDescription {
+                base: c.base,
+                fingers: c.fingers.clone(),
+                module: ModuleSpec::Y1,
+            };
+            let g = modular(&desc).unwrap_or_else(|e| panic!("{c:?}: {e}"));
+            let moving = g
+                .joints
+                .iter()
+                .filter(|j| j.kind == graspkit_gripper::JointKind::Revolute)
+                .count();
+            assert_eq!(moving, m, "{c:?}: one joint per module");
+        }
+    }
+}
