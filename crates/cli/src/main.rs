@@ -2,6 +2,7 @@
 //! calls the libraries and prints; see the library crates for the methods.
 
 mod db_cmd;
+mod design_cmd;
 mod error;
 mod gripper_cmd;
 mod mesh_cmd;
@@ -50,6 +51,8 @@ enum Command {
     Select(select_cmd::SelectArgs),
     /// Serve selection over HTTP/JSON (POST /select, GET /objects, GET /health).
     Serve(serve_cmd::ServeArgs),
+    /// Design a modular gripper: add modules until a grasp reaches the desired quality.
+    Design(design_cmd::DesignArgs),
 }
 
 fn main() {
@@ -63,6 +66,7 @@ fn main() {
         Command::Db(cmd) => db_cmd::run(cmd),
         Command::Select(args) => select_cmd::run(args),
         Command::Serve(args) => serve_cmd::run(args),
+        Command::Design(args) => design_cmd::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

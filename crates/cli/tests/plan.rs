@@ -228,3 +228,61 @@ fn bad_requests_exit_2_with_the_reason() {
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("/nonexistent/x.stl"));
 }
+
+#[test]
+fn design_finds_a_modular_gripper_for_a_ball_and_exports_it() {
+    let ball = tmp("design_ball.stl");
+    assert!(
+        graspkit(&[
+            "mesh",
+            "make",
+            "sphere",
+            "--radius",
+            "0.04",
+            "-o",
+            ball.to_str().unwrap()
+        ])
+        .status
+        .success()
+    );
+    let dir = tmp("designed");
+    let out = graspkit(&[
+        "design",
+        "--object",
+        ball.to_str().unwrap(),
+        "--export",
+        dir.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let found = &v["found"];
+    assert!(found["epsilon"].as_f64().unwrap() >= 0.1, "{v}");
+    assert!(found["fingers"].as_array().unwrap().len() >= 2);
+    let trials = v["trials"].as_array().unwrap();
+    assert!(
+        trials[..trials.len() - 1]
+            .iter()
+            .all(|t| t["epsilon"].as_f64().unwrap() < 0.1)
+    );
+    // The exported gripper loads back.
+    let urdf = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.extension().is_some_and(|e| e == "urdf"))
+        .unwrap();
+    assert!(
+        graspkit(&["gripper", "show", urdf.to_str().unwrap()])
+            .status
+            .success()
+    );
+    let out = graspkit(&[
+        "design",
+        "--object",
+        ball.to_str().unwrap(),
+        "--q-desired",
+        "0",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--q-desired"));
+}

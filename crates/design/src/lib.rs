@@ -1,12 +1,14 @@
 //! Modular gripper design after the modular-grasping paper's Algorithm 1: start from one
 //! module and add identical 1-DoF modules, trying every finger configuration and base
 //! layout, until a planner finds a grasp of the desired quality. This crate holds the
-//! search's combinatorics: the bounds on modules per finger ([`bounds`]) and the lazy
-//! enumeration of configurations in the paper's order ([`enumerate`]). The planner in the
-//! loop is not built yet.
+//! search: the bounds on modules per finger ([`bounds`]), the lazy enumeration of
+//! configurations in the paper's order ([`enumerate`]) and the loop with the paper's
+//! approach-and-close planner ([`search`]).
 
 pub mod bounds;
 pub mod enumerate;
+pub mod search;
 
 pub use bounds::{modules_per_finger, modules_per_finger_max, modules_per_finger_min};
 pub use enumerate::{Configuration, configurations, partitions};
+pub use search::{DesignOptions, DesignResult, Trial, design};

@@ -119,3 +119,37 @@ fn every_enumerated_configuration_builds_a_gripper() {
         }
     }
 }
+
+fn sphere() -> graspkit_planner::PlanObject {
+    graspkit_planner::PlanObject::new("ball", graspkit_geometry::shapes::sphere(0.04, 32, 16))
+}
+
+#[test]
+fn a_ball_gets_a_gripper_that_reaches_the_desired_quality() {
+    let objects = [sphere()];
+    let options = DesignOptions::default();
+    let r = design(&objects, &options);
+    let found = r.found.clone().expect("a configuration");
+    assert!(found.epsilon >= 0.1, "{found:?}");
+    // Every configuration tried before it fell short, and the search went in order.
+    let (last, before) = r.trials.split_last().unwrap();
+    assert_eq!(*last, found);
+    assert!(before.iter().all(|t| t.epsilon < 0.1));
+    let totals: Vec<usize> = r
+        .trials
+        .iter()
+        .map(|t| t.configuration.fingers.iter().sum())
+        .collect();
+    assert!(totals.windows(2).all(|w| w[0] <= w[1]));
+    // One finger cannot hold a ball: force closure needs at least two.
+    assert!(found.configuration.fingers.len() >= 2);
+    assert_eq!(r.modules_per_finger_min, 1);
+    assert_eq!(r.modules_per_finger_max, 7);
+    // The same answer on one thread.
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let again = pool.install(|| design(&objects, &options));
+    assert_eq!(again, r);
+}
