@@ -99,6 +99,7 @@ pub fn run(a: DesignArgs) -> CliResult {
     if a.json {
         return print_json(&json!({
             "found": r.found.as_ref().map(|f| json!({"base": f.configuration.base.as_str(), "fingers": f.configuration.fingers, "epsilon": f.epsilon})),
+            "best": r.best().map(|f| json!({"base": f.configuration.base.as_str(), "fingers": f.configuration.fingers, "epsilon": f.epsilon})),
             "modules_per_finger": {"min": r.modules_per_finger_min, "max": r.modules_per_finger_max, "used": r.modules_per_finger},
             "trials": r.trials.iter().map(|t| json!({"base": t.configuration.base.as_str(), "fingers": t.configuration.fingers, "epsilon": t.epsilon})).collect::<Vec<_>>(),
             "seconds": secs,
@@ -126,13 +127,26 @@ pub fn run(a: DesignArgs) -> CliResult {
             r.modules_per_finger_max,
             r.modules_per_finger
         ),
-        None => eprintln!(
-            "no design reached epsilon {} within {} modules ({} configurations in {:.2} s)",
-            a.q_desired,
-            a.max_modules,
-            r.trials.len(),
-            secs
-        ),
+        None => {
+            let best = r
+                .best()
+                .map(|b| {
+                    format!(
+                        "; the best was {} base with fingers of {:?} modules at epsilon {:.4}",
+                        b.configuration.base.as_str(),
+                        b.configuration.fingers,
+                        b.epsilon
+                    )
+                })
+                .unwrap_or_default();
+            eprintln!(
+                "no design reached epsilon {} within {} modules ({} configurations in {:.2} s){best}",
+                a.q_desired,
+                a.max_modules,
+                r.trials.len(),
+                secs
+            )
+        }
     }
     Ok(())
 }

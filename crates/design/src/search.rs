@@ -117,6 +117,19 @@ pub fn best_grasp_quality(
     best
 }
 
+impl DesignResult {
+    /// The trial with the highest epsilon (the first of equals): what the search got
+    /// closest with when nothing reached Q_desired.
+    pub fn best(&self) -> Option<&Trial> {
+        self.trials
+            .iter()
+            .fold(None, |b: Option<&Trial>, t| match b {
+                Some(b) if b.epsilon >= t.epsilon => Some(b),
+                _ => Some(t),
+            })
+    }
+}
+
 /// Runs the search over `objects` (the gripper must reach Q_desired on each).
 pub fn design(objects: &[PlanObject], options: &DesignOptions) -> DesignResult {
     let radius = objects

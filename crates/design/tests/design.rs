@@ -153,3 +153,53 @@ fn a_ball_gets_a_gripper_that_reaches_the_desired_quality() {
     let again = pool.install(|| design(&objects, &options));
     assert_eq!(again, r);
 }
+
+#[test]
+fn the_papers_f_min_example() {
+    // m = 3, M = 3: one finger of three modules is allowed (f_min = 1) ...
+    let three: Vec<Vec<usize>> = configurations(3, 3).map(|c| c.fingers).collect();
+    assert_eq!(three.first(), Some(&vec![3]));
+    // ... m = 4: f_min = 2, so no single finger of four modules is generated.
+    let four: Vec<Vec<usize>> = configurations(4, 3).map(|c| c.fingers).collect();
+    assert!(four.iter().all(|f| f.len() >= 2), "{four:?}");
+    assert_eq!(four.first(), Some(&vec![3, 1]));
+}
+
+#[test]
+fn partition_counts_match_the_partition_numbers() {
+    // p(n), the number of partitions of n (OEIS A000041), from all finger counts with no cap.
+    let p = [1usize, 1, 2, 3, 5, 7, 11, 15, 22, 30, 42, 56, 77, 101, 135];
+    for (n, &want) in p.iter().enumerate().skip(1) {
+        let got: usize = (1..=n).map(|f| partitions(n, f, n).len()).sum();
+        assert_eq!(got, want, "p({n})");
+    }
+    // Partitions of 10 into exactly 3 parts: 8.
+    assert_eq!(partitions(10, 3, 10).len(), 8);
+}
+
+#[test]
+fn base_layouts_per_finger_count() {
+    use graspkit_design::enumerate::bases;
+    assert_eq!(bases(1), &[BaseType::Linear]);
+    assert_eq!(bases(2), &[BaseType::Linear, BaseType::Circular]);
+    assert_eq!(
+        bases(5),
+        &[BaseType::Linear, BaseType::Circular, BaseType::Opposable]
+    );
+}
+
+#[test]
+fn a_budget_too_small_ends_with_the_best_found() {
+    let objects = [sphere()];
+    let options = DesignOptions {
+        max_modules: 2,
+        ..DesignOptions::default()
+    };
+    let r = design(&objects, &options);
+    assert!(r.found.is_none());
+    // M = 1 for this ball (R < l): m = 1 gives [1]; m = 2 gives [1, 1] linear and circular.
+    assert_eq!(r.modules_per_finger, 1);
+    assert_eq!(r.trials.len(), 3);
+    let best = r.best().unwrap();
+    assert!(r.trials.iter().all(|t| t.epsilon <= best.epsilon));
+}
