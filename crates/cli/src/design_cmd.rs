@@ -3,7 +3,7 @@
 use crate::error::{CliResult, input, print_json};
 use clap::Args;
 use graspkit_design::{DesignOptions, design};
-use graspkit_gripper::modular::{ModularDescription, modular};
+use graspkit_gripper::modular::{ModularDescription, ModuleSpec, modular};
 use graspkit_planner::PlanObject;
 use serde_json::json;
 use std::path::PathBuf;
@@ -38,6 +38,9 @@ pub struct DesignArgs {
     pub mu: f64,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// The module (YAML: length, width, torque_limit, mass, range; SI units); default Y1.
+    #[arg(long, value_name = "module.yaml")]
+    pub module: Option<PathBuf>,
     /// Multiply every object's coordinates by S first.
     #[arg(long, default_value_t = 1.0)]
     pub scale: f64,
@@ -74,7 +77,12 @@ pub fn run(a: DesignArgs) -> CliResult {
         }
         objects.push(o);
     }
+    let module = match &a.module {
+        None => ModuleSpec::Y1,
+        Some(p) => read_module(p)?,
+    };
     let options = DesignOptions {
+        module,
         q_desired: a.q_desired,
         max_modules_per_finger: a.max_modules_per_finger,
         poses: a.poses,
@@ -149,4 +157,46 @@ pub fn run(a: DesignArgs) -> CliResult {
         }
     }
     Ok(())
+}
+
+/// A module description file.
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ModuleFile {
+    /// Metres.
+    length: f64,
+    /// Metres (square cross-section).
+    width: f64,
+    /// Servo stall torque, N·m.
+    torque_limit: f64,
+    /// Kilograms.
+    mass: f64,
+    /// Joint range either side of straight, radians.
+    range: f64,
+}
+
+fn read_module(path: &std::path::Path) -> CliResult<ModuleSpec> {
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| input(format!("{name}: {e}")))?;
+    let m: ModuleFile = serde_saphyr::from_str(&text).map_err(|e| input(format!("{name}: {e}")))?;
+    for (field, v) in [
+        ("length", m.length),
+        ("width", m.width),
+        ("torque_limit", m.torque_limit),
+        ("mass", m.mass),
+        ("range", m.range),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(input(format!(
+                "{name}: {field} must be a positive number, got {v}"
+            )));
+        }
+    }
+    Ok(ModuleSpec {
+        length: m.length,
+        width: m.width,
+        torque_limit: m.torque_limit,
+        mass: m.mass,
+        range: m.range,
+    })
 }

@@ -285,4 +285,39 @@ fn design_finds_a_modular_gripper_for_a_ball_and_exports_it() {
     ]);
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("--q-desired"));
+    // A module file: a longer, weaker module caps M by its torque.
+    let module = tmp("module.yaml");
+    let b = ball.to_str().unwrap();
+    let m = module.to_str().unwrap();
+    std::fs::write(
+        &module,
+        "length: 0.1\nwidth: 0.04\ntorque_limit: 0.3\nmass: 0.1\nrange: 1.5\n",
+    )
+    .unwrap();
+    let out = graspkit(&[
+        "design",
+        "--object",
+        b,
+        "--module",
+        m,
+        "--json",
+        "--max-modules",
+        "3",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    // τ(M) = 0.1 × 9.80665 × 0.1 × M² / 2 ≤ 0.3 → M ≤ 2.47.
+    assert_eq!(v["modules_per_finger"]["max"], 2);
+    std::fs::write(
+        &module,
+        "length: -1\nwidth: 0.04\ntorque_limit: 0.3\nmass: 0.1\nrange: 1.5\n",
+    )
+    .unwrap();
+    let out = graspkit(&["design", "--object", b, "--module", m]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("length must be a positive number"),
+        "{}",
+        stderr(&out)
+    );
 }
