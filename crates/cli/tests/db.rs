@@ -21,20 +21,7 @@ fn s(p: &std::path::Path) -> &str {
 
 #[test]
 fn plan_import_review_export() {
-    let object = tmp("box.stl");
-    assert!(
-        graspkit(&[
-            "mesh",
-            "make",
-            "box",
-            "--size",
-            "0.06,0.05,0.12",
-            "-o",
-            s(&object)
-        ])
-        .status
-        .success()
-    );
+    let object = make_box(tmp("box.stl"), "0.06,0.05,0.12");
     let db = tmp("flow.db");
     let out = graspkit(&[
         "plan",
@@ -298,20 +285,7 @@ fn an_import_killed_half_way_leaves_the_database_as_it_was() {
 
 #[test]
 fn select_picks_a_reachable_grasp_and_explains_the_rest() {
-    let object = tmp("sel_box.stl");
-    assert!(
-        graspkit(&[
-            "mesh",
-            "make",
-            "box",
-            "--size",
-            "0.05,0.06,0.12",
-            "-o",
-            s(&object)
-        ])
-        .status
-        .success()
-    );
+    let object = make_box(tmp("sel_box.stl"), "0.05,0.06,0.12");
     let db = tmp("sel.db");
     let out = graspkit(&[
         "plan",

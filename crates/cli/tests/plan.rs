@@ -10,24 +10,9 @@ fn tmp(name: &str) -> PathBuf {
     tmp_in("plan", name)
 }
 
-fn make_box(name: &str, size: &str) -> PathBuf {
-    let path = tmp(name);
-    let out = graspkit(&[
-        "mesh",
-        "make",
-        "box",
-        "--size",
-        size,
-        "-o",
-        path.to_str().unwrap(),
-    ]);
-    assert!(out.status.success());
-    path
-}
-
 #[test]
 fn plans_a_box_into_a_valid_sorted_grasp_file() {
-    let object = make_box("plan_box.stl", "0.06,0.05,0.12");
+    let object = make_box(tmp("plan_box.stl"), "0.06,0.05,0.12");
     let out_file = tmp("plan_box.json");
     let out = graspkit(&[
         "plan",
@@ -74,7 +59,7 @@ fn plans_a_box_into_a_valid_sorted_grasp_file() {
 
 #[test]
 fn the_same_seed_writes_the_same_bytes_on_one_or_two_threads() {
-    let object = make_box("det_box.stl", "0.05,0.07,0.1");
+    let object = make_box(tmp("det_box.stl"), "0.05,0.07,0.1");
     let mut texts = Vec::new();
     for (planner, threads) in [
         ("antipodal", "1"),
@@ -118,7 +103,7 @@ fn the_same_seed_writes_the_same_bytes_on_one_or_two_threads() {
 
 #[test]
 fn an_object_wider_than_the_jaws_gives_an_empty_file_and_a_reason() {
-    let object = make_box("big_box.stl", "0.3,0.3,0.3");
+    let object = make_box(tmp("big_box.stl"), "0.3,0.3,0.3");
     let out_file = tmp("big_box.yaml");
     let out = graspkit(&[
         "plan",
@@ -137,7 +122,7 @@ fn an_object_wider_than_the_jaws_gives_an_empty_file_and_a_reason() {
 
 #[test]
 fn a_mesh_in_millimetres_is_warned_about_and_scale_fixes_it() {
-    let object = make_box("mm_box.stl", "60,50,120");
+    let object = make_box(tmp("mm_box.stl"), "60,50,120");
     let out = graspkit(&[
         "plan",
         "--object",
@@ -177,7 +162,7 @@ fn a_mesh_in_millimetres_is_warned_about_and_scale_fixes_it() {
 
 #[test]
 fn bad_requests_exit_2_with_the_reason() {
-    let object = make_box("bad_box.stl", "0.05,0.05,0.05");
+    let object = make_box(tmp("bad_box.stl"), "0.05,0.05,0.05");
     let o = object.to_str().unwrap();
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (

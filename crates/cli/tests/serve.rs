@@ -40,21 +40,8 @@ const POSE: &str = r#"{"position": {"x": 0.55, "y": 0, "z": 0.06}, "orientation"
 
 #[test]
 fn the_service_answers_refuses_and_stops_cleanly() {
-    let object = tmp("srv_box.stl");
+    let object = make_box(tmp("srv_box.stl"), "0.05,0.06,0.12");
     let s = |p: &PathBuf| p.to_str().unwrap().to_string();
-    assert!(
-        graspkit(&[
-            "mesh",
-            "make",
-            "box",
-            "--size",
-            "0.05,0.06,0.12",
-            "-o",
-            &s(&object)
-        ])
-        .status
-        .success()
-    );
     let db = tmp("srv.db");
     assert!(
         graspkit(&[

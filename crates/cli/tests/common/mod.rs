@@ -22,3 +22,18 @@ pub fn tmp_in(suite: &str, name: &str) -> PathBuf {
 pub fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
+
+/// `graspkit mesh make box --size SIZE -o PATH`, asserting it worked; returns PATH.
+pub fn make_box(path: PathBuf, size: &str) -> PathBuf {
+    let out = graspkit(&[
+        "mesh",
+        "make",
+        "box",
+        "--size",
+        size,
+        "-o",
+        path.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    path
+}
