@@ -261,6 +261,60 @@ fn design_finds_a_modular_gripper_for_a_ball_and_exports_it() {
             .status
             .success()
     );
+    // ... and so does its best grasp, as a grasp file of that gripper.
+    let grasps = dir.join("grasps-design_ball.yaml");
+    let file = graspkit_grasp_file::GraspFile::read(&grasps).unwrap();
+    assert_eq!(file.grasps.len(), 1);
+    assert_eq!(
+        file.gripper.name,
+        urdf.file_stem().unwrap().to_str().unwrap()
+    );
+    assert_eq!(
+        file.grasps[0].quality.epsilon,
+        found["epsilon"].as_f64().unwrap()
+    );
+    // Thread count does not change the trials (their times aside).
+    let trials_on = |threads: &str, extra: &[&str]| {
+        let mut args = vec![
+            "design",
+            "--object",
+            ball.to_str().unwrap(),
+            "--json",
+            "--threads",
+            threads,
+        ];
+        args.extend_from_slice(extra);
+        let out = graspkit(&args);
+        assert!(out.status.success(), "{}", stderr(&out));
+        let mut v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        for t in v["trials"].as_array_mut().unwrap() {
+            t.as_object_mut().unwrap().remove("seconds");
+        }
+        v["trials"].clone()
+    };
+    let sa = ["--planner", "sa", "--sa-restarts", "2", "--twists", "0,90"];
+    assert_eq!(trials_on("1", &sa), trials_on("2", &sa));
+    let only = trials_on("2", &["--bases", "circular"]);
+    assert!(
+        only.as_array()
+            .unwrap()
+            .iter()
+            .all(|t| t["base"] == "circular" || t["fingers"].as_array().unwrap().len() == 1),
+        "{only}"
+    );
+    let out = graspkit(&[
+        "design",
+        "--object",
+        ball.to_str().unwrap(),
+        "--twists",
+        "x",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    // The table names its columns.
+    let out = graspkit(&["design", "--object", ball.to_str().unwrap(), "-q"]);
+    let table = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert!(table.starts_with("iteration"), "{table}");
+    assert!(table.lines().nth(1).unwrap().contains("[1]"), "{table}");
     let out = graspkit(&[
         "design",
         "--object",

@@ -6,11 +6,21 @@
 
 use graspkit_gripper::modular::BaseType;
 
-/// One gripper to try: modules per finger (non-increasing) and the base layout.
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// One gripper to try: modules per finger (non-increasing), the base layout and the
+/// assembly orientation.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Configuration {
     pub fingers: Vec<usize>,
     pub base: BaseType,
+    /// Radians every second module is turned about its finger's axis (0: all parallel).
+    pub twist: f64,
+}
+
+impl Configuration {
+    /// Total modules, m.
+    pub fn modules(&self) -> usize {
+        self.fingers.iter().sum()
+    }
 }
 
 /// The base layouts that apply to `fingers` fingers. One finger has nothing to oppose;
@@ -53,18 +63,53 @@ pub fn partitions(m: usize, f: usize, max_part: usize) -> Vec<Vec<usize>> {
 }
 
 /// Every configuration with exactly `m` modules and at most `max_per_finger` per finger,
-/// in search order (fewer fingers first).
+/// in search order (fewer fingers first), on every base layout, all modules parallel.
 pub fn configurations(m: usize, max_per_finger: usize) -> impl Iterator<Item = Configuration> {
+    configurations_among(
+        m,
+        max_per_finger,
+        &[BaseType::Linear, BaseType::Circular, BaseType::Opposable],
+        &[0.0],
+    )
+}
+
+/// As [`configurations`], restricted to the base layouts `allowed` and trying each
+/// assembly orientation of `twists` (radians) for every partition and base, in the order
+/// given. A partition of single-module fingers has nothing to turn, so it is tried with
+/// the first twist only.
+pub fn configurations_among(
+    m: usize,
+    max_per_finger: usize,
+    allowed: &[BaseType],
+    twists: &[f64],
+) -> impl Iterator<Item = Configuration> {
+    let allowed = allowed.to_vec();
+    let twists = if twists.is_empty() {
+        vec![0.0]
+    } else {
+        twists.to_vec()
+    };
     let max_per_finger = max_per_finger.max(1);
     let f_min = m.div_ceil(max_per_finger).max(1);
     (f_min..=m).flat_map(move |f| {
+        let allowed = allowed.clone();
+        let twists = twists.clone();
         partitions(m, f, max_per_finger)
             .into_iter()
             .flat_map(move |p| {
-                bases(f).iter().map(move |&base| Configuration {
-                    fingers: p.clone(),
-                    base,
-                })
+                let turnable = p.iter().any(|&x| x > 1);
+                let n_twists = if turnable { twists.len() } else { 1 };
+                let mut out = Vec::new();
+                for &base in bases(f).iter().filter(|b| allowed.contains(b)) {
+                    for &twist in &twists[..n_twists] {
+                        out.push(Configuration {
+                            fingers: p.clone(),
+                            base,
+                            twist,
+                        });
+                    }
+                }
+                out
             })
     })
 }

@@ -1,25 +1,49 @@
 //! The search (Algorithm 1): add modules one at a time; for each total, try every
-//! configuration in enumeration order with the paper's planner — a fixed number of seeded
-//! wrist poses and pre-shapes, each approaching along the palm normal until the object is
-//! hit, closing the fingers until they stop, and scoring the contacts with epsilon — and
-//! return the first configuration whose best grasp reaches Q_desired on every object.
-//! The configurations of one total are evaluated in parallel, and the first success in
-//! enumeration order wins, so the answer is the sequential one.
+//! configuration in enumeration order with a grasp planner and return the first
+//! configuration whose best grasp reaches Q_desired on every object.
+//!
+//! Two planners: the paper's (a fixed number of seeded wrist poses and pre-shapes, each
+//! approaching along the palm normal until the object is hit, closing the fingers until
+//! they stop, and scoring the contacts with epsilon) and, as an option, the simulated
+//! annealing planner of `graspkit-planner`. The configurations of one total are evaluated
+//! in parallel, and the first success in enumeration order wins, so the answer is the
+//! sequential one whatever the thread count.
 
 use crate::bounds::{modules_per_finger, modules_per_finger_max, modules_per_finger_min};
-use crate::enumerate::{Configuration, configurations};
+use crate::enumerate::{Configuration, configurations_among};
+use graspkit_gripper::Gripper;
 use graspkit_gripper::approach::approach;
-use graspkit_gripper::modular::{ModularDescription, ModuleSpec, modular};
-use graspkit_gripper::{Gripper, evaluate_grasp};
-use graspkit_planner::PlanObject;
+use graspkit_gripper::modular::{BaseType, ModularDescription, ModuleSpec, modular};
+use graspkit_planner::annealing::{Annealing, AnnealingOptions};
+use graspkit_planner::{ContactChoice, Grasp, PlanContext, PlanObject, Planner};
 use graspkit_spatial::Vec3;
 use parry3d_f64::math::{Pose, Rotation};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+/// The grasp planner run on each configuration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum DesignPlanner {
+    /// The paper's: [`DesignOptions::poses`] seeded approach-and-close grasps.
+    Sampled,
+    /// Simulated annealing over eigengrasps and wrist pose: `restarts` runs of `steps`.
+    Annealing { restarts: u64, steps: u64 },
+}
+
+impl DesignPlanner {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            DesignPlanner::Sampled => "sampled",
+            DesignPlanner::Annealing { .. } => "sa",
+        }
+    }
+}
 
 /// Settings of the search (defaults as in the paper where it gives them).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct DesignOptions {
     /// Q_desired: the epsilon a grasp must reach (0.1: "a human would consider it stable").
     pub q_desired: f64,
@@ -33,6 +57,14 @@ pub struct DesignOptions {
     pub mu: f64,
     pub edges: usize,
     pub seed: u64,
+    pub planner: DesignPlanner,
+    /// The base layouts tried (all three by default).
+    pub bases: Vec<BaseType>,
+    /// Assembly orientations tried for each partition and base (radians; `[0]`: all
+    /// modules parallel, the paper's default).
+    pub twists: Vec<f64>,
+    /// Worker threads (None: rayon's default). The result does not depend on it.
+    pub threads: Option<usize>,
 }
 
 impl Default for DesignOptions {
@@ -46,19 +78,33 @@ impl Default for DesignOptions {
             mu: 0.5,
             edges: 8,
             seed: 1,
+            planner: DesignPlanner::Sampled,
+            bases: vec![BaseType::Linear, BaseType::Circular, BaseType::Opposable],
+            twists: vec![0.0],
+            threads: None,
         }
     }
 }
 
-/// One configuration tried and the best quality it reached (the worst over objects).
-#[derive(Clone, Debug, PartialEq)]
+/// One configuration tried: the quality it reached (the worst over objects of each
+/// object's best grasp), its best grasp of each object, and where it came in the search.
+#[derive(Clone, Debug)]
 pub struct Trial {
     pub configuration: Configuration,
     pub epsilon: f64,
+    /// The best grasp found on each object (None when no closed, collision-free grasp
+    /// touched it), in the order of the objects.
+    pub grasps: Vec<Option<Grasp>>,
+    /// Iteration i of Algorithm 1: the total module count m(i).
+    pub iteration: usize,
+    /// Position within the iteration, from 1.
+    pub step: usize,
+    /// Wall time of this configuration's planning, seconds.
+    pub seconds: f64,
 }
 
 /// The outcome.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct DesignResult {
     /// The first configuration reaching Q_desired, if any within `max_modules`.
     pub found: Option<Trial>,
@@ -68,53 +114,6 @@ pub struct DesignResult {
     pub modules_per_finger_max: usize,
     /// M, the modules per finger the search used.
     pub modules_per_finger: usize,
-}
-
-/// The best epsilon of `poses` seeded approach-and-close grasps of `g` on `object`.
-pub fn best_grasp_quality(
-    g: &Gripper,
-    object: &PlanObject,
-    options: &DesignOptions,
-    seed: u64,
-) -> f64 {
-    let frame = object.frame(options.mu, options.edges);
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    // Far enough that the open hand starts clear of the object.
-    let reach: f64 = g.links.len().max(1) as f64 * options.module.length;
-    let start = object.bounding_radius + reach + 0.05;
-    let open = g.open_posture();
-    let mut best = 0.0f64;
-    for _ in 0..options.poses {
-        // Approach direction uniform on the sphere, a random roll about it, and a pre-shape
-        // between fully open and half closed.
-        let z: f64 = 2.0 * rng.random::<f64>() - 1.0;
-        let phi: f64 = rng.random::<f64>() * std::f64::consts::TAU;
-        let s = (1.0 - z * z).max(0.0).sqrt();
-        let dir = Vec3::new(s * phi.cos(), s * phi.sin(), z);
-        let roll: f64 = rng.random::<f64>() * std::f64::consts::TAU;
-        let closing: f64 = rng.random::<f64>() * 0.5;
-        let rotation =
-            Rotation::from_rotation_arc(Vec3::Z, dir) * Rotation::from_axis_angle(Vec3::Z, roll);
-        let X_OG = Pose::from_parts(object.bounding_center - dir * start, rotation);
-        let q0: Vec<f64> = g
-            .joints
-            .iter()
-            .zip(&open)
-            .map(|(j, &o)| o + closing * (j.upper - j.lower) * j.closing_velocity.signum())
-            .collect();
-        let mut q0 = q0;
-        g.clamp(&mut q0);
-        g.apply_mimic(&mut q0);
-        let a = approach(g, &X_OG, &q0, &object.query, 2.0 * start);
-        if a.touching.is_none() {
-            continue;
-        }
-        let r = evaluate_grasp(g, &object.query, &frame, &a.X_OG, &q0, true);
-        if r.collision.is_empty() && r.self_collision.is_empty() {
-            best = best.max(r.quality.epsilon);
-        }
-    }
-    best
 }
 
 impl DesignResult {
@@ -130,8 +129,182 @@ impl DesignResult {
     }
 }
 
+/// Where a running search is, for a progress display.
+#[derive(Clone, Copy, Debug)]
+pub struct DesignProgress {
+    /// The iteration's total module count.
+    pub modules: usize,
+    /// Configurations evaluated so far (all iterations).
+    pub evaluated: usize,
+    /// Best epsilon so far.
+    pub best: f64,
+}
+
+/// The modular gripper of `c` built from `module`.
+pub fn gripper_of(c: &Configuration, module: &ModuleSpec) -> Result<Gripper, String> {
+    modular(&ModularDescription {
+        base: c.base,
+        fingers: c.fingers.clone(),
+        module: *module,
+        twist: c.twist,
+    })
+    .map_err(|e| e.to_string())
+}
+
+/// The best of `poses` seeded approach-and-close grasps of `g` on `object` (the paper's
+/// planner), or None when none closes on it without collision.
+pub fn best_sampled_grasp(
+    g: &Gripper,
+    object: &PlanObject,
+    options: &DesignOptions,
+    seed: u64,
+) -> Option<Grasp> {
+    let frame = object.frame(options.mu, options.edges);
+    let ctx = PlanContext::new(object, g, frame, &ContactChoice::Mixed).ok()?;
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    // Far enough that the open hand starts clear of the object.
+    let reach: f64 = g.links.len().max(1) as f64 * options.module.length;
+    let start = object.bounding_radius + reach + 0.05;
+    let open = g.open_posture();
+    let mut best: Option<Grasp> = None;
+    for pose in 0..options.poses {
+        // Approach direction uniform on the sphere, a random roll about it, and a pre-shape
+        // between fully open and half closed.
+        let z: f64 = 2.0 * rng.random::<f64>() - 1.0;
+        let phi: f64 = rng.random::<f64>() * std::f64::consts::TAU;
+        let s = (1.0 - z * z).max(0.0).sqrt();
+        let dir = Vec3::new(s * phi.cos(), s * phi.sin(), z);
+        let roll: f64 = rng.random::<f64>() * std::f64::consts::TAU;
+        let closing: f64 = rng.random::<f64>() * 0.5;
+        let rotation =
+            Rotation::from_rotation_arc(Vec3::Z, dir) * Rotation::from_axis_angle(Vec3::Z, roll);
+        let X_OG = Pose::from_parts(object.bounding_center - dir * start, rotation);
+        let mut q0: Vec<f64> = g
+            .joints
+            .iter()
+            .zip(&open)
+            .map(|(j, &o)| o + closing * (j.upper - j.lower) * j.closing_velocity.signum())
+            .collect();
+        g.clamp(&mut q0);
+        g.apply_mimic(&mut q0);
+        let a = approach(g, &X_OG, &q0, &object.query, 2.0 * start);
+        if a.touching.is_none() {
+            continue;
+        }
+        if let Some(grasp) = ctx.close_and_score(&a.X_OG, &q0, None, "approach", seed, pose as u64)
+            && best.as_ref().is_none_or(|b| grasp.epsilon > b.epsilon)
+        {
+            best = Some(grasp);
+        }
+    }
+    best
+}
+
+/// The best grasp of `restarts` simulated-annealing runs of `steps` steps each.
+pub fn best_annealing_grasp(
+    g: &Gripper,
+    object: &PlanObject,
+    options: &DesignOptions,
+    seed: u64,
+    restarts: u64,
+    steps: u64,
+) -> Option<Grasp> {
+    let frame = object.frame(options.mu, options.edges);
+    let ctx = PlanContext::new(object, g, frame, &ContactChoice::Mixed).ok()?;
+    let planner = Annealing {
+        options: AnnealingOptions {
+            steps: steps.max(1),
+            ..AnnealingOptions::default()
+        },
+    };
+    (0..restarts)
+        .flat_map(|r| planner.restart(&ctx, seed, r).grasps)
+        .fold(None, |best: Option<Grasp>, g| match best {
+            Some(b) if b.epsilon >= g.epsilon => Some(b),
+            _ => Some(g),
+        })
+}
+
+/// A seed for configuration `c` from its content (FNV-1a over fingers, base and twist),
+/// so a configuration is planned alike whatever else the search enumerates: restricting
+/// the bases or adding twists leaves the other configurations' qualities unchanged.
+fn configuration_seed(c: &Configuration) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |v: u64| {
+        for b in v.to_le_bytes() {
+            h ^= b as u64;
+            h = h.wrapping_mul(0x0100_0000_01b3);
+        }
+    };
+    for &x in &c.fingers {
+        eat(x as u64);
+    }
+    eat(u64::MAX);
+    eat(c.base as u64);
+    eat(c.twist.to_bits());
+    h
+}
+
+/// Plans configuration `c` on every object.
+fn evaluate(
+    c: &Configuration,
+    objects: &[PlanObject],
+    options: &DesignOptions,
+) -> (f64, Vec<Option<Grasp>>) {
+    let index = configuration_seed(c);
+    let Ok(g) = gripper_of(c, &options.module) else {
+        return (0.0, vec![None; objects.len()]);
+    };
+    let grasps: Vec<Option<Grasp>> = objects
+        .iter()
+        .enumerate()
+        .map(|(k, o)| {
+            let seed = options.seed ^ index.rotate_left(8) ^ k as u64;
+            match options.planner {
+                DesignPlanner::Sampled => best_sampled_grasp(&g, o, options, seed),
+                DesignPlanner::Annealing { restarts, steps } => {
+                    best_annealing_grasp(&g, o, options, seed, restarts, steps)
+                }
+            }
+        })
+        .collect();
+    let epsilon = grasps
+        .iter()
+        .map(|g| g.as_ref().map_or(0.0, |g| g.epsilon))
+        .fold(f64::INFINITY, f64::min);
+    (if epsilon.is_finite() { epsilon } else { 0.0 }, grasps)
+}
+
 /// Runs the search over `objects` (the gripper must reach Q_desired on each).
 pub fn design(objects: &[PlanObject], options: &DesignOptions) -> DesignResult {
+    design_with_progress(objects, options, &|_| {})
+}
+
+/// As [`design`], calling `progress` (from any worker thread) as each configuration
+/// finishes.
+pub fn design_with_progress(
+    objects: &[PlanObject],
+    options: &DesignOptions,
+    progress: &(dyn Fn(DesignProgress) + Sync),
+) -> DesignResult {
+    let Some(threads) = options.threads else {
+        return search(objects, options, progress);
+    };
+    match rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.max(1))
+        .build()
+    {
+        Ok(pool) => pool.install(|| search(objects, options, progress)),
+        // Building a pool only fails when the OS refuses threads; run on this one then.
+        Err(_) => search(objects, options, progress),
+    }
+}
+
+fn search(
+    objects: &[PlanObject],
+    options: &DesignOptions,
+    progress: &(dyn Fn(DesignProgress) + Sync),
+) -> DesignResult {
     let radius = objects
         .iter()
         .map(|o| o.bounding_radius)
@@ -139,58 +312,56 @@ pub fn design(objects: &[PlanObject], options: &DesignOptions) -> DesignResult {
     let m_min = modules_per_finger_min(radius, options.module.length);
     let m_max = modules_per_finger_max(&options.module);
     let per_finger = modules_per_finger(m_min, m_max, options.max_modules_per_finger);
-    let mut trials = Vec::new();
-    let mut index = 0u64;
-    for m in 1..=options.max_modules.max(1) {
-        let configs: Vec<(u64, Configuration)> = configurations(m, per_finger)
-            .map(|c| {
-                index += 1;
-                (index, c)
-            })
-            .collect();
-        let scored: Vec<Trial> = configs
-            .par_iter()
-            .map(|(i, c)| {
-                let desc = ModularDescription {
-                    base: c.base,
-                    fingers: c.fingers.clone(),
-                    module: options.module,
-                };
-                let epsilon = match modular(&desc) {
-                    Ok(g) => objects
-                        .iter()
-                        .enumerate()
-                        .map(|(k, o)| {
-                            best_grasp_quality(&g, o, options, options.seed ^ (i << 8) ^ k as u64)
-                        })
-                        .fold(f64::INFINITY, f64::min),
-                    Err(_) => 0.0,
-                };
-                Trial {
-                    configuration: c.clone(),
-                    epsilon: if epsilon.is_finite() { epsilon } else { 0.0 },
-                }
-            })
-            .collect();
-        for t in scored {
-            let ok = t.epsilon >= options.q_desired;
-            trials.push(t.clone());
-            if ok {
-                return DesignResult {
-                    found: Some(t),
-                    trials,
-                    modules_per_finger_min: m_min,
-                    modules_per_finger_max: m_max,
-                    modules_per_finger: per_finger,
-                };
-            }
-        }
-    }
-    DesignResult {
-        found: None,
+    let mut trials: Vec<Trial> = Vec::new();
+    let evaluated = AtomicUsize::new(0);
+    // Best epsilon so far as f64 bits: non-negative floats order like their bits.
+    let best_bits = std::sync::atomic::AtomicU64::new(0);
+    let result = |found: Option<Trial>, trials: Vec<Trial>| DesignResult {
+        found,
         trials,
         modules_per_finger_min: m_min,
         modules_per_finger_max: m_max,
         modules_per_finger: per_finger,
+    };
+    for m in 1..=options.max_modules.max(1) {
+        let configs: Vec<Configuration> =
+            configurations_among(m, per_finger, &options.bases, &options.twists).collect();
+        // Chunks of a few per thread: every configuration of a chunk runs even when an
+        // earlier one succeeds, but none after the chunk does.
+        let chunk = 2 * rayon::current_num_threads().max(1);
+        for (c0, batch) in configs.chunks(chunk).enumerate() {
+            let scored: Vec<Trial> = batch
+                .par_iter()
+                .enumerate()
+                .map(|(s, c)| {
+                    let step = c0 * chunk + s;
+                    let t = Instant::now();
+                    let (epsilon, grasps) = evaluate(c, objects, options);
+                    let seconds = t.elapsed().as_secs_f64();
+                    best_bits.fetch_max(epsilon.max(0.0).to_bits(), Ordering::Relaxed);
+                    progress(DesignProgress {
+                        modules: m,
+                        evaluated: evaluated.fetch_add(1, Ordering::Relaxed) + 1,
+                        best: f64::from_bits(best_bits.load(Ordering::Relaxed)),
+                    });
+                    Trial {
+                        configuration: c.clone(),
+                        epsilon,
+                        grasps,
+                        iteration: m,
+                        step: step + 1,
+                        seconds,
+                    }
+                })
+                .collect();
+            for t in scored {
+                let ok = t.epsilon >= options.q_desired;
+                trials.push(t.clone());
+                if ok {
+                    return result(Some(t), trials);
+                }
+            }
+        }
     }
+    result(None, trials)
 }

@@ -108,6 +108,7 @@ fn every_enumerated_configuration_builds_a_gripper() {
                 base: c.base,
                 fingers: c.fingers.clone(),
                 module: ModuleSpec::Y1,
+                twist: c.twist,
             };
             let g = modular(&desc).unwrap_or_else(|e| panic!("{c:?}: {e}"));
             let moving = g
@@ -133,7 +134,12 @@ fn a_ball_gets_a_gripper_that_reaches_the_desired_quality() {
     assert!(found.epsilon >= 0.1, "{found:?}");
     // Every configuration tried before it fell short, and the search went in order.
     let (last, before) = r.trials.split_last().unwrap();
-    assert_eq!(*last, found);
+    assert_eq!(last.configuration, found.configuration);
+    assert_eq!(last.epsilon, found.epsilon);
+    // The quality is that of the grasp reported with it.
+    let grasp = found.grasps[0].as_ref().expect("a grasp");
+    assert_eq!(grasp.epsilon, found.epsilon);
+    assert_eq!(grasp.q.len(), found.configuration.modules());
     assert!(before.iter().all(|t| t.epsilon < 0.1));
     let totals: Vec<usize> = r
         .trials
@@ -151,7 +157,154 @@ fn a_ball_gets_a_gripper_that_reaches_the_desired_quality() {
         .build()
         .unwrap();
     let again = pool.install(|| design(&objects, &options));
-    assert_eq!(again, r);
+    assert_eq!(summary(&again), summary(&r));
+}
+
+/// What must not depend on timing or threads: each trial's configuration, place, quality
+/// and best grasp.
+fn summary(r: &DesignResult) -> Vec<String> {
+    r.trials
+        .iter()
+        .map(|t| {
+            let grasps: Vec<String> = t
+                .grasps
+                .iter()
+                .map(|g| {
+                    g.as_ref()
+                        .map_or("none".into(), |g| format!("{:?} {:?}", g.X_OG, g.q))
+                })
+                .collect();
+            format!(
+                "{} {} {:?} {} {} {:?} {grasps:?}",
+                t.iteration,
+                t.step,
+                t.configuration.fingers,
+                t.configuration.base.as_str(),
+                t.configuration.twist,
+                t.epsilon
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn restricting_bases_and_adding_twists() {
+    use std::f64::consts::FRAC_PI_2;
+    let all: Vec<Configuration> = configurations_among(
+        4,
+        2,
+        &[BaseType::Circular, BaseType::Opposable],
+        &[0.0, FRAC_PI_2],
+    )
+    .collect();
+    assert!(all.iter().all(|c| c.base != BaseType::Linear));
+    // [2, 2] circular ×2 twists; [2, 1, 1] circular, opposable ×2; [1, 1, 1, 1] circular,
+    // opposable once each (single-module fingers have nothing to turn).
+    let got: Vec<(Vec<usize>, &str, f64)> = all
+        .iter()
+        .map(|c| (c.fingers.clone(), c.base.as_str(), c.twist))
+        .collect();
+    let want: Vec<(Vec<usize>, &str, f64)> = vec![
+        (vec![2, 2], "circular", 0.0),
+        (vec![2, 2], "circular", FRAC_PI_2),
+        (vec![2, 1, 1], "circular", 0.0),
+        (vec![2, 1, 1], "circular", FRAC_PI_2),
+        (vec![2, 1, 1], "opposable", 0.0),
+        (vec![2, 1, 1], "opposable", FRAC_PI_2),
+        (vec![1, 1, 1, 1], "circular", 0.0),
+        (vec![1, 1, 1, 1], "opposable", 0.0),
+    ];
+    assert_eq!(got, want);
+    // The default enumeration is the all-bases, parallel-assembly one.
+    let default: Vec<Configuration> = configurations(5, 3).collect();
+    let among: Vec<Configuration> = configurations_among(
+        5,
+        3,
+        &[BaseType::Linear, BaseType::Circular, BaseType::Opposable],
+        &[0.0],
+    )
+    .collect();
+    assert_eq!(default, among);
+}
+
+fn small_box() -> graspkit_planner::PlanObject {
+    graspkit_planner::PlanObject::new(
+        "box",
+        graspkit_geometry::shapes::cuboid(graspkit_spatial::Vec3::new(0.06, 0.05, 0.08)),
+    )
+}
+
+#[test]
+fn a_set_of_objects_needs_a_gripper_good_for_each() {
+    let options = DesignOptions::default();
+    let ball = design(&[sphere()], &options);
+    let both = design(&[sphere(), small_box()], &options);
+    let f = both.found.as_ref().expect("a design for both");
+    // Its quality is the worse object's, and each object's grasp reaches Q_desired.
+    let eps: Vec<f64> = f
+        .grasps
+        .iter()
+        .map(|g| g.as_ref().unwrap().epsilon)
+        .collect();
+    assert_eq!(f.epsilon, eps[0].min(eps[1]));
+    assert!(eps.iter().all(|&e| e >= options.q_desired), "{eps:?}");
+    // The ball is planned with the same seeds in both searches, so the pair's design can
+    // come no earlier than the ball's alone.
+    assert!(both.trials.len() >= ball.trials.len());
+    for (a, b) in ball.trials.iter().zip(&both.trials) {
+        assert_eq!(a.configuration, b.configuration);
+        assert!(b.epsilon <= a.epsilon);
+    }
+}
+
+#[test]
+fn the_annealing_planner_designs_too() {
+    let options = DesignOptions {
+        planner: DesignPlanner::Annealing {
+            restarts: 4,
+            steps: 1500,
+        },
+        ..DesignOptions::default()
+    };
+    let r = design(&[sphere()], &options);
+    let f = r.found.as_ref().expect("SA finds a design for the ball");
+    assert!(f.epsilon >= 0.1);
+    assert!(f.configuration.fingers.len() >= 2);
+    let g = f.grasps[0].as_ref().unwrap();
+    assert_eq!(g.planner, "sa");
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    assert_eq!(
+        summary(&pool.install(|| design(&[sphere()], &options))),
+        summary(&r)
+    );
+}
+
+#[test]
+fn a_twisted_assembly_is_a_free_parameter_of_the_search() {
+    let options = DesignOptions {
+        twists: vec![0.0, std::f64::consts::FRAC_PI_2],
+        max_modules_per_finger: Some(2),
+        max_modules: 4,
+        q_desired: 10.0, // unreachable: see every configuration up to 4 modules
+        ..DesignOptions::default()
+    };
+    let r = design(&[sphere()], &options);
+    assert!(r.found.is_none());
+    let twisted = r
+        .trials
+        .iter()
+        .filter(|t| t.configuration.twist != 0.0)
+        .count();
+    // [2], [2, 1] ×2 bases, [2, 2] ×2, [2, 1, 1] ×3: 8 twisted configurations.
+    assert_eq!(twisted, 8);
+    assert!(
+        r.trials
+            .iter()
+            .all(|t| t.epsilon.is_finite() && t.epsilon >= 0.0)
+    );
 }
 
 #[test]

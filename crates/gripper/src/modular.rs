@@ -63,6 +63,11 @@ pub struct ModularDescription {
     pub base: BaseType,
     pub fingers: Vec<usize>,
     pub module: ModuleSpec,
+    /// Assembly orientation, radians: every second module of a finger is mounted turned
+    /// by this angle about the finger's axis (0: all joints parallel, the fingers bend in
+    /// one plane; π/2: alternating pitch and yaw joints, as in the modular-grasping
+    /// paper's aircraft-model experiment).
+    pub twist: f64,
 }
 
 /// Base plate thickness, metres.
@@ -74,7 +79,7 @@ const BASE_THICKNESS: f64 = 0.02;
 /// a `modules` contact set on every module's inner face. G sits on the base's axis, one
 /// module length above the plate.
 pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
-    let name = format!(
+    let mut name = format!(
         "modular-{}-{}",
         desc.base.as_str(),
         desc.fingers
@@ -83,6 +88,9 @@ pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
             .collect::<Vec<_>>()
             .join("-")
     );
+    if desc.twist != 0.0 {
+        name.push_str(&format!("-t{}", desc.twist.to_degrees().round()));
+    }
     let m = desc.module;
     if desc.fingers.is_empty() || desc.fingers.contains(&0) {
         return Err(GripperError::new(
@@ -103,12 +111,13 @@ pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
         && m.range > 0.0
         && m.length.is_finite()
         && m.width.is_finite()
-        && m.range.is_finite())
+        && m.range.is_finite()
+        && desc.twist.is_finite())
     {
         return Err(GripperError::new(
             &name,
             "module",
-            "length, width and range must be positive",
+            "length, width and range must be positive and the twist finite",
         ));
     }
     let k = desc.fingers.len();
@@ -175,7 +184,12 @@ pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
             let X_PJ = if i == 0 {
                 Pose::from_parts(p, Rotation::from_axis_angle(Vec3::Z, yaw))
             } else {
-                Pose::from_translation(Vec3::new(0.0, 0.0, m.length))
+                // Odd modules turned by +twist, even ones back: the mounting alternates.
+                let turn = if i % 2 == 1 { desc.twist } else { -desc.twist };
+                Pose::from_parts(
+                    Vec3::new(0.0, 0.0, m.length),
+                    Rotation::from_axis_angle(Vec3::Z, turn),
+                )
             };
             joints.push(Joint {
                 name: format!("f{f}_j{i}"),

@@ -11,6 +11,7 @@ fn desc(base: BaseType, fingers: &[usize]) -> ModularDescription {
         base,
         fingers: fingers.to_vec(),
         module: ModuleSpec::Y1,
+        twist: 0.0,
     }
 }
 
@@ -86,4 +87,34 @@ fn opposable_two_by_two_grasps_a_box() {
     );
     assert!(links.len() >= 3, "{links:?}");
     assert!(r.self_collision.is_empty(), "{:?}", r.self_collision);
+}
+
+#[test]
+fn a_twisted_assembly_alternates_pitch_and_yaw_joints() {
+    let twisted = ModularDescription {
+        twist: PI / 2.0,
+        ..desc(BaseType::Linear, &[3])
+    };
+    let g = modular(&twisted).unwrap();
+    assert!(g.name.ends_with("-t90"), "{}", g.name);
+    // Bending only the middle module moves the tip sideways (along x of the base), not
+    // toward -y as a parallel assembly does.
+    let straight = kinematics::link_poses(&g, &[0.0; 3]);
+    let bent = kinematics::link_poses(&g, &[0.0, 0.5, 0.0]);
+    let tip = |poses: &[Pose]| poses[3] * Vec3::new(0.0, 0.0, 0.08);
+    let d = tip(&bent) - tip(&straight);
+    assert!(d.x.abs() > 0.05 && d.y.abs() < 1e-12, "{d:?}");
+    let parallel = modular(&desc(BaseType::Linear, &[3])).unwrap();
+    let d = tip(&kinematics::link_poses(&parallel, &[0.0, 0.5, 0.0]))
+        - tip(&kinematics::link_poses(&parallel, &[0.0; 3]));
+    assert!(d.y < -0.05 && d.x.abs() < 1e-12, "{d:?}");
+    // The first and third modules stay parallel to each other.
+    let axis = |l: usize| straight[l].rotation * Vec3::X;
+    assert!((axis(1) - axis(3)).length() < 1e-12);
+    assert!(axis(1).dot(axis(2)).abs() < 1e-12);
+    let nan = ModularDescription {
+        twist: f64::NAN,
+        ..desc(BaseType::Linear, &[2])
+    };
+    assert!(modular(&nan).is_err());
 }

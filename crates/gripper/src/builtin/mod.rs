@@ -34,6 +34,7 @@ pub fn builtin(name: &str) -> Option<Gripper> {
             base: crate::modular::BaseType::Opposable,
             fingers: vec![2, 2],
             module: crate::modular::ModuleSpec::Y1,
+            twist: 0.0,
         })
         .ok(),
         _ => None,
