@@ -10,6 +10,7 @@ mod plan_cmd;
 mod quality_cmd;
 mod select_cmd;
 mod serve_cmd;
+mod simulate_cmd;
 
 use clap::{Parser, Subcommand};
 use error::CliError;
@@ -53,6 +54,9 @@ enum Command {
     Serve(serve_cmd::ServeArgs),
     /// Design a modular gripper: add modules until a grasp reaches the desired quality.
     Design(design_cmd::DesignArgs),
+    /// Physics validation of grasps (rapier3d): close, lift, shake, hold.
+    #[command(subcommand)]
+    Simulate(simulate_cmd::SimulateCommand),
 }
 
 fn main() {
@@ -67,6 +71,7 @@ fn main() {
         Command::Select(args) => select_cmd::run(args),
         Command::Serve(args) => serve_cmd::run(args),
         Command::Design(args) => design_cmd::run(args),
+        Command::Simulate(cmd) => simulate_cmd::run(cmd),
     };
     if let Err(e) = result {
         eprintln!("error: {e:#}");

@@ -360,3 +360,96 @@ fn design_finds_a_modular_gripper_for_a_ball_and_exports_it() {
         stderr(&out)
     );
 }
+
+#[test]
+fn simulate_lift_gives_a_verdict_per_grasp_and_records_a_trajectory() {
+    let ball = tmp("sim_ball.stl");
+    let b = ball.to_str().unwrap();
+    assert!(
+        graspkit(&["mesh", "make", "sphere", "--radius", "0.035", "-o", b])
+            .status
+            .success()
+    );
+    let grasps = tmp("sim_ball_grasps.yaml");
+    let gf = grasps.to_str().unwrap();
+    let out = graspkit(&[
+        "plan",
+        "--object",
+        b,
+        "--gripper",
+        "robotiq-2f85",
+        "--grasps",
+        "6",
+        "--out",
+        gf,
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let rec = tmp("sim_ball_lift.json");
+    let args = [
+        "simulate",
+        "lift",
+        "--object",
+        b,
+        "--gripper",
+        "robotiq-2f85",
+        "--grasps",
+        gf,
+        "--mass",
+        "0.2",
+        "--json",
+    ];
+    let on = |threads: &str, extra: &[&str]| {
+        let mut v: Vec<&str> = args.to_vec();
+        v.extend_from_slice(&["--threads", threads]);
+        v.extend_from_slice(extra);
+        let out = graspkit(&v);
+        assert!(out.status.success(), "{}", stderr(&out));
+        let mut j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        for g in j["grasps"].as_array_mut().unwrap() {
+            g.as_object_mut().unwrap().remove("wall_seconds");
+        }
+        j["grasps"].clone()
+    };
+    let one = on("1", &["--record", rec.to_str().unwrap()]);
+    assert_eq!(one, on("2", &[]));
+    let list = one.as_array().unwrap();
+    assert_eq!(list.len(), 6);
+    // Planned antipodal grasps of a light ball hold, touching with both fingers.
+    assert!(list.iter().all(|g| g["success"] == true), "{one}");
+    assert!(list.iter().all(|g| {
+        g["contact_links"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|l| l == "left_finger")
+    }));
+    let t: serde_json::Value = serde_json::from_slice(&std::fs::read(&rec).unwrap()).unwrap();
+    assert_eq!(t["format"], "graspkit.trajectory/1");
+    assert!(t["trajectory"]["frames"].as_array().unwrap().len() > 50);
+    let out = graspkit(&[
+        "simulate",
+        "lift",
+        "--object",
+        b,
+        "--gripper",
+        "robotiq-2f85",
+        "--grasps",
+        gf,
+        "--record",
+        "x.glb",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let out = graspkit(&[
+        "simulate",
+        "lift",
+        "--object",
+        b,
+        "--gripper",
+        "robotiq-2f85",
+        "--grasps",
+        gf,
+        "--mass=-1",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("mass"), "{}", stderr(&out));
+}

@@ -1,0 +1,45 @@
+//! Lift tests per second: `cargo bench -p graspkit-simulation --bench lift`.
+//!
+//! The full protocol (close, settle 0.25 s, lift 10 cm in 1 s, shake 2 s, hold 0.5 s) of the
+//! robotiq-2f85 on a 16,128-triangle sphere (r 35 mm, 0.2 kg) with its simplified hull,
+//! against the same on an 8-vertex box as the baseline.
+
+use graspkit_geometry::shapes;
+use graspkit_gripper::builtin::builtin;
+use graspkit_simulation::*;
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::{Pose, Rotation};
+
+fn main() {
+    divan::main();
+}
+
+fn from_above() -> Pose {
+    Pose::from_parts(
+        Vec3::ZERO,
+        Rotation::from_axis_angle(Vec3::X, std::f64::consts::PI),
+    )
+}
+
+#[divan::bench(sample_count = 10)]
+fn lift_sphere_16k(b: divan::Bencher) {
+    let g = builtin("robotiq-2f85").unwrap();
+    let m = shapes::sphere(0.035, 128, 64);
+    assert_eq!(m.triangles().len(), 16_128);
+    let o = SimObject::new(&m, Some(0.2), 1000.0, object::DEFAULT_HULL_DIRECTIONS).unwrap();
+    let q = g.open_posture();
+    b.bench_local(|| {
+        let r = lift_test(&g, &o, &from_above(), &q, &LiftOptions::default());
+        assert!(r.success, "{r:?}");
+        r
+    });
+}
+
+#[divan::bench(sample_count = 10)]
+fn lift_box(b: divan::Bencher) {
+    let g = builtin("robotiq-2f85").unwrap();
+    let m = shapes::cuboid(Vec3::new(0.04, 0.05, 0.04));
+    let o = SimObject::new(&m, Some(0.2), 1000.0, 64).unwrap();
+    let q = g.open_posture();
+    b.bench_local(|| lift_test(&g, &o, &from_above(), &q, &LiftOptions::default()));
+}

@@ -1,0 +1,27 @@
+//! Physics validation of grasps on rapier3d-f64.
+//!
+//! - [`object`]: the object as a dynamic body: a convex hull (simplified to a few hundred
+//!   support points) and mass properties from the mesh;
+//! - [`world`]: the gripper's links as bodies joined at their URDF joints, driven by
+//!   force-capped motors; the palm follows a commanded wrist trajectory;
+//! - [`lift`]: the lift test (close, gravity on, lift, shake, hold) and its verdict;
+//! - [`record`]: trajectories for a viewer.
+//!
+//! Frames: W is the object's mesh frame O at the start, gravity along −z of W; grasp poses
+//! are `X_OG` as everywhere in graspkit. SI units.
+
+pub mod lift;
+pub mod object;
+pub mod record;
+pub mod world;
+
+pub use lift::{Failure, LiftOptions, LiftOutcome, LiftProfile, Shake, lift_test, lift_tests};
+pub use object::SimObject;
+pub use world::{GraspWorld, JointDrive, SimSettings};
+
+/// What can go wrong setting up a simulation.
+#[derive(Debug, thiserror::Error)]
+pub enum SimError {
+    #[error("{0}")]
+    Input(String),
+}

@@ -1,0 +1,479 @@
+//! A gripper and an object in a rapier world.
+//!
+//! World frame W is the object's mesh frame O at the start, with gravity along −z of W.
+//! The palm (the gripper's root link) is a kinematic body that follows a commanded wrist
+//! trajectory; every other link is a dynamic body joined to its parent by a rapier joint at
+//! the URDF joint frame, driven by a force-based motor whose force or torque is capped.
+
+use crate::object::SimObject;
+use graspkit_gripper::kinematics::link_poses;
+use graspkit_gripper::{Gripper, JointKind};
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::{Pose, Rotation};
+use rapier3d_f64::prelude::*;
+
+/// Engine settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimSettings {
+    /// Time step, seconds.
+    pub dt: f64,
+    /// Friction coefficient of every contact between hand and object.
+    pub mu: f64,
+    /// Density of the gripper's links, kg/m³ (an assumption: URDFs here carry no inertia).
+    pub link_density: f64,
+    /// rapier's substeps per step.
+    pub solver_iterations: usize,
+    /// PGS iterations per substep: with one (rapier's default) a held object creeps down
+    /// the jaws by centimetres over a lift even at four times the friction it needs.
+    pub pgs_iterations: usize,
+    /// rapier's length unit, metres: its allowed penetration (0.5 % of it... 5 mm at its
+    /// default of 1 m) and prediction distance scale with it; grasping needs millimetres.
+    pub length_unit: f64,
+    /// Natural frequency of rapier's soft contacts, Hz (its default, 30, lets a 40 N
+    /// squeeze sink a light jaw 8 mm into the object; 300 keeps it under 0.5 mm).
+    pub contact_hz: f64,
+    /// Natural frequency of the joints' constraints, Hz.
+    pub joint_hz: f64,
+}
+
+impl Default for SimSettings {
+    fn default() -> Self {
+        SimSettings {
+            dt: 1.0 / 240.0,
+            mu: 0.8,
+            link_density: 1500.0,
+            solver_iterations: 8,
+            pgs_iterations: 4,
+            length_unit: 0.1,
+            contact_hz: 300.0,
+            joint_hz: 1.0e6,
+        }
+    }
+}
+
+/// How one joint is driven.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum JointDrive {
+    /// Velocity `target` (m/s or rad/s) with the force or torque capped at `max_effort`
+    /// (N or N·m): once blocked, the joint pushes with `max_effort`.
+    Velocity { target: f64, max_effort: f64 },
+    /// A spring toward `rest` (N/m or N·m/rad) with damping (N·s/m or N·m·s/rad).
+    Spring {
+        rest: f64,
+        stiffness: f64,
+        damping: f64,
+    },
+    /// Follows `multiplier · q_master + offset` (a mimic joint or a transmission), stiffly,
+    /// with the effort capped at `max_effort`.
+    Follow {
+        master: usize,
+        multiplier: f64,
+        offset: f64,
+        max_effort: f64,
+        /// An underactuated joint (the transmission keeps closing it after its master is
+        /// blocked): once squeezing, it is no longer position-coupled but driven by this
+        /// signed torque or force (the master's effort times the multiplier) against its
+        /// spring, so it wraps around the object until blocked.
+        wrap: Option<Wrap>,
+    },
+    /// Held at its starting value.
+    Hold,
+}
+
+/// The squeeze-phase drive of an underactuated joint.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Wrap {
+    /// Signed effort toward closing, N·m or N.
+    pub effort: f64,
+    /// The joint's spring (rest, stiffness), if it has one.
+    pub spring: Option<(f64, f64)>,
+}
+
+/// Collision groups: hand links touch the object only (never each other).
+const HAND: Group = Group::GROUP_1;
+const OBJECT: Group = Group::GROUP_2;
+
+/// The simulated scene.
+pub struct GraspWorld {
+    pub world: PhysicsWorld,
+    pub object: RigidBodyHandle,
+    pub object_collider: ColliderHandle,
+    /// One body per gripper link (link 0, the palm, is kinematic).
+    pub links: Vec<RigidBodyHandle>,
+    /// Per gripper joint: its rapier joint.
+    pub joints: Vec<ImpulseJointHandle>,
+    pub drives: Vec<JointDrive>,
+    /// `X_GE`: the mount frame E in the grasp frame G.
+    pub X_GE: Pose,
+    /// The start value of every joint.
+    pub q0: Vec<f64>,
+    kinds: Vec<JointKind>,
+    /// Joint frames and axes, for applying actuator efforts.
+    frames: Vec<(usize, usize, Pose, Vec3)>,
+    /// Signed efforts applied per joint while squeezing (after [`GraspWorld::squeeze`]).
+    efforts: Vec<(usize, f64)>,
+}
+
+/// The rapier axis a joint moves along.
+fn joint_axis(kind: JointKind) -> JointAxis {
+    match kind {
+        JointKind::Prismatic => JointAxis::LinX,
+        _ => JointAxis::AngX,
+    }
+}
+
+/// Gains of the stiff position motors that hold or follow (per unit of effort).
+const FOLLOW_STIFFNESS: f64 = 2.0e4;
+const FOLLOW_DAMPING: f64 = 2.0e2;
+/// Damping of the velocity motors: the force needed to track the target is reached at a
+/// speed error of max_effort / this, so blocked joints push with their full effort.
+const VELOCITY_GAIN: f64 = 1.0e4;
+
+fn set_drive(joint: &mut GenericJoint, kind: JointKind, drive: &JointDrive, q0: f64) {
+    let axis = joint_axis(kind);
+    joint.set_motor_model(axis, MotorModel::ForceBased);
+    match *drive {
+        JointDrive::Velocity { target, max_effort } => {
+            joint.set_motor_velocity(axis, target, VELOCITY_GAIN * max_effort.max(1e-3));
+            joint.set_motor_max_force(axis, max_effort);
+        }
+        JointDrive::Spring {
+            rest,
+            stiffness,
+            damping,
+        } => {
+            joint.set_motor_position(axis, rest, stiffness, damping);
+            joint.set_motor_max_force(axis, f64::MAX);
+        }
+        JointDrive::Follow { max_effort, .. } => {
+            let k = max_effort.max(1e-3);
+            joint.set_motor_position(axis, q0, FOLLOW_STIFFNESS * k, FOLLOW_DAMPING * k);
+            joint.set_motor_max_force(axis, max_effort);
+        }
+        JointDrive::Hold => {
+            joint.set_motor_position(axis, q0, FOLLOW_STIFFNESS, FOLLOW_DAMPING);
+            joint.set_motor_max_force(axis, f64::MAX);
+        }
+    }
+}
+
+impl GraspWorld {
+    /// The object at rest at the origin of W and the hand at `X_OG` with joints `q0`, each
+    /// joint driven as `drives` says.
+    pub fn new(
+        gripper: &Gripper,
+        object: &SimObject,
+        X_OG: &Pose,
+        q0: &[f64],
+        drives: &[JointDrive],
+        settings: &SimSettings,
+    ) -> GraspWorld {
+        let mut world = PhysicsWorld::new();
+        world.gravity = Vec3::ZERO;
+        world.integration_parameters.dt = settings.dt;
+        world.integration_parameters.num_solver_iterations = settings.solver_iterations.max(1);
+        world.integration_parameters.friction_model = FrictionModel::Coulomb;
+        world.integration_parameters.length_unit = settings.length_unit;
+        world.integration_parameters.num_internal_pgs_iterations = settings.pgs_iterations;
+        world
+            .integration_parameters
+            .contact_softness
+            .natural_frequency = settings.contact_hz;
+        world
+            .integration_parameters
+            .static_contact_softness
+            .natural_frequency = 2.0 * settings.contact_hz;
+
+        let body = RigidBodyBuilder::dynamic()
+            .additional_mass_properties(MassProperties::with_inertia_matrix(
+                object.center_of_mass,
+                object.mass,
+                object.inertia,
+            ))
+            .can_sleep(false)
+            .build();
+        let object_body = world.bodies.insert(body);
+        let collider = ColliderBuilder::new(object.shape.clone())
+            .density(0.0)
+            .friction(settings.mu)
+            .friction_combine_rule(CoefficientCombineRule::Min)
+            .collision_groups(InteractionGroups::new(
+                OBJECT,
+                HAND,
+                InteractionTestMode::And,
+            ))
+            .build();
+        let object_collider =
+            world
+                .colliders
+                .insert_with_parent(collider, object_body, &mut world.bodies);
+
+        let X_OE = *X_OG * gripper.X_EG.inverse();
+        let poses = link_poses(gripper, q0);
+        let mut is_child = vec![false; gripper.links.len()];
+        for j in &gripper.joints {
+            is_child[j.child] = true;
+        }
+        let mut links = Vec::with_capacity(gripper.links.len());
+        for (l, link) in gripper.links.iter().enumerate() {
+            let builder = if is_child[l] {
+                RigidBodyBuilder::dynamic()
+            } else {
+                RigidBodyBuilder::kinematic_position_based()
+            };
+            let mut builder = builder.pose(X_OE * poses[l]).can_sleep(false);
+            if link.collision.is_empty() {
+                // A massless dynamic body would not integrate: give it a token 10 g.
+                builder = builder.additional_mass(0.01);
+            }
+            let h = world.bodies.insert(builder.build());
+            for c in &link.collision {
+                let collider = ColliderBuilder::new(c.shape.clone())
+                    .position(c.X_LS)
+                    .density(settings.link_density)
+                    .friction(settings.mu)
+                    .friction_combine_rule(CoefficientCombineRule::Min)
+                    .collision_groups(InteractionGroups::new(
+                        HAND,
+                        OBJECT,
+                        InteractionTestMode::And,
+                    ))
+                    .user_data(l as u128)
+                    .build();
+                world
+                    .colliders
+                    .insert_with_parent(collider, h, &mut world.bodies);
+            }
+            links.push(h);
+        }
+        let mut joints = Vec::with_capacity(gripper.joints.len());
+        for (j, joint) in gripper.joints.iter().enumerate() {
+            let align = Pose::from_rotation(Rotation::from_rotation_arc(
+                Vec3::X,
+                joint.axis.normalize_or(Vec3::X),
+            ));
+            let locked = match joint.kind {
+                JointKind::Revolute => JointAxesMask::LOCKED_REVOLUTE_AXES,
+                JointKind::Prismatic => JointAxesMask::LOCKED_PRISMATIC_AXES,
+                JointKind::Fixed => JointAxesMask::LOCKED_FIXED_AXES,
+            };
+            let mut data = GenericJointBuilder::new(locked)
+                .local_frame1(joint.X_PJ * align)
+                .local_frame2(align)
+                .contacts_enabled(false)
+                .softness(SpringCoefficients {
+                    natural_frequency: settings.joint_hz,
+                    damping_ratio: 1.0,
+                })
+                .build();
+            if joint.kind != JointKind::Fixed {
+                data.set_limits(joint_axis(joint.kind), [joint.lower, joint.upper]);
+                set_drive(&mut data, joint.kind, &drives[j], q0[j]);
+            }
+            joints.push(world.impulse_joints.insert(
+                links[joint.parent],
+                links[joint.child],
+                data,
+                true,
+            ));
+        }
+        GraspWorld {
+            world,
+            object: object_body,
+            object_collider,
+            links,
+            joints,
+            drives: drives.to_vec(),
+            X_GE: X_OG.inverse() * X_OE,
+            q0: q0.to_vec(),
+            kinds: gripper.joints.iter().map(|j| j.kind).collect(),
+            frames: gripper
+                .joints
+                .iter()
+                .map(|j| (j.parent, j.child, j.X_PJ, j.axis.normalize_or(Vec3::X)))
+                .collect(),
+            efforts: Vec::new(),
+        }
+    }
+
+    /// Pose of link `l` in W.
+    pub fn link_pose(&self, l: usize) -> Pose {
+        *self.world.bodies[self.links[l]].position()
+    }
+
+    /// Pose of the object's frame O in W.
+    pub fn object_pose(&self) -> Pose {
+        *self.world.bodies[self.object].position()
+    }
+
+    /// The grasp frame G in W (from the palm's pose).
+    pub fn grasp_frame(&self) -> Pose {
+        self.link_pose(0) * self.X_GE.inverse()
+    }
+
+    /// The present value of every joint (radians or metres), from the bodies' poses.
+    pub fn joint_values(&self, gripper: &Gripper) -> Vec<f64> {
+        gripper
+            .joints
+            .iter()
+            .map(|joint| {
+                let X_WJ = self.link_pose(joint.parent) * joint.X_PJ;
+                let X_JC = X_WJ.inverse() * self.link_pose(joint.child);
+                match joint.kind {
+                    JointKind::Prismatic => X_JC.translation.dot(joint.axis),
+                    JointKind::Revolute => X_JC.rotation.to_scaled_axis().dot(joint.axis),
+                    JointKind::Fixed => 0.0,
+                }
+            })
+            .collect()
+    }
+
+    /// Commands the palm to `X_WE` at the end of the next step.
+    pub fn move_palm(&mut self, X_WE: Pose) {
+        self.world.bodies[self.links[0]].set_next_kinematic_position(X_WE);
+    }
+
+    /// Turns gravity on or off.
+    pub fn set_gravity(&mut self, on: bool) {
+        self.world.gravity = if on {
+            Vec3::new(0.0, 0.0, -9.80665)
+        } else {
+            Vec3::ZERO
+        };
+    }
+
+    /// From now on, every velocity-driven joint pushes toward closing with exactly its
+    /// effort limit, applied as a force (prismatic) or torque (revolute) between its parent
+    /// and child links, and its velocity motor is switched off. Why: a velocity motor in
+    /// rapier's PGS solver only reaches the force that stops the light finger body in one
+    /// step (a fraction of a newton for a 10 g jaw), not its force limit, so a blocked
+    /// joint would barely squeeze; an applied effort is the force-controlled grasp itself.
+    ///
+    /// Underactuated joints ([`JointDrive::Follow`] with a [`Wrap`]) leave their master's
+    /// position and are driven by their transmission's effort against their spring.
+    pub fn squeeze(&mut self) {
+        self.efforts.clear();
+        for (j, d) in self.drives.iter().enumerate() {
+            let axis = joint_axis(self.kinds[j]);
+            let Some(joint) = self.world.impulse_joints.get_mut(self.joints[j], true) else {
+                continue;
+            };
+            match *d {
+                JointDrive::Velocity { target, max_effort } => {
+                    joint.data.set_motor_velocity(axis, 0.0, 0.0);
+                    joint.data.set_motor_max_force(axis, 0.0);
+                    self.efforts.push((j, target.signum() * max_effort));
+                }
+                JointDrive::Follow { wrap: Some(w), .. } => {
+                    match w.spring {
+                        Some((rest, k)) => {
+                            joint.data.set_motor_position(axis, rest, k, 0.02 * k);
+                            joint.data.set_motor_max_force(axis, f64::MAX);
+                        }
+                        None => {
+                            joint.data.set_motor_velocity(axis, 0.0, 0.0);
+                            joint.data.set_motor_max_force(axis, 0.0);
+                        }
+                    }
+                    self.efforts.push((j, w.effort));
+                }
+                _ => {}
+            }
+        }
+    }
+
+    /// True once [`GraspWorld::squeeze`] has been called.
+    pub fn squeezing(&self) -> bool {
+        !self.efforts.is_empty()
+    }
+
+    fn apply_efforts(&mut self) {
+        for &h in &self.links {
+            if let Some(b) = self.world.bodies.get_mut(h) {
+                b.reset_forces(true);
+                b.reset_torques(true);
+            }
+        }
+        for &(j, effort) in &self.efforts {
+            let (parent, child, X_PJ, axis) = self.frames[j];
+            let X_WJ = self.link_pose(parent) * X_PJ;
+            let e = X_WJ.rotation * axis * effort;
+            let prismatic = self.kinds[j] == JointKind::Prismatic;
+            for (link, sign) in [(child, 1.0), (parent, -1.0)] {
+                if let Some(b) = self.world.bodies.get_mut(self.links[link])
+                    && b.is_dynamic()
+                {
+                    if prismatic {
+                        b.add_force(e * sign, true);
+                    } else {
+                        b.add_torque(e * sign, true);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Advances one step, first updating the targets of following joints.
+    pub fn step(&mut self, gripper: &Gripper) {
+        self.apply_efforts();
+        if self
+            .drives
+            .iter()
+            .any(|d| matches!(d, JointDrive::Follow { .. }))
+        {
+            let q = self.joint_values(gripper);
+            for (j, d) in self.drives.iter().enumerate() {
+                if let JointDrive::Follow {
+                    master,
+                    multiplier,
+                    offset,
+                    max_effort,
+                    wrap,
+                } = *d
+                    && !(wrap.is_some() && self.squeezing())
+                    && let Some(joint) = self.world.impulse_joints.get_mut(self.joints[j], true)
+                {
+                    let axis = joint_axis(self.kinds[j]);
+                    joint.data.set_motor_position(
+                        axis,
+                        multiplier * q[master] + offset,
+                        FOLLOW_STIFFNESS * max_effort.max(1e-3),
+                        FOLLOW_DAMPING * max_effort.max(1e-3),
+                    );
+                }
+            }
+        }
+        self.world.step();
+    }
+
+    /// The links touching the object now, with the normal force each pushes with (N).
+    pub fn contacts(&self) -> Vec<(usize, f64)> {
+        let dt = self.world.integration_parameters.dt;
+        let mut out: Vec<(usize, f64)> = Vec::new();
+        for pair in self
+            .world
+            .narrow_phase
+            .contact_pairs_with(self.object_collider)
+        {
+            if !pair.has_any_active_contact() {
+                continue;
+            }
+            let other = if pair.collider1 == self.object_collider {
+                pair.collider2
+            } else {
+                pair.collider1
+            };
+            let Some(c) = self.world.colliders.get(other) else {
+                continue;
+            };
+            let link = c.user_data as usize;
+            let force = pair.total_impulse_magnitude() / dt;
+            match out.iter_mut().find(|(l, _)| *l == link) {
+                Some(e) => e.1 += force,
+                None => out.push((link, force)),
+            }
+        }
+        out.sort_by_key(|e| e.0);
+        out
+    }
+}

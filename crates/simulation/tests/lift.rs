@@ -1,0 +1,121 @@
+//! The lift test against analytic limits and its failure verdicts.
+
+use graspkit_geometry::shapes;
+use graspkit_gripper::builtin::builtin;
+use graspkit_simulation::*;
+use graspkit_spatial::Vec3;
+use parry3d_f64::math::{Pose, Rotation};
+
+/// From above, G's +z (approach) down −z of O, closing along y of O, G `z` above O's origin.
+fn from_above(z: f64) -> Pose {
+    Pose::from_parts(
+        Vec3::new(0.0, 0.0, z),
+        Rotation::from_axis_angle(Vec3::X, std::f64::consts::PI),
+    )
+}
+
+fn holds(force: f64, acceleration: f64) -> bool {
+    let g = builtin("robotiq-2f85").unwrap();
+    // 40 × 50 × 40 mm, 1 kg, grasped through its centre of mass across the 50 mm sides.
+    let m = shapes::cuboid(Vec3::new(0.04, 0.05, 0.04));
+    let o = SimObject::new(&m, Some(1.0), 1000.0, 64).unwrap();
+    let options = LiftOptions {
+        jaw_force: force,
+        lift: LiftProfile::ConstantAcceleration {
+            acceleration,
+            duration: 0.5,
+        },
+        shake: None,
+        hold_time: 0.0,
+        settings: SimSettings {
+            mu: 0.5,
+            ..SimSettings::default()
+        },
+        ..LiftOptions::default()
+    };
+    let r = lift_test(&g, &o, &from_above(0.0), &g.open_posture(), &options);
+    assert!(
+        !matches!(
+            r.failure,
+            Some(Failure::PenetratesAtStart { .. } | Failure::ClosedOnNothing)
+        ),
+        "{r:?}"
+    );
+    // The squeeze is the commanded force on each jaw.
+    for (_, f) in &r.contacts_closed {
+        assert!((f - force).abs() < 0.01 * force, "{f} vs {force}");
+    }
+    r.success
+}
+
+#[test]
+fn the_jaws_hold_above_the_friction_limit_and_drop_below_it() {
+    // Two jaws, μ 0.5, 1 kg lifted with acceleration a: friction 2 μ F must carry
+    // m (g + a), so F* = m (g + a) / (2 μ).
+    for a in [0.0, 3.0] {
+        let f_star = 1.0 * (9.80665 + a) / (2.0 * 0.5);
+        assert!(!holds(0.9 * f_star, a), "a {a}: held at 0.9 F*");
+        assert!(holds(1.1 * f_star, a), "a {a}: dropped at 1.1 F*");
+    }
+}
+
+#[test]
+fn an_open_hand_inside_the_object_penetrates_at_start() {
+    let g = builtin("robotiq-2f85").unwrap();
+    let m = shapes::cuboid(Vec3::new(0.04, 0.05, 0.12));
+    let o = SimObject::new(&m, Some(0.5), 1000.0, 64).unwrap();
+    let r = lift_test(
+        &g,
+        &o,
+        &from_above(0.0),
+        &g.open_posture(),
+        &LiftOptions::default(),
+    );
+    match r.failure {
+        Some(Failure::PenetratesAtStart { depth }) => assert!(depth > 0.005, "{depth}"),
+        other => panic!("{other:?}"),
+    }
+    assert!(!r.success);
+}
+
+#[test]
+fn jaws_beside_the_object_close_on_nothing() {
+    let g = builtin("robotiq-2f85").unwrap();
+    let m = shapes::cuboid(Vec3::new(0.04, 0.05, 0.04));
+    let o = SimObject::new(&m, Some(0.5), 1000.0, 64).unwrap();
+    let beside = Pose::from_translation(Vec3::new(0.2, 0.0, 0.0)) * from_above(0.0);
+    let r = lift_test(&g, &o, &beside, &g.open_posture(), &LiftOptions::default());
+    assert_eq!(r.failure, Some(Failure::ClosedOnNothing));
+    assert!(r.contacts_closed.is_empty());
+}
+
+#[test]
+fn a_light_box_survives_the_full_protocol_and_the_run_repeats_exactly() {
+    let g = builtin("robotiq-2f85").unwrap();
+    let m = shapes::cuboid(Vec3::new(0.04, 0.05, 0.04));
+    let o = SimObject::new(&m, Some(0.3), 1000.0, 64).unwrap();
+    let options = LiftOptions {
+        record_every: Some(24),
+        ..LiftOptions::default()
+    };
+    let r = lift_test(&g, &o, &from_above(0.0), &g.open_posture(), &options);
+    assert!(r.success, "{r:?}");
+    assert!(r.slip < 0.02);
+    let names: Vec<&str> = r.contacts_end.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(names, ["left_finger", "right_finger"]);
+    // Close, settle 0.25, lift 1, shake 2, hold 0.5.
+    assert!(r.simulated > 3.75 && r.simulated < 5.0, "{}", r.simulated);
+    let tr = r.trajectory.as_ref().unwrap();
+    assert_eq!(tr.links.len(), g.links.len());
+    assert!(tr.frames.len() > 40);
+    // At the end the object is about 10 cm higher than it started.
+    let last = tr.frames.last().unwrap();
+    assert!(
+        (last.object.position.z - 0.1).abs() < 0.02,
+        "{:?}",
+        last.object
+    );
+    let again = lift_test(&g, &o, &from_above(0.0), &g.open_posture(), &options);
+    assert_eq!(again.trajectory, r.trajectory);
+    assert_eq!(again.slip, r.slip);
+}
