@@ -238,37 +238,7 @@ pub fn run_grasp(cmd: GraspCommand) -> CliResult {
     if !(a.mu.is_finite() && a.mu >= 0.0 && (3..=256).contains(&a.edges)) {
         return Err(input("--mu must be >= 0 and --edges between 3 and 256"));
     }
-    let name = a.pose.display().to_string();
-    let text = std::fs::read_to_string(&a.pose).map_err(|e| input(format!("{name}: {e}")))?;
-    let pose: PoseFile = serde_json::from_str(&text).map_err(|e| input(format!("{name}: {e}")))?;
-    if !pose.position.is_finite() {
-        return Err(input(format!(
-            "{name}: position has a non-finite component"
-        )));
-    }
-    let rotation = pose
-        .orientation
-        .to_unit()
-        .map_err(|e| input(format!("{name}: orientation: {e}")))?;
-    let X_OG = Pose::from_parts(Vec3::from(pose.position), rotation);
-    let mut q = g.open_posture();
-    for (joint, value) in &pose.joints {
-        let j = g.joint_index(joint).ok_or_else(|| {
-            let known: Vec<_> = g.joints.iter().map(|j| j.name.as_str()).collect();
-            input(format!(
-                "{name}: joints.{joint}: no such joint in {} (joints: {})",
-                g.name,
-                known.join(", ")
-            ))
-        })?;
-        if !value.is_finite() {
-            return Err(input(format!(
-                "{name}: joints.{joint}: value must be finite"
-            )));
-        }
-        q[j] = *value;
-    }
-    g.clamp(&mut q);
+    let (X_OG, q) = read_pose_file(&a.pose, &g)?;
     let mut mesh = graspkit_geometry::load_mesh(&a.object)?;
     if a.scale != 1.0 {
         mesh = mesh.scaled(a.scale);
@@ -397,4 +367,41 @@ pub fn run_grasp(cmd: GraspCommand) -> CliResult {
         );
     }
     emit(&out)
+}
+
+/// A grasp pose file (JSON `{position, orientation, joints}`): `X_OG` and the joint values
+/// (unnamed joints at the open posture, all clamped to their limits).
+pub fn read_pose_file(path: &std::path::Path, g: &Gripper) -> CliResult<(Pose, Vec<f64>)> {
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| input(format!("{name}: {e}")))?;
+    let pose: PoseFile = serde_json::from_str(&text).map_err(|e| input(format!("{name}: {e}")))?;
+    if !pose.position.is_finite() {
+        return Err(input(format!(
+            "{name}: position has a non-finite component"
+        )));
+    }
+    let rotation = pose
+        .orientation
+        .to_unit()
+        .map_err(|e| input(format!("{name}: orientation: {e}")))?;
+    let X_OG = Pose::from_parts(Vec3::from(pose.position), rotation);
+    let mut q = g.open_posture();
+    for (joint, value) in &pose.joints {
+        let j = g.joint_index(joint).ok_or_else(|| {
+            let known: Vec<_> = g.joints.iter().map(|j| j.name.as_str()).collect();
+            input(format!(
+                "{name}: joints.{joint}: no such joint in {} (joints: {})",
+                g.name,
+                known.join(", ")
+            ))
+        })?;
+        if !value.is_finite() {
+            return Err(input(format!(
+                "{name}: joints.{joint}: value must be finite"
+            )));
+        }
+        q[j] = *value;
+    }
+    g.clamp(&mut q);
+    Ok((X_OG, q))
 }

@@ -109,6 +109,19 @@ pub struct PlanArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Write only grasps that pass the physics lift test (`graspkit simulate lift`: close,
+    /// lift 10 cm, shake, hold); the rest are counted by failure on stderr.
+    #[arg(long)]
+    pub validate: bool,
+    /// Lift test: squeeze per jaw of a parallel-jaw gripper, newtons.
+    #[arg(long, default_value_t = 40.0)]
+    pub validate_force: f64,
+    /// Lift test: friction coefficient.
+    #[arg(long, default_value_t = 0.8)]
+    pub validate_mu: f64,
+    /// Lift test: object mass, kg (default: its volume at 1000 kg/m³).
+    #[arg(long)]
+    pub mass: Option<f64>,
 }
 
 /// Restarts run by default, per planner: each about 1–3 s of work on two cores for a
@@ -251,8 +264,12 @@ pub fn run(a: PlanArgs) -> CliResult {
         &on_progress,
     );
     bar.finish_and_clear();
+    let mut grasps = report.grasps.clone();
+    if a.validate {
+        grasps = validate(&a, &object, &g, grasps)?;
+    }
     let mesh_name = a.object.display().to_string();
-    let file = records::grasp_file(&object, &mesh_name, a.scale, &g, &frame, &report.grasps);
+    let file = records::grasp_file(&object, &mesh_name, a.scale, &g, &frame, &grasps);
     match (&a.out, &a.db) {
         (Some(path), _) => file
             .write(path, syntax)
@@ -289,7 +306,7 @@ pub fn run(a: PlanArgs) -> CliResult {
         report.candidates,
         report.force_closure,
         report.relevant,
-        report.grasps.len(),
+        grasps.len(),
         a.out
             .as_ref()
             .or(a.db.as_ref())
@@ -314,11 +331,72 @@ pub fn run(a: PlanArgs) -> CliResult {
             "closed": report.closed,
             "force_closure": report.force_closure,
             "relevant": report.relevant,
-            "written": report.grasps.len(),
-            "best_epsilon": report.grasps.first().map(|g| g.epsilon),
+            "written": grasps.len(),
+            "best_epsilon": grasps.first().map(|g| g.epsilon),
         }))?;
     }
     Ok(())
+}
+
+/// The grasps of `grasps` that pass the lift test, in their order; prints what failed.
+fn validate(
+    a: &PlanArgs,
+    object: &PlanObject,
+    g: &graspkit_gripper::Gripper,
+    grasps: Vec<graspkit_planner::Grasp>,
+) -> CliResult<Vec<graspkit_planner::Grasp>> {
+    use graspkit_simulation::{LiftOptions, SimObject, SimSettings, lift_tests};
+    let ok = a.validate_force.is_finite()
+        && a.validate_force > 0.0
+        && a.validate_mu.is_finite()
+        && a.validate_mu >= 0.0;
+    if !ok {
+        return Err(input("--validate-force must be > 0 and --validate-mu >= 0"));
+    }
+    let sim = SimObject::new(
+        &object.mesh,
+        a.mass,
+        1000.0,
+        graspkit_simulation::object::DEFAULT_HULL_DIRECTIONS,
+    )
+    .map_err(|e| input(format!("{}: {e}", a.object.display())))?;
+    let starts: Vec<_> = grasps.iter().map(|x| (x.X_OG, g.open_posture())).collect();
+    let options = LiftOptions {
+        jaw_force: a.validate_force,
+        settings: SimSettings {
+            mu: a.validate_mu,
+            ..SimSettings::default()
+        },
+        ..LiftOptions::default()
+    };
+    let t = std::time::Instant::now();
+    let outcomes = lift_tests(g, &sim, &starts, &options, a.threads);
+    let mut failures: std::collections::BTreeMap<&str, usize> = Default::default();
+    for o in &outcomes {
+        if let Some(f) = o.failure {
+            *failures.entry(f.as_str()).or_default() += 1;
+        }
+    }
+    let kept: Vec<_> = grasps
+        .into_iter()
+        .zip(&outcomes)
+        .filter(|(_, o)| o.success)
+        .map(|(x, _)| x)
+        .collect();
+    let why: Vec<String> = failures.iter().map(|(k, n)| format!("{n} {k}")).collect();
+    eprintln!(
+        "lift test: {} of {} held ({:.2} kg, {:.2} s){}",
+        kept.len(),
+        outcomes.len(),
+        sim.mass,
+        t.elapsed().as_secs_f64(),
+        if why.is_empty() {
+            String::new()
+        } else {
+            format!("; {}", why.join(", "))
+        }
+    );
+    Ok(kept)
 }
 
 /// A best guess at why nothing was found, for the user.

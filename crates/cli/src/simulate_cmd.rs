@@ -3,16 +3,67 @@
 use crate::error::{CliResult, input, print_json};
 use clap::{Args, Subcommand};
 use graspkit_grasp_file::GraspFile;
-use graspkit_simulation::object::DEFAULT_HULL_DIRECTIONS;
+use graspkit_simulation::object::{CollisionModel, DEFAULT_HULL_DIRECTIONS};
 use graspkit_simulation::{LiftOptions, SimObject, SimSettings, lift_tests};
 use parry3d_f64::math::Pose;
 use serde_json::json;
 use std::path::PathBuf;
 
+#[derive(Clone, Copy, clap::ValueEnum)]
+pub enum CollisionArg {
+    Hull,
+    Decomposition,
+}
+
 #[derive(Subcommand)]
 pub enum SimulateCommand {
     /// Lift test: close with bounded effort, lift 10 cm in 1 s, shake 2 s, hold 0.5 s.
     Lift(LiftArgs),
+    /// Belt pull-in from a fingertip grasp (grippers with belts, e.g. velvet).
+    PullIn(PullInArgs),
+}
+
+#[derive(Args)]
+#[command(after_help = "Example:
+  graspkit simulate pull-in --object can.stl --gripper velvet --pose pinch.json
+
+The pose file is JSON {position: {x, y, z}, orientation: {x, y, z, w}, joints: {...}}: the
+grasp frame G in the object's frame, joints not named start open. Gravity is off. The hand
+closes and squeezes; then the belts run (--belt-speed, --duration) while the fingers keep
+squeezing. Reported: the links touching before and after, how far the object moved toward
+the palm, and the pull-out force (a pull away from the palm ramped at 20 N/s until the
+object moves 5 mm in the hand) before and after.")]
+pub struct PullInArgs {
+    #[arg(long)]
+    pub object: PathBuf,
+    #[arg(long, default_value = "velvet")]
+    pub gripper: String,
+    #[arg(long)]
+    pub sidecar: Option<PathBuf>,
+    #[arg(long, value_name = "POSE.json")]
+    pub pose: PathBuf,
+    /// Belt surface speed, m/s.
+    #[arg(long, default_value_t = 0.05)]
+    pub belt_speed: f64,
+    /// Seconds the belts run.
+    #[arg(long, default_value_t = 2.0)]
+    pub duration: f64,
+    #[arg(long, default_value_t = 0.8)]
+    pub mu: f64,
+    /// Object mass, kg (default: from its volume at --density).
+    #[arg(long)]
+    pub mass: Option<f64>,
+    #[arg(long, default_value_t = 1000.0)]
+    pub density: f64,
+    #[arg(long, default_value_t = 1.0)]
+    pub scale: f64,
+    #[arg(long, value_enum, default_value = "hull")]
+    pub collision: CollisionArg,
+    /// Write the pull-in run's trajectory (JSON).
+    #[arg(long, value_name = "out.json")]
+    pub record: Option<PathBuf>,
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Args)]
@@ -53,6 +104,10 @@ pub struct LiftArgs {
     /// Multiply the object's coordinates by S first.
     #[arg(long, default_value_t = 1.0)]
     pub scale: f64,
+    /// The object's collision shape: its convex hull, or a V-HACD convex decomposition
+    /// (for concave objects such as mugs; cached under ~/.cache/graspkit/vhacd).
+    #[arg(long, value_enum, default_value = "hull")]
+    pub collision: CollisionArg,
     #[arg(long)]
     pub threads: Option<usize>,
     /// Write the trajectory of grasp --record-id (object and link poses over time, JSON).
@@ -67,7 +122,135 @@ pub struct LiftArgs {
 pub fn run(cmd: SimulateCommand) -> CliResult {
     match cmd {
         SimulateCommand::Lift(a) => lift(a),
+        SimulateCommand::PullIn(a) => pull_in(a),
     }
+}
+
+/// The object for the simulator, or an error naming its file.
+fn sim_object(
+    path: &std::path::Path,
+    scale: f64,
+    mass: Option<f64>,
+    density: f64,
+    collision: CollisionArg,
+) -> CliResult<SimObject> {
+    let mut mesh = graspkit_geometry::load_mesh(path)?;
+    if scale != 1.0 {
+        mesh = mesh.scaled(scale);
+    }
+    let model = match collision {
+        CollisionArg::Hull => CollisionModel::Hull,
+        CollisionArg::Decomposition => CollisionModel::Decomposition,
+    };
+    let cache = std::env::var_os("XDG_CACHE_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache")))
+        .map(|c| c.join("graspkit").join("vhacd"));
+    SimObject::with_collision(
+        &mesh,
+        mass,
+        density,
+        DEFAULT_HULL_DIRECTIONS,
+        model,
+        cache.as_deref(),
+    )
+    .map_err(|e| input(format!("{}: {e}", path.display())))
+}
+
+/// Refuses a --record path that is not .json.
+fn check_record(record: &Option<PathBuf>) -> CliResult {
+    if let Some(p) = record
+        && !p
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("json"))
+    {
+        return Err(input(format!(
+            "--record {}: only .json trajectories are written",
+            p.display()
+        )));
+    }
+    Ok(())
+}
+
+/// Writes a `graspkit.trajectory/1` file atomically.
+fn write_trajectory(path: &std::path::Path, value: serde_json::Value) -> CliResult {
+    let text = serde_json::to_string(&value).map_err(|e| input(e.to_string()))?;
+    graspkit_geometry::io::write_atomically(path, text.as_bytes())
+        .map_err(|e| input(format!("{}: {e}", path.display())))?;
+    eprintln!("wrote {}", path.display());
+    Ok(())
+}
+
+fn pull_in(a: PullInArgs) -> CliResult {
+    let ok = [a.belt_speed, a.duration, a.scale]
+        .iter()
+        .all(|v| v.is_finite())
+        && a.duration > 0.0
+        && a.scale > 0.0
+        && a.mu.is_finite()
+        && a.mu >= 0.0;
+    if !ok {
+        return Err(input(
+            "--duration and --scale must be > 0, --belt-speed finite and --mu >= 0",
+        ));
+    }
+    check_record(&a.record)?;
+    let object = sim_object(&a.object, a.scale, a.mass, a.density, a.collision)?;
+    let g = crate::gripper_cmd::find(&a.gripper, a.sidecar.as_ref())?;
+    let (X_OG, q0) = crate::gripper_cmd::read_pose_file(&a.pose, &g)?;
+    let options = graspkit_simulation::PullInOptions {
+        belt_speed: a.belt_speed,
+        duration: a.duration,
+        settings: SimSettings {
+            mu: a.mu,
+            ..SimSettings::default()
+        },
+        record_every: a.record.as_ref().map(|_| 4),
+        ..Default::default()
+    };
+    let r = graspkit_simulation::pull_in(&g, &object, &X_OG, &q0, &options)
+        .map_err(|e| input(format!("{}: {e}", a.pose.display())))?;
+    if let Some(path) = &a.record {
+        write_trajectory(
+            path,
+            json!({
+                "format": "graspkit.trajectory/1",
+                "object": a.object.display().to_string(),
+                "gripper": g.name,
+                "trajectory": r.trajectory,
+            }),
+        )?;
+    }
+    let links = |c: &[(String, f64)]| c.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
+    let limit = options.pull_max;
+    if a.json {
+        return print_json(&json!({
+            "contacts_before": links(&r.contacts_before),
+            "contacts_after": links(&r.contacts_after),
+            "travel": r.travel,
+            "pull_out_before": r.pull_out_before,
+            "pull_out_after": r.pull_out_after,
+            "pull_out_limit": limit,
+            "q_before": r.q_before,
+            "q_after": r.q_after,
+        }));
+    }
+    let force = |f: f64| {
+        if f >= limit {
+            format!(">= {limit:.0} N (never let go)")
+        } else {
+            format!("{f:.1} N")
+        }
+    };
+    println!("before: {}", links(&r.contacts_before).join(", "));
+    println!("after:  {}", links(&r.contacts_after).join(", "));
+    println!("moved toward the palm: {:.1} mm", r.travel * 1e3);
+    println!(
+        "pull-out force: {} before, {} after",
+        force(r.pull_out_before),
+        force(r.pull_out_after)
+    );
+    Ok(())
 }
 
 fn lift(a: LiftArgs) -> CliResult {
@@ -83,23 +266,9 @@ fn lift(a: LiftArgs) -> CliResult {
     if a.threads == Some(0) {
         return Err(input("--threads must be at least 1"));
     }
-    if let Some(p) = &a.record
-        && !p
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("json"))
-    {
-        return Err(input(format!(
-            "--record {}: only .json trajectories are written",
-            p.display()
-        )));
-    }
-    let mut mesh = graspkit_geometry::load_mesh(&a.object)?;
-    if a.scale != 1.0 {
-        mesh = mesh.scaled(a.scale);
-    }
+    check_record(&a.record)?;
     let object_name = a.object.display().to_string();
-    let object = SimObject::new(&mesh, a.mass, a.density, DEFAULT_HULL_DIRECTIONS)
-        .map_err(|e| input(format!("{object_name}: {e}")))?;
+    let object = sim_object(&a.object, a.scale, a.mass, a.density, a.collision)?;
     let g = crate::gripper_cmd::find(&a.gripper, a.sidecar.as_ref())?;
     let file = GraspFile::read(&a.grasps).map_err(input)?;
     if file.gripper.name != g.name {
@@ -151,18 +320,17 @@ fn lift(a: LiftArgs) -> CliResult {
                 ..options
             },
         );
-        let text = serde_json::to_string(&json!({
-            "format": "graspkit.trajectory/1",
-            "object": object_name,
-            "gripper": g.name,
-            "grasp_id": a.record_id,
-            "verdict": recorded.failure.map_or("held", |f| f.as_str()),
-            "trajectory": recorded.trajectory,
-        }))
-        .map_err(|e| input(e.to_string()))?;
-        graspkit_geometry::io::write_atomically(path, text.as_bytes())
-            .map_err(|e| input(format!("{}: {e}", path.display())))?;
-        eprintln!("wrote {}", path.display());
+        write_trajectory(
+            path,
+            json!({
+                "format": "graspkit.trajectory/1",
+                "object": object_name,
+                "gripper": g.name,
+                "grasp_id": a.record_id,
+                "verdict": recorded.failure.map_or("held", |f| f.as_str()),
+                "trajectory": recorded.trajectory,
+            }),
+        )?;
     }
     let held = outcomes.iter().filter(|o| o.success).count();
     if a.json {
@@ -171,6 +339,7 @@ fn lift(a: LiftArgs) -> CliResult {
             "gripper": g.name,
             "mass": object.mass,
             "hull_vertices": object.hull_vertices,
+            "collision_parts": object.parts,
             "grasps": file.grasps.iter().zip(&outcomes).map(|(r, o)| json!({
                 "id": r.id,
                 "success": o.success,

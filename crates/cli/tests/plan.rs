@@ -453,3 +453,161 @@ fn simulate_lift_gives_a_verdict_per_grasp_and_records_a_trajectory() {
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("mass"), "{}", stderr(&out));
 }
+
+#[test]
+fn plan_validate_keeps_lift_survivors_and_pull_in_reports_forces() {
+    let ball = tmp("validate_ball.stl");
+    let b = ball.to_str().unwrap();
+    assert!(
+        graspkit(&["mesh", "make", "sphere", "--radius", "0.035", "-o", b])
+            .status
+            .success()
+    );
+    let out_path = tmp("validate_ball.yaml");
+    let o = out_path.to_str().unwrap();
+    let out = graspkit(&[
+        "plan",
+        "--object",
+        b,
+        "--gripper",
+        "robotiq-2f85",
+        "--grasps",
+        "5",
+        "--validate",
+        "--mass",
+        "0.2",
+        "--out",
+        o,
+        "--quiet",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("lift test: 5 of 5 held"),
+        "{}",
+        stderr(&out)
+    );
+    // A 5 kg ball (49 N) in jaws squeezing 10 N each: μ 0.8 gives at most 16 N of friction.
+    let out = graspkit(&[
+        "plan",
+        "--object",
+        b,
+        "--gripper",
+        "robotiq-2f85",
+        "--grasps",
+        "5",
+        "--validate",
+        "--mass",
+        "5",
+        "--validate-force",
+        "10",
+        "--out",
+        o,
+        "--quiet",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("lift test: 0 of 5 held"),
+        "{}",
+        stderr(&out)
+    );
+    let file = graspkit_grasp_file::GraspFile::read(&out_path).unwrap();
+    assert!(file.grasps.is_empty());
+
+    // Pull-in: a 20 mm can held by the Velvet's fingertips.
+    let can = tmp("pull_can.stl");
+    let c = can.to_str().unwrap();
+    assert!(
+        graspkit(&[
+            "mesh", "make", "cylinder", "--radius", "0.02", "--height", "0.08", "-o", c
+        ])
+        .status
+        .success()
+    );
+    let pose = tmp("pull_pose.json");
+    std::fs::write(
+        &pose,
+        r#"{"position": {"x": 0, "y": -0.045, "z": 0}, "orientation": {"x": -0.5, "y": -0.5, "z": -0.5, "w": 0.5}}"#,
+    )
+    .unwrap();
+    let p = pose.to_str().unwrap();
+    let out = graspkit(&[
+        "simulate", "pull-in", "--object", c, "--pose", p, "--mass", "0.1", "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let before: Vec<&str> = v["contacts_before"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_str().unwrap())
+        .collect();
+    assert!(before.iter().all(|n| n.ends_with("distal")), "{v}");
+    assert!(v["travel"].as_f64().unwrap() > 0.02, "{v}");
+    assert!(
+        v["pull_out_after"].as_f64().unwrap() > 2.0 * v["pull_out_before"].as_f64().unwrap(),
+        "{v}"
+    );
+    // Grippers without belts and broken pose files are refused with exit 2.
+    let out = graspkit(&[
+        "simulate",
+        "pull-in",
+        "--object",
+        c,
+        "--pose",
+        p,
+        "--gripper",
+        "robotiq-2f85",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("no belts"), "{}", stderr(&out));
+    std::fs::write(&pose, "{\"position\": {\"x\": 0}}").unwrap();
+    let out = graspkit(&["simulate", "pull-in", "--object", c, "--pose", p]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("pull_pose.json"), "{}", stderr(&out));
+    // The decomposition option runs on a mug.
+    let mug = tmp("sim_mug.stl");
+    let m = mug.to_str().unwrap();
+    assert!(graspkit(&["mesh", "make", "cup", "-o", m]).status.success());
+    let grasps = tmp("sim_mug.yaml");
+    let g = grasps.to_str().unwrap();
+    assert!(
+        graspkit(&[
+            "plan",
+            "--object",
+            m,
+            "--gripper",
+            "robotiq-2f85",
+            "--grasps",
+            "4",
+            "--out",
+            g,
+            "--quiet"
+        ])
+        .status
+        .success()
+    );
+    let out = graspkit(&[
+        "simulate",
+        "lift",
+        "--object",
+        m,
+        "--gripper",
+        "robotiq-2f85",
+        "--grasps",
+        g,
+        "--collision",
+        "decomposition",
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["collision_parts"].as_u64().unwrap() > 3, "{v}");
+    assert!(
+        v["grasps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|x| x["failure"] != "penetrates at start"),
+        "{v}"
+    );
+}

@@ -5,6 +5,8 @@
 //! - [`world`]: the gripper's links as bodies joined at their URDF joints, driven by
 //!   force-capped motors; the palm follows a commanded wrist trajectory;
 //! - [`lift`]: the lift test (close, gravity on, lift, shake, hold) and its verdict;
+//! - [`pull_in`]: belts pull a fingertip grasp into an enveloping one (Velvet Fingers
+//!   §III-A), with the pull-out force before and after;
 //! - [`record`]: trajectories for a viewer.
 //!
 //! Frames: W is the object's mesh frame O at the start, gravity along −z of W; grasp poses
@@ -12,11 +14,13 @@
 
 pub mod lift;
 pub mod object;
+pub mod pull_in;
 pub mod record;
 pub mod world;
 
 pub use lift::{Failure, LiftOptions, LiftOutcome, LiftProfile, Shake, lift_test, lift_tests};
 pub use object::SimObject;
+pub use pull_in::{PullInOptions, PullInOutcome, pull_in};
 pub use world::{GraspWorld, JointDrive, SimSettings};
 
 /// What can go wrong setting up a simulation.

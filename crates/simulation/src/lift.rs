@@ -277,7 +277,7 @@ fn protocol_time(o: &LiftOptions) -> f64 {
     o.settle_time + lift + o.shake.map_or(0.0, |s| s.duration) + o.hold_time
 }
 
-fn link_names(g: &Gripper, c: &[(usize, f64)]) -> Vec<(String, f64)> {
+pub(crate) fn link_names(g: &Gripper, c: &[(usize, f64)]) -> Vec<(String, f64)> {
     c.iter()
         .map(|&(l, f)| (g.links[l].name.clone(), f))
         .collect()
@@ -463,7 +463,7 @@ pub fn lift_test(
 /// position of the finger links. Independent force-controlled jaws may drift together
 /// along their closing axis with the object between them; that is no slip, so the
 /// reference moves with the fingers.
-fn held_in_hand(w: &GraspWorld) -> Pose {
+pub(crate) fn held_in_hand(w: &GraspWorld) -> Pose {
     let n = w.links.len();
     let mid = if n > 1 {
         (1..n).map(|l| w.link_pose(l).translation).sum::<Vec3>() / (n - 1) as f64

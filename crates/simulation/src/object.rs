@@ -9,15 +9,31 @@ use parry3d_f64::shape::SharedShape;
 /// linearly in hull vertices, and a 16k-triangle scan's hull has thousands.
 pub const DEFAULT_HULL_DIRECTIONS: usize = 400;
 
+/// The object's collision shape.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CollisionModel {
+    /// One convex hull (fast; fills concave parts such as a mug's inside).
+    Hull,
+    /// V-HACD convex decomposition (parry's), each part simplified like the hull.
+    Decomposition,
+}
+
+/// Parameters of the decomposition (part of the cache key).
+const VHACD_RESOLUTION: u32 = 64;
+const VHACD_CONCAVITY: f64 = 0.005;
+
 /// A dynamic object for the simulator, in its mesh frame O.
 #[derive(Clone)]
 pub struct SimObject {
-    /// Convex collision shape in O.
+    /// Collision shape in O: a convex hull or a compound of convex parts.
     pub shape: SharedShape,
-    /// Hull vertices kept.
+    /// Hull vertices kept (over all parts).
     pub hull_vertices: usize,
-    /// Largest distance from a vertex of the mesh's full convex hull to the simplified hull's
-    /// surface (metres): how far inside the true extent the collision shape can be.
+    /// Convex parts (1 for the hull).
+    pub parts: usize,
+    /// Largest distance from a mesh vertex (the full hull's, for [`CollisionModel::Hull`])
+    /// outside the collision shape to its surface (metres): how far inside the true extent
+    /// the collision shape can be.
     pub hull_error: f64,
     /// Kilograms.
     pub mass: f64,
@@ -37,6 +53,27 @@ impl SimObject {
         mass_kg: Option<f64>,
         density: f64,
         hull_directions: usize,
+    ) -> Result<SimObject, SimError> {
+        Self::with_collision(
+            mesh,
+            mass_kg,
+            density,
+            hull_directions,
+            CollisionModel::Hull,
+            None,
+        )
+    }
+
+    /// As [`SimObject::new`] with the collision model chosen. A decomposition is costly
+    /// (V-HACD voxelises the mesh), so with `cache_dir` its parts are stored there under
+    /// the SHA-256 of the mesh and the parameters, and read back next time.
+    pub fn with_collision(
+        mesh: &Mesh,
+        mass_kg: Option<f64>,
+        density: f64,
+        hull_directions: usize,
+        collision: CollisionModel,
+        cache_dir: Option<&std::path::Path>,
     ) -> Result<SimObject, SimError> {
         if let Some(m) = mass_kg
             && !(m.is_finite() && m > 0.0)
@@ -61,11 +98,36 @@ impl SimObject {
         let scale = mass_kg.map_or(1.0, |m| m / mp.mass);
         let full = mass::convex_hull(mesh)
             .ok_or_else(|| SimError::Input("the object's convex hull is degenerate".into()))?;
-        let points = support_points(full.vertices(), hull_directions.max(8));
-        let shape = SharedShape::convex_hull(&points)
-            .ok_or_else(|| SimError::Input("the object's convex hull is degenerate".into()))?;
-        let hull_error = full
-            .vertices()
+        let (shape, hull_vertices, parts, check): (SharedShape, usize, usize, &[Vec3]) =
+            match collision {
+                CollisionModel::Hull => {
+                    let points = support_points(full.vertices(), hull_directions.max(8));
+                    let shape = SharedShape::convex_hull(&points).ok_or_else(|| {
+                        SimError::Input("the object's convex hull is degenerate".into())
+                    })?;
+                    (shape, points.len(), 1, full.vertices())
+                }
+                CollisionModel::Decomposition => {
+                    let parts = decomposition(mesh, cache_dir)?;
+                    let mut shapes = Vec::new();
+                    let mut count = 0;
+                    for p in &parts {
+                        let pts = support_points(p, hull_directions.max(8));
+                        if let Some(c) = SharedShape::convex_hull(&pts) {
+                            count += pts.len();
+                            shapes.push((parry3d_f64::math::Pose::IDENTITY, c));
+                        }
+                    }
+                    if shapes.is_empty() {
+                        return Err(SimError::Input(
+                            "the convex decomposition produced no parts".into(),
+                        ));
+                    }
+                    let n = shapes.len();
+                    (SharedShape::compound(shapes), count, n, mesh.vertices())
+                }
+            };
+        let hull_error = check
             .iter()
             .map(|&p| {
                 let proj = shape.project_point(&parry3d_f64::math::Pose::IDENTITY, p, false);
@@ -78,13 +140,74 @@ impl SimObject {
             .fold(0.0, f64::max);
         Ok(SimObject {
             shape,
-            hull_vertices: points.len(),
+            hull_vertices,
+            parts,
             hull_error,
             mass: mp.mass * scale,
             center_of_mass: mp.center_of_mass,
             inertia: mp.inertia * scale,
         })
     }
+}
+
+/// The vertex sets of the V-HACD parts of `mesh`, from `cache_dir` when computed before.
+fn decomposition(
+    mesh: &Mesh,
+    cache_dir: Option<&std::path::Path>,
+) -> Result<Vec<Vec<Vec3>>, SimError> {
+    use sha2::{Digest, Sha256};
+    let mut h = Sha256::new();
+    h.update(format!("vhacd/1 {VHACD_RESOLUTION} {VHACD_CONCAVITY}").as_bytes());
+    for v in mesh.vertices() {
+        for c in [v.x, v.y, v.z] {
+            h.update(c.to_le_bytes());
+        }
+    }
+    for t in mesh.triangles() {
+        for i in t {
+            h.update(i.to_le_bytes());
+        }
+    }
+    let key: String = h.finalize().iter().map(|b| format!("{b:02x}")).collect();
+    let path = cache_dir.map(|d| d.join(format!("{key}.json")));
+    if let Some(p) = &path
+        && let Ok(text) = std::fs::read_to_string(p)
+        && let Ok(parts) = serde_json::from_str::<Vec<Vec<[f64; 3]>>>(&text)
+    {
+        return Ok(parts
+            .into_iter()
+            .map(|p| p.into_iter().map(Vec3::from_array).collect())
+            .collect());
+    }
+    let params = parry3d_f64::transformation::vhacd::VHACDParameters {
+        resolution: VHACD_RESOLUTION,
+        concavity: VHACD_CONCAVITY,
+        ..Default::default()
+    };
+    let vhacd = parry3d_f64::transformation::vhacd::VHACD::decompose(
+        &params,
+        mesh.vertices(),
+        mesh.triangles(),
+        true,
+    );
+    let parts: Vec<Vec<Vec3>> = vhacd
+        .compute_exact_convex_hulls(mesh.vertices(), mesh.triangles())
+        .into_iter()
+        .map(|(v, _)| v)
+        .filter(|v| v.len() >= 4)
+        .collect();
+    if let Some(p) = &path {
+        // A cache: failing to write it only costs time next run.
+        let arrays: Vec<Vec<[f64; 3]>> = parts
+            .iter()
+            .map(|p| p.iter().map(|v| v.to_array()).collect())
+            .collect();
+        if let Ok(text) = serde_json::to_string(&arrays) {
+            let _ = std::fs::create_dir_all(p.parent().unwrap_or(p))
+                .and_then(|_| graspkit_geometry::io::write_atomically(p, text.as_bytes()));
+        }
+    }
+    Ok(parts)
 }
 
 /// The distinct support points of `points` in `n` directions spread evenly over the sphere
@@ -139,6 +262,46 @@ mod tests {
         assert!(o.hull_vertices <= DEFAULT_HULL_DIRECTIONS);
         assert!(o.hull_vertices > 100);
         assert!(o.hull_error < 5e-4, "{}", o.hull_error);
+    }
+
+    #[test]
+    fn a_mug_decomposes_into_parts_that_leave_its_inside_open() {
+        let m = shapes::cup(0.04, 0.1, 0.005, 32);
+        let dir = std::env::temp_dir().join(format!("graspkit-vhacd-{}", std::process::id()));
+        let t = std::time::Instant::now();
+        let o = SimObject::with_collision(
+            &m,
+            Some(0.25),
+            1000.0,
+            64,
+            CollisionModel::Decomposition,
+            Some(&dir),
+        )
+        .unwrap();
+        let first = t.elapsed();
+        assert!(o.parts > 3, "{} parts", o.parts);
+        // A point inside the cup, on its axis, is outside the collision shape (the hull
+        // contains it).
+        let inside = Vec3::new(0.0, 0.0, 0.06);
+        let id = parry3d_f64::math::Pose::IDENTITY;
+        assert!(!o.shape.contains_point(&id, inside));
+        let hull = SimObject::new(&m, Some(0.25), 1000.0, 64).unwrap();
+        assert!(hull.shape.contains_point(&id, inside));
+        // The second time comes from the cache, and is the same.
+        let t = std::time::Instant::now();
+        let again = SimObject::with_collision(
+            &m,
+            Some(0.25),
+            1000.0,
+            64,
+            CollisionModel::Decomposition,
+            Some(&dir),
+        )
+        .unwrap();
+        assert!(t.elapsed() < first, "{:?} vs {first:?}", t.elapsed());
+        assert_eq!(again.parts, o.parts);
+        assert_eq!(again.hull_vertices, o.hull_vertices);
+        let _ = std::fs::remove_dir_all(&dir);
     }
 
     #[test]

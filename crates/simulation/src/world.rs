@@ -34,6 +34,10 @@ pub struct SimSettings {
     pub contact_hz: f64,
     /// Natural frequency of the joints' constraints, Hz.
     pub joint_hz: f64,
+    /// Reduced-coordinate (multibody) joints instead of impulse joints. Off by default:
+    /// they keep joint limits exactly, but a two-jaw lift held at 0.76 of the friction
+    /// limit m (g + a) / (2 μ) (impulse joints: 1.05), i.e. they over-grip.
+    pub multibody: bool,
 }
 
 impl Default for SimSettings {
@@ -47,6 +51,7 @@ impl Default for SimSettings {
             length_unit: 0.1,
             contact_hz: 300.0,
             joint_hz: 1.0e6,
+            multibody: false,
         }
     }
 }
@@ -80,6 +85,25 @@ pub enum JointDrive {
     Hold,
 }
 
+/// A joint as rapier holds it: reduced-coordinate (multibody) joints keep chains exact; a
+/// joint that would close a loop falls back to an impulse joint.
+#[derive(Clone, Copy, Debug)]
+enum JointHandle {
+    Multibody(MultibodyJointHandle),
+    Impulse(ImpulseJointHandle),
+}
+
+/// The joint data of `h` in `world`, to change its motor.
+fn joint_data(world: &mut PhysicsWorld, h: JointHandle) -> Option<&mut GenericJoint> {
+    match h {
+        JointHandle::Impulse(h) => world.impulse_joints.get_mut(h, true).map(|j| &mut j.data),
+        JointHandle::Multibody(h) => {
+            let (mb, link) = world.multibody_joints.get_mut(h)?;
+            mb.link_mut(link).map(|l| &mut l.joint.data)
+        }
+    }
+}
+
 /// The squeeze-phase drive of an underactuated joint.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Wrap {
@@ -101,7 +125,7 @@ pub struct GraspWorld {
     /// One body per gripper link (link 0, the palm, is kinematic).
     pub links: Vec<RigidBodyHandle>,
     /// Per gripper joint: its rapier joint.
-    pub joints: Vec<ImpulseJointHandle>,
+    joints: Vec<JointHandle>,
     pub drives: Vec<JointDrive>,
     /// `X_GE`: the mount frame E in the grasp frame G.
     pub X_GE: Pose,
@@ -110,8 +134,53 @@ pub struct GraspWorld {
     kinds: Vec<JointKind>,
     /// Joint frames and axes, for applying actuator efforts.
     frames: Vec<(usize, usize, Pose, Vec3)>,
+    /// Joint limits (lower, upper).
+    limits: Vec<(f64, f64)>,
     /// Signed efforts applied per joint while squeezing (after [`GraspWorld::squeeze`]).
     efforts: Vec<(usize, f64)>,
+    /// Colliders of links carrying a belt, with the belt's drive direction in the link frame.
+    belts: Vec<(ColliderHandle, RigidBodyHandle, Vec3)>,
+    /// Belt surface speed, m/s (0: belts stopped).
+    pub belt_speed: f64,
+}
+
+/// Drives the belts: every solver contact on a belt collider gets the belt's surface
+/// velocity as its target tangential velocity (rapier's conveyor-belt mechanism).
+struct BeltHooks<'a> {
+    belts: &'a [(ColliderHandle, RigidBodyHandle, Vec3)],
+    speed: f64,
+}
+
+impl PhysicsHooks for BeltHooks<'_> {
+    fn modify_solver_contacts(&self, context: &mut ContactModificationContext) {
+        let found = self.belts.iter().find_map(|&(c, b, d)| {
+            if c == context.collider1 {
+                Some((b, d, 1.0))
+            } else if c == context.collider2 {
+                Some((b, d, -1.0))
+            } else {
+                None
+            }
+        });
+        let Some((body, drive_L, side)) = found else {
+            return;
+        };
+        let Some(b) = context.bodies.get(body) else {
+            return;
+        };
+        let drive_W = b.position().rotation * drive_L;
+        let Some(rigid) = context.rigid_mut() else {
+            return;
+        };
+        let n = *rigid.normal;
+        // The belt's surface moves along its drive; tangent_velocity is the target of the
+        // second body's surface velocity relative to the first's, so it takes the belt's
+        // velocity with the sign of the belt's side.
+        let v = (drive_W - n * drive_W.dot(n)) * (self.speed * side);
+        for c in rigid.solver_contacts.iter_mut() {
+            c.tangent_velocity = v;
+        }
+    }
 }
 
 /// The rapier axis a joint moves along.
@@ -215,6 +284,7 @@ impl GraspWorld {
             is_child[j.child] = true;
         }
         let mut links = Vec::with_capacity(gripper.links.len());
+        let mut belts = Vec::new();
         for (l, link) in gripper.links.iter().enumerate() {
             let builder = if is_child[l] {
                 RigidBodyBuilder::dynamic()
@@ -227,6 +297,7 @@ impl GraspWorld {
                 builder = builder.additional_mass(0.01);
             }
             let h = world.bodies.insert(builder.build());
+            let belt = gripper.active_surfaces.iter().find(|a| a.link == l);
             for c in &link.collision {
                 let collider = ColliderBuilder::new(c.shape.clone())
                     .position(c.X_LS)
@@ -239,10 +310,18 @@ impl GraspWorld {
                         InteractionTestMode::And,
                     ))
                     .user_data(l as u128)
+                    .active_hooks(if belt.is_some() {
+                        ActiveHooks::MODIFY_SOLVER_CONTACTS
+                    } else {
+                        ActiveHooks::empty()
+                    })
                     .build();
-                world
+                let ch = world
                     .colliders
                     .insert_with_parent(collider, h, &mut world.bodies);
+                if let Some(a) = belt {
+                    belts.push((ch, h, a.drive_L.normalize_or(Vec3::ZERO)));
+                }
             }
             links.push(h);
         }
@@ -270,12 +349,16 @@ impl GraspWorld {
                 data.set_limits(joint_axis(joint.kind), [joint.lower, joint.upper]);
                 set_drive(&mut data, joint.kind, &drives[j], q0[j]);
             }
-            joints.push(world.impulse_joints.insert(
-                links[joint.parent],
-                links[joint.child],
-                data,
-                true,
-            ));
+            let (p, c) = (links[joint.parent], links[joint.child]);
+            let h = if settings.multibody {
+                world.multibody_joints.insert(p, c, data, true)
+            } else {
+                None
+            };
+            joints.push(match h {
+                Some(h) => JointHandle::Multibody(h),
+                None => JointHandle::Impulse(world.impulse_joints.insert(p, c, data, true)),
+            });
         }
         GraspWorld {
             world,
@@ -292,7 +375,10 @@ impl GraspWorld {
                 .iter()
                 .map(|j| (j.parent, j.child, j.X_PJ, j.axis.normalize_or(Vec3::X)))
                 .collect(),
+            limits: gripper.joints.iter().map(|j| (j.lower, j.upper)).collect(),
             efforts: Vec::new(),
+            belts,
+            belt_speed: 0.0,
         }
     }
 
@@ -311,20 +397,32 @@ impl GraspWorld {
         self.link_pose(0) * self.X_GE.inverse()
     }
 
-    /// The present value of every joint (radians or metres), from the bodies' poses.
-    pub fn joint_values(&self, gripper: &Gripper) -> Vec<f64> {
-        gripper
-            .joints
-            .iter()
-            .map(|joint| {
-                let X_WJ = self.link_pose(joint.parent) * joint.X_PJ;
-                let X_JC = X_WJ.inverse() * self.link_pose(joint.child);
-                match joint.kind {
-                    JointKind::Prismatic => X_JC.translation.dot(joint.axis),
-                    JointKind::Revolute => X_JC.rotation.to_scaled_axis().dot(joint.axis),
-                    JointKind::Fixed => 0.0,
+    /// The present value of joint `j` (radians or metres), from the bodies' poses.
+    pub fn joint_value(&self, j: usize) -> f64 {
+        let (parent, child, X_PJ, axis) = self.frames[j];
+        let X_JC = (self.link_pose(parent) * X_PJ).inverse() * self.link_pose(child);
+        match self.kinds[j] {
+            JointKind::Prismatic => X_JC.translation.dot(axis),
+            JointKind::Revolute => {
+                // Signed angle about the axis in (−π, π].
+                let r = X_JC.rotation;
+                let a = 2.0 * Vec3::new(r.x, r.y, r.z).dot(axis).atan2(r.w);
+                if a > std::f64::consts::PI {
+                    a - std::f64::consts::TAU
+                } else if a <= -std::f64::consts::PI {
+                    a + std::f64::consts::TAU
+                } else {
+                    a
                 }
-            })
+            }
+            JointKind::Fixed => 0.0,
+        }
+    }
+
+    /// The present value of every joint, in the gripper's joint order.
+    pub fn joint_values(&self, gripper: &Gripper) -> Vec<f64> {
+        (0..gripper.joints.len())
+            .map(|j| self.joint_value(j))
             .collect()
     }
 
@@ -355,24 +453,24 @@ impl GraspWorld {
         self.efforts.clear();
         for (j, d) in self.drives.iter().enumerate() {
             let axis = joint_axis(self.kinds[j]);
-            let Some(joint) = self.world.impulse_joints.get_mut(self.joints[j], true) else {
+            let Some(joint) = joint_data(&mut self.world, self.joints[j]) else {
                 continue;
             };
             match *d {
                 JointDrive::Velocity { target, max_effort } => {
-                    joint.data.set_motor_velocity(axis, 0.0, 0.0);
-                    joint.data.set_motor_max_force(axis, 0.0);
+                    joint.set_motor_velocity(axis, 0.0, 0.0);
+                    joint.set_motor_max_force(axis, 0.0);
                     self.efforts.push((j, target.signum() * max_effort));
                 }
                 JointDrive::Follow { wrap: Some(w), .. } => {
                     match w.spring {
                         Some((rest, k)) => {
-                            joint.data.set_motor_position(axis, rest, k, 0.02 * k);
-                            joint.data.set_motor_max_force(axis, f64::MAX);
+                            joint.set_motor_position(axis, rest, k, 0.02 * k);
+                            joint.set_motor_max_force(axis, f64::MAX);
                         }
                         None => {
-                            joint.data.set_motor_velocity(axis, 0.0, 0.0);
-                            joint.data.set_motor_max_force(axis, 0.0);
+                            joint.set_motor_velocity(axis, 0.0, 0.0);
+                            joint.set_motor_max_force(axis, 0.0);
                         }
                     }
                     self.efforts.push((j, w.effort));
@@ -395,6 +493,15 @@ impl GraspWorld {
             }
         }
         for &(j, effort) in &self.efforts {
+            // An actuator at its end stop pushes no further. Why: rapier's impulse-joint
+            // limits give way (by up to a radian over a second, measured) under a steady
+            // applied torque, where a real servo or tendon stops at its range.
+            let (lower, upper) = self.limits[j];
+            let q = self.joint_value(j);
+            let margin = 1e-3;
+            if (effort > 0.0 && q >= upper - margin) || (effort < 0.0 && q <= lower + margin) {
+                continue;
+            }
             let (parent, child, X_PJ, axis) = self.frames[j];
             let X_WJ = self.link_pose(parent) * X_PJ;
             let e = X_WJ.rotation * axis * effort;
@@ -431,10 +538,10 @@ impl GraspWorld {
                     wrap,
                 } = *d
                     && !(wrap.is_some() && self.squeezing())
-                    && let Some(joint) = self.world.impulse_joints.get_mut(self.joints[j], true)
+                    && let Some(joint) = joint_data(&mut self.world, self.joints[j])
                 {
                     let axis = joint_axis(self.kinds[j]);
-                    joint.data.set_motor_position(
+                    joint.set_motor_position(
                         axis,
                         multiplier * q[master] + offset,
                         FOLLOW_STIFFNESS * max_effort.max(1e-3),
@@ -443,7 +550,23 @@ impl GraspWorld {
                 }
             }
         }
-        self.world.step();
+        if self.belt_speed != 0.0 && !self.belts.is_empty() {
+            let hooks = BeltHooks {
+                belts: &self.belts,
+                speed: self.belt_speed,
+            };
+            self.world.step_with_events(&hooks, &());
+        } else {
+            self.world.step();
+        }
+    }
+
+    /// Applies `force` (N, in W) at the object's centre of mass for the next steps.
+    pub fn push_object(&mut self, force: Vec3) {
+        if let Some(b) = self.world.bodies.get_mut(self.object) {
+            b.reset_forces(true);
+            b.add_force(force, true);
+        }
     }
 
     /// The links touching the object now, with the normal force each pushes with (N).
