@@ -59,8 +59,8 @@ pub struct PullInArgs {
     pub scale: f64,
     #[arg(long, value_enum, default_value = "hull")]
     pub collision: CollisionArg,
-    /// Write the pull-in run's trajectory (JSON).
-    #[arg(long, value_name = "out.json")]
+    /// Write the pull-in run (JSON poses over time, or an animated .glb).
+    #[arg(long, value_name = "out.json|out.glb")]
     pub record: Option<PathBuf>,
     #[arg(long)]
     pub json: bool,
@@ -110,8 +110,9 @@ pub struct LiftArgs {
     pub collision: CollisionArg,
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Write the trajectory of grasp --record-id (object and link poses over time, JSON).
-    #[arg(long, value_name = "out.json")]
+    /// Write the run of grasp --record-id: object and link poses over time as JSON, or
+    /// as an animated binary glTF (.glb) to play in a viewer.
+    #[arg(long, value_name = "out.json|out.glb")]
     pub record: Option<PathBuf>,
     #[arg(long, default_value_t = 0)]
     pub record_id: u64,
@@ -133,7 +134,7 @@ fn sim_object(
     mass: Option<f64>,
     density: f64,
     collision: CollisionArg,
-) -> CliResult<SimObject> {
+) -> CliResult<(graspkit_geometry::Mesh, SimObject)> {
     let mut mesh = graspkit_geometry::load_mesh(path)?;
     if scale != 1.0 {
         mesh = mesh.scaled(scale);
@@ -146,7 +147,7 @@ fn sim_object(
         .map(PathBuf::from)
         .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache")))
         .map(|c| c.join("graspkit").join("vhacd"));
-    SimObject::with_collision(
+    let object = SimObject::with_collision(
         &mesh,
         mass,
         density,
@@ -154,28 +155,46 @@ fn sim_object(
         model,
         cache.as_deref(),
     )
-    .map_err(|e| input(format!("{}: {e}", path.display())))
+    .map_err(|e| input(format!("{}: {e}", path.display())))?;
+    Ok((mesh, object))
 }
 
-/// Refuses a --record path that is not .json.
+fn is_glb(p: &std::path::Path) -> bool {
+    p.extension().is_some_and(|e| e.eq_ignore_ascii_case("glb"))
+}
+
+/// Refuses a --record path that is neither .json nor .glb.
 fn check_record(record: &Option<PathBuf>) -> CliResult {
     if let Some(p) = record
-        && !p
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("json"))
+        && !(is_glb(p)
+            || p.extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("json")))
     {
         return Err(input(format!(
-            "--record {}: only .json trajectories are written",
+            "--record {}: trajectories are written as .json or .glb",
             p.display()
         )));
     }
     Ok(())
 }
 
-/// Writes a `graspkit.trajectory/1` file atomically.
-fn write_trajectory(path: &std::path::Path, value: serde_json::Value) -> CliResult {
-    let text = serde_json::to_string(&value).map_err(|e| input(e.to_string()))?;
-    graspkit_geometry::io::write_atomically(path, text.as_bytes())
+/// Writes a recorded run atomically: an animated binary glTF for `.glb`, else the
+/// `graspkit.trajectory/1` JSON `value` (whose `trajectory` is `trajectory`).
+fn write_trajectory(
+    path: &std::path::Path,
+    value: serde_json::Value,
+    trajectory: Option<&graspkit_simulation::record::Trajectory>,
+    gripper: &graspkit_gripper::Gripper,
+    mesh: &graspkit_geometry::Mesh,
+) -> CliResult {
+    let bytes = if is_glb(path) {
+        trajectory
+            .map(|t| t.to_glb(gripper, mesh))
+            .unwrap_or_default()
+    } else {
+        serde_json::to_vec(&value).map_err(|e| input(e.to_string()))?
+    };
+    graspkit_geometry::io::write_atomically(path, &bytes)
         .map_err(|e| input(format!("{}: {e}", path.display())))?;
     eprintln!("wrote {}", path.display());
     Ok(())
@@ -195,7 +214,7 @@ fn pull_in(a: PullInArgs) -> CliResult {
         ));
     }
     check_record(&a.record)?;
-    let object = sim_object(&a.object, a.scale, a.mass, a.density, a.collision)?;
+    let (mesh, object) = sim_object(&a.object, a.scale, a.mass, a.density, a.collision)?;
     let g = crate::gripper_cmd::find(&a.gripper, a.sidecar.as_ref())?;
     let (X_OG, q0) = crate::gripper_cmd::read_pose_file(&a.pose, &g)?;
     let options = graspkit_simulation::PullInOptions {
@@ -219,6 +238,9 @@ fn pull_in(a: PullInArgs) -> CliResult {
                 "gripper": g.name,
                 "trajectory": r.trajectory,
             }),
+            r.trajectory.as_ref(),
+            &g,
+            &mesh,
         )?;
     }
     let links = |c: &[(String, f64)]| c.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
@@ -268,7 +290,7 @@ fn lift(a: LiftArgs) -> CliResult {
     }
     check_record(&a.record)?;
     let object_name = a.object.display().to_string();
-    let object = sim_object(&a.object, a.scale, a.mass, a.density, a.collision)?;
+    let (mesh, object) = sim_object(&a.object, a.scale, a.mass, a.density, a.collision)?;
     let g = crate::gripper_cmd::find(&a.gripper, a.sidecar.as_ref())?;
     let file = GraspFile::read(&a.grasps).map_err(input)?;
     if file.gripper.name != g.name {
@@ -330,6 +352,9 @@ fn lift(a: LiftArgs) -> CliResult {
                 "verdict": recorded.failure.map_or("held", |f| f.as_str()),
                 "trajectory": recorded.trajectory,
             }),
+            recorded.trajectory.as_ref(),
+            &g,
+            &mesh,
         )?;
     }
     let held = outcomes.iter().filter(|o| o.success).count();

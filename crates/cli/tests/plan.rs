@@ -436,7 +436,7 @@ fn simulate_lift_gives_a_verdict_per_grasp_and_records_a_trajectory() {
         "--grasps",
         gf,
         "--record",
-        "x.glb",
+        "x.obj",
     ]);
     assert_eq!(out.status.code(), Some(2));
     let out = graspkit(&[

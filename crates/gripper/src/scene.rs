@@ -45,6 +45,46 @@ fn shape_triangles(shape: &dyn Shape) -> Option<(Vec<Vec3>, Vec<[u32; 3]>)> {
     })
 }
 
+/// The collision geometry of link `l` in its own frame L (metres), as one part.
+pub fn link_part(gripper: &Gripper, l: usize) -> ScenePart {
+    let link = &gripper.links[l];
+    let mut part = ScenePart {
+        name: link.name.clone(),
+        vertices: Vec::new(),
+        triangles: Vec::new(),
+        rgba: LINK_RGBA,
+    };
+    for c in &link.collision {
+        let Some((v, t)) = shape_triangles(c.shape.as_ref()) else {
+            continue;
+        };
+        let offset = part.vertices.len() as u32;
+        part.vertices.extend(v.into_iter().map(|p| c.X_LS * p));
+        part.triangles.extend(
+            t.into_iter()
+                .map(|[a, b, c]| [a + offset, b + offset, c + offset]),
+        );
+    }
+    part
+}
+
+/// The object's mesh as a part (in O).
+pub fn object_part(object: &Mesh) -> ScenePart {
+    ScenePart {
+        name: "object".into(),
+        vertices: object.vertices().to_vec(),
+        triangles: object.triangles().to_vec(),
+        rgba: OBJECT_RGBA,
+    }
+}
+
+/// Poses of every part over time: `times` (seconds, increasing) and, per part, its pose
+/// at each time.
+pub struct Animation<'a> {
+    pub times: &'a [f64],
+    pub poses: &'a [Vec<Pose>],
+}
+
 impl GraspScene {
     /// The object, each link of the gripper at `X_OG` with joints `q`, and a thin
     /// tetrahedron at each contact reaching 5 mm out of the surface against its normal.
@@ -55,31 +95,12 @@ impl GraspScene {
         q: &[f64],
         contacts: &[GraspContact],
     ) -> GraspScene {
-        let mut parts = vec![ScenePart {
-            name: "object".into(),
-            vertices: object.vertices().to_vec(),
-            triangles: object.triangles().to_vec(),
-            rgba: OBJECT_RGBA,
-        }];
+        let mut parts = vec![object_part(object)];
         let poses = link_poses_in_object(gripper, X_OG, q);
-        for (l, link) in gripper.links.iter().enumerate() {
-            let mut part = ScenePart {
-                name: link.name.clone(),
-                vertices: Vec::new(),
-                triangles: Vec::new(),
-                rgba: LINK_RGBA,
-            };
-            for c in &link.collision {
-                let Some((v, t)) = shape_triangles(c.shape.as_ref()) else {
-                    continue;
-                };
-                let X_OS = poses[l] * c.X_LS;
-                let offset = part.vertices.len() as u32;
-                part.vertices.extend(v.into_iter().map(|p| X_OS * p));
-                part.triangles.extend(
-                    t.into_iter()
-                        .map(|[a, b, c]| [a + offset, b + offset, c + offset]),
-                );
+        for (l, X_OL) in poses.iter().enumerate() {
+            let mut part = link_part(gripper, l);
+            for v in &mut part.vertices {
+                *v = *X_OL * *v;
             }
             if !part.triangles.is_empty() {
                 parts.push(part);
@@ -134,6 +155,18 @@ impl GraspScene {
     /// Binary glTF 2.0: one mesh node per part with flat normals and a coloured material
     /// (glTF is y-up; the object frame is kept as is, so z-up viewers show it upright).
     pub fn to_glb(&self) -> Vec<u8> {
+        self.glb(None)
+    }
+
+    /// Binary glTF of parts given in their own frames, each node moved by its poses over
+    /// time (one linear translation and rotation channel per part): a recorded simulation
+    /// to play in a viewer. Parts without triangles are kept as empty nodes so the pose
+    /// tracks stay aligned with the parts.
+    pub fn to_animated_glb(&self, animation: &Animation) -> Vec<u8> {
+        self.glb(Some(animation))
+    }
+
+    fn glb(&self, animation: Option<&Animation>) -> Vec<u8> {
         // Flat shading: every triangle gets its own three vertices and face normal, as
         // glTF has no face normals and smooth normals would blur box edges.
         let mut bin: Vec<u8> = Vec::new();
@@ -152,7 +185,16 @@ impl GraspScene {
             extras: Default::default(),
         });
         let mut nodes = Vec::new();
-        for part in self.parts.iter().filter(|p| !p.triangles.is_empty()) {
+        for part in self.parts.iter() {
+            if part.triangles.is_empty() {
+                if animation.is_some() {
+                    nodes.push(root.push(json::Node {
+                        name: Some(part.name.clone()),
+                        ..Default::default()
+                    }));
+                }
+                continue;
+            }
             let mut positions: Vec<[f32; 3]> = Vec::with_capacity(3 * part.triangles.len());
             let mut normals: Vec<[f32; 3]> = Vec::with_capacity(3 * part.triangles.len());
             for t in &part.triangles {
@@ -244,6 +286,9 @@ impl GraspScene {
                 ..Default::default()
             }));
         }
+        if let Some(a) = animation {
+            add_animation(&mut root, &mut bin, buffer, &nodes, a);
+        }
         root.buffers[0].byte_length = json::validation::USize64::from(bin.len());
         let scene = root.push(json::Scene {
             extensions: None,
@@ -265,4 +310,143 @@ impl GraspScene {
         };
         glb.to_vec().expect("GLB of in-memory data serialises")
     }
+}
+
+/// Appends `data` (`count` elements of `type_`, f32 components) to `bin` as an accessor.
+fn push_floats(
+    root: &mut json::Root,
+    bin: &mut Vec<u8>,
+    buffer: json::Index<json::Buffer>,
+    data: &[f32],
+    type_: json::accessor::Type,
+    count: usize,
+    bounds: Option<(f32, f32)>,
+) -> json::Index<json::Accessor> {
+    let offset = bin.len();
+    for x in data {
+        bin.extend_from_slice(&x.to_le_bytes());
+    }
+    let view = root.push(json::buffer::View {
+        buffer,
+        byte_length: json::validation::USize64::from(bin.len() - offset),
+        byte_offset: Some(json::validation::USize64::from(offset)),
+        byte_stride: None,
+        name: None,
+        target: None,
+        extensions: None,
+        extras: Default::default(),
+    });
+    root.push(json::Accessor {
+        buffer_view: Some(view),
+        byte_offset: None,
+        count: json::validation::USize64::from(count),
+        component_type: Valid(json::accessor::GenericComponentType(
+            json::accessor::ComponentType::F32,
+        )),
+        extensions: None,
+        extras: Default::default(),
+        type_: Valid(type_),
+        min: bounds.map(|(lo, _)| json::Value::from(vec![lo])),
+        max: bounds.map(|(_, hi)| json::Value::from(vec![hi])),
+        name: None,
+        normalized: false,
+        sparse: None,
+    })
+}
+
+/// One animation moving `nodes[i]` along `a.poses[i]`.
+fn add_animation(
+    root: &mut json::Root,
+    bin: &mut Vec<u8>,
+    buffer: json::Index<json::Buffer>,
+    nodes: &[json::Index<json::Node>],
+    a: &Animation,
+) {
+    let times: Vec<f32> = a.times.iter().map(|&t| t as f32).collect();
+    if times.is_empty() {
+        return;
+    }
+    let bounds = (times[0], times[times.len() - 1]);
+    let input = push_floats(
+        root,
+        bin,
+        buffer,
+        &times,
+        json::accessor::Type::Scalar,
+        times.len(),
+        Some(bounds),
+    );
+    let mut channels = Vec::new();
+    let mut samplers = Vec::new();
+    for (&node, poses) in nodes.iter().zip(a.poses) {
+        if poses.len() != times.len() {
+            continue;
+        }
+        let t: Vec<f32> = poses
+            .iter()
+            .flat_map(|p| [p.translation.x, p.translation.y, p.translation.z])
+            .map(|x| x as f32)
+            .collect();
+        let r: Vec<f32> = poses
+            .iter()
+            .flat_map(|p| [p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w])
+            .map(|x| x as f32)
+            .collect();
+        let n = poses.len();
+        for (data, type_, path) in [
+            (
+                t,
+                json::accessor::Type::Vec3,
+                json::animation::Property::Translation,
+            ),
+            (
+                r,
+                json::accessor::Type::Vec4,
+                json::animation::Property::Rotation,
+            ),
+        ] {
+            let output = push_floats(root, bin, buffer, &data, type_, n, None);
+            samplers.push(json::animation::Sampler {
+                extensions: None,
+                extras: Default::default(),
+                input,
+                interpolation: Valid(json::animation::Interpolation::Linear),
+                output,
+            });
+            channels.push(json::animation::Channel {
+                sampler: json::Index::new(samplers.len() as u32 - 1),
+                target: json::animation::Target {
+                    extensions: None,
+                    extras: Default::default(),
+                    node,
+                    path: Valid(path),
+                },
+                extensions: None,
+                extras: Default::default(),
+            });
+        }
+        // The node starts where its track does.
+        if let Some(p0) = poses.first()
+            && let Some(nd) = root.nodes.get_mut(node.value())
+        {
+            nd.translation = Some([
+                p0.translation.x as f32,
+                p0.translation.y as f32,
+                p0.translation.z as f32,
+            ]);
+            nd.rotation = Some(json::scene::UnitQuaternion([
+                p0.rotation.x as f32,
+                p0.rotation.y as f32,
+                p0.rotation.z as f32,
+                p0.rotation.w as f32,
+            ]));
+        }
+    }
+    root.push(json::Animation {
+        extensions: None,
+        extras: Default::default(),
+        channels,
+        name: Some("simulation".into()),
+        samplers,
+    });
 }

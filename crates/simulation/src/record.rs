@@ -23,3 +23,40 @@ pub struct Trajectory {
     pub links: Vec<String>,
     pub frames: Vec<Frame>,
 }
+
+impl Trajectory {
+    /// Binary glTF of the run: the object (its mesh, `object` in O) and every link (its
+    /// collision shapes) as nodes moving along the recorded poses, in W.
+    pub fn to_glb(
+        &self,
+        gripper: &graspkit_gripper::Gripper,
+        object: &graspkit_geometry::Mesh,
+    ) -> Vec<u8> {
+        use graspkit_gripper::scene::{Animation, GraspScene, link_part, object_part};
+        let mut parts = vec![object_part(object)];
+        parts.extend((0..gripper.links.len()).map(|l| link_part(gripper, l)));
+        let pose = |p: &PoseJson| {
+            parry3d_f64::math::Pose::from_parts(
+                p.position.into(),
+                graspkit_spatial::Quat::from_xyzw(
+                    p.orientation.x,
+                    p.orientation.y,
+                    p.orientation.z,
+                    p.orientation.w,
+                ),
+            )
+        };
+        let mut poses: Vec<Vec<parry3d_f64::math::Pose>> = vec![Vec::new(); parts.len()];
+        for f in &self.frames {
+            poses[0].push(pose(&f.object));
+            for (l, p) in f.links.iter().enumerate().take(parts.len() - 1) {
+                poses[l + 1].push(pose(p));
+            }
+        }
+        let times: Vec<f64> = self.frames.iter().map(|f| f.t).collect();
+        GraspScene { parts }.to_animated_glb(&Animation {
+            times: &times,
+            poses: &poses,
+        })
+    }
+}

@@ -136,6 +136,8 @@ pub struct GraspWorld {
     frames: Vec<(usize, usize, Pose, Vec3)>,
     /// Joint limits (lower, upper).
     limits: Vec<(f64, f64)>,
+    /// Joint springs (rest, stiffness): they act on driven joints too once squeezing.
+    springs: Vec<Option<(f64, f64)>>,
     /// Signed efforts applied per joint while squeezing (after [`GraspWorld::squeeze`]).
     efforts: Vec<(usize, f64)>,
     /// Colliders of links carrying a belt, with the belt's drive direction in the link frame.
@@ -376,6 +378,11 @@ impl GraspWorld {
                 .map(|j| (j.parent, j.child, j.X_PJ, j.axis.normalize_or(Vec3::X)))
                 .collect(),
             limits: gripper.joints.iter().map(|j| (j.lower, j.upper)).collect(),
+            springs: gripper
+                .joints
+                .iter()
+                .map(|j| j.spring.map(|s| (s.rest, s.stiffness)))
+                .collect(),
             efforts: Vec::new(),
             belts,
             belt_speed: 0.0,
@@ -458,8 +465,17 @@ impl GraspWorld {
             };
             match *d {
                 JointDrive::Velocity { target, max_effort } => {
-                    joint.set_motor_velocity(axis, 0.0, 0.0);
-                    joint.set_motor_max_force(axis, 0.0);
+                    match self.springs[j] {
+                        // A flexure or return spring keeps resisting the actuator.
+                        Some((rest, k)) => {
+                            joint.set_motor_position(axis, rest, k, 0.02 * k);
+                            joint.set_motor_max_force(axis, f64::MAX);
+                        }
+                        None => {
+                            joint.set_motor_velocity(axis, 0.0, 0.0);
+                            joint.set_motor_max_force(axis, 0.0);
+                        }
+                    }
                     self.efforts.push((j, target.signum() * max_effort));
                 }
                 JointDrive::Follow { wrap: Some(w), .. } => {

@@ -119,3 +119,31 @@ fn a_light_box_survives_the_full_protocol_and_the_run_repeats_exactly() {
     assert_eq!(again.trajectory, r.trajectory);
     assert_eq!(again.slip, r.slip);
 }
+
+#[test]
+fn a_recorded_run_plays_back_as_an_animated_gltf() {
+    let g = builtin("robotiq-2f85").unwrap();
+    let m = shapes::cuboid(Vec3::new(0.04, 0.05, 0.04));
+    let o = SimObject::new(&m, Some(0.3), 1000.0, 64).unwrap();
+    let options = LiftOptions {
+        record_every: Some(24),
+        ..LiftOptions::default()
+    };
+    let r = lift_test(&g, &o, &from_above(0.0), &g.open_posture(), &options);
+    let tr = r.trajectory.unwrap();
+    let glb = tr.to_glb(&g, &m);
+    let doc = gltf::Gltf::from_slice(&glb).unwrap();
+    let anims: Vec<_> = doc.animations().collect();
+    assert_eq!(anims.len(), 1);
+    // Translation and rotation for the object and every link with geometry.
+    let channels: Vec<_> = anims[0].channels().collect();
+    assert_eq!(channels.len(), 2 * (1 + g.links.len()));
+    let input = channels[0].sampler().input();
+    assert_eq!(input.count(), tr.frames.len());
+    // The object's node starts where the recording does.
+    let node = channels[0].target().node();
+    assert_eq!(node.name(), Some("object"));
+    let (t, _, _) = node.transform().decomposed();
+    let p0 = &tr.frames[0].object.position;
+    assert!((t[2] as f64 - p0.z).abs() < 1e-6);
+}
