@@ -26,6 +26,10 @@ pub struct SimSettings {
     /// PGS iterations per substep: with one (rapier's default) a held object creeps down
     /// the jaws by centimetres over a lift even at four times the friction it needs.
     pub pgs_iterations: usize,
+    /// PGS iterations when a joint's parent is itself jointed (fingers with several
+    /// phalanges): with 4, two limits active at once along a chain gave way (a proximal
+    /// joint 2 rad past its stop under 1 N·m, reproduced with rapier alone); 16 hold.
+    pub chain_pgs_iterations: usize,
     /// rapier's length unit, metres: its allowed penetration (0.5 % of it... 5 mm at its
     /// default of 1 m) and prediction distance scale with it; grasping needs millimetres.
     pub length_unit: f64,
@@ -48,6 +52,7 @@ impl Default for SimSettings {
             link_density: 1500.0,
             solver_iterations: 8,
             pgs_iterations: 4,
+            chain_pgs_iterations: 16,
             length_unit: 0.1,
             contact_hz: 300.0,
             joint_hz: 1.0e6,
@@ -245,7 +250,18 @@ impl GraspWorld {
         world.integration_parameters.num_solver_iterations = settings.solver_iterations.max(1);
         world.integration_parameters.friction_model = FrictionModel::Coulomb;
         world.integration_parameters.length_unit = settings.length_unit;
-        world.integration_parameters.num_internal_pgs_iterations = settings.pgs_iterations;
+        let chained = gripper.joints.iter().any(|j| {
+            j.kind != JointKind::Fixed
+                && gripper
+                    .joints
+                    .iter()
+                    .any(|p| p.child == j.parent && p.kind != JointKind::Fixed)
+        });
+        world.integration_parameters.num_internal_pgs_iterations = if chained {
+            settings.chain_pgs_iterations.max(settings.pgs_iterations)
+        } else {
+            settings.pgs_iterations
+        };
         world
             .integration_parameters
             .contact_softness

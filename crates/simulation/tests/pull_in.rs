@@ -49,7 +49,7 @@ fn a_cylinder_is_pulled_in_and_held_harder() {
 #[test]
 fn a_box_is_pulled_in_and_held_harder() {
     // 40 × 30 mm across the fingers, 80 mm along the joint axes.
-    check(shapes::cuboid(Vec3::new(0.04, 0.03, 0.08)), 0.135, "box");
+    check(shapes::cuboid(Vec3::new(0.04, 0.03, 0.08)), 0.14, "box");
 }
 
 #[test]

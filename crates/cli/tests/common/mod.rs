@@ -4,10 +4,15 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-/// Runs the `graspkit` binary under test.
+/// Runs the `graspkit` binary under test (its caches in a temporary folder, not the
+/// user's home).
 pub fn graspkit(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_graspkit"))
         .args(args)
+        .env(
+            "XDG_CACHE_HOME",
+            std::env::temp_dir().join("graspkit-test-cache"),
+        )
         .output()
         .expect("run graspkit")
 }
