@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The main job on built-in example data: make a bottle, report it, score grasps on it,
 # close a gripper on a box, plan grasps on the bottle and on a ball, and store a box's
-# grasps in a database and select one for a Panda arm on a table.
+# grasps in a database and select one for a Panda arm on a table; design a modular
+# gripper for the ball; lift-test grasps of the bottle in physics and pull a can into the
+# Velvet hand with its belts.
 # Writes into ./demo-output (or $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,3 +28,9 @@ $gk plan --object "$out/box.stl" --gripper panda-hand --grasps 150 --db "$out/gr
 $gk db list --db "$out/grasps.db"
 $gk select --db "$out/grasps.db" --object box --object-pose examples/box_seen_pose.json \
     --config examples/select.yaml --scene examples/table_scene.yaml --top 3
+$gk design --object "$out/ball.stl" --quiet --out "$out/designed_gripper"
+$gk plan --object "$out/bottle.stl" --gripper robotiq-2f85 --grasps 20 --out "$out/bottle_grasps20.yaml" --quiet
+$gk simulate lift --object "$out/bottle.stl" --gripper robotiq-2f85 --grasps "$out/bottle_grasps20.yaml" \
+    --mass 0.3 --record "$out/bottle_lift0.glb"
+$gk mesh make cylinder --radius 0.02 --height 0.08 -o "$out/can.stl"
+$gk simulate pull-in --object "$out/can.stl" --gripper velvet --pose examples/velvet_pinch_pose.json --mass 0.1

@@ -139,8 +139,9 @@ fn main() {
         // Planned grasps: the centre of mass's distance from the closing axis (the line
         // through G along y of G), by verdict: the gravity and shake torques that turn the
         // object about the jaws grow with it.
-        let mut by_verdict: BTreeMap<&str, Vec<f64>> = BTreeMap::new();
-        for ((k, X), o) in set.iter().zip(&outcomes) {
+        // ... and the planner's epsilon, and the contact count, by verdict.
+        let mut by_verdict: BTreeMap<&str, Vec<(f64, f64, usize)>> = BTreeMap::new();
+        for (((k, X), o), g) in set.iter().zip(&outcomes).zip(&report.grasps) {
             if *k != "planned" {
                 continue;
             }
@@ -150,16 +151,19 @@ fn main() {
             by_verdict
                 .entry(o.failure.map_or("held", |f| f.as_str()))
                 .or_default()
-                .push(offset);
+                .push((offset, g.epsilon, g.contacts.len()));
         }
-        for (v, mut d) in by_verdict {
-            d.sort_by(f64::total_cmp);
+        for (v, d) in by_verdict {
+            let median = |mut x: Vec<f64>| {
+                x.sort_by(f64::total_cmp);
+                x[x.len() / 2]
+            };
             println!(
-                "- planned, {v}: {} grasps, centre of mass {:.1} mm (median; {:.1}–{:.1}) from the closing axis",
+                "- planned, {v}: {} grasps; median centre-of-mass offset from the closing axis {:.1} mm, planner epsilon {:.3}, static contacts {:.0}",
                 d.len(),
-                d[d.len() / 2],
-                d[0],
-                d[d.len() - 1]
+                median(d.iter().map(|e| e.0).collect()),
+                median(d.iter().map(|e| e.1).collect()),
+                median(d.iter().map(|e| e.2 as f64).collect()),
             );
         }
         for (i, ((k, _), o)) in set.iter().zip(&outcomes).enumerate() {

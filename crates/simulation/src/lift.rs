@@ -293,6 +293,7 @@ pub struct Run {
     pub trajectory: Option<Trajectory>,
     /// The palm's pose at the start, `X_WE0`.
     pub X_WE0: Pose,
+    squeeze_contacts: Vec<(usize, f64)>,
 }
 
 impl Run {
@@ -311,6 +312,7 @@ impl Run {
                 frames: Vec::new(),
             }),
             X_WE0,
+            squeeze_contacts: Vec::new(),
         };
         run.record();
         run
@@ -369,9 +371,32 @@ impl Run {
             }
         }
         self.world.squeeze();
-        for _ in 0..(squeeze_time / dt).ceil() as usize {
+        let steps = (squeeze_time / dt).ceil() as usize;
+        // The contact forces of one step jitter by about a percent; average the last 12.
+        let averaged = steps.min(12);
+        let mut sum: Vec<(usize, f64)> = Vec::new();
+        for k in 0..steps {
             self.advance(gripper, self.X_WE0);
+            if k + averaged >= steps {
+                for (l, f) in self.world.contacts() {
+                    match sum.iter_mut().find(|e| e.0 == l) {
+                        Some(e) => e.1 += f,
+                        None => sum.push((l, f)),
+                    }
+                }
+            }
         }
+        sum.sort_by_key(|e| e.0);
+        for e in &mut sum {
+            e.1 /= averaged.max(1) as f64;
+        }
+        self.squeeze_contacts = sum;
+    }
+
+    /// The links touching the object over the end of the last squeeze, with their mean
+    /// normal force (N).
+    pub fn squeeze_contacts(&self) -> &[(usize, f64)] {
+        &self.squeeze_contacts
     }
 }
 
@@ -407,7 +432,7 @@ pub fn lift_test(
     let mut run = Run::new(w, gripper, options.record_every);
     run.close(gripper, options.close_time, 0.1);
     outcome.q_closed = run.world.joint_values(gripper);
-    let closed = run.world.contacts();
+    let closed = run.squeeze_contacts().to_vec();
     outcome.contacts_closed = link_names(gripper, &closed);
     if closed.is_empty() {
         outcome.failure = Some(Failure::ClosedOnNothing);
@@ -419,6 +444,8 @@ pub fn lift_test(
 
     // Gravity on; the object's pose in the hand now is the reference for slip.
     run.world.set_gravity(true);
+    run.world
+        .set_contact_recycling(options.settings.contact_recycling);
     let X_HO_ref = held_in_hand(&run.world);
     let p_G0 = run.world.grasp_frame().translation;
     let steps = (protocol_time(options) / dt).ceil() as usize;

@@ -79,6 +79,8 @@ fn closed_run(
     let w = GraspWorld::new(gripper, object, X_OG, q0, &drives, &options.settings);
     let mut run = Run::new(w, gripper, options.record_every);
     run.close(gripper, 1.5, 0.2);
+    run.world
+        .set_contact_recycling(options.settings.contact_recycling);
     if belts {
         run.world.belt_speed = options.belt_speed;
         let dt = options.settings.dt;

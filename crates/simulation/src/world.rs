@@ -38,6 +38,12 @@ pub struct SimSettings {
     pub contact_hz: f64,
     /// Natural frequency of the joints' constraints, Hz.
     pub joint_hz: f64,
+    /// rapier's contact recycling (reusing last step's contacts while bodies barely move)
+    /// once the hand moves. Off: with it, a 0.3 kg bottle held with twenty times the
+    /// friction it needs crept 3 cm down the jaws during the shake (0 of 20 planned grasps
+    /// held; 16 without). While closing it stays on: without it the reported contact
+    /// forces jitter by ±30 % step to step.
+    pub contact_recycling: bool,
     /// Reduced-coordinate (multibody) joints instead of impulse joints. Off by default:
     /// they keep joint limits exactly, but a two-jaw lift held at 0.76 of the friction
     /// limit m (g + a) / (2 μ) (impulse joints: 1.05), i.e. they over-grip.
@@ -56,6 +62,7 @@ impl Default for SimSettings {
             length_unit: 0.1,
             contact_hz: 300.0,
             joint_hz: 1.0e6,
+            contact_recycling: false,
             multibody: false,
         }
     }
@@ -248,7 +255,12 @@ impl GraspWorld {
         world.gravity = Vec3::ZERO;
         world.integration_parameters.dt = settings.dt;
         world.integration_parameters.num_solver_iterations = settings.solver_iterations.max(1);
-        world.integration_parameters.friction_model = FrictionModel::Coulomb;
+        // rapier's simplified model solves one Coulomb cone per manifold plus a twist
+        // constraint: with per-point Coulomb friction a box held through its centre of
+        // mass turned 38° about the jaw axis during the shake (4 of 30 planned box grasps
+        // slipped; none with this model), and the friction-limit check came out at 1.024
+        // instead of 1.001 of m (g + a) / (2 μ).
+        world.integration_parameters.friction_model = FrictionModel::Simplified;
         world.integration_parameters.length_unit = settings.length_unit;
         let chained = gripper.joints.iter().any(|j| {
             j.kind != JointKind::Fixed
@@ -452,6 +464,11 @@ impl GraspWorld {
     /// Commands the palm to `X_WE` at the end of the next step.
     pub fn move_palm(&mut self, X_WE: Pose) {
         self.world.bodies[self.links[0]].set_next_kinematic_position(X_WE);
+    }
+
+    /// Switches rapier's contact recycling.
+    pub fn set_contact_recycling(&mut self, on: bool) {
+        self.world.integration_parameters.contact_recycling = on;
     }
 
     /// Turns gravity on or off.
