@@ -34,12 +34,16 @@ squeezing. Reported: the links touching before and after, how far the object mov
 the palm, and the pull-out force (a pull away from the palm ramped at 20 N/s until the
 object moves 5 mm in the hand) before and after.")]
 pub struct PullInArgs {
+    /// Object mesh (.stl, .obj, .ply), metres.
     #[arg(long)]
     pub object: PathBuf,
+    /// A gripper with belts (active surfaces): built-in name or a .urdf file.
     #[arg(long, default_value = "velvet")]
     pub gripper: String,
+    /// Grasp-metadata sidecar of a URDF gripper (default: the URDF path with .yaml).
     #[arg(long)]
     pub sidecar: Option<PathBuf>,
+    /// The fingertip grasp: X_OG and joints (JSON, see below).
     #[arg(long, value_name = "POSE.json")]
     pub pose: PathBuf,
     /// Belt surface speed, m/s.
@@ -48,27 +52,32 @@ pub struct PullInArgs {
     /// Seconds the belts run.
     #[arg(long, default_value_t = 2.0)]
     pub duration: f64,
+    /// Friction coefficient between hand and object.
     #[arg(long, default_value_t = 0.8)]
     pub mu: f64,
     /// Object mass, kg (default: from its volume at --density).
     #[arg(long)]
     pub mass: Option<f64>,
+    /// kg/m³, used when --mass is not given.
     #[arg(long, default_value_t = 1000.0)]
     pub density: f64,
+    /// Multiply the object's coordinates by S first.
     #[arg(long, default_value_t = 1.0)]
     pub scale: f64,
+    /// The object's collision shape (see `simulate lift --help`).
     #[arg(long, value_enum, default_value = "hull")]
     pub collision: CollisionArg,
     /// Write the pull-in run (JSON poses over time, or an animated .glb).
     #[arg(long, value_name = "out.json|out.glb")]
     pub record: Option<PathBuf>,
+    /// Print the result as JSON.
     #[arg(long)]
     pub json: bool,
 }
 
 #[derive(Args)]
 #[command(after_help = "Examples:
-  graspkit plan --object ball.stl --gripper robotiq-2f85 -o grasps.yaml
+  graspkit plan --object ball.stl --gripper robotiq-2f85 --out grasps.yaml
   graspkit simulate lift --object ball.stl --gripper robotiq-2f85 --grasps grasps.yaml
   graspkit simulate lift ... --json --record lift0.json --record-id 0
 
@@ -79,11 +88,13 @@ penetrates at start (the open hand overlaps the object's hull by > 1 mm), closed
 nothing, slipped, dropped. Collision uses the object's convex hull simplified to 400
 support points (concave parts are filled). The verdicts are the same with any --threads.")]
 pub struct LiftArgs {
+    /// Object mesh (.stl, .obj, .ply), metres.
     #[arg(long)]
     pub object: PathBuf,
     /// Built-in gripper name or a .urdf file.
     #[arg(long)]
     pub gripper: String,
+    /// Grasp-metadata sidecar of a URDF gripper (default: the URDF path with .yaml).
     #[arg(long)]
     pub sidecar: Option<PathBuf>,
     /// Grasp file (graspkit.grasps/1) of this object and gripper.
@@ -108,14 +119,17 @@ pub struct LiftArgs {
     /// (for concave objects such as mugs; cached under ~/.cache/graspkit/vhacd).
     #[arg(long, value_enum, default_value = "hull")]
     pub collision: CollisionArg,
+    /// Worker threads (default: all cores); the verdicts do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
     /// Write the run of grasp --record-id: object and link poses over time as JSON, or
     /// as an animated binary glTF (.glb) to play in a viewer.
     #[arg(long, value_name = "out.json|out.glb")]
     pub record: Option<PathBuf>,
+    /// The grasp id whose run --record writes.
     #[arg(long, default_value_t = 0)]
     pub record_id: u64,
+    /// Print the verdicts as JSON instead of the table.
     #[arg(long)]
     pub json: bool,
 }

@@ -23,15 +23,18 @@ pub struct SimSettings {
     pub link_density: f64,
     /// rapier's substeps per step.
     pub solver_iterations: usize,
-    /// PGS iterations per substep: with one (rapier's default) a held object creeps down
-    /// the jaws by centimetres over a lift even at four times the friction it needs.
+    /// PGS iterations per substep: with one (rapier's default) a held object crept down
+    /// the jaws by centimetres over a lift at four times the friction it needed (measured
+    /// with per-point friction and contact recycling; see docs/benchmarks.md for the
+    /// friction-limit check at 2 and 4).
     pub pgs_iterations: usize,
     /// PGS iterations when a joint's parent is itself jointed (fingers with several
     /// phalanges): with 4, two limits active at once along a chain gave way (a proximal
     /// joint 2 rad past its stop under 1 N·m, reproduced with rapier alone); 16 hold.
     pub chain_pgs_iterations: usize,
-    /// rapier's length unit, metres: its allowed penetration (0.5 % of it... 5 mm at its
-    /// default of 1 m) and prediction distance scale with it; grasping needs millimetres.
+    /// rapier's length unit, metres: its allowed penetration (0.005 length units, 5 mm at
+    /// its default of 1 m) and prediction distance scale with it; grasping needs
+    /// sub-millimetre contacts.
     pub length_unit: f64,
     /// Natural frequency of rapier's soft contacts, Hz (its default, 30, lets a 40 N
     /// squeeze sink a light jaw 8 mm into the object; 300 keeps it under 0.5 mm).
