@@ -15,6 +15,30 @@ pub enum CollisionArg {
     Decomposition,
 }
 
+/// The object and its physics, shared by the simulate commands.
+#[derive(Args)]
+pub struct SimObjectArgs {
+    /// Object mesh (.stl, .obj, .ply), metres.
+    #[arg(long)]
+    pub object: PathBuf,
+    /// Friction coefficient between hand and object.
+    #[arg(long, default_value_t = 0.8)]
+    pub mu: f64,
+    /// Object mass, kg (default: from its volume at --density).
+    #[arg(long)]
+    pub mass: Option<f64>,
+    /// kg/m³, used when --mass is not given.
+    #[arg(long, default_value_t = 1000.0)]
+    pub density: f64,
+    /// Multiply the object's coordinates by S first.
+    #[arg(long, default_value_t = 1.0)]
+    pub scale: f64,
+    /// The object's collision shape: its convex hull, or a V-HACD convex decomposition
+    /// (for concave objects such as mugs; cached under ~/.cache/graspkit/vhacd).
+    #[arg(long, value_enum, default_value = "hull")]
+    pub collision: CollisionArg,
+}
+
 #[derive(Subcommand)]
 pub enum SimulateCommand {
     /// Lift test: close with bounded effort, lift 10 cm in 1 s, shake 2 s, hold 0.5 s.
@@ -34,9 +58,8 @@ squeezing. Reported: the links touching before and after, how far the object mov
 the palm, and the pull-out force (a pull away from the palm ramped at 20 N/s until the
 object moves 5 mm in the hand) before and after.")]
 pub struct PullInArgs {
-    /// Object mesh (.stl, .obj, .ply), metres.
-    #[arg(long)]
-    pub object: PathBuf,
+    #[command(flatten)]
+    pub target: SimObjectArgs,
     /// A gripper with belts (active surfaces): built-in name or a .urdf file.
     #[arg(long, default_value = "velvet")]
     pub gripper: String,
@@ -52,21 +75,6 @@ pub struct PullInArgs {
     /// Seconds the belts run.
     #[arg(long, default_value_t = 2.0)]
     pub duration: f64,
-    /// Friction coefficient between hand and object.
-    #[arg(long, default_value_t = 0.8)]
-    pub mu: f64,
-    /// Object mass, kg (default: from its volume at --density).
-    #[arg(long)]
-    pub mass: Option<f64>,
-    /// kg/m³, used when --mass is not given.
-    #[arg(long, default_value_t = 1000.0)]
-    pub density: f64,
-    /// Multiply the object's coordinates by S first.
-    #[arg(long, default_value_t = 1.0)]
-    pub scale: f64,
-    /// The object's collision shape (see `simulate lift --help`).
-    #[arg(long, value_enum, default_value = "hull")]
-    pub collision: CollisionArg,
     /// Write the pull-in run (JSON poses over time, or an animated .glb).
     #[arg(long, value_name = "out.json|out.glb")]
     pub record: Option<PathBuf>,
@@ -88,9 +96,8 @@ penetrates at start (the open hand overlaps the object's hull by > 1 mm), closed
 nothing, slipped, dropped. Collision uses the object's convex hull simplified to 400
 support points (concave parts are filled). The verdicts are the same with any --threads.")]
 pub struct LiftArgs {
-    /// Object mesh (.stl, .obj, .ply), metres.
-    #[arg(long)]
-    pub object: PathBuf,
+    #[command(flatten)]
+    pub target: SimObjectArgs,
     /// Built-in gripper name or a .urdf file.
     #[arg(long)]
     pub gripper: String,
@@ -103,22 +110,6 @@ pub struct LiftArgs {
     /// Squeeze per jaw of a parallel-jaw gripper, newtons.
     #[arg(long, default_value_t = 40.0)]
     pub force: f64,
-    /// Friction coefficient between hand and object.
-    #[arg(long, default_value_t = 0.8)]
-    pub mu: f64,
-    /// Object mass, kg (default: from its volume at --density).
-    #[arg(long)]
-    pub mass: Option<f64>,
-    /// kg/m³, used when --mass is not given.
-    #[arg(long, default_value_t = 1000.0)]
-    pub density: f64,
-    /// Multiply the object's coordinates by S first.
-    #[arg(long, default_value_t = 1.0)]
-    pub scale: f64,
-    /// The object's collision shape: its convex hull, or a V-HACD convex decomposition
-    /// (for concave objects such as mugs; cached under ~/.cache/graspkit/vhacd).
-    #[arg(long, value_enum, default_value = "hull")]
-    pub collision: CollisionArg,
     /// Worker threads (default: all cores); the verdicts do not depend on it.
     #[arg(long)]
     pub threads: Option<usize>,
@@ -142,18 +133,13 @@ pub fn run(cmd: SimulateCommand) -> CliResult {
 }
 
 /// The object for the simulator, or an error naming its file.
-fn sim_object(
-    path: &std::path::Path,
-    scale: f64,
-    mass: Option<f64>,
-    density: f64,
-    collision: CollisionArg,
-) -> CliResult<(graspkit_geometry::Mesh, SimObject)> {
+fn sim_object(t: &SimObjectArgs) -> CliResult<(graspkit_geometry::Mesh, SimObject)> {
+    let (path, scale, mass, density) = (&t.object, t.scale, t.mass, t.density);
     let mut mesh = graspkit_geometry::load_mesh(path)?;
     if scale != 1.0 {
         mesh = mesh.scaled(scale);
     }
-    let model = match collision {
+    let model = match t.collision {
         CollisionArg::Hull => CollisionModel::Hull,
         CollisionArg::Decomposition => CollisionModel::Decomposition,
     };
@@ -215,27 +201,27 @@ fn write_trajectory(
 }
 
 fn pull_in(a: PullInArgs) -> CliResult {
-    let ok = [a.belt_speed, a.duration, a.scale]
+    let ok = [a.belt_speed, a.duration, a.target.scale]
         .iter()
         .all(|v| v.is_finite())
         && a.duration > 0.0
-        && a.scale > 0.0
-        && a.mu.is_finite()
-        && a.mu >= 0.0;
+        && a.target.scale > 0.0
+        && a.target.mu.is_finite()
+        && a.target.mu >= 0.0;
     if !ok {
         return Err(input(
             "--duration and --scale must be > 0, --belt-speed finite and --mu >= 0",
         ));
     }
     check_record(&a.record)?;
-    let (mesh, object) = sim_object(&a.object, a.scale, a.mass, a.density, a.collision)?;
+    let (mesh, object) = sim_object(&a.target)?;
     let g = crate::gripper_cmd::find(&a.gripper, a.sidecar.as_ref())?;
     let (X_OG, q0) = crate::gripper_cmd::read_pose_file(&a.pose, &g)?;
     let options = graspkit_simulation::PullInOptions {
         belt_speed: a.belt_speed,
         duration: a.duration,
         settings: SimSettings {
-            mu: a.mu,
+            mu: a.target.mu,
             ..SimSettings::default()
         },
         record_every: a.record.as_ref().map(|_| 4),
@@ -248,7 +234,7 @@ fn pull_in(a: PullInArgs) -> CliResult {
             path,
             json!({
                 "format": "graspkit.trajectory/1",
-                "object": a.object.display().to_string(),
+                "object": a.target.object.display().to_string(),
                 "gripper": g.name,
                 "trajectory": r.trajectory,
             }),
@@ -292,10 +278,10 @@ fn pull_in(a: PullInArgs) -> CliResult {
 fn lift(a: LiftArgs) -> CliResult {
     let ok = a.force.is_finite()
         && a.force > 0.0
-        && a.mu.is_finite()
-        && a.mu >= 0.0
-        && a.scale.is_finite()
-        && a.scale > 0.0;
+        && a.target.mu.is_finite()
+        && a.target.mu >= 0.0
+        && a.target.scale.is_finite()
+        && a.target.scale > 0.0;
     if !ok {
         return Err(input("--force and --scale must be > 0 and --mu >= 0"));
     }
@@ -303,8 +289,8 @@ fn lift(a: LiftArgs) -> CliResult {
         return Err(input("--threads must be at least 1"));
     }
     check_record(&a.record)?;
-    let object_name = a.object.display().to_string();
-    let (mesh, object) = sim_object(&a.object, a.scale, a.mass, a.density, a.collision)?;
+    let object_name = a.target.object.display().to_string();
+    let (mesh, object) = sim_object(&a.target)?;
     let g = crate::gripper_cmd::find(&a.gripper, a.sidecar.as_ref())?;
     let file = GraspFile::read(&a.grasps).map_err(input)?;
     if file.gripper.name != g.name {
@@ -330,7 +316,7 @@ fn lift(a: LiftArgs) -> CliResult {
     let options = LiftOptions {
         jaw_force: a.force,
         settings: SimSettings {
-            mu: a.mu,
+            mu: a.target.mu,
             ..SimSettings::default()
         },
         ..LiftOptions::default()

@@ -175,7 +175,6 @@ pub fn closing_drives(gripper: &Gripper, jaw_force: f64) -> Vec<JointDrive> {
                     effort: (m.multiplier * master.closing_velocity).signum()
                         * m.multiplier.abs()
                         * effort(master),
-                    spring: j.spring.map(|s| (s.rest, s.stiffness)),
                 });
                 return JointDrive::Follow {
                     master: m.joint,

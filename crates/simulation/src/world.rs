@@ -122,10 +122,8 @@ fn joint_data(world: &mut PhysicsWorld, h: JointHandle) -> Option<&mut GenericJo
 /// The squeeze-phase drive of an underactuated joint.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Wrap {
-    /// Signed effort toward closing, N·m or N.
+    /// Signed effort toward closing, N·m or N (the joint's own spring resists it).
     pub effort: f64,
-    /// The joint's spring (rest, stiffness), if it has one.
-    pub spring: Option<(f64, f64)>,
 }
 
 /// Collision groups: hand links touch the object only (never each other).
@@ -499,36 +497,23 @@ impl GraspWorld {
             let Some(joint) = joint_data(&mut self.world, self.joints[j]) else {
                 continue;
             };
-            match *d {
-                JointDrive::Velocity { target, max_effort } => {
-                    match self.springs[j] {
-                        // A flexure or return spring keeps resisting the actuator.
-                        Some((rest, k)) => {
-                            joint.set_motor_position(axis, rest, k, 0.02 * k);
-                            joint.set_motor_max_force(axis, f64::MAX);
-                        }
-                        None => {
-                            joint.set_motor_velocity(axis, 0.0, 0.0);
-                            joint.set_motor_max_force(axis, 0.0);
-                        }
-                    }
-                    self.efforts.push((j, target.signum() * max_effort));
+            let effort = match *d {
+                JointDrive::Velocity { target, max_effort } => target.signum() * max_effort,
+                JointDrive::Follow { wrap: Some(w), .. } => w.effort,
+                _ => continue,
+            };
+            // The motor lets go; a flexure or return spring keeps resisting the actuator.
+            match self.springs[j] {
+                Some((rest, k)) => {
+                    joint.set_motor_position(axis, rest, k, 0.02 * k);
+                    joint.set_motor_max_force(axis, f64::MAX);
                 }
-                JointDrive::Follow { wrap: Some(w), .. } => {
-                    match w.spring {
-                        Some((rest, k)) => {
-                            joint.set_motor_position(axis, rest, k, 0.02 * k);
-                            joint.set_motor_max_force(axis, f64::MAX);
-                        }
-                        None => {
-                            joint.set_motor_velocity(axis, 0.0, 0.0);
-                            joint.set_motor_max_force(axis, 0.0);
-                        }
-                    }
-                    self.efforts.push((j, w.effort));
+                None => {
+                    joint.set_motor_velocity(axis, 0.0, 0.0);
+                    joint.set_motor_max_force(axis, 0.0);
                 }
-                _ => {}
             }
+            self.efforts.push((j, effort));
         }
     }
 
