@@ -110,7 +110,8 @@ pub struct PlanArgs {
     #[arg(long)]
     pub quiet: bool,
     /// Write only grasps that pass the physics lift test (`graspkit simulate lift`: close,
-    /// lift 10 cm, shake, hold); the rest are counted by failure on stderr.
+    /// lift 10 cm, shake, hold): twice --grasps are planned and tested, the best --grasps
+    /// survivors written; the failures are counted by reason on stderr.
     #[arg(long)]
     pub validate: bool,
     /// Lift test: squeeze per jaw of a parallel-jaw gripper, newtons.
@@ -226,7 +227,12 @@ pub fn run(a: PlanArgs) -> CliResult {
     };
     let budget = Budget {
         restarts: a.restarts.unwrap_or(default_restarts(kind)),
-        grasps: Some(a.grasps),
+        // With --validate, plan twice as many so that up to --grasps survive the lift test.
+        grasps: Some(if a.validate {
+            a.grasps.saturating_mul(2)
+        } else {
+            a.grasps
+        }),
         time_limit: a.time_limit.map(Duration::from_secs_f64),
         keep_without_force_closure: a.keep_all,
     };
@@ -267,6 +273,7 @@ pub fn run(a: PlanArgs) -> CliResult {
     let mut grasps = report.grasps.clone();
     if a.validate {
         grasps = validate(&a, &object, &g, grasps)?;
+        grasps.truncate(a.grasps);
     }
     let mesh_name = a.object.display().to_string();
     let file = records::grasp_file(&object, &mesh_name, a.scale, &g, &frame, &grasps);

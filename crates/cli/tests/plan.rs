@@ -481,11 +481,14 @@ fn plan_validate_keeps_lift_survivors_and_pull_in_reports_forces() {
         "--quiet",
     ]);
     assert!(out.status.success(), "{}", stderr(&out));
+    // Twice --grasps are planned and tested; --grasps of the survivors are written.
     assert!(
-        stderr(&out).contains("lift test: 5 of 5 held"),
+        stderr(&out).contains("lift test: 10 of 10 held"),
         "{}",
         stderr(&out)
     );
+    let file = graspkit_grasp_file::GraspFile::read(&out_path).unwrap();
+    assert_eq!(file.grasps.len(), 5);
     // A 5 kg ball (49 N) in jaws squeezing 10 N each: μ 0.8 gives at most 16 N of friction.
     let out = graspkit(&[
         "plan",
@@ -506,7 +509,7 @@ fn plan_validate_keeps_lift_survivors_and_pull_in_reports_forces() {
     ]);
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(
-        stderr(&out).contains("lift test: 0 of 5 held"),
+        stderr(&out).contains("lift test: 0 of 10 held"),
         "{}",
         stderr(&out)
     );
