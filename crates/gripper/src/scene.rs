@@ -215,42 +215,31 @@ impl GraspScene {
                     (lo, hi)
                 },
             );
-            let mut accessor = |root: &mut json::Root, data: &[[f32; 3]], bounds: bool| {
-                let offset = bin.len();
-                for v in data {
-                    for x in v {
-                        bin.extend_from_slice(&x.to_le_bytes());
-                    }
-                }
-                let view = root.push(json::buffer::View {
-                    buffer,
-                    byte_length: json::validation::USize64::from(bin.len() - offset),
-                    byte_offset: Some(json::validation::USize64::from(offset)),
-                    byte_stride: None,
-                    name: None,
-                    target: Some(Valid(json::buffer::Target::ArrayBuffer)),
-                    extensions: None,
-                    extras: Default::default(),
-                });
-                root.push(json::Accessor {
-                    buffer_view: Some(view),
-                    byte_offset: None,
-                    count: json::validation::USize64::from(data.len()),
-                    component_type: Valid(json::accessor::GenericComponentType(
-                        json::accessor::ComponentType::F32,
-                    )),
-                    extensions: None,
-                    extras: Default::default(),
-                    type_: Valid(json::accessor::Type::Vec3),
-                    min: bounds.then(|| json::Value::from(min.to_vec())),
-                    max: bounds.then(|| json::Value::from(max.to_vec())),
-                    name: None,
-                    normalized: false,
-                    sparse: None,
-                })
-            };
-            let position = accessor(&mut root, &positions, true);
-            let normal = accessor(&mut root, &normals, false);
+            let flat = |v: &[[f32; 3]]| v.iter().flatten().copied().collect::<Vec<f32>>();
+            let position = push_floats(
+                &mut root,
+                &mut bin,
+                buffer,
+                &Floats {
+                    data: &flat(&positions),
+                    type_: json::accessor::Type::Vec3,
+                    count: positions.len(),
+                    bounds: Some((min.to_vec(), max.to_vec())),
+                    vertex_attribute: true,
+                },
+            );
+            let normal = push_floats(
+                &mut root,
+                &mut bin,
+                buffer,
+                &Floats {
+                    data: &flat(&normals),
+                    type_: json::accessor::Type::Vec3,
+                    count: normals.len(),
+                    bounds: None,
+                    vertex_attribute: true,
+                },
+            );
             let material = root.push(json::Material {
                 name: Some(part.name.clone()),
                 double_sided: true,
@@ -312,18 +301,26 @@ impl GraspScene {
     }
 }
 
-/// Appends `data` (`count` elements of `type_`, f32 components) to `bin` as an accessor.
+/// An accessor's f32 data: `count` elements of `type_`.
+struct Floats<'a> {
+    data: &'a [f32],
+    type_: json::accessor::Type,
+    count: usize,
+    /// Per-component (min, max), required for positions and animation inputs.
+    bounds: Option<(Vec<f32>, Vec<f32>)>,
+    /// A vertex attribute (its buffer view targets ARRAY_BUFFER), not animation data.
+    vertex_attribute: bool,
+}
+
+/// Appends `f.data` to `bin` with a buffer view and returns its accessor.
 fn push_floats(
     root: &mut json::Root,
     bin: &mut Vec<u8>,
     buffer: json::Index<json::Buffer>,
-    data: &[f32],
-    type_: json::accessor::Type,
-    count: usize,
-    bounds: Option<(f32, f32)>,
+    f: &Floats,
 ) -> json::Index<json::Accessor> {
     let offset = bin.len();
-    for x in data {
+    for x in f.data {
         bin.extend_from_slice(&x.to_le_bytes());
     }
     let view = root.push(json::buffer::View {
@@ -332,22 +329,30 @@ fn push_floats(
         byte_offset: Some(json::validation::USize64::from(offset)),
         byte_stride: None,
         name: None,
-        target: None,
+        target: f
+            .vertex_attribute
+            .then_some(Valid(json::buffer::Target::ArrayBuffer)),
         extensions: None,
         extras: Default::default(),
     });
     root.push(json::Accessor {
         buffer_view: Some(view),
         byte_offset: None,
-        count: json::validation::USize64::from(count),
+        count: json::validation::USize64::from(f.count),
         component_type: Valid(json::accessor::GenericComponentType(
             json::accessor::ComponentType::F32,
         )),
         extensions: None,
         extras: Default::default(),
-        type_: Valid(type_),
-        min: bounds.map(|(lo, _)| json::Value::from(vec![lo])),
-        max: bounds.map(|(_, hi)| json::Value::from(vec![hi])),
+        type_: Valid(f.type_),
+        min: f
+            .bounds
+            .as_ref()
+            .map(|(lo, _)| json::Value::from(lo.clone())),
+        max: f
+            .bounds
+            .as_ref()
+            .map(|(_, hi)| json::Value::from(hi.clone())),
         name: None,
         normalized: false,
         sparse: None,
@@ -371,10 +376,13 @@ fn add_animation(
         root,
         bin,
         buffer,
-        &times,
-        json::accessor::Type::Scalar,
-        times.len(),
-        Some(bounds),
+        &Floats {
+            data: &times,
+            type_: json::accessor::Type::Scalar,
+            count: times.len(),
+            bounds: Some((vec![bounds.0], vec![bounds.1])),
+            vertex_attribute: false,
+        },
     );
     let mut channels = Vec::new();
     let mut samplers = Vec::new();
@@ -405,7 +413,18 @@ fn add_animation(
                 json::animation::Property::Rotation,
             ),
         ] {
-            let output = push_floats(root, bin, buffer, &data, type_, n, None);
+            let output = push_floats(
+                root,
+                bin,
+                buffer,
+                &Floats {
+                    data: &data,
+                    type_,
+                    count: n,
+                    bounds: None,
+                    vertex_attribute: false,
+                },
+            );
             samplers.push(json::animation::Sampler {
                 extensions: None,
                 extras: Default::default(),
