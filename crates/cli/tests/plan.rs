@@ -363,13 +363,8 @@ fn design_finds_a_modular_gripper_for_a_ball_and_exports_it() {
 
 #[test]
 fn simulate_lift_gives_a_verdict_per_grasp_and_records_a_trajectory() {
-    let ball = tmp("sim_ball.stl");
+    let ball = make_mesh(tmp("sim_ball.stl"), "sphere", &["--radius", "0.035"]);
     let b = ball.to_str().unwrap();
-    assert!(
-        graspkit(&["mesh", "make", "sphere", "--radius", "0.035", "-o", b])
-            .status
-            .success()
-    );
     let grasps = tmp("sim_ball_grasps.yaml");
     let gf = grasps.to_str().unwrap();
     let out = graspkit(&[
@@ -456,13 +451,8 @@ fn simulate_lift_gives_a_verdict_per_grasp_and_records_a_trajectory() {
 
 #[test]
 fn plan_validate_keeps_lift_survivors_and_pull_in_reports_forces() {
-    let ball = tmp("validate_ball.stl");
+    let ball = make_mesh(tmp("validate_ball.stl"), "sphere", &["--radius", "0.035"]);
     let b = ball.to_str().unwrap();
-    assert!(
-        graspkit(&["mesh", "make", "sphere", "--radius", "0.035", "-o", b])
-            .status
-            .success()
-    );
     let out_path = tmp("validate_ball.yaml");
     let o = out_path.to_str().unwrap();
     let out = graspkit(&[
@@ -517,15 +507,12 @@ fn plan_validate_keeps_lift_survivors_and_pull_in_reports_forces() {
     assert!(file.grasps.is_empty());
 
     // Pull-in: a 20 mm can held by the Velvet's fingertips.
-    let can = tmp("pull_can.stl");
-    let c = can.to_str().unwrap();
-    assert!(
-        graspkit(&[
-            "mesh", "make", "cylinder", "--radius", "0.02", "--height", "0.08", "-o", c
-        ])
-        .status
-        .success()
+    let can = make_mesh(
+        tmp("pull_can.stl"),
+        "cylinder",
+        &["--radius", "0.02", "--height", "0.08"],
     );
+    let c = can.to_str().unwrap();
     let pose = tmp("pull_pose.json");
     std::fs::write(
         &pose,
@@ -568,9 +555,8 @@ fn plan_validate_keeps_lift_survivors_and_pull_in_reports_forces() {
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("pull_pose.json"), "{}", stderr(&out));
     // The decomposition option runs on a mug.
-    let mug = tmp("sim_mug.stl");
+    let mug = make_mesh(tmp("sim_mug.stl"), "cup", &[]);
     let m = mug.to_str().unwrap();
-    assert!(graspkit(&["mesh", "make", "cup", "-o", m]).status.success());
     let grasps = tmp("sim_mug.yaml");
     let g = grasps.to_str().unwrap();
     assert!(

@@ -268,16 +268,19 @@ mod tests {
     fn a_mug_decomposes_into_parts_that_leave_its_inside_open() {
         let m = shapes::cup(0.04, 0.1, 0.005, 32);
         let dir = std::env::temp_dir().join(format!("graspkit-vhacd-{}", std::process::id()));
+        let decompose = || {
+            SimObject::with_collision(
+                &m,
+                Some(0.25),
+                1000.0,
+                64,
+                CollisionModel::Decomposition,
+                Some(&dir),
+            )
+            .unwrap()
+        };
         let t = std::time::Instant::now();
-        let o = SimObject::with_collision(
-            &m,
-            Some(0.25),
-            1000.0,
-            64,
-            CollisionModel::Decomposition,
-            Some(&dir),
-        )
-        .unwrap();
+        let o = decompose();
         let first = t.elapsed();
         assert!(o.parts > 3, "{} parts", o.parts);
         // A point inside the cup, on its axis, is outside the collision shape (the hull
@@ -289,15 +292,7 @@ mod tests {
         assert!(hull.shape.contains_point(&id, inside));
         // The second time comes from the cache, and is the same.
         let t = std::time::Instant::now();
-        let again = SimObject::with_collision(
-            &m,
-            Some(0.25),
-            1000.0,
-            64,
-            CollisionModel::Decomposition,
-            Some(&dir),
-        )
-        .unwrap();
+        let again = decompose();
         assert!(t.elapsed() < first, "{:?} vs {first:?}", t.elapsed());
         assert_eq!(again.parts, o.parts);
         assert_eq!(again.hull_vertices, o.hull_vertices);

@@ -89,8 +89,14 @@ fn jaws_beside_the_object_close_on_nothing() {
     assert!(r.contacts_closed.is_empty());
 }
 
-#[test]
-fn a_light_box_survives_the_full_protocol_and_the_run_repeats_exactly() {
+/// The robotiq-2f85, a 40 × 50 × 40 mm box of 0.3 kg and the default protocol recorded
+/// every 24 steps.
+fn light_box_recorded() -> (
+    graspkit_gripper::Gripper,
+    graspkit_geometry::Mesh,
+    SimObject,
+    LiftOptions,
+) {
     let g = builtin("robotiq-2f85").unwrap();
     let m = shapes::cuboid(Vec3::new(0.04, 0.05, 0.04));
     let o = SimObject::new(&m, Some(0.3), 1000.0, 64).unwrap();
@@ -98,6 +104,12 @@ fn a_light_box_survives_the_full_protocol_and_the_run_repeats_exactly() {
         record_every: Some(24),
         ..LiftOptions::default()
     };
+    (g, m, o, options)
+}
+
+#[test]
+fn a_light_box_survives_the_full_protocol_and_the_run_repeats_exactly() {
+    let (g, _, o, options) = light_box_recorded();
     let r = lift_test(&g, &o, &from_above(0.0), &g.open_posture(), &options);
     assert!(r.success, "{r:?}");
     assert!(r.slip < 0.02);
@@ -122,13 +134,7 @@ fn a_light_box_survives_the_full_protocol_and_the_run_repeats_exactly() {
 
 #[test]
 fn a_recorded_run_plays_back_as_an_animated_gltf() {
-    let g = builtin("robotiq-2f85").unwrap();
-    let m = shapes::cuboid(Vec3::new(0.04, 0.05, 0.04));
-    let o = SimObject::new(&m, Some(0.3), 1000.0, 64).unwrap();
-    let options = LiftOptions {
-        record_every: Some(24),
-        ..LiftOptions::default()
-    };
+    let (g, m, o, options) = light_box_recorded();
     let r = lift_test(&g, &o, &from_above(0.0), &g.open_posture(), &options);
     let tr = r.trajectory.unwrap();
     let glb = tr.to_glb(&g, &m);

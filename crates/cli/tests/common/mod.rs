@@ -42,3 +42,13 @@ pub fn make_box(path: PathBuf, size: &str) -> PathBuf {
     assert!(out.status.success(), "{}", stderr(&out));
     path
 }
+
+/// `graspkit mesh make KIND ARGS... -o PATH`, asserting it worked; returns PATH.
+pub fn make_mesh(path: PathBuf, kind: &str, args: &[&str]) -> PathBuf {
+    let mut all = vec!["mesh", "make", kind];
+    all.extend_from_slice(args);
+    all.extend_from_slice(&["-o", path.to_str().unwrap()]);
+    let out = graspkit(&all);
+    assert!(out.status.success(), "{}", stderr(&out));
+    path
+}
