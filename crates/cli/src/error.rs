@@ -1,44 +1,56 @@
-//! The two kinds of failure the CLI reports, and their exit codes.
+//! How the CLI fails: the one place that maps an error's kind to an exit code, and the
+//! printing of results.
 
+use graspkit::ErrorKind;
+use serde::Serialize;
 use std::fmt;
 
-/// `Input` (exit 2): the user's file, flag or data is wrong and the message says how.
-/// `Internal` (exit 1): something failed that the user could not have prevented.
+/// A failed command: an application error, or a misuse of the command line that clap
+/// cannot see (a flag that needs another).
+#[derive(Debug)]
 pub enum CliError {
-    Input(anyhow::Error),
-    Internal(anyhow::Error),
+    App(graspkit::Error),
+    Usage(String),
+}
+
+impl From<graspkit::Error> for CliError {
+    fn from(e: graspkit::Error) -> Self {
+        CliError::App(e)
+    }
 }
 
 impl fmt::Display for CliError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CliError::Input(e) | CliError::Internal(e) => {
-                if f.alternate() {
-                    write!(f, "{e:#}")
-                } else {
-                    write!(f, "{e}")
-                }
-            }
+            CliError::App(e) => write!(f, "{e}"),
+            CliError::Usage(m) => f.write_str(m),
         }
     }
 }
 
-impl From<graspkit_geometry::MeshError> for CliError {
-    fn from(e: graspkit_geometry::MeshError) -> Self {
-        CliError::Input(e.into())
+/// Exit codes: 0 success, 2 bad input or usage (the message says what and where), 1 a
+/// failure the user could not have prevented.
+pub fn exit_code(e: &CliError) -> i32 {
+    match e {
+        CliError::Usage(_) => 2,
+        CliError::App(e) => match e.kind() {
+            ErrorKind::BadInput | ErrorKind::NotFound | ErrorKind::CorruptData => 2,
+            ErrorKind::Io | ErrorKind::Internal => 1,
+        },
     }
 }
 
-/// Shorthand for a bad-input error with a message.
-pub fn input(msg: impl fmt::Display) -> CliError {
-    CliError::Input(anyhow::anyhow!("{msg}"))
+/// A misuse of the command line.
+pub fn usage(msg: impl Into<String>) -> CliError {
+    CliError::Usage(msg.into())
 }
 
 pub type CliResult<T = ()> = Result<T, CliError>;
 
-/// Prints a value as pretty JSON on stdout.
-pub fn print_json(value: &serde_json::Value) -> CliResult {
-    let mut s = serde_json::to_string_pretty(value).map_err(|e| CliError::Internal(e.into()))?;
+/// Prints a report as pretty JSON on stdout.
+pub fn print_json<T: Serialize>(value: &T) -> CliResult {
+    let mut s = serde_json::to_string_pretty(value)
+        .map_err(|e| graspkit::Error::from_source(ErrorKind::Internal, e))?;
     s.push('\n');
     emit(&s)
 }
@@ -51,8 +63,15 @@ pub fn emit(text: &str) -> CliResult {
     match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        Err(e) => Err(CliError::Internal(anyhow::anyhow!(
-            "cannot write to stdout: {e}"
-        ))),
+        Err(e) => {
+            Err(graspkit::Error::new(ErrorKind::Io, format!("cannot write to stdout: {e}")).into())
+        }
+    }
+}
+
+/// Prints each warning on stderr.
+pub fn warn_all(warnings: &[String]) {
+    for w in warnings {
+        eprintln!("warning: {w}");
     }
 }

@@ -1,14 +1,12 @@
-//! `graspkit gripper list|show` and `graspkit grasp eval`.
+//! `graspkit gripper list|show|export` and `graspkit grasp eval`.
 
-use crate::error::{CliError, CliResult, emit, input, print_json};
+use crate::error::{CliResult, emit, print_json, warn_all};
+use crate::values::{non_negative, positive};
 use clap::{Args, Subcommand};
-use graspkit_geometry::{MeshQuery, mass, validate};
-use graspkit_gripper::{Gripper, ObjectFrame, Pose, builtin, evaluate_grasp};
+use graspkit::GripperRef;
+use graspkit::grasp::{EvalReport, EvalRequest, evaluate_pose};
+use graspkit::gripper::{GripperDescription, builtin_grippers, export_gripper, resolve_gripper};
 use graspkit_quality::{DEFAULT_EDGES, DEFAULT_MU};
-use graspkit_spatial::{QuatXyzw, Vec3, Xyz};
-use serde::Deserialize;
-use serde_json::json;
-use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -19,11 +17,8 @@ pub enum GripperCommand {
         after_help = "Examples:\n  graspkit gripper export barrett -o barrett/\n  graspkit gripper show barrett/barrett.urdf"
     )]
     Export {
-        /// Built-in name, or a .urdf file.
-        name: String,
-        /// Grasp-metadata sidecar of a URDF (default: the URDF path with .yaml).
-        #[arg(long)]
-        sidecar: Option<PathBuf>,
+        #[command(flatten)]
+        gripper: GripperFlag,
         /// Output folder (created if missing).
         #[arg(short, long, value_name = "DIR")]
         output: PathBuf,
@@ -39,14 +34,30 @@ pub enum GripperCommand {
         after_help = "Examples:\n  graspkit gripper show robotiq-2f85\n  graspkit gripper show panda-hand --json\n  graspkit gripper show my_hand.urdf --sidecar my_hand.yaml"
     )]
     Show {
-        /// Built-in name, or a .urdf file.
-        name: String,
-        /// Grasp-metadata sidecar of a URDF (default: the URDF path with .yaml).
-        #[arg(long)]
-        sidecar: Option<PathBuf>,
+        #[command(flatten)]
+        gripper: GripperFlag,
         #[arg(long)]
         json: bool,
     },
+}
+
+/// A gripper given as a positional name: built-in, or a .urdf file with its sidecar.
+#[derive(Args)]
+pub struct GripperFlag {
+    /// Built-in name, or a .urdf file.
+    pub name: String,
+    /// Grasp-metadata sidecar of a URDF (default: the URDF path with .yaml).
+    #[arg(long)]
+    pub sidecar: Option<PathBuf>,
+}
+
+impl GripperFlag {
+    fn to_ref(&self) -> GripperRef {
+        GripperRef {
+            name: self.name.clone(),
+            sidecar: self.sidecar.clone(),
+        }
+    }
 }
 
 #[derive(Subcommand)]
@@ -84,7 +95,7 @@ pub struct EvalArgs {
     #[arg(long)]
     pub approach: bool,
     /// Longest approach, metres.
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, default_value_t = 0.5, value_parser = non_negative)]
     pub approach_distance: f64,
     /// A scene obstacle mesh in the object frame (a table, a bin wall); repeatable. Links
     /// that overlap one are reported under `obstacle_collision`.
@@ -95,10 +106,10 @@ pub struct EvalArgs {
     #[arg(long, value_name = "FILE.glb|FILE.obj")]
     pub export: Option<PathBuf>,
     /// Multiply the object's coordinates by S first.
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, value_parser = positive)]
     pub scale: f64,
     /// Friction coefficient.
-    #[arg(long, default_value_t = DEFAULT_MU)]
+    #[arg(long, default_value_t = DEFAULT_MU, value_parser = non_negative)]
     pub mu: f64,
     /// Friction cone edges.
     #[arg(long, default_value_t = DEFAULT_EDGES)]
@@ -107,301 +118,102 @@ pub struct EvalArgs {
     pub json: bool,
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct PoseFile {
-    position: Xyz,
-    orientation: QuatXyzw,
-    #[serde(default)]
-    joints: BTreeMap<String, f64>,
-}
-
-/// A built-in gripper by name, or a URDF file with its sidecar (`--sidecar`, default: the
-/// URDF's path with extension `.yaml`).
-pub fn find(name: &str, sidecar: Option<&PathBuf>) -> CliResult<Gripper> {
-    if let Some(g) = builtin::builtin(name) {
-        return Ok(g);
-    }
-    let path = PathBuf::from(name);
-    if path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("urdf"))
-    {
-        let side = sidecar
-            .cloned()
-            .unwrap_or_else(|| path.with_extension("yaml"));
-        return graspkit_gripper::urdf::load_gripper_files(&path, &side, &[]).map_err(input);
-    }
-    Err(input(format!(
-        "unknown gripper '{name}': built-in grippers are {}, or give a .urdf file (with --sidecar)",
-        builtin::NAMES.join(", ")
-    )))
-}
-
 pub fn run_gripper(cmd: GripperCommand) -> CliResult {
     match cmd {
         GripperCommand::List { json } => {
-            let rows: Vec<_> = builtin::NAMES
-                .iter()
-                .filter_map(|n| builtin::builtin(n))
-                .collect();
+            let rows = builtin_grippers();
             if json {
-                return print_json(&json!(
-                    rows.iter()
-                        .map(|g| json!({
-                            "name": g.name,
-                            "links": g.links.len(),
-                            "joints": g.joints.len(),
-                            "actuated": g.actuated_joints().count(),
-                            "eigengrasps": g.eigengrasps.basis.len(),
-                        }))
-                        .collect::<Vec<_>>()
-                ));
+                return print_json(&rows);
             }
             let mut out = String::new();
             for g in rows {
                 let _ = writeln!(
                     out,
                     "{:<16} {} links, {} joints ({} actuated), {} eigengrasps",
-                    g.name,
-                    g.links.len(),
-                    g.joints.len(),
-                    g.actuated_joints().count(),
-                    g.eigengrasps.basis.len()
+                    g.name, g.links, g.joints, g.actuated, g.eigengrasps
                 );
             }
             emit(&out)
         }
-        GripperCommand::Export {
-            name,
-            sidecar,
-            output,
-        } => {
-            let g = find(&name, sidecar.as_ref())?;
-            let urdf = graspkit_gripper::export::export_gripper(&g, &output).map_err(input)?;
+        GripperCommand::Export { gripper, output } => {
+            let written = export_gripper(&gripper.to_ref(), &output)?;
             eprintln!(
                 "wrote {} and {}",
-                urdf.display(),
-                urdf.with_extension("yaml").display()
+                written.urdf.display(),
+                written.sidecar.display()
             );
             Ok(())
         }
-        GripperCommand::Show {
-            name,
-            sidecar,
-            json,
-        } => {
-            let g = find(&name, sidecar.as_ref())?;
-            let v = describe(&g);
-            if json {
-                return print_json(&v);
-            }
-            let s = serde_json::to_string_pretty(&v).map_err(|e| CliError::Internal(e.into()))?;
-            emit(&(s + "\n"))
+        GripperCommand::Show { gripper, json: _ } => {
+            // The description is structured data; it prints as JSON either way.
+            let g = resolve_gripper(&gripper.to_ref())?;
+            print_json(&GripperDescription::of(&g))
         }
     }
-}
-
-fn describe(g: &Gripper) -> serde_json::Value {
-    let pose = |p: &Pose| json!({"position": Xyz::from(p.translation), "orientation": QuatXyzw::from(p.rotation)});
-    json!({
-        "name": g.name,
-        "X_EG": pose(&g.X_EG),
-        "links": g.links.iter().map(|l| json!({"name": l.name, "collision_shapes": l.collision.len()})).collect::<Vec<_>>(),
-        "joints": g.joints.iter().map(|j| json!({
-            "name": j.name,
-            "type": j.kind.as_str(),
-            "parent": g.links[j.parent].name,
-            "child": g.links[j.child].name,
-            "axis": Xyz::from(j.axis),
-            "lower": j.lower,
-            "upper": j.upper,
-            "mimic": j.mimic.map(|m| json!({"joint": g.joints[m.joint].name, "multiplier": m.multiplier, "offset": m.offset})),
-            "closing_velocity": j.closing_velocity,
-            "effort": j.effort,
-            "spring": j.spring.map(|s| json!({"stiffness": s.stiffness, "rest": s.rest})),
-        })).collect::<Vec<_>>(),
-        "eigengrasps": {"mean": g.eigengrasps.mean, "basis": g.eigengrasps.basis, "bounds": g.eigengrasps.bounds},
-        "contact_sets": g.contact_sets.iter().map(|s| json!({"name": s.name, "contacts": s.contacts.len()})).collect::<Vec<_>>(),
-    })
 }
 
 pub fn run_grasp(cmd: GraspCommand) -> CliResult {
     let GraspCommand::Eval(a) = cmd;
-    let g = find(&a.gripper, a.sidecar.as_ref())?;
-    if !(a.scale.is_finite() && a.scale > 0.0) {
-        return Err(input(format!(
-            "--scale must be a positive number, got {}",
-            a.scale
-        )));
-    }
-    if !(a.mu.is_finite() && a.mu >= 0.0 && (3..=256).contains(&a.edges)) {
-        return Err(input("--mu must be >= 0 and --edges between 3 and 256"));
-    }
-    let (X_OG, q) = read_pose_file(&a.pose, &g)?;
-    let mut mesh = graspkit_geometry::load_mesh(&a.object)?;
-    if a.scale != 1.0 {
-        mesh = mesh.scaled(a.scale);
-    }
-    let report = validate(&mesh);
-    let mut warnings = report.warnings.clone();
-    let mp = mass::mass_properties(&mesh, &report, mass::DEFAULT_DENSITY, &mut warnings);
-    let rho = mass::max_distance(&mesh, mp.center_of_mass);
-    let object = MeshQuery::new(&mesh, &report);
-    let frame = ObjectFrame {
-        center: mp.center_of_mass,
-        torque_scale: 1.0 / rho,
+    let r = evaluate_pose(&EvalRequest {
+        object: a.object,
+        scale: a.scale,
+        gripper: GripperRef {
+            name: a.gripper,
+            sidecar: a.sidecar,
+        },
+        pose: a.pose,
+        close: a.close,
+        approach: a.approach.then_some(a.approach_distance),
+        obstacles: a.obstacle.clone(),
+        export: a.export,
         mu: a.mu,
         edges: a.edges,
-    };
-    if !(a.approach_distance.is_finite() && a.approach_distance >= 0.0) {
-        return Err(input(
-            "--approach-distance must be a non-negative number of metres",
-        ));
+    })?;
+    if let Some(p) = &r.exported {
+        eprintln!("wrote {}", p.display());
     }
-    let (X_OG, approached) = if a.approach {
-        let ap = graspkit_gripper::approach::approach(&g, &X_OG, &q, &object, a.approach_distance);
-        (ap.X_OG, Some(ap.distance))
-    } else {
-        (X_OG, None)
-    };
-    let r = evaluate_grasp(&g, &object, &frame, &X_OG, &q, a.close);
-    let mut obstacles = Vec::new();
-    for path in &a.obstacle {
-        let mut m = graspkit_geometry::load_mesh(path)?;
-        if a.scale != 1.0 {
-            m = m.scaled(a.scale);
-        }
-        let report = validate(&m);
-        obstacles.push(MeshQuery::new(&m, &report));
-    }
-    let obstacle_hits =
-        graspkit_gripper::collision::links_hitting_obstacles(&g, &X_OG, &r.q, &obstacles);
-    if let Some(path) = &a.export {
-        let scene = graspkit_gripper::scene::GraspScene::new(&mesh, &g, &X_OG, &r.q, &r.contacts);
-        let ext = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
-        let bytes = match ext.as_deref() {
-            Some("glb") => scene.to_glb(),
-            Some("obj") => scene.to_obj().into_bytes(),
-            _ => {
-                return Err(input(format!(
-                    "{}: --export needs a .glb or .obj file name",
-                    path.display()
-                )));
-            }
-        };
-        graspkit_geometry::io::write_atomically(path, &bytes)
-            .map_err(|e| input(format!("{}: {e}", path.display())))?;
-        eprintln!("wrote {}", path.display());
-    }
-    let joints: BTreeMap<&str, f64> = g
-        .joints
-        .iter()
-        .zip(&r.q)
-        .map(|(j, v)| (j.name.as_str(), *v))
-        .collect();
-    let link = |l: usize| g.links[l].name.as_str();
-    for w in &warnings {
-        eprintln!("warning: {w}");
-    }
+    warn_all(&r.warnings);
     if a.json {
-        return print_json(&json!({
-            "contacts": r.contacts.iter().map(|c| json!({"link": link(c.link), "point": Xyz::from(c.point), "normal": Xyz::from(c.normal)})).collect::<Vec<_>>(),
-            "quality": {"epsilon": r.quality.epsilon, "volume": r.quality.volume, "force_closure": r.quality.force_closure},
-            "joints": joints,
-            "collision": r.collision.iter().map(|&l| link(l)).collect::<Vec<_>>(),
-            "self_collision": r.self_collision.iter().map(|&(a, b)| [link(a), link(b)]).collect::<Vec<_>>(),
-            "obstacle_collision": obstacle_hits.iter().map(|&l| link(l)).collect::<Vec<_>>(),
-            "pose": {"position": Xyz::from(X_OG.translation), "orientation": QuatXyzw::from(X_OG.rotation)},
-            "approach_distance": approached,
-        }));
+        return print_json(&r);
     }
+    emit(&table(&r, !a.obstacle.is_empty()))
+}
+
+fn table(r: &EvalReport, obstacles: bool) -> String {
+    let list = |names: &[String], none: &str| {
+        if names.is_empty() {
+            none.to_string()
+        } else {
+            names.join(", ")
+        }
+    };
     let mut out = String::new();
     let _ = writeln!(out, "contacts        {}", r.contacts.len());
     for c in &r.contacts {
         let _ = writeln!(
             out,
             "  {:<14} at ({:.5}, {:.5}, {:.5}) m, normal ({:.3}, {:.3}, {:.3})",
-            link(c.link),
-            c.point.x,
-            c.point.y,
-            c.point.z,
-            c.normal.x,
-            c.normal.y,
-            c.normal.z
+            c.link, c.point.x, c.point.y, c.point.z, c.normal.x, c.normal.y, c.normal.z
         );
     }
+    let q = &r.quality;
     let _ = writeln!(
         out,
         "force closure   {}",
-        if r.quality.force_closure { "yes" } else { "no" }
+        if q.force_closure { "yes" } else { "no" }
     );
-    let _ = writeln!(out, "epsilon (L1)    {:.6}", r.quality.epsilon);
-    let _ = writeln!(out, "GWS volume      {:.6e}", r.quality.volume);
-    for (j, v) in &joints {
+    let _ = writeln!(out, "epsilon (L1)    {:.6}", q.epsilon);
+    let _ = writeln!(out, "GWS volume      {:.6e}", q.volume);
+    for (j, v) in &r.joints {
         let _ = writeln!(out, "joint           {j} = {v:.6}");
     }
-    let collision: Vec<_> = r.collision.iter().map(|&l| link(l)).collect();
-    let _ = writeln!(
-        out,
-        "collision       {}",
-        if collision.is_empty() {
-            "none".to_string()
-        } else {
-            collision.join(", ")
-        }
-    );
-    if !a.obstacle.is_empty() {
-        let hits: Vec<_> = obstacle_hits.iter().map(|&l| link(l)).collect();
+    let _ = writeln!(out, "collision       {}", list(&r.collision, "none"));
+    if obstacles {
         let _ = writeln!(
             out,
             "obstacles       {}",
-            if hits.is_empty() {
-                "clear".to_string()
-            } else {
-                hits.join(", ")
-            }
+            list(&r.obstacle_collision, "clear")
         );
     }
-    emit(&out)
-}
-
-/// A grasp pose file (JSON `{position, orientation, joints}`): `X_OG` and the joint values
-/// (unnamed joints at the open posture, all clamped to their limits).
-pub fn read_pose_file(path: &std::path::Path, g: &Gripper) -> CliResult<(Pose, Vec<f64>)> {
-    let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| input(format!("{name}: {e}")))?;
-    let pose: PoseFile = serde_json::from_str(&text).map_err(|e| input(format!("{name}: {e}")))?;
-    if !pose.position.is_finite() {
-        return Err(input(format!(
-            "{name}: position has a non-finite component"
-        )));
-    }
-    let rotation = pose
-        .orientation
-        .to_unit()
-        .map_err(|e| input(format!("{name}: orientation: {e}")))?;
-    let X_OG = Pose::from_parts(Vec3::from(pose.position), rotation);
-    let mut q = g.open_posture();
-    for (joint, value) in &pose.joints {
-        let j = g.joint_index(joint).ok_or_else(|| {
-            let known: Vec<_> = g.joints.iter().map(|j| j.name.as_str()).collect();
-            input(format!(
-                "{name}: joints.{joint}: no such joint in {} (joints: {})",
-                g.name,
-                known.join(", ")
-            ))
-        })?;
-        if !value.is_finite() {
-            return Err(input(format!(
-                "{name}: joints.{joint}: value must be finite"
-            )));
-        }
-        q[j] = *value;
-    }
-    g.clamp(&mut q);
-    Ok((X_OG, q))
+    out
 }

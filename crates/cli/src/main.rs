@@ -1,5 +1,6 @@
-//! `graspkit`: grasp analysis from the command line. This crate only parses arguments,
-//! calls the libraries and prints; see the library crates for the methods.
+//! `graspkit`: grasp analysis from the command line. Each command turns its flags into a
+//! request, calls the `graspkit` library's use case and prints the report (a table, or
+//! the report as JSON); see the library for the methods.
 
 mod db_cmd;
 mod design_cmd;
@@ -7,13 +8,14 @@ mod error;
 mod gripper_cmd;
 mod mesh_cmd;
 mod plan_cmd;
+mod progress;
 mod quality_cmd;
 mod select_cmd;
-mod serve_cmd;
 mod simulate_cmd;
+mod values;
 
 use clap::{Parser, Subcommand};
-use error::CliError;
+use error::{CliError, exit_code};
 
 #[derive(Parser)]
 #[command(
@@ -51,7 +53,7 @@ enum Command {
     /// Pick the best reachable, collision-free stored grasp for an object seen at a pose.
     Select(select_cmd::SelectArgs),
     /// Serve selection over HTTP/JSON (POST /select, GET /objects, GET /health).
-    Serve(serve_cmd::ServeArgs),
+    Serve(select_cmd::ServeArgs),
     /// Design a modular gripper: add modules until a grasp reaches the desired quality.
     Design(design_cmd::DesignArgs),
     /// Physics validation of grasps (rapier3d): close, lift, shake, hold.
@@ -59,25 +61,49 @@ enum Command {
     Simulate(simulate_cmd::SimulateCommand),
 }
 
+impl Command {
+    /// The worker threads the command asked for (None: all cores).
+    fn threads(&self) -> Option<usize> {
+        match self {
+            Command::Plan(a) => a.threads,
+            Command::Design(a) => a.threads,
+            Command::Simulate(simulate_cmd::SimulateCommand::Lift(a)) => a.threads,
+            _ => None,
+        }
+    }
+
+    fn run(self) -> Result<(), CliError> {
+        match self {
+            Command::Mesh(cmd) => mesh_cmd::run(cmd),
+            Command::Quality(args) => quality_cmd::run(args),
+            Command::Gripper(cmd) => gripper_cmd::run_gripper(cmd),
+            Command::Grasp(cmd) => gripper_cmd::run_grasp(cmd),
+            Command::Plan(args) => plan_cmd::run(args),
+            Command::Db(cmd) => db_cmd::run(cmd),
+            Command::Select(args) => select_cmd::run(args),
+            Command::Serve(args) => select_cmd::serve(args),
+            Command::Design(args) => design_cmd::run(args),
+            Command::Simulate(cmd) => simulate_cmd::run(cmd),
+        }
+    }
+}
+
 fn main() {
-    let cli = Cli::parse();
-    let result = match cli.command {
-        Command::Mesh(cmd) => mesh_cmd::run(cmd),
-        Command::Quality(args) => quality_cmd::run(args),
-        Command::Gripper(cmd) => gripper_cmd::run_gripper(cmd),
-        Command::Grasp(cmd) => gripper_cmd::run_grasp(cmd),
-        Command::Plan(args) => plan_cmd::run(args),
-        Command::Db(cmd) => db_cmd::run(cmd),
-        Command::Select(args) => select_cmd::run(args),
-        Command::Serve(args) => serve_cmd::run(args),
-        Command::Design(args) => design_cmd::run(args),
-        Command::Simulate(cmd) => simulate_cmd::run(cmd),
+    let command = Cli::parse().command;
+    // The library runs on the caller's rayon pool: --threads sizes it here.
+    let result = match command.threads() {
+        Some(n) => match rayon::ThreadPoolBuilder::new().num_threads(n).build() {
+            Ok(pool) => pool.install(|| command.run()),
+            Err(e) => Err(graspkit::Error::new(
+                graspkit::ErrorKind::Internal,
+                format!("cannot start {n} worker threads: {e}"),
+            )
+            .into()),
+        },
+        None => command.run(),
     };
     if let Err(e) = result {
-        eprintln!("error: {e:#}");
-        std::process::exit(match e {
-            CliError::Input(_) => 2,
-            CliError::Internal(_) => 1,
-        });
+        eprintln!("error: {e}");
+        std::process::exit(exit_code(&e));
     }
 }

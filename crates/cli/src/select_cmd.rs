@@ -1,12 +1,15 @@
-//! `graspkit select`: rank an object's stored grasps for a robot and a scene.
+//! `graspkit select` and `graspkit serve`: rank an object's stored grasps for a robot and
+//! a scene, once or as an HTTP service.
 
-use crate::error::{CliResult, emit, input, print_json};
-use crate::gripper_cmd::find;
+use crate::error::{CliResult, emit, print_json};
+use crate::values::threads;
 use clap::Args;
-use graspkit_selection::{Request, Scene, SceneFile, Selector, Verdict, parse_config};
-use graspkit_spatial::PoseJson;
-use parry3d_f64::math::Pose;
+use graspkit::select::{
+    RankedDetail, SceneOrigin, SelectRequest, SelectionService, read_pose_file, read_scene,
+};
+use graspkit::{Error, ErrorKind};
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 #[derive(Args)]
 #[command(after_help = "Examples:
@@ -46,104 +49,116 @@ pub struct SelectArgs {
     pub json: bool,
 }
 
-fn read_pose(path: &Path) -> CliResult<Pose> {
-    let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| input(format!("{name}: {e}")))?;
-    let p: PoseJson = serde_json::from_str(&text).map_err(|e| input(format!("{name}: {e}")))?;
-    if !p.position.is_finite() {
-        return Err(input(format!("{name}: position must be finite")));
-    }
-    let q = p
-        .orientation
-        .to_unit()
-        .map_err(|m| input(format!("{name}: orientation: {m}")))?;
-    Ok(Pose::from_parts(p.position.into(), q))
-}
-
 pub fn run(a: SelectArgs) -> CliResult {
-    let cfg_name = a.config.display().to_string();
-    let text = std::fs::read_to_string(&a.config).map_err(|e| input(format!("{cfg_name}: {e}")))?;
-    let config = parse_config(&cfg_name, &text).map_err(input)?;
-    let X_BO = read_pose(&a.object_pose)?;
-    let reference = a.reference_pose.as_deref().map(read_pose).transpose()?;
-    let scene = match &a.scene {
-        None => Scene::empty(),
-        Some(p) => {
-            let name = p.display().to_string();
-            let text = std::fs::read_to_string(p).map_err(|e| input(format!("{name}: {e}")))?;
-            let f: SceneFile =
-                serde_saphyr::from_str(&text).map_err(|e| input(format!("{name}: {e}")))?;
-            let dir = p.parent().unwrap_or(Path::new("."));
-            Scene::build(&f, dir).map_err(|e| input(format!("{name}: {e}")))?
-        }
-    };
-    let db = crate::db_cmd::open(&a.db)?;
-    let gripper_name = match &a.gripper {
-        Some(g) => g.clone(),
-        None => db.export(&a.object, None).map_err(input)?.gripper.name,
-    };
-    let stored = db
-        .grasps(&a.object, Some(&gripper_name), false)
-        .map_err(input)?;
-    let grasps: Vec<_> = stored.into_iter().map(|s| s.record).collect();
-    let gripper = find(&gripper_name, None)?;
-    let dir = a.config.parent().unwrap_or(Path::new("."));
-    let selector = Selector::new(&cfg_name, &config, gripper, dir).map_err(input)?;
-    let start = std::time::Instant::now();
-    let sel = selector.select(&Request {
-        grasps: &grasps,
-        X_BO,
-        reference,
-        scene: &scene,
+    let service = SelectionService::open(&a.db, &a.config)?;
+    let req = SelectRequest {
+        object: a.object.clone(),
+        object_pose: read_pose_file(&a.object_pose)?,
+        scene: a.scene.as_deref().map(read_scene).transpose()?,
+        reference_pose: a
+            .reference_pose
+            .as_deref()
+            .map(read_pose_file)
+            .transpose()?,
+        gripper: a.gripper.clone(),
         top: a.top,
-    });
-    let micros = start.elapsed().as_secs_f64() * 1e6;
-    let best = sel.best().map(|r| r.grasp_id);
+    };
+    let scene_name = a.scene.as_ref().map(|p| p.display().to_string());
+    let origin = a
+        .scene
+        .as_deref()
+        .zip(scene_name.as_deref())
+        .map(|(p, name)| SceneOrigin {
+            dir: p.parent().unwrap_or(Path::new(".")),
+            name,
+        });
+    let r = service.select(&req, origin)?;
     if a.json {
-        return print_json(&graspkit_service::selection_json(
-            &a.object,
-            &gripper_name,
-            grasps.len(),
-            micros,
-            &sel,
-        ));
+        return print_json(&r);
     }
     let mut s = String::new();
-    for r in &sel.ranked {
-        let line = match &r.verdict {
-            Verdict::Feasible { arm_joints } => format!(
+    for g in &r.ranked {
+        let line = match &g.detail {
+            RankedDetail::Feasible { arm_joints } => format!(
                 "grasp {:>6}  cost {:.4}  FEASIBLE  arm joints [{}]",
-                r.grasp_id,
-                r.cost,
+                g.grasp_id,
+                g.cost,
                 arm_joints
                     .iter()
                     .map(|q| format!("{q:.4}"))
                     .collect::<Vec<_>>()
                     .join(", ")
             ),
-            Verdict::Rejected { filter, reason } => {
-                format!(
-                    "grasp {:>6}  cost {:.4}  rejected by {filter}: {reason}",
-                    r.grasp_id, r.cost
-                )
-            }
-            Verdict::NotEvaluated => continue,
+            RankedDetail::Rejected { filter, reason } => format!(
+                "grasp {:>6}  cost {:.4}  rejected by {filter}: {reason}",
+                g.grasp_id, g.cost
+            ),
+            RankedDetail::NotEvaluated {} => continue,
         };
         s.push_str(&line);
         s.push('\n');
     }
     emit(&s)?;
-    match best {
+    let ms = r.micros / 1000.0;
+    match r.best {
         Some(id) => eprintln!(
-            "best grasp: {id} of {} candidates ({:.2} ms)",
-            grasps.len(),
-            micros / 1000.0
+            "best grasp: {id} of {} candidates ({ms:.2} ms)",
+            r.candidates
         ),
         None => eprintln!(
-            "no feasible grasp among {} candidates ({:.2} ms)",
-            grasps.len(),
-            micros / 1000.0
+            "no feasible grasp among {} candidates ({ms:.2} ms)",
+            r.candidates
         ),
     }
     Ok(())
+}
+
+#[derive(Args)]
+#[command(after_help = "Examples:
+  graspkit serve --db grasps.db --config select.yaml --listen 127.0.0.1:8080
+  curl -s localhost:8080/health
+  curl -s localhost:8080/objects
+  curl -s -X POST localhost:8080/select -H 'content-type: application/json' \\
+      -d '{\"object\": \"bottle\", \"object_pose\": {\"position\": {\"x\": 0.55, \"y\": 0, \"z\": 0.1}, \"orientation\": {\"x\": 0, \"y\": 0, \"z\": 0, \"w\": 1}}}'
+
+The API is described in docs/openapi.yaml. SIGINT or SIGTERM stops the server after the
+requests in flight.")]
+pub struct ServeArgs {
+    #[arg(long)]
+    pub db: PathBuf,
+    #[arg(long, value_name = "select.yaml")]
+    pub config: PathBuf,
+    #[arg(long, default_value = "127.0.0.1:8080", value_name = "HOST:PORT")]
+    pub listen: String,
+    /// Worker threads (default: all cores).
+    #[arg(long, value_parser = threads)]
+    pub threads: Option<usize>,
+}
+
+pub fn serve(a: ServeArgs) -> CliResult {
+    let service = Arc::new(SelectionService::open(&a.db, &a.config)?);
+    let internal =
+        |what: &str, e: std::io::Error| Error::new(ErrorKind::Internal, format!("{what}: {e}"));
+    let mut rt = tokio::runtime::Builder::new_multi_thread();
+    if let Some(t) = a.threads {
+        rt.worker_threads(t);
+    }
+    let rt = rt
+        .enable_all()
+        .build()
+        .map_err(|e| internal("cannot start the runtime", e))?;
+    rt.block_on(async {
+        let listener = tokio::net::TcpListener::bind(&a.listen)
+            .await
+            .map_err(|e| Error::bad_input(format!("--listen {}: {e}", a.listen)))?;
+        let addr = listener
+            .local_addr()
+            .map_err(|e| internal("the listening socket", e))?;
+        eprintln!("graspkit serve: listening on http://{addr}");
+        graspkit_service::serve(listener, service)
+            .await
+            .map_err(|e| internal("the server failed", e))?;
+        eprintln!("graspkit serve: stopped");
+        Ok(())
+    })
 }

@@ -18,8 +18,15 @@ use std::path::Path;
 /// A database operation that failed, with the database file named.
 #[derive(Debug, thiserror::Error)]
 pub enum DbError {
+    /// The database engine failed (a bug, a full disk, a lock held too long).
     #[error("{path}: {message}")]
     Sqlite { path: String, message: String },
+    /// The file is not a graspkit database, or its contents are damaged.
+    #[error("{path}: {message}")]
+    Corrupt { path: String, message: String },
+    /// The file cannot be opened or created (no such folder, no permission).
+    #[error("{path}: {message}")]
+    CannotOpen { path: String, message: String },
     #[error("{path}: schema version {found} is newer than this graspkit's {supported}")]
     TooNew {
         path: String,
@@ -424,7 +431,7 @@ impl GraspDb {
                 planner,
                 review,
             ) = row.map_err(self.err())?;
-            let corrupt = |what: &str, e: serde_json::Error| DbError::Sqlite {
+            let corrupt = |what: &str, e: serde_json::Error| DbError::Corrupt {
                 path: self.path.clone(),
                 message: format!("grasp {id}: stored {what} are not valid JSON: {e}"),
             };
@@ -630,10 +637,17 @@ pub fn sha256_file(path: &Path) -> std::io::Result<String> {
     Ok(digest.iter().map(|b| format!("{b:02x}")).collect())
 }
 
+/// The error for a failed SQLite call: damaged or foreign files and unopenable paths are
+/// told apart from engine failures.
 fn sql(path: &str, e: rusqlite::Error) -> DbError {
-    DbError::Sqlite {
-        path: path.to_string(),
-        message: e.to_string(),
+    use rusqlite::ErrorCode as C;
+    let (path, message) = (path.to_string(), e.to_string());
+    match e.sqlite_error_code() {
+        Some(C::NotADatabase | C::DatabaseCorrupt) => DbError::Corrupt { path, message },
+        Some(C::CannotOpen | C::PermissionDenied | C::ReadOnly) => {
+            DbError::CannotOpen { path, message }
+        }
+        _ => DbError::Sqlite { path, message },
     }
 }
 

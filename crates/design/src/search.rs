@@ -17,7 +17,7 @@ use graspkit_gripper::modular::{BaseType, ModularDescription, ModuleSpec, modula
 use graspkit_planner::annealing::{Annealing, AnnealingOptions};
 use graspkit_planner::{ContactChoice, Grasp, PlanContext, PlanObject, Planner};
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
@@ -63,8 +63,6 @@ pub struct DesignOptions {
     /// Assembly orientations tried for each partition and base (radians; `[0]`: all
     /// modules parallel, the paper's default).
     pub twists: Vec<f64>,
-    /// Worker threads (None: rayon's default). The result does not depend on it.
-    pub threads: Option<usize>,
 }
 
 impl Default for DesignOptions {
@@ -81,7 +79,6 @@ impl Default for DesignOptions {
             planner: DesignPlanner::Sampled,
             bases: vec![BaseType::Linear, BaseType::Circular, BaseType::Opposable],
             twists: vec![0.0],
-            threads: None,
         }
     }
 }
@@ -141,14 +138,16 @@ pub struct DesignProgress {
 }
 
 /// The modular gripper of `c` built from `module`.
-pub fn gripper_of(c: &Configuration, module: &ModuleSpec) -> Result<Gripper, String> {
+pub fn gripper_of(
+    c: &Configuration,
+    module: &ModuleSpec,
+) -> Result<Gripper, graspkit_gripper::GripperError> {
     modular(&ModularDescription {
         base: c.base,
         fingers: c.fingers.clone(),
         module: *module,
         twist: c.twist,
     })
-    .map_err(|e| e.to_string())
 }
 
 /// The best of `poses` seeded approach-and-close grasps of `g` on `object` (the paper's
@@ -281,23 +280,13 @@ pub fn design(objects: &[PlanObject], options: &DesignOptions) -> DesignResult {
 }
 
 /// As [`design`], calling `progress` (from any worker thread) as each configuration
-/// finishes.
+/// finishes. Runs on the current rayon pool (the caller's, or the global one).
 pub fn design_with_progress(
     objects: &[PlanObject],
     options: &DesignOptions,
     progress: &(dyn Fn(DesignProgress) + Sync),
 ) -> DesignResult {
-    let Some(threads) = options.threads else {
-        return search(objects, options, progress);
-    };
-    match rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.max(1))
-        .build()
-    {
-        Ok(pool) => pool.install(|| search(objects, options, progress)),
-        // Building a pool only fails when the OS refuses threads; run on this one then.
-        Err(_) => search(objects, options, progress),
-    }
+    search(objects, options, progress)
 }
 
 fn search(

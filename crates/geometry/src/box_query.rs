@@ -9,9 +9,9 @@
 //! the exact per-triangle tests are still parry's.
 
 use crate::query::MeshQuery;
+use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
 use parry3d_f64::bounding_volume::Aabb;
-use parry3d_f64::math::Pose;
 use parry3d_f64::query::{self, ShapeCastOptions};
 use parry3d_f64::shape::Cuboid;
 

@@ -160,7 +160,7 @@ impl Mesh {
 
     /// The same mesh moved rigidly by `X_AM` (its frame M placed in frame A): vertices
     /// become `X_AM * v`; winding and units are unchanged.
-    pub fn transformed(mut self, X_AM: &parry3d_f64::math::Pose) -> Mesh {
+    pub fn transformed(mut self, X_AM: &graspkit_spatial::Pose) -> Mesh {
         for v in &mut self.vertices {
             *v = *X_AM * *v;
         }

@@ -160,7 +160,7 @@ pub fn cup(r: f64, h: f64, wall: f64, segments: usize) -> Mesh {
 }
 
 /// Dimensions of [`bottle`], metres.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct BottleSize {
     pub body_radius: f64,
     pub body_height: f64,

@@ -2,7 +2,7 @@
 
 use graspkit_geometry::*;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 use parry3d_f64::query::{self, ShapeCastOptions};
 use parry3d_f64::shape::Cuboid;
 use proptest::prelude::*;

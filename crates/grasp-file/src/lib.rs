@@ -228,13 +228,8 @@ impl GraspFile {
             if !ids.insert(g.id) {
                 return Err((at(".id"), format!("id {} appears twice", g.id)));
             }
-            if !g.pose.position.is_finite() {
-                return Err((at(".pose.position"), "must be finite".into()));
-            }
-            g.pose
-                .orientation
-                .to_unit()
-                .map_err(|m| (at(".pose.orientation"), m))?;
+            graspkit_spatial::Pose::try_from(g.pose)
+                .map_err(|e| (at(&format!(".pose.{}", e.field())), e.problem()))?;
             if let Some((joint, _)) = g.joints.iter().find(|(_, v)| !v.is_finite()) {
                 return Err((at(&format!(".joints.{joint}")), "must be finite".into()));
             }

@@ -6,6 +6,7 @@
 use graspkit_geometry::{MeshQuery, shapes, validate};
 use graspkit_gripper::*;
 use graspkit_spatial::Vec3;
+use graspkit_spatial::{Pose, Rotation};
 
 fn main() {
     divan::main();

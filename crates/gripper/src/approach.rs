@@ -6,8 +6,8 @@ use crate::collision::cast_shape;
 use crate::kinematics::link_poses_in_object;
 use crate::model::Gripper;
 use graspkit_geometry::MeshQuery;
+use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::Pose;
 
 /// Where the approach stopped.
 #[derive(Clone, Debug, PartialEq)]

@@ -15,8 +15,8 @@ use crate::contacts::GraspContact;
 use crate::kinematics::link_poses_in_object;
 use crate::model::{Gripper, JointKind};
 use graspkit_geometry::MeshQuery;
+use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::Pose;
 
 /// The outcome of closing.
 #[derive(Clone, Debug, PartialEq)]

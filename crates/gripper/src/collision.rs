@@ -3,8 +3,8 @@
 use crate::kinematics::link_poses_in_object;
 use crate::model::Gripper;
 use graspkit_geometry::{MeshQuery, OrientedBox};
+use graspkit_spatial::Pose;
 use parry3d_f64::bounding_volume::BoundingVolume;
-use parry3d_f64::math::Pose;
 use parry3d_f64::query;
 
 /// Links of the gripper at `X_OG` with joint values `q` that overlap the object. A cheap

@@ -17,8 +17,8 @@
 use crate::kinematics::link_poses_in_object;
 use crate::model::Gripper;
 use graspkit_geometry::{MeshQuery, OrientedBox};
+use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::Pose;
 use parry3d_f64::query;
 
 /// A contact on the object: point `p_OC` (metres) and unit normal into the object, in O.

@@ -3,9 +3,9 @@
 
 use crate::error::GripperError;
 use crate::model::{Gripper, JointKind};
-use crate::urdf::{ActiveSurfaceSpec, ContactSpec, EigengraspSpec, PoseSpec, Sidecar, SpringSpec};
-use graspkit_spatial::{EulerRot, QuatXyzw, Vec3, Xyz};
-use parry3d_f64::math::{Pose, Rotation};
+use crate::urdf::{ActiveSurfaceSpec, ContactSpec, EigengraspSpec, Sidecar, SpringSpec};
+use graspkit_spatial::{EulerRot, Vec3};
+use graspkit_spatial::{Pose, Rotation};
 use parry3d_f64::shape::TypedShape;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -143,10 +143,8 @@ pub fn export_gripper(g: &Gripper, dir: &Path) -> Result<PathBuf, GripperError> 
     let side = Sidecar {
         name: g.name.clone(),
         root_link: Some(g.links[0].name.clone()),
-        grasp_frame: PoseSpec {
-            position: Xyz::from(g.X_EG.translation),
-            orientation: QuatXyzw::from(g.X_EG.rotation),
-        },
+        grasp_frame: g.X_EG.into(),
+        planner: g.planner.clone(),
         closing: g
             .joints
             .iter()

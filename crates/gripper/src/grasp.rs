@@ -6,8 +6,8 @@ use crate::kinematics::link_poses_in_object;
 use crate::model::Gripper;
 use graspkit_geometry::{MeshQuery, OrientedBox};
 use graspkit_quality::{Contact, GraspQuality, evaluate};
+use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::Pose;
 use parry3d_f64::query;
 
 /// What the object is to the quality metric.

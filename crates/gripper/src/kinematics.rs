@@ -1,7 +1,7 @@
 //! Forward kinematics.
 
 use crate::model::{Gripper, JointKind};
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 
 /// Motion of a joint's child relative to the joint frame at value `q`.
 pub fn joint_motion(kind: JointKind, axis: graspkit_spatial::Vec3, q: f64) -> Pose {

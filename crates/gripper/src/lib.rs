@@ -46,4 +46,3 @@ pub use model::{
     ActiveSurface, Collision, ContactSet, Eigengrasps, Gripper, Joint, JointKind, JointSpring,
     Link, Mimic, VirtualContact,
 };
-pub use parry3d_f64::math::{Pose, Rotation};

@@ -2,8 +2,8 @@
 //! eigengrasps and virtual contacts.
 
 use crate::error::GripperError;
+use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::Pose;
 use parry3d_f64::shape::SharedShape;
 
 /// One collision shape of a link, at `X_LS` (shape frame S in link frame L, metres).
@@ -163,6 +163,9 @@ pub struct Gripper {
     pub contact_sets: Vec<ContactSet>,
     /// Driven surfaces (belts) on links; set with [`Gripper::with_active_surfaces`].
     pub active_surfaces: Vec<ActiveSurface>,
+    /// The grasp planner that suits this hand (`sa`, `normal`, `antipodal`), from the
+    /// sidecar's `planner`; None: the application picks by the hand's kinematics.
+    pub planner: Option<String>,
     /// `parent_joint[l]`: the joint whose child is link l (None for the root).
     parent_joint: Vec<Option<usize>>,
 }
@@ -401,6 +404,7 @@ impl Gripper {
             eigengrasps,
             contact_sets,
             active_surfaces: Vec::new(),
+            planner: None,
             parent_joint,
         })
     }
@@ -445,6 +449,12 @@ impl Gripper {
         }
         self.active_surfaces = surfaces;
         Ok(self)
+    }
+
+    /// The same gripper with `planner` as its default grasp planner.
+    pub fn with_planner(mut self, planner: &str) -> Gripper {
+        self.planner = Some(planner.to_string());
+        self
     }
 
     pub fn link_index(&self, name: &str) -> Option<usize> {

@@ -5,7 +5,7 @@
 use crate::error::GripperError;
 use crate::model::*;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 use std::f64::consts::PI;
 
 /// One module: a link `length` long with a square `width` × `width` cross-section and one

@@ -8,8 +8,8 @@
 use crate::error::GripperError;
 use crate::model::*;
 use graspkit_geometry::Mesh;
-use graspkit_spatial::{QuatXyzw, Vec3, Xyz};
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
+use graspkit_spatial::{PoseJson, Vec3, Xyz};
 use parry3d_f64::shape::SharedShape;
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
@@ -25,7 +25,7 @@ pub struct Sidecar {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub root_link: Option<String>,
     /// `X_EG`: the grasp frame in the root link frame.
-    pub grasp_frame: PoseSpec,
+    pub grasp_frame: PoseJson,
     /// Closing velocity per actuated joint (joints not named do not move when closing).
     #[serde(default)]
     pub closing: BTreeMap<String, f64>,
@@ -43,6 +43,9 @@ pub struct Sidecar {
     /// Springs on joints (flexures, passive joints), by joint name.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub springs: BTreeMap<String, SpringSpec>,
+    /// The grasp planner that suits this hand by default (`sa`, `normal`, `antipodal`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub planner: Option<String>,
 }
 
 #[derive(Deserialize, Serialize)]
@@ -67,13 +70,6 @@ pub struct ActiveSurfaceSpec {
     pub drive: Xyz,
     pub length: f64,
     pub width: f64,
-}
-
-#[derive(Deserialize, Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct PoseSpec {
-    pub position: Xyz,
-    pub orientation: QuatXyzw,
 }
 
 #[derive(Deserialize, Serialize)]
@@ -512,19 +508,13 @@ pub fn gripper_from_urdf(
             contacts,
         });
     }
-    let rotation = side
-        .grasp_frame
-        .orientation
-        .to_unit()
-        .map_err(|m| GripperError::new(sidecar_name, "grasp_frame.orientation", m))?;
-    if !side.grasp_frame.position.is_finite() {
-        return Err(GripperError::new(
+    let X_EG = Pose::try_from(side.grasp_frame).map_err(|e| {
+        GripperError::new(
             sidecar_name,
-            "grasp_frame.position",
-            "must be finite",
-        ));
-    }
-    let X_EG = Pose::from_parts(side.grasp_frame.position.into(), rotation);
+            format!("grasp_frame.{}", e.field()),
+            e.problem(),
+        )
+    })?;
     let mut surfaces = Vec::new();
     for (name, a) in &side.active_surfaces {
         let at = format!("active_surfaces.{name}");
@@ -563,6 +553,10 @@ pub fn gripper_from_urdf(
         contact_sets,
     )?
     .with_active_surfaces(surfaces)
+    .map(|g| match &side.planner {
+        Some(p) => g.with_planner(p),
+        None => g,
+    })
     .map_err(|e| GripperError::new(sidecar_name, e.element, e.message))
 }
 

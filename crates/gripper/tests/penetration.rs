@@ -4,6 +4,7 @@ use graspkit_geometry::{MeshQuery, shapes, validate};
 use graspkit_gripper::grasp::{PENETRATION_TOLERANCE, penetrating_links};
 use graspkit_gripper::*;
 use graspkit_spatial::Vec3;
+use graspkit_spatial::{Pose, Rotation};
 use parry3d_f64::query;
 use proptest::prelude::*;
 

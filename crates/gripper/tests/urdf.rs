@@ -4,6 +4,7 @@ use graspkit_geometry::{MeshQuery, shapes, validate};
 use graspkit_gripper::urdf::{gripper_from_urdf, load_gripper_files};
 use graspkit_gripper::*;
 use graspkit_spatial::Vec3;
+use graspkit_spatial::{Pose, Rotation};
 use std::f64::consts::PI;
 
 #[test]

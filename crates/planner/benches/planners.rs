@@ -12,7 +12,7 @@ use graspkit_planner::energy::{DEFAULT_DISTANCE_SCALE, contact_energy};
 use graspkit_planner::normal_constrained::{NormalConstrained, NormalOptions};
 use graspkit_planner::*;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 use std::sync::LazyLock;
 
 fn main() {
@@ -105,23 +105,28 @@ fn default_plan_robotiq_two_threads() -> usize {
     let p = Antipodal {
         options: AntipodalOptions::default(),
     };
-    let report = plan(
-        &p,
-        &c,
-        &Budget {
-            restarts: 128,
-            grasps: Some(300),
-            time_limit: None,
-            keep_without_force_closure: false,
-        },
-        1,
-        Some(2),
-        &RelevanceOptions {
-            half_turn_symmetric: true,
-            ..Default::default()
-        },
-        &|_| {},
-    );
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let report = pool.install(|| {
+        plan(
+            &p,
+            &c,
+            &Budget {
+                restarts: 128,
+                grasps: Some(300),
+                time_limit: None,
+                keep_without_force_closure: false,
+            },
+            1,
+            &RelevanceOptions {
+                half_turn_symmetric: true,
+                ..Default::default()
+            },
+            &|_| {},
+        )
+    });
     report.grasps.len()
 }
 

@@ -39,18 +39,24 @@ fn run(
         &ContactChoice::Set(set.into()),
     )
     .unwrap();
-    plan(
-        planner,
-        &ctx,
-        &budget,
-        1,
-        Some(threads),
-        &RelevanceOptions {
-            half_turn_symmetric: g.max_jaw_opening().is_some(),
-            ..Default::default()
-        },
-        &|_| {},
-    )
+    // The plan runs on the caller's pool: one of `threads` threads.
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| {
+        plan(
+            planner,
+            &ctx,
+            &budget,
+            1,
+            &RelevanceOptions {
+                half_turn_symmetric: g.max_jaw_opening().is_some(),
+                ..Default::default()
+            },
+            &|_| {},
+        )
+    })
 }
 
 fn line(what: &str, r: &PlanReport) {

@@ -24,7 +24,7 @@ use crate::{PlanContext, Planner, RestartOutcome, restart_rng};
 use graspkit_geometry::SurfaceSampler;
 use graspkit_gripper::collision::in_collision;
 use graspkit_spatial::{EulerRot, Vec3};
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::PI;

@@ -11,7 +11,7 @@ use crate::{PlanContext, Planner, RestartOutcome, restart_rng};
 use graspkit_geometry::SurfaceSampler;
 use graspkit_gripper::collision::in_collision;
 use graspkit_spatial::{Mat3, Vec3};
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 use rand::Rng;
 use std::f64::consts::TAU;
 

@@ -3,7 +3,7 @@
 use crate::PlanContext;
 use graspkit_gripper::{GraspContact, ObjectFrame, grasp_geometry_centred, quality_contacts};
 use graspkit_quality::{epsilon_l1, gws_volume, primitive_wrenches};
-use parry3d_f64::math::Pose;
+use graspkit_spatial::Pose;
 
 /// A grasp found by a planner.
 #[derive(Clone, Debug, PartialEq)]

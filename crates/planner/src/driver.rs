@@ -79,13 +79,13 @@ pub struct PlanReport {
     pub elapsed: Duration,
 }
 
-/// Runs `planner` within `budget` on `threads` threads (None: rayon's default).
+/// Runs `planner` within `budget` on the current rayon pool (the caller's, installed with
+/// `ThreadPool::install`, or the global one).
 pub fn plan(
     planner: &dyn Planner,
     ctx: &PlanContext,
     budget: &Budget,
     seed: u64,
-    threads: Option<usize>,
     relevance: &RelevanceOptions,
     progress: &(dyn Fn(&Progress) + Sync),
 ) -> PlanReport {
@@ -93,12 +93,6 @@ pub fn plan(
     let limit = planner
         .restart_limit(ctx)
         .map_or(budget.restarts, |l| l.min(budget.restarts));
-    let mut pool = rayon::ThreadPoolBuilder::new();
-    if let Some(t) = threads {
-        pool = pool.num_threads(t.max(1));
-    }
-    // Building a pool only fails when the OS refuses threads; run on this one then.
-    let pool = pool.build().ok();
     // The grasps eligible for output: force closure ones (or all closed ones).
     let mut force_closure: Vec<Grasp> = Vec::new();
     let mut kept: Vec<Grasp> = Vec::new();
@@ -110,16 +104,10 @@ pub fn plan(
     };
     while done < limit {
         let end = (done + BATCH).min(limit);
-        let run = || {
-            (done..end)
-                .into_par_iter()
-                .map(|r| planner.restart(ctx, seed, r))
-                .collect::<Vec<_>>()
-        };
-        let outcomes = match &pool {
-            Some(p) => p.install(run),
-            None => run(),
-        };
+        let outcomes: Vec<_> = (done..end)
+            .into_par_iter()
+            .map(|r| planner.restart(ctx, seed, r))
+            .collect();
         for o in outcomes {
             candidates += o.candidates;
             closed += o.grasps.len();
@@ -155,14 +143,8 @@ pub fn plan(
     if let Some(n) = budget.grasps {
         kept.truncate(n);
     }
-    let mut volumes = || {
-        kept.par_iter_mut()
-            .for_each(|g| g.compute_volume(&ctx.frame))
-    };
-    match &pool {
-        Some(p) => p.install(volumes),
-        None => volumes(),
-    }
+    kept.par_iter_mut()
+        .for_each(|g| g.compute_volume(&ctx.frame));
     PlanReport {
         grasps: kept,
         force_closure: n_fc,

@@ -11,7 +11,7 @@
 use graspkit_geometry::MeshQuery;
 use graspkit_gripper::kinematics::link_poses_in_object;
 use graspkit_gripper::{Gripper, VirtualContact};
-use parry3d_f64::math::Pose;
+use graspkit_spatial::Pose;
 
 /// Default distance scale s (metres): 20 mm of gap costs as much as a contact normal 90°
 /// off. GraspIt!'s contact energy (mean of mm distance + 50·(1 − cos)) amounts to 50 mm;

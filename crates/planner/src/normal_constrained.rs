@@ -16,7 +16,7 @@ use crate::{PlanContext, Planner, RestartOutcome, restart_rng};
 use graspkit_geometry::SurfaceSampler;
 use graspkit_gripper::collision::in_collision;
 use graspkit_spatial::{Mat3, Vec3};
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 use std::f64::consts::PI;
 
 /// Settings (the paper's defaults where it gives them).

@@ -3,7 +3,7 @@
 
 use crate::candidate::Grasp;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 
 /// When two grasps count as the same.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -5,7 +5,7 @@ use graspkit_gripper::builtin;
 use graspkit_gripper::kinematics::link_poses_in_object;
 use graspkit_planner::energy::contact_energy;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 use proptest::prelude::*;
 use std::sync::LazyLock;
 

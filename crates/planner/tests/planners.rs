@@ -47,15 +47,12 @@ fn run(
         half_turn_symmetric: g.max_jaw_opening().is_some(),
         ..Default::default()
     };
-    plan(
-        planner,
-        &ctx,
-        &budget(restarts),
-        7,
-        Some(threads),
-        &relevance,
-        &|_| {},
-    )
+    // The plan runs on the caller's pool: one of `threads` threads.
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
+    pool.install(|| plan(planner, &ctx, &budget(restarts), 7, &relevance, &|_| {}))
 }
 
 fn antipodal() -> Antipodal {
@@ -173,7 +170,6 @@ fn velvet_pinch_and_envelope_grasp_with_different_links() {
                 ..budget(24)
             },
             3,
-            Some(2),
             &RelevanceOptions::default(),
             &|_| {},
         );
@@ -212,7 +208,6 @@ fn a_grasp_count_stops_the_run_early_and_truncates() {
             ..budget(1000)
         },
         1,
-        Some(2),
         &RelevanceOptions::default(),
         &|_| {},
     );

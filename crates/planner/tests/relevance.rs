@@ -3,7 +3,7 @@
 use graspkit_planner::relevance::{relevant, sort_best_first};
 use graspkit_planner::{Grasp, RelevanceOptions};
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 use proptest::prelude::*;
 use std::f64::consts::PI;
 

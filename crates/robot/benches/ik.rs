@@ -9,7 +9,7 @@ fn main() {
 }
 
 /// Panda targets from forward kinematics of random in-limit configurations.
-fn targets(n: usize) -> Vec<parry3d_f64::math::Pose> {
+fn targets(n: usize) -> Vec<graspkit_spatial::Pose> {
     let p = panda();
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
     (0..n)

@@ -6,7 +6,7 @@ use graspkit_robot::ur::UR10;
 use graspkit_robot::*;
 use rand::{Rng, SeedableRng};
 
-fn err(a: &parry3d_f64::math::Pose, b: &parry3d_f64::math::Pose) -> (f64, f64) {
+fn err(a: &graspkit_spatial::Pose, b: &graspkit_spatial::Pose) -> (f64, f64) {
     pose_distance(a, b)
 }
 

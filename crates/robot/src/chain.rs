@@ -3,7 +3,7 @@
 
 use crate::RobotError;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 use std::collections::HashMap;
 
 /// How a joint moves.

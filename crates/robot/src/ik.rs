@@ -4,8 +4,8 @@
 //! and restarts or pull in a whole robotics framework; this is 80 lines on nalgebra.
 
 use crate::chain::SerialChain;
+use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::Pose;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 

@@ -6,7 +6,7 @@
 
 use crate::chain::{ChainJoint, ChainJointKind, SerialChain};
 use graspkit_spatial::{Mat3, Vec3};
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// Standard DH parameters (metres, radians) of a six-joint UR arm.

@@ -2,8 +2,8 @@
 
 use graspkit_robot::ur::{UR5, UR10};
 use graspkit_robot::*;
+use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::Pose;
 use proptest::prelude::*;
 use rand::{Rng, SeedableRng};
 
@@ -162,7 +162,7 @@ fn bad_urdf_chains_are_named() {
 #[test]
 fn rotation_vectors_stay_accurate_for_tiny_angles() {
     for angle in [1e-12, 1e-9, 1e-6, 0.5, 3.0] {
-        let q = parry3d_f64::math::Rotation::from_axis_angle(Vec3::new(0.0, 0.6, 0.8), angle);
+        let q = graspkit_spatial::Rotation::from_axis_angle(Vec3::new(0.0, 0.6, 0.8), angle);
         let v = rotation_vector(q);
         assert!(
             (v.length() - angle).abs() < 1e-15 + 1e-12 * angle,

@@ -6,8 +6,8 @@ use graspkit_gripper::builtin;
 use graspkit_planner::antipodal::{Antipodal, AntipodalOptions};
 use graspkit_planner::*;
 use graspkit_selection::*;
+use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::Pose;
 use std::path::Path;
 
 fn main() {
@@ -31,7 +31,6 @@ fn grasps() -> Vec<graspkit_grasp_file::GraspRecord> {
             keep_without_force_closure: false,
         },
         1,
-        None,
         &RelevanceOptions {
             half_turn_symmetric: true,
             ..Default::default()

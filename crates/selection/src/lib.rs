@@ -9,14 +9,14 @@ pub mod config;
 pub mod scene;
 
 pub use config::{Heuristic, Mode, RobotSpec, SelectConfig};
-pub use scene::{Scene, SceneFile, SceneObject};
+pub use scene::{Scene, SceneError, SceneFile, SceneObject};
 
 use graspkit_grasp_file::GraspRecord;
 use graspkit_gripper::Gripper;
 use graspkit_gripper::collision::links_hitting_obstacles;
 use graspkit_robot::{IkOptions, SerialChain, rotation_vector};
+use graspkit_spatial::Pose;
 use graspkit_spatial::{EulerRot, Vec3};
-use parry3d_f64::math::{Pose, Rotation};
 use std::f64::consts::PI;
 
 /// A configuration that could not be used.
@@ -370,16 +370,7 @@ impl Selector {
         };
         let X_TE = match &config.tool {
             None => Pose::IDENTITY,
-            Some(t) => {
-                let r: Rotation = t
-                    .orientation
-                    .to_unit()
-                    .map_err(|m| err("tool.orientation", m))?;
-                if !t.position.is_finite() {
-                    return Err(err("tool.position", "must be finite".into()));
-                }
-                Pose::from_parts(t.position.into(), r)
-            }
+            Some(t) => Pose::try_from(t).map_err(|e| err("tool", e.to_string()))?,
         };
         let current = match &config.current_joints {
             Some(q) if q.len() == arm.dof() && q.iter().all(|v| v.is_finite()) => q.clone(),

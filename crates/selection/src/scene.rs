@@ -2,13 +2,13 @@
 //! neighbours in clutter, as boxes, cylinders and meshes at poses.
 
 use graspkit_geometry::{Mesh, MeshQuery, shapes, validate};
+use graspkit_spatial::Pose;
 use graspkit_spatial::{PoseJson, Vec3, Xyz};
-use parry3d_f64::math::Pose;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 /// A scene file.
-#[derive(Clone, Debug, Default, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SceneFile {
     #[serde(default)]
@@ -18,7 +18,7 @@ pub struct SceneFile {
 /// One obstacle: a named shape at `pose` (`X_BS`, its frame in B; boxes and cylinders are
 /// centred on their frame, cylinders along its z). `type` is `box` (with `size`),
 /// `cylinder` (with `radius` and `height`) or `mesh` (with `path` and optional `scale`).
-#[derive(Clone, Debug, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SceneObject {
     #[serde(default)]
@@ -38,6 +38,17 @@ pub struct SceneObject {
     pub scale: Option<f64>,
 }
 
+/// An obstacle of a scene file that cannot be built: the object (its name or
+/// `objects[i]`) and the problem, with the mesh error behind it.
+#[derive(Debug, thiserror::Error)]
+#[error("{object}: {message}")]
+pub struct SceneError {
+    pub object: String,
+    pub message: String,
+    #[source]
+    pub source: Option<graspkit_geometry::MeshError>,
+}
+
 /// The scene ready for collision queries: each obstacle as a mesh query in B.
 pub struct Scene {
     pub names: Vec<String>,
@@ -53,38 +64,33 @@ impl Scene {
     }
 
     /// Builds the obstacles; mesh paths are relative to `dir`. Errors name the object.
-    pub fn build(file: &SceneFile, dir: &Path) -> Result<Scene, String> {
+    pub fn build(file: &SceneFile, dir: &Path) -> Result<Scene, SceneError> {
         let mut names = Vec::new();
         let mut obstacles = Vec::new();
         for (i, o) in file.objects.iter().enumerate() {
             let name = o.name.clone().unwrap_or_else(|| format!("objects[{i}]"));
-            let rotation = o
-                .pose
-                .orientation
-                .to_unit()
-                .map_err(|m| format!("{name}: pose.orientation: {m}"))?;
-            if !o.pose.position.is_finite() {
-                return Err(format!("{name}: pose.position must be finite"));
-            }
-            let X_BS = Pose::from_parts(o.pose.position.into(), rotation);
+            let err = |message: String| SceneError {
+                object: name.clone(),
+                message,
+                source: None,
+            };
+            let X_BS = Pose::try_from(o.pose).map_err(|e| err(format!("pose.{e}")))?;
             let positive = |v: f64, what: &str| {
                 if v.is_finite() && v > 0.0 {
                     Ok(v)
                 } else {
-                    Err(format!(
-                        "{name}: {what} must be a positive number of metres, got {v}"
-                    ))
+                    Err(err(format!(
+                        "{what} must be a positive number of metres, got {v}"
+                    )))
                 }
             };
             let need = |v: Option<f64>, what: &str| {
-                v.ok_or_else(|| format!("{name}: a {} needs '{what}'", o.kind))
+                v.ok_or_else(|| err(format!("a {} needs '{what}'", o.kind)))
                     .and_then(|v| positive(v, what))
             };
             let mesh: Mesh = match o.kind.as_str() {
                 "box" => {
-                    let size = o
-                        .size
-                        .ok_or_else(|| format!("{name}: a box needs 'size'"))?;
+                    let size = o.size.ok_or_else(|| err("a box needs 'size'".into()))?;
                     shapes::cuboid(Vec3::new(
                         positive(size.x, "size.x")?,
                         positive(size.y, "size.y")?,
@@ -98,15 +104,19 @@ impl Scene {
                     let path = o
                         .path
                         .as_ref()
-                        .ok_or_else(|| format!("{name}: a mesh needs 'path'"))?;
-                    let p = dir.join(path);
-                    let m = graspkit_geometry::load_mesh(&p).map_err(|e| format!("{name}: {e}"))?;
+                        .ok_or_else(|| err("a mesh needs 'path'".into()))?;
+                    let m =
+                        graspkit_geometry::load_mesh(dir.join(path)).map_err(|e| SceneError {
+                            object: name.clone(),
+                            message: e.to_string(),
+                            source: Some(e),
+                        })?;
                     m.scaled(positive(o.scale.unwrap_or(1.0), "scale")?)
                 }
                 other => {
-                    return Err(format!(
-                        "{name}: unknown type '{other}' (box, cylinder or mesh)"
-                    ));
+                    return Err(err(format!(
+                        "unknown type '{other}' (box, cylinder or mesh)"
+                    )));
                 }
             };
             let placed = mesh.transformed(&X_BS);

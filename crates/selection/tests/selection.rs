@@ -6,8 +6,8 @@ use graspkit_gripper::collision::links_hitting_obstacles;
 use graspkit_planner::antipodal::{Antipodal, AntipodalOptions};
 use graspkit_planner::*;
 use graspkit_selection::*;
+use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::Pose;
 use std::path::Path;
 use std::sync::LazyLock;
 
@@ -29,7 +29,6 @@ static GRASPS: LazyLock<Vec<graspkit_grasp_file::GraspRecord>> = LazyLock::new(|
             keep_without_force_closure: false,
         },
         1,
-        Some(2),
         &RelevanceOptions {
             half_turn_symmetric: true,
             ..Default::default()
@@ -175,7 +174,7 @@ fn in_clutter_first_feasible_explains_the_rejections() {
     // which the neighbours block: those grasps rank first and must be explained.
     let side = Pose::from_parts(
         on_table().translation,
-        parry3d_f64::math::Rotation::from_rotation_arc(Vec3::Z, Vec3::X),
+        graspkit_spatial::Rotation::from_rotation_arc(Vec3::Z, Vec3::X),
     );
     let sel = s.select(&Request {
         grasps: &GRASPS,
@@ -261,5 +260,6 @@ fn bad_configurations_name_the_place() {
     )
     .unwrap();
     let e = Scene::build(&bad_scene, Path::new(".")).err().unwrap();
-    assert!(e.contains("wall: a box needs 'size'"), "{e}");
+    assert_eq!(e.object, "wall");
+    assert!(e.to_string().contains("wall: a box needs 'size'"), "{e}");
 }

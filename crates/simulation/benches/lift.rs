@@ -8,7 +8,7 @@ use graspkit_geometry::shapes;
 use graspkit_gripper::builtin::builtin;
 use graspkit_simulation::*;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 
 fn main() {
     divan::main();

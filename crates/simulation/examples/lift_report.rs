@@ -11,8 +11,8 @@ use graspkit_gripper::builtin::builtin;
 use graspkit_planner::antipodal::Antipodal;
 use graspkit_planner::{Budget, ContactChoice, PlanContext, PlanObject, RelevanceOptions, plan};
 use graspkit_simulation::*;
+use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::Pose;
 use std::collections::BTreeMap;
 
 fn main() {
@@ -69,7 +69,7 @@ fn main() {
         let planner = Antipodal {
             options: Default::default(),
         };
-        let report = plan(&planner, &ctx, &budget, 1, None, &relevance, &|_| {});
+        let report = plan(&planner, &ctx, &budget, 1, &relevance, &|_| {});
         let mut set: Vec<(&str, Pose)> =
             report.grasps.iter().map(|x| ("planned", x.X_OG)).collect();
         let com = po.center_of_mass;
@@ -96,7 +96,7 @@ fn main() {
         let starts: Vec<(Pose, Vec<f64>)> =
             set.iter().map(|(_, X)| (*X, g.open_posture())).collect();
         let t = std::time::Instant::now();
-        let outcomes = lift_tests(&g, &sim, &starts, &options, None);
+        let outcomes = lift_tests(&g, &sim, &starts, &options);
         let secs = t.elapsed().as_secs_f64();
         println!(
             "\n### {name}: {} grasps, {:.2} s on 2 threads\n",

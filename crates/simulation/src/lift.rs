@@ -6,8 +6,8 @@ use crate::object::SimObject;
 use crate::record::{Frame, Trajectory};
 use crate::world::{GraspWorld, JointDrive, SimSettings, Wrap};
 use graspkit_gripper::{Gripper, JointKind};
+use graspkit_spatial::{Pose, Rotation};
 use graspkit_spatial::{PoseJson, Vec3};
-use parry3d_f64::math::{Pose, Rotation};
 use std::time::Instant;
 
 /// How the wrist lifts.
@@ -507,28 +507,18 @@ fn pose_json(p: &Pose) -> PoseJson {
     }
 }
 
-/// Lift tests of many grasps `(X_OG, q0)` on `threads` threads (None: rayon's default).
-/// Each test is its own world, so the verdicts do not depend on the thread count.
+/// Lift tests of many grasps `(X_OG, q0)` on the current rayon pool (the caller's, or
+/// the global one). Each test is its own world, so the verdicts do not depend on the
+/// thread count.
 pub fn lift_tests(
     gripper: &Gripper,
     object: &SimObject,
     grasps: &[(Pose, Vec<f64>)],
     options: &LiftOptions,
-    threads: Option<usize>,
 ) -> Vec<LiftOutcome> {
     use rayon::prelude::*;
-    let run = || {
-        grasps
-            .par_iter()
-            .map(|(X_OG, q0)| lift_test(gripper, object, X_OG, q0, options))
-            .collect()
-    };
-    match threads.map(|t| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(t.max(1))
-            .build()
-    }) {
-        Some(Ok(pool)) => pool.install(run),
-        _ => run(),
-    }
+    grasps
+        .par_iter()
+        .map(|(X_OG, q0)| lift_test(gripper, object, X_OG, q0, options))
+        .collect()
 }

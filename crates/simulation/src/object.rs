@@ -115,7 +115,7 @@ impl SimObject {
                         let pts = support_points(p, hull_directions.max(8));
                         if let Some(c) = SharedShape::convex_hull(&pts) {
                             count += pts.len();
-                            shapes.push((parry3d_f64::math::Pose::IDENTITY, c));
+                            shapes.push((graspkit_spatial::Pose::IDENTITY, c));
                         }
                     }
                     if shapes.is_empty() {
@@ -130,7 +130,7 @@ impl SimObject {
         let hull_error = check
             .iter()
             .map(|&p| {
-                let proj = shape.project_point(&parry3d_f64::math::Pose::IDENTITY, p, false);
+                let proj = shape.project_point(&graspkit_spatial::Pose::IDENTITY, p, false);
                 if proj.is_inside {
                     0.0
                 } else {
@@ -286,7 +286,7 @@ mod tests {
         // A point inside the cup, on its axis, is outside the collision shape (the hull
         // contains it).
         let inside = Vec3::new(0.0, 0.0, 0.06);
-        let id = parry3d_f64::math::Pose::IDENTITY;
+        let id = graspkit_spatial::Pose::IDENTITY;
         assert!(!o.shape.contains_point(&id, inside));
         let hull = SimObject::new(&m, Some(0.25), 1000.0, 64).unwrap();
         assert!(hull.shape.contains_point(&id, inside));

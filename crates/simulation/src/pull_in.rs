@@ -9,7 +9,7 @@ use crate::record::Trajectory;
 use crate::world::{GraspWorld, SimSettings};
 use crate::{SimError, lift::held_in_hand};
 use graspkit_gripper::Gripper;
-use parry3d_f64::math::Pose;
+use graspkit_spatial::Pose;
 
 /// Settings of the pull-in experiment.
 #[derive(Clone, Copy, Debug, PartialEq)]

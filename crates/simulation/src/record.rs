@@ -36,7 +36,7 @@ impl Trajectory {
         let mut parts = vec![object_part(object)];
         parts.extend((0..gripper.links.len()).map(|l| link_part(gripper, l)));
         let pose = |p: &PoseJson| {
-            parry3d_f64::math::Pose::from_parts(
+            graspkit_spatial::Pose::from_parts(
                 p.position.into(),
                 graspkit_spatial::Quat::from_xyzw(
                     p.orientation.x,
@@ -46,7 +46,7 @@ impl Trajectory {
                 ),
             )
         };
-        let mut poses: Vec<Vec<parry3d_f64::math::Pose>> = vec![Vec::new(); parts.len()];
+        let mut poses: Vec<Vec<graspkit_spatial::Pose>> = vec![Vec::new(); parts.len()];
         for f in &self.frames {
             poses[0].push(pose(&f.object));
             for (l, p) in f.links.iter().enumerate().take(parts.len() - 1) {

@@ -9,7 +9,7 @@ use crate::object::SimObject;
 use graspkit_gripper::kinematics::link_poses;
 use graspkit_gripper::{Gripper, JointKind};
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 use rapier3d_f64::prelude::*;
 
 /// Engine settings.

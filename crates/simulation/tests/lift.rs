@@ -4,7 +4,7 @@ use graspkit_geometry::shapes;
 use graspkit_gripper::builtin::builtin;
 use graspkit_simulation::*;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 
 /// From above, G's +z (approach) down −z of O, closing along y of O, G `z` above O's origin.
 fn from_above(z: f64) -> Pose {

@@ -3,8 +3,8 @@
 use graspkit_geometry::shapes;
 use graspkit_gripper::builtin::builtin;
 use graspkit_simulation::*;
+use graspkit_spatial::Pose;
 use graspkit_spatial::{Mat3, Quat, Vec3};
-use parry3d_f64::math::Pose;
 
 /// The Velvet's mount frame E with its x along z of O and O's origin `height` above the
 /// palm's base on the hand's axis.

@@ -4,8 +4,8 @@ use graspkit_geometry::shapes;
 use graspkit_gripper::builtin::builtin;
 use graspkit_simulation::lift::{Run, closing_drives};
 use graspkit_simulation::*;
+use graspkit_spatial::Pose;
 use graspkit_spatial::{Mat3, Quat, Vec3};
-use parry3d_f64::math::Pose;
 
 /// The Velvet's mount frame E with its x along the cylinder's axis (z of O) and the
 /// cylinder's axis `height` above the palm's base, between the proximal phalanges.

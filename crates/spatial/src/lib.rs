@@ -5,12 +5,49 @@
 //! - [`Xyz`]: the serde form of a vector or point, `{x, y, z}` (see CONVENTIONS.md).
 //! - [`QuatXyzw`]: the serde form of a unit quaternion, `{x, y, z, w}` (ROS order);
 //!   readers normalise it and reject a norm far from 1.
+//! - [`Pose`] and [`Rotation`]: the one rigid-pose type of graspkit (glamx's `DPose3`, the
+//!   type parry3d-f64 and rapier3d-f64 take, so shapes are placed without conversion), and
+//!   [`PoseJson`], its file form. `Pose::try_from(PoseJson)` checks a pose once, at the
+//!   edge (finite position, unit quaternion); code after that trusts it.
+//! - [`SpatialError`]: what is wrong with a vector, quaternion or pose read from a file.
 //!
 //! Frames follow monogram notation: `p_OC` is point C measured in frame O, `X_OG` the pose
 //! of frame G measured in O. All lengths are metres, angles radians.
 
 pub use glam::{DMat3 as Mat3, DQuat as Quat, DVec3 as Vec3, EulerRot};
+pub use glamx::{DPose3 as Pose, DRot3 as Rotation};
 use serde::{Deserialize, Serialize};
+
+/// A vector, quaternion or pose from a file that cannot be used. The message names the
+/// field (`position`, `orientation`); callers prefix the file and the element.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+#[error("{}: {}", self.field(), self.problem())]
+pub enum SpatialError {
+    NonFinitePosition,
+    NonFiniteQuaternion,
+    NotUnitQuaternion { norm: f64 },
+}
+
+impl SpatialError {
+    /// The field of a pose the problem is in: `position` or `orientation`.
+    pub fn field(&self) -> &'static str {
+        match self {
+            SpatialError::NonFinitePosition => "position",
+            _ => "orientation",
+        }
+    }
+
+    /// The problem, without the field.
+    pub fn problem(&self) -> String {
+        match self {
+            SpatialError::NonFinitePosition => "has a non-finite component".into(),
+            SpatialError::NonFiniteQuaternion => "quaternion has a non-finite component".into(),
+            SpatialError::NotUnitQuaternion { norm } => {
+                format!("quaternion norm is {norm:.6}, expected a unit quaternion (norm 1)")
+            }
+        }
+    }
+}
 
 /// A vector or point written as `{x, y, z}` (metres for points, unitless for directions).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -58,18 +95,16 @@ pub struct QuatXyzw {
 pub const QUATERNION_NORM_TOLERANCE: f64 = 1e-3;
 
 impl QuatXyzw {
-    /// Normalises the quaternion; fails with a sentence when it is not finite or its norm is
-    /// further than [`QUATERNION_NORM_TOLERANCE`] from 1.
-    pub fn to_unit(&self) -> Result<Quat, String> {
+    /// Normalises the quaternion; fails when it is not finite or its norm is further than
+    /// [`QUATERNION_NORM_TOLERANCE`] from 1.
+    pub fn to_unit(&self) -> Result<Quat, SpatialError> {
         let q = Quat::from_xyzw(self.x, self.y, self.z, self.w);
         let norm = q.length();
         if !norm.is_finite() {
-            return Err("quaternion has a non-finite component".into());
+            return Err(SpatialError::NonFiniteQuaternion);
         }
         if (norm - 1.0).abs() > QUATERNION_NORM_TOLERANCE {
-            return Err(format!(
-                "quaternion norm is {norm:.6}, expected a unit quaternion (norm 1)"
-            ));
+            return Err(SpatialError::NotUnitQuaternion { norm });
         }
         Ok(q / norm)
     }
@@ -93,6 +128,44 @@ impl From<Quat> for QuatXyzw {
 pub struct PoseJson {
     pub position: Xyz,
     pub orientation: QuatXyzw,
+}
+
+impl TryFrom<PoseJson> for Pose {
+    type Error = SpatialError;
+
+    /// The pose, once its position is finite and its quaternion of unit norm (normalised).
+    fn try_from(p: PoseJson) -> Result<Pose, SpatialError> {
+        if !p.position.is_finite() {
+            return Err(SpatialError::NonFinitePosition);
+        }
+        Ok(Pose::from_parts(
+            p.position.into(),
+            p.orientation.to_unit()?,
+        ))
+    }
+}
+
+impl TryFrom<&PoseJson> for Pose {
+    type Error = SpatialError;
+
+    fn try_from(p: &PoseJson) -> Result<Pose, SpatialError> {
+        Pose::try_from(*p)
+    }
+}
+
+impl From<Pose> for PoseJson {
+    fn from(X: Pose) -> PoseJson {
+        PoseJson {
+            position: X.translation.into(),
+            orientation: X.rotation.into(),
+        }
+    }
+}
+
+impl From<&Pose> for PoseJson {
+    fn from(X: &Pose) -> PoseJson {
+        PoseJson::from(*X)
+    }
 }
 
 #[cfg(test)]
@@ -138,6 +211,36 @@ mod tests {
             }
             .to_unit()
             .is_err()
+        );
+    }
+
+    #[test]
+    fn pose_json_is_checked_once_and_round_trips() {
+        let X = Pose::from_parts(
+            Vec3::new(0.1, -0.2, 0.3),
+            Quat::from_rotation_y(0.7) * Quat::from_rotation_x(-0.3),
+        );
+        let back = Pose::try_from(PoseJson::from(X)).unwrap();
+        assert!((back.translation - X.translation).length() < 1e-15);
+        assert!(back.rotation.dot(X.rotation).abs() > 1.0 - 1e-15);
+        let mut bad = PoseJson::from(X);
+        bad.position.y = f64::INFINITY;
+        assert_eq!(Pose::try_from(bad), Err(SpatialError::NonFinitePosition));
+        let mut bad = PoseJson::from(X);
+        bad.orientation.w = f64::NAN;
+        assert_eq!(Pose::try_from(bad), Err(SpatialError::NonFiniteQuaternion));
+        let mut bad = PoseJson::from(X);
+        bad.orientation = QuatXyzw {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            w: 0.5,
+        };
+        let e = Pose::try_from(&bad).unwrap_err();
+        assert_eq!(e, SpatialError::NotUnitQuaternion { norm: 0.5 });
+        assert!(
+            e.to_string()
+                .starts_with("orientation: quaternion norm is 0.500000")
         );
     }
 

@@ -1,5 +1,6 @@
 # Grasp metadata for the Franka hand (graspkit gripper sidecar; see docs/gripper-format.md).
 name: panda-hand
+planner: antipodal
 root_link: panda_hand
 # X_EG: the grasp frame G in the root link frame (the flange), metres / unit quaternion.
 # Franka's TCP: 0.1034 m along +z, between the finger pads; +y is the closing axis.

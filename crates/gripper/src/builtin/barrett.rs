@@ -9,7 +9,7 @@
 
 use crate::model::*;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 
 const PALM_TOP: f64 = 0.08;
 const PROXIMAL: f64 = 0.07;

@@ -8,7 +8,7 @@
 
 use crate::model::*;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 
 const HOUSING: f64 = 0.06;
 const LENGTH: f64 = 0.086;

@@ -7,7 +7,7 @@
 
 use crate::model::*;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::{Pose, Rotation};
+use graspkit_spatial::{Pose, Rotation};
 use parry3d_f64::shape::SharedShape;
 use std::f64::consts::PI;
 

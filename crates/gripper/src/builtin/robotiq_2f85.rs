@@ -8,8 +8,8 @@
 //! G is midway between the pad centres: `X_EG` = 150 mm along +z.
 
 use crate::model::*;
+use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::Pose;
 
 /// Half the maximum opening, metres.
 pub const MAX_Q: f64 = 0.0425;
@@ -109,5 +109,6 @@ pub fn robotiq_2f85() -> Gripper {
         eigengrasps,
         sets,
     )
+    .map(|g| g.with_planner("antipodal"))
     .expect("the built-in robotiq-2f85 is valid")
 }

@@ -12,8 +12,8 @@
 //! each phalanx (active surfaces), pulling the object toward the palm.
 
 use crate::model::*;
+use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
-use parry3d_f64::math::Pose;
 
 const PALM_TOP: f64 = 0.04;
 const PROXIMAL: f64 = 0.06;
@@ -85,7 +85,7 @@ pub fn velvet() -> Gripper {
             child: proximal,
             X_PJ: Pose::from_parts(
                 Vec3::new(0.0, y, PALM_TOP),
-                parry3d_f64::math::Rotation::from_axis_angle(Vec3::Z, yaw),
+                graspkit_spatial::Rotation::from_axis_angle(Vec3::Z, yaw),
             ),
             axis: Vec3::X,
             lower: -0.3,
@@ -189,5 +189,7 @@ pub fn velvet() -> Gripper {
         sets,
     )
     .and_then(|g| g.with_active_surfaces(belts))
+    // The Velvet Fingers paper plans along surface normals (its Algorithm 1).
+    .map(|g| g.with_planner("normal"))
     .expect("the built-in velvet gripper is valid")
 }

@@ -1,0 +1,103 @@
+//! Flag value parsers: numbers in range are checked when the flags are read, so the error
+//! names the flag (clap exits 2).
+
+/// A finite number > 0.
+pub fn positive(s: &str) -> Result<f64, String> {
+    let v = number(s)?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("must be a positive number, got {v}"))
+    }
+}
+
+/// A finite number >= 0.
+pub fn non_negative(s: &str) -> Result<f64, String> {
+    let v = number(s)?;
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("must be a finite number >= 0, got {v}"))
+    }
+}
+
+/// A finite number.
+pub fn number(s: &str) -> Result<f64, String> {
+    let v: f64 = s.trim().parse().map_err(|e| format!("{e}"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("must be a finite number, got {v}"))
+    }
+}
+
+/// An angle from 0 to 180 degrees.
+pub fn half_turn_degrees(s: &str) -> Result<f64, String> {
+    let v = number(s)?;
+    if (0.0..=180.0).contains(&v) {
+        Ok(v)
+    } else {
+        Err(format!("must be between 0 and 180 degrees, got {v}"))
+    }
+}
+
+/// Most worker threads a command starts: more than this is a typing mistake, not a
+/// machine.
+pub const MAX_THREADS: usize = 1024;
+
+/// A worker-thread count from 1 to [`MAX_THREADS`].
+pub fn threads(s: &str) -> Result<usize, String> {
+    count_in(s, 1, MAX_THREADS)
+}
+
+/// Vertices around a ring: 3 to [`graspkit::mesh::MAX_SEGMENTS`].
+pub fn segments(s: &str) -> Result<usize, String> {
+    count_in(s, 3, graspkit::mesh::MAX_SEGMENTS)
+}
+
+/// Rings along a shape: 1 to [`graspkit::mesh::MAX_SEGMENTS`].
+pub fn rings(s: &str) -> Result<usize, String> {
+    count_in(s, 1, graspkit::mesh::MAX_SEGMENTS)
+}
+
+fn count_in(s: &str, lo: usize, hi: usize) -> Result<usize, String> {
+    let n: usize = s.trim().parse().map_err(|e| format!("{e}"))?;
+    if (lo..=hi).contains(&n) {
+        Ok(n)
+    } else {
+        Err(format!("must be between {lo} and {hi}, got {n}"))
+    }
+}
+
+/// A count of at least 1.
+pub fn at_least_one(s: &str) -> Result<usize, String> {
+    count_in(s, 1, usize::MAX)
+}
+
+/// A count of at least 1 (u64).
+pub fn at_least_one_u64(s: &str) -> Result<u64, String> {
+    let n: u64 = s.trim().parse().map_err(|e| format!("{e}"))?;
+    if n >= 1 {
+        Ok(n)
+    } else {
+        Err("must be at least 1".into())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges_are_enforced() {
+        assert_eq!(positive("0.5"), Ok(0.5));
+        assert!(positive("0").is_err() && positive("-1").is_err() && positive("inf").is_err());
+        assert!(positive("NaN").is_err() && positive("abc").is_err());
+        assert_eq!(non_negative("0"), Ok(0.0));
+        assert!(non_negative("-0.1").is_err());
+        assert!(half_turn_degrees("180").is_ok() && half_turn_degrees("200").is_err());
+        assert_eq!(threads("2"), Ok(2));
+        assert!(threads("0").is_err() && threads("100000").is_err());
+        assert!(at_least_one("0").is_err() && at_least_one_u64("0").is_err());
+    }
+}

@@ -1,0 +1,128 @@
+//! The grasp database as use cases (`graspkit db import|export|list|review`, `plan --db`):
+//! opening it with clear refusals, importing with the object's properties, listing.
+
+use crate::error::{Error, Result};
+use crate::object::locate_object_properties;
+use graspkit_database::{GraspDb, ImportReport, ObjectProperties, ObjectSummary, Review};
+use graspkit_grasp_file::GraspFile;
+use serde::Serialize;
+use std::path::Path;
+
+/// Opens (or creates) the database at `path`, refusing a directory by name.
+pub fn open_db(path: &Path) -> Result<GraspDb> {
+    if path.is_dir() {
+        return Err(Error::bad_input(format!(
+            "{}: is a directory, not a database file",
+            path.display()
+        )));
+    }
+    Ok(GraspDb::open(path)?)
+}
+
+/// What an import did.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Imported {
+    pub object: String,
+    pub gripper: String,
+    pub imported: u64,
+    /// Grasps of the same object and gripper removed first.
+    pub replaced: u64,
+}
+
+impl From<ImportReport> for Imported {
+    fn from(r: ImportReport) -> Imported {
+        Imported {
+            object: r.object,
+            gripper: r.gripper,
+            imported: r.imported,
+            replaced: r.replaced,
+        }
+    }
+}
+
+/// Imports `file` (recorded as coming from `source`) in one transaction, with what is
+/// known of its object.
+pub fn import_grasps(
+    db: &Path,
+    file: &GraspFile,
+    source: &str,
+    object: &ObjectProperties,
+    replace: bool,
+) -> Result<Imported> {
+    let mut d = open_db(db)?;
+    Ok(d.import(file, source, object, replace)?.into())
+}
+
+/// `graspkit db import FILE`: reads the grasp file and looks for its mesh (as written,
+/// then beside the file) to record the object's hash and mass properties.
+pub fn import_file(db: &Path, file: &Path, replace: bool) -> Result<Imported> {
+    let f = GraspFile::read(file)?;
+    let props = locate_object_properties(file, &f);
+    import_grasps(db, &f, &file.display().to_string(), &props, replace)
+}
+
+/// An object's grasps (rejected ones left out), for `gripper` or the gripper with most.
+pub fn export_grasps(db: &Path, object: &str, gripper: Option<&str>) -> Result<GraspFile> {
+    Ok(open_db(db)?.export(object, gripper)?)
+}
+
+/// Grasp counts of one gripper on one object.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GripperCounts {
+    pub gripper: String,
+    pub grasps: u64,
+    pub accepted: u64,
+    pub rejected: u64,
+}
+
+/// One object of the database (`graspkit db list --json`, `GET /objects`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ObjectListing {
+    pub name: String,
+    pub mesh: String,
+    pub mesh_sha256: Option<String>,
+    /// kg.
+    pub mass: Option<f64>,
+    pub grippers: Vec<GripperCounts>,
+}
+
+impl From<ObjectSummary> for ObjectListing {
+    fn from(o: ObjectSummary) -> ObjectListing {
+        ObjectListing {
+            name: o.name,
+            mesh: o.mesh,
+            mesh_sha256: o.mesh_sha256,
+            mass: o.mass,
+            grippers: o
+                .grippers
+                .into_iter()
+                .map(|(gripper, grasps, accepted, rejected)| GripperCounts {
+                    gripper,
+                    grasps,
+                    accepted,
+                    rejected,
+                })
+                .collect(),
+        }
+    }
+}
+
+/// The objects of an open database with their grasp counts.
+pub fn list(db: &GraspDb) -> Result<Vec<ObjectListing>> {
+    Ok(db.objects()?.into_iter().map(ObjectListing::from).collect())
+}
+
+/// `graspkit db list`.
+pub fn list_objects(db: &Path) -> Result<Vec<ObjectListing>> {
+    list(&open_db(db)?)
+}
+
+/// `graspkit db review`: sets the review of `ids` (one transaction); returns how many.
+pub fn review_grasps(
+    db: &Path,
+    ids: &[i64],
+    review: Review,
+    reason: Option<&str>,
+) -> Result<usize> {
+    Ok(open_db(db)?.review(ids, review, reason)?)
+}

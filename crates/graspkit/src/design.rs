@@ -1,0 +1,283 @@
+//! Modular gripper design as a use case (`graspkit design`): the request, the module file,
+//! the search's table, and the written gripper with its best grasps.
+
+use crate::error::{Error, Result, read_text};
+use crate::gripper::write_gripper;
+use crate::mesh::positive;
+use crate::object::{object_name, prepare_object};
+use graspkit_design::{DesignOptions, DesignPlanner, DesignProgress, Trial, gripper_of};
+use graspkit_grasp_file::Syntax;
+use graspkit_gripper::modular::{BaseType, ModuleSpec};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// A design request; [`DesignRequest::new`] has `graspkit design`'s defaults.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DesignRequest {
+    /// The gripper must grasp each of these meshes (metres before `scale`).
+    pub objects: Vec<PathBuf>,
+    pub scale: f64,
+    /// Q_desired, the Ferrari–Canny epsilon a grasp must reach.
+    pub q_desired: f64,
+    /// M (None: M_min = ⌈R/l⌉ within the torque bound).
+    pub max_modules_per_finger: Option<usize>,
+    /// Sampled planner: wrist poses and pre-shapes per configuration and object.
+    pub poses: usize,
+    pub max_modules: usize,
+    pub planner: DesignPlannerSpec,
+    pub bases: Vec<BaseName>,
+    /// Assembly orientations, degrees.
+    pub twists: Vec<f64>,
+    pub mu: f64,
+    pub seed: u64,
+    /// A module YAML file (None: the Y1 module).
+    pub module: Option<PathBuf>,
+    /// Write the gripper and its best grasps into this folder.
+    pub out: Option<PathBuf>,
+}
+
+impl DesignRequest {
+    pub fn new(objects: Vec<PathBuf>) -> DesignRequest {
+        DesignRequest {
+            objects,
+            scale: 1.0,
+            q_desired: 0.1,
+            max_modules_per_finger: None,
+            poses: 50,
+            max_modules: 12,
+            planner: DesignPlannerSpec::Sampled,
+            bases: vec![BaseName::Linear, BaseName::Circular, BaseName::Opposable],
+            twists: vec![0.0],
+            mu: 0.5,
+            seed: 1,
+            module: None,
+            out: None,
+        }
+    }
+}
+
+/// The planner run on each configuration.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "name", rename_all = "snake_case", deny_unknown_fields)]
+pub enum DesignPlannerSpec {
+    /// The paper's seeded approach-and-close grasps.
+    Sampled,
+    /// Simulated annealing, `restarts` runs of `steps`.
+    Sa { restarts: u64, steps: u64 },
+}
+
+/// A base layout (modular-grasping paper, Fig. 3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum BaseName {
+    Linear,
+    Circular,
+    Opposable,
+}
+
+/// A module description file (SI units).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModuleFile {
+    /// Metres.
+    pub length: f64,
+    /// Metres (square cross-section).
+    pub width: f64,
+    /// Servo stall torque, N·m.
+    pub torque_limit: f64,
+    /// Kilograms.
+    pub mass: f64,
+    /// Joint range either side of straight, radians.
+    pub range: f64,
+}
+
+/// Reads a module file; errors name the file and the field.
+pub fn read_module(path: &Path) -> Result<ModuleSpec> {
+    let name = path.display().to_string();
+    let text = read_text(path)?;
+    let m: ModuleFile =
+        serde_saphyr::from_str(&text).map_err(|e| Error::bad_input(format!("{name}: {e}")))?;
+    for (field, v) in [
+        ("length", m.length),
+        ("width", m.width),
+        ("torque_limit", m.torque_limit),
+        ("mass", m.mass),
+        ("range", m.range),
+    ] {
+        positive(field, v).map_err(|e| e.context(&name))?;
+    }
+    Ok(ModuleSpec {
+        length: m.length,
+        width: m.width,
+        torque_limit: m.torque_limit,
+        mass: m.mass,
+        range: m.range,
+    })
+}
+
+/// One row of the paper's Table I.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TrialRow {
+    pub iteration: usize,
+    pub step: usize,
+    pub modules: usize,
+    pub fingers: Vec<usize>,
+    pub base: &'static str,
+    /// Radians.
+    pub twist: f64,
+    pub epsilon: f64,
+    pub seconds: f64,
+}
+
+impl TrialRow {
+    fn of(t: &Trial) -> TrialRow {
+        TrialRow {
+            iteration: t.iteration,
+            step: t.step,
+            modules: t.configuration.modules(),
+            fingers: t.configuration.fingers.clone(),
+            base: t.configuration.base.as_str(),
+            twist: t.configuration.twist,
+            epsilon: t.epsilon,
+            seconds: t.seconds,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ModuleBounds {
+    pub min: usize,
+    pub max: usize,
+    pub used: usize,
+}
+
+/// The search's outcome; `graspkit design --json` prints it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DesignReport {
+    /// The first configuration reaching Q_desired.
+    pub found: Option<TrialRow>,
+    /// The highest-quality configuration tried.
+    pub best: Option<TrialRow>,
+    pub modules_per_finger: ModuleBounds,
+    pub planner: &'static str,
+    /// Every configuration tried, in the paper's order.
+    pub trials: Vec<TrialRow>,
+    /// Files written (`out`).
+    pub written: Vec<String>,
+    pub seconds: f64,
+    #[serde(skip)]
+    pub warnings: Vec<String>,
+}
+
+fn options(req: &DesignRequest) -> Result<DesignOptions> {
+    positive("q_desired", req.q_desired)?;
+    let numbers_ok = req.mu.is_finite() && req.mu >= 0.0;
+    if !numbers_ok {
+        return Err(Error::bad_input("mu must be >= 0"));
+    }
+    let zero_sa = matches!(req.planner, DesignPlannerSpec::Sa { restarts, steps } if restarts == 0 || steps == 0);
+    if req.poses == 0 || req.max_modules == 0 || req.max_modules_per_finger == Some(0) || zero_sa {
+        return Err(Error::bad_input(
+            "poses, max modules, modules per finger, SA restarts and SA steps must be at least 1",
+        ));
+    }
+    if let Some(t) = req.twists.iter().find(|t| !t.is_finite()) {
+        return Err(Error::bad_input(format!(
+            "twists: {t} is not an angle in degrees"
+        )));
+    }
+    let module = match &req.module {
+        None => ModuleSpec::Y1,
+        Some(p) => read_module(p)?,
+    };
+    let mut bases = Vec::new();
+    for b in &req.bases {
+        let b = match b {
+            BaseName::Linear => BaseType::Linear,
+            BaseName::Circular => BaseType::Circular,
+            BaseName::Opposable => BaseType::Opposable,
+        };
+        if !bases.contains(&b) {
+            bases.push(b);
+        }
+    }
+    Ok(DesignOptions {
+        module,
+        q_desired: req.q_desired,
+        max_modules_per_finger: req.max_modules_per_finger,
+        poses: req.poses,
+        max_modules: req.max_modules,
+        mu: req.mu,
+        seed: req.seed,
+        planner: match req.planner {
+            DesignPlannerSpec::Sampled => DesignPlanner::Sampled,
+            DesignPlannerSpec::Sa { restarts, steps } => {
+                DesignPlanner::Annealing { restarts, steps }
+            }
+        },
+        bases,
+        twists: req.twists.iter().map(|t| t.to_radians()).collect(),
+        ..DesignOptions::default()
+    })
+}
+
+/// Runs the design search on the current rayon pool; `progress` sees each configuration.
+pub fn design(
+    req: &DesignRequest,
+    progress: &(dyn Fn(DesignProgress) + Sync),
+) -> Result<DesignReport> {
+    let options = options(req)?;
+    let mut objects = Vec::new();
+    let mut warnings = Vec::new();
+    for path in &req.objects {
+        let name = path.display().to_string();
+        let o = prepare_object(path, req.scale, &name)?;
+        warnings.extend(o.warnings.iter().map(|w| format!("{name}: {w}")));
+        objects.push(o);
+    }
+    let start = std::time::Instant::now();
+    let r = graspkit_design::design_with_progress(&objects, &options, progress);
+    let seconds = start.elapsed().as_secs_f64();
+    let mut written = Vec::new();
+    if let (Some(dir), Some(f)) = (&req.out, &r.found) {
+        let g = gripper_of(&f.configuration, &options.module)?;
+        written.push(write_gripper(&g, dir)?.urdf);
+        for (k, (o, grasp)) in objects.iter().zip(&f.grasps).enumerate() {
+            let Some(grasp) = grasp else { continue };
+            let frame = o.frame(options.mu, options.edges);
+            let mut grasp = grasp.clone();
+            grasp.compute_volume(&frame);
+            let file = graspkit_planner::records::grasp_file(
+                o,
+                &req.objects[k].display().to_string(),
+                req.scale,
+                &g,
+                &frame,
+                std::slice::from_ref(&grasp),
+            );
+            let path = dir.join(format!("grasps-{}.yaml", object_name(&req.objects[k])));
+            file.write(&path, Syntax::Yaml).map_err(|e| {
+                Error::new(
+                    crate::error::io_kind(&e),
+                    format!("{}: {e}", path.display()),
+                )
+            })?;
+            written.push(path);
+        }
+    }
+    Ok(DesignReport {
+        found: r.found.as_ref().map(TrialRow::of),
+        best: r.best().map(TrialRow::of),
+        modules_per_finger: ModuleBounds {
+            min: r.modules_per_finger_min,
+            max: r.modules_per_finger_max,
+            used: r.modules_per_finger,
+        },
+        planner: options.planner.as_str(),
+        trials: r.trials.iter().map(TrialRow::of).collect(),
+        written: written.iter().map(|p| p.display().to_string()).collect(),
+        seconds,
+        warnings,
+    })
+}

@@ -1,0 +1,299 @@
+//! Object meshes: loading at a scale, the validation and mass-properties report of
+//! `graspkit mesh info`, and the parametric shapes of `graspkit mesh make`.
+
+use crate::error::{Error, Result};
+use graspkit_geometry::{Mesh, mass, shapes, validate};
+use graspkit_spatial::{Vec3, Xyz};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// Checks that `value` (named `what` in the message) is a positive finite number.
+pub(crate) fn positive(what: &str, value: f64) -> Result<f64> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::bad_input(format!(
+            "{what} must be a positive number, got {value}"
+        )))
+    }
+}
+
+/// Loads a mesh file (STL, OBJ, PLY) in metres and multiplies its coordinates by `scale`.
+pub fn load_mesh(path: &Path, scale: f64) -> Result<Mesh> {
+    positive("scale", scale)?;
+    let mesh = graspkit_geometry::load_mesh(path)?;
+    Ok(if scale != 1.0 {
+        mesh.scaled(scale)
+    } else {
+        mesh
+    })
+}
+
+/// `graspkit mesh info`: which mesh, at what scale and density.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeshInfoRequest {
+    pub file: PathBuf,
+    #[serde(default = "one")]
+    pub scale: f64,
+    /// kg/m³.
+    #[serde(default = "water")]
+    pub density: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+fn water() -> f64 {
+    mass::DEFAULT_DENSITY
+}
+
+/// Validation and mass properties of a mesh, in its frame O (SI units).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MeshInfo {
+    pub file: String,
+    pub scale: f64,
+    pub vertices: usize,
+    pub triangles: usize,
+    pub degenerate_triangles: usize,
+    pub boundary_edges: usize,
+    pub non_manifold_edges: usize,
+    pub watertight: bool,
+    pub orientation_consistent: bool,
+    pub bbox_min: Xyz,
+    pub bbox_max: Xyz,
+    /// m².
+    pub area: f64,
+    /// m³.
+    pub volume: f64,
+    /// kg/m³.
+    pub density: f64,
+    /// kg.
+    pub mass: f64,
+    pub center_of_mass: Xyz,
+    /// About the centre of mass, axes of O, kg·m², by rows.
+    pub inertia: [[f64; 3]; 3],
+    /// `mesh` or `convex_hull` (open meshes).
+    pub mass_properties_from: &'static str,
+    /// Largest distance from the centre of mass to a vertex, metres.
+    pub rho: f64,
+    /// 1 / rho (0 for a point).
+    pub torque_scale: f64,
+    pub bounding_sphere: BoundingSphere,
+    pub principal_axes: Axes,
+    pub units_hint: Option<String>,
+    pub warnings: Vec<String>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct BoundingSphere {
+    pub center: Xyz,
+    pub radius: f64,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Axes {
+    pub centroid: Xyz,
+    /// Unit, by decreasing spread.
+    pub axes: [Xyz; 3],
+    /// m².
+    pub variances: [f64; 3],
+}
+
+/// Rows of a matrix.
+pub(crate) fn rows(m: &graspkit_spatial::Mat3) -> [[f64; 3]; 3] {
+    [0, 1, 2].map(|r| [m.col(0)[r], m.col(1)[r], m.col(2)[r]])
+}
+
+/// `graspkit mesh info`.
+pub fn mesh_info(req: &MeshInfoRequest) -> Result<MeshInfo> {
+    let density = positive("density", req.density)?;
+    let mesh = load_mesh(&req.file, req.scale)?;
+    let report = validate(&mesh);
+    let mut warnings = report.warnings.clone();
+    let mp = mass::mass_properties(&mesh, &report, density, &mut warnings);
+    let rho = mass::max_distance(&mesh, mp.center_of_mass);
+    let (sphere_center, sphere_radius) = mass::bounding_sphere(&mesh);
+    let pca = mass::principal_axes(&mesh);
+    Ok(MeshInfo {
+        file: req.file.display().to_string(),
+        scale: req.scale,
+        vertices: report.vertices,
+        triangles: report.triangles,
+        degenerate_triangles: report.degenerate_triangles,
+        boundary_edges: report.boundary_edges,
+        non_manifold_edges: report.non_manifold_edges,
+        watertight: report.watertight,
+        orientation_consistent: report.orientation_consistent,
+        bbox_min: report.bbox_min.into(),
+        bbox_max: report.bbox_max.into(),
+        area: mesh.area(),
+        volume: mp.volume,
+        density: mp.density,
+        mass: mp.mass,
+        center_of_mass: mp.center_of_mass.into(),
+        inertia: rows(&mp.inertia),
+        mass_properties_from: mp.source.as_str(),
+        rho,
+        torque_scale: if rho > 0.0 { 1.0 / rho } else { 0.0 },
+        bounding_sphere: BoundingSphere {
+            center: sphere_center.into(),
+            radius: sphere_radius,
+        },
+        principal_axes: Axes {
+            centroid: pca.centroid.into(),
+            axes: pca.axes.map(Xyz::from),
+            variances: pca.variances,
+        },
+        units_hint: report.units_hint,
+        warnings,
+    })
+}
+
+/// Most vertices around a ring or rings along a shape `make_mesh` builds.
+pub const MAX_SEGMENTS: usize = 100_000;
+
+/// A parametric object, SI units; round shapes have `segments` vertices around each ring.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ShapeSpec {
+    /// Edge lengths along x, y, z, centred on the origin.
+    Box { size: [f64; 3] },
+    Sphere {
+        radius: f64,
+        segments: usize,
+        rings: usize,
+    },
+    /// Along z, centred.
+    Cylinder {
+        radius: f64,
+        height: f64,
+        segments: usize,
+    },
+    /// Along z; `length` between the hemisphere centres, `rings` per hemisphere.
+    Capsule {
+        radius: f64,
+        length: f64,
+        segments: usize,
+        rings: usize,
+    },
+    /// `rings` in the shoulder.
+    Bottle {
+        size: shapes::BottleSize,
+        segments: usize,
+        rings: usize,
+    },
+    /// A mug without its handle.
+    Cup {
+        radius: f64,
+        height: f64,
+        wall: f64,
+        segments: usize,
+    },
+}
+
+/// What `make_mesh` wrote.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MadeMesh {
+    pub file: PathBuf,
+    pub vertices: usize,
+    pub triangles: usize,
+}
+
+/// Builds the shape; errors name the parameter.
+pub fn shape_mesh(spec: &ShapeSpec) -> Result<Mesh> {
+    let (segments, rings) = match *spec {
+        ShapeSpec::Box { .. } => (3, 1),
+        ShapeSpec::Sphere {
+            segments, rings, ..
+        }
+        | ShapeSpec::Capsule {
+            segments, rings, ..
+        }
+        | ShapeSpec::Bottle {
+            segments, rings, ..
+        } => (segments, rings),
+        ShapeSpec::Cylinder { segments, .. } | ShapeSpec::Cup { segments, .. } => (segments, 1),
+    };
+    if segments < 3 {
+        return Err(Error::bad_input(format!(
+            "segments must be at least 3, got {segments}"
+        )));
+    }
+    if segments > MAX_SEGMENTS || rings > MAX_SEGMENTS {
+        return Err(Error::bad_input(format!(
+            "segments and rings are limited to {MAX_SEGMENTS}"
+        )));
+    }
+    let rings = rings.max(1);
+    Ok(match *spec {
+        ShapeSpec::Box { size } => {
+            for (axis, v) in ["x", "y", "z"].iter().zip(size) {
+                positive(&format!("size ({axis})"), v)?;
+            }
+            shapes::cuboid(Vec3::from(size))
+        }
+        ShapeSpec::Sphere { radius, .. } => {
+            if rings < 2 {
+                return Err(Error::bad_input("rings must be at least 2 for a sphere"));
+            }
+            shapes::sphere(positive("radius", radius)?, segments, rings)
+        }
+        ShapeSpec::Cylinder { radius, height, .. } => shapes::cylinder(
+            positive("radius", radius)?,
+            positive("height", height)?,
+            segments,
+        ),
+        ShapeSpec::Capsule { radius, length, .. } => shapes::capsule(
+            positive("radius", radius)?,
+            positive("length", length)?,
+            segments,
+            rings,
+        ),
+        ShapeSpec::Bottle { size, .. } => {
+            for (what, v) in [
+                ("body-radius", size.body_radius),
+                ("body-height", size.body_height),
+                ("shoulder-height", size.shoulder_height),
+                ("neck-radius", size.neck_radius),
+                ("neck-height", size.neck_height),
+            ] {
+                positive(what, v)?;
+            }
+            if size.neck_radius > size.body_radius {
+                return Err(Error::bad_input("neck-radius must not exceed body-radius"));
+            }
+            shapes::bottle(size, segments, rings)
+        }
+        ShapeSpec::Cup {
+            radius,
+            height,
+            wall,
+            ..
+        } => {
+            let (r, h, wall) = (
+                positive("radius", radius)?,
+                positive("height", height)?,
+                positive("wall", wall)?,
+            );
+            if wall >= r || wall >= h {
+                return Err(Error::bad_input(
+                    "wall must be thinner than the radius and the height",
+                ));
+            }
+            shapes::cup(r, h, wall, segments)
+        }
+    })
+}
+
+/// `graspkit mesh make`: builds the shape and writes it (STL or OBJ by extension).
+pub fn make_mesh(spec: &ShapeSpec, file: &Path) -> Result<MadeMesh> {
+    let mesh = shape_mesh(spec)?;
+    graspkit_geometry::write_mesh(&mesh, file)?;
+    Ok(MadeMesh {
+        file: file.to_path_buf(),
+        vertices: mesh.vertices().len(),
+        triangles: mesh.triangles().len(),
+    })
+}

@@ -1,0 +1,275 @@
+//! Online grasp selection as a use case, shared by `graspkit select` and the HTTP service:
+//! an object's stored grasps ranked for an arm and a scene, with the reason for every
+//! rejection.
+
+use crate::db::open_db;
+use crate::error::{Error, Result, read_text};
+use crate::gripper::{GripperRef, resolve_gripper};
+use graspkit_database::GraspDb;
+use graspkit_selection::{
+    Request, Scene, SceneFile, SelectConfig, Selection, Selector, Verdict, parse_config,
+};
+use graspkit_spatial::{Pose, PoseJson};
+use serde::{Deserialize, Serialize};
+use std::collections::{BTreeMap, HashMap};
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+/// What to select: the body of `POST /select`, and what `graspkit select` builds from its
+/// flags. Poses are in the robot's base frame B.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SelectRequest {
+    pub object: String,
+    /// `X_BO`: the object frame in B.
+    pub object_pose: PoseJson,
+    #[serde(default)]
+    pub scene: Option<SceneFile>,
+    /// The frame the distance scorers compare with (default: the grasp frame at the arm's
+    /// current joints).
+    #[serde(default)]
+    pub reference_pose: Option<PoseJson>,
+    /// The gripper whose grasps to use (default: the one with most grasps of the object).
+    #[serde(default)]
+    pub gripper: Option<String>,
+    /// How many feasible grasps to report.
+    #[serde(default = "five")]
+    pub top: usize,
+}
+
+fn five() -> usize {
+    5
+}
+
+/// One ranked grasp of a [`SelectionReport`].
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct RankedGrasp {
+    pub grasp_id: u64,
+    /// Total weighted cost, lower is better.
+    pub cost: f64,
+    /// Each scorer's weighted contribution, by name.
+    pub contributions: BTreeMap<&'static str, f64>,
+    /// `X_BG`.
+    pub grasp_pose: PoseJson,
+    /// `feasible`, `rejected` or `not_evaluated`.
+    pub status: &'static str,
+    pub detail: RankedDetail,
+}
+
+/// The IK solution of a feasible grasp, the filter that rejected one, or nothing.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum RankedDetail {
+    Feasible {
+        /// Radians (or metres), in the arm's joint order.
+        arm_joints: Vec<f64>,
+    },
+    Rejected {
+        filter: &'static str,
+        reason: String,
+    },
+    NotEvaluated {},
+}
+
+/// The answer of a selection (`POST /select`, `graspkit select --json`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SelectionReport {
+    pub object: String,
+    pub gripper: String,
+    /// The best feasible grasp's id.
+    pub best: Option<u64>,
+    pub reference_pose: PoseJson,
+    /// Stored grasps considered.
+    pub candidates: usize,
+    /// Time the selection itself took, microseconds.
+    pub micros: f64,
+    /// Best first.
+    pub ranked: Vec<RankedGrasp>,
+}
+
+impl SelectionReport {
+    fn new(object: &str, gripper: &str, candidates: usize, micros: f64, sel: &Selection) -> Self {
+        SelectionReport {
+            object: object.to_string(),
+            gripper: gripper.to_string(),
+            best: sel.best().map(|r| r.grasp_id),
+            reference_pose: sel.reference.into(),
+            candidates,
+            micros,
+            ranked: sel
+                .ranked
+                .iter()
+                .map(|r| {
+                    let (status, detail) = match &r.verdict {
+                        Verdict::Feasible { arm_joints } => (
+                            "feasible",
+                            RankedDetail::Feasible {
+                                arm_joints: arm_joints.clone(),
+                            },
+                        ),
+                        Verdict::Rejected { filter, reason } => (
+                            "rejected",
+                            RankedDetail::Rejected {
+                                filter,
+                                reason: reason.clone(),
+                            },
+                        ),
+                        Verdict::NotEvaluated => ("not_evaluated", RankedDetail::NotEvaluated {}),
+                    };
+                    RankedGrasp {
+                        grasp_id: r.grasp_id,
+                        cost: r.cost,
+                        contributions: r.contributions.iter().copied().collect(),
+                        grasp_pose: r.X_BG.into(),
+                        status,
+                        detail,
+                    }
+                })
+                .collect(),
+        }
+    }
+}
+
+/// A pose of a request, checked; `what` (the field) prefixes the error.
+fn checked_pose(p: &PoseJson, what: &str) -> Result<Pose> {
+    Pose::try_from(p).map_err(|e| Error::bad_input(format!("{what}.{e}")))
+}
+
+/// A selection set up once: the grasp database, the configuration (robot, tool,
+/// heuristics, mode) and a selector per gripper, built on first use. Safe to share
+/// between threads; database reads take turns on one connection.
+pub struct SelectionService {
+    db: Mutex<GraspDb>,
+    config: SelectConfig,
+    config_name: String,
+    config_dir: PathBuf,
+    selectors: Mutex<HashMap<String, Arc<Selector>>>,
+}
+
+impl SelectionService {
+    /// Opens the database and reads the configuration `select.yaml`; checks the
+    /// configuration's robot and tool now rather than on the first request.
+    pub fn open(db: &Path, config: &Path) -> Result<SelectionService> {
+        let config_name = config.display().to_string();
+        let parsed = parse_config(&config_name, &read_text(config)?)?;
+        let service = SelectionService {
+            db: Mutex::new(open_db(db)?),
+            config: parsed,
+            config_name,
+            config_dir: config.parent().unwrap_or(Path::new(".")).to_path_buf(),
+            selectors: Mutex::new(HashMap::new()),
+        };
+        let probe = resolve_gripper(&GripperRef::named("robotiq-2f85"))?;
+        Selector::new(
+            &service.config_name,
+            &service.config,
+            probe,
+            &service.config_dir,
+        )?;
+        Ok(service)
+    }
+
+    /// The folder relative mesh paths of the configuration resolve against.
+    pub fn config_dir(&self) -> &Path {
+        &self.config_dir
+    }
+
+    /// Runs `f` on the database connection.
+    pub fn with_db<T>(&self, f: impl FnOnce(&GraspDb) -> Result<T>) -> Result<T> {
+        f(&self.db.lock().unwrap_or_else(|p| p.into_inner()))
+    }
+
+    fn selector(&self, gripper: &str) -> Result<Arc<Selector>> {
+        let mut cache = self.selectors.lock().unwrap_or_else(|p| p.into_inner());
+        if let Some(s) = cache.get(gripper) {
+            return Ok(s.clone());
+        }
+        let g = resolve_gripper(&GripperRef::named(gripper))?;
+        let s = Arc::new(Selector::new(
+            &self.config_name,
+            &self.config,
+            g,
+            &self.config_dir,
+        )?);
+        cache.insert(gripper.to_string(), s.clone());
+        Ok(s)
+    }
+
+    /// Ranks the stored grasps of `req.object`. The scene's mesh paths resolve against
+    /// `scene.dir` and its errors are prefixed by `scene.name` (default: the
+    /// configuration's folder, and `scene`).
+    pub fn select(
+        &self,
+        req: &SelectRequest,
+        scene: Option<SceneOrigin>,
+    ) -> Result<SelectionReport> {
+        let X_BO = checked_pose(&req.object_pose, "object_pose")?;
+        let reference = req
+            .reference_pose
+            .as_ref()
+            .map(|p| checked_pose(p, "reference_pose"))
+            .transpose()?;
+        let (gripper, grasps) = self.with_db(|db| {
+            let gripper = match &req.gripper {
+                Some(g) => g.clone(),
+                None => db.export(&req.object, None)?.gripper.name,
+            };
+            let grasps: Vec<_> = db
+                .grasps(&req.object, Some(&gripper), false)?
+                .into_iter()
+                .map(|s| s.record)
+                .collect();
+            Ok((gripper, grasps))
+        })?;
+        let selector = self.selector(&gripper)?;
+        let built = match &req.scene {
+            Some(f) => {
+                let origin = scene.unwrap_or(SceneOrigin {
+                    dir: &self.config_dir,
+                    name: "scene",
+                });
+                Scene::build(f, origin.dir).map_err(|e| Error::from(e).context(origin.name))?
+            }
+            None => Scene::empty(),
+        };
+        let start = std::time::Instant::now();
+        let sel = selector.select(&Request {
+            grasps: &grasps,
+            X_BO,
+            reference,
+            scene: &built,
+            top: req.top,
+        });
+        let micros = start.elapsed().as_secs_f64() * 1e6;
+        Ok(SelectionReport::new(
+            &req.object,
+            &gripper,
+            grasps.len(),
+            micros,
+            &sel,
+        ))
+    }
+}
+
+/// Where a request's scene came from: the folder its mesh paths are relative to, and the
+/// name its errors carry.
+#[derive(Clone, Copy, Debug)]
+pub struct SceneOrigin<'a> {
+    pub dir: &'a Path,
+    pub name: &'a str,
+}
+
+/// Reads a scene file (YAML, obstacles in B).
+pub fn read_scene(path: &Path) -> Result<SceneFile> {
+    serde_saphyr::from_str(&read_text(path)?)
+        .map_err(|e| Error::bad_input(format!("{}: {e}", path.display())))
+}
+
+/// Reads a pose file (JSON `{position, orientation}`).
+pub fn read_pose_file(path: &Path) -> Result<PoseJson> {
+    let name = path.display().to_string();
+    let p: PoseJson = serde_json::from_str(&read_text(path)?)
+        .map_err(|e| Error::bad_input(format!("{name}: {e}")))?;
+    Pose::try_from(p).map_err(|e| Error::bad_input(format!("{name}: {e}")))?;
+    Ok(p)
+}

@@ -1,0 +1,427 @@
+//! Physics validation as use cases: the lift test of a grasp file (`graspkit simulate
+//! lift`), belt pull-in (`graspkit simulate pull-in`), and the trajectory file
+//! `graspkit.trajectory/1` they record.
+
+use crate::error::{Error, Result, write_file};
+use crate::grasp::read_grasp_pose;
+use crate::gripper::{GripperRef, resolve_gripper};
+use crate::mesh::load_mesh;
+use graspkit_geometry::Mesh;
+use graspkit_grasp_file::GraspFile;
+use graspkit_gripper::Gripper;
+use graspkit_simulation::object::{CollisionModel, DEFAULT_HULL_DIRECTIONS};
+use graspkit_simulation::record::Trajectory;
+use graspkit_simulation::{Failure, LiftOptions, LiftOutcome, SimObject, SimSettings};
+use graspkit_spatial::Pose;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// The object as the simulator takes it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SimObjectSpec {
+    /// Mesh file, metres before `scale`.
+    pub object: PathBuf,
+    pub scale: f64,
+    /// Friction between hand and object.
+    pub mu: f64,
+    /// kg (None: the volume at `density`).
+    pub mass: Option<f64>,
+    /// kg/m³.
+    pub density: f64,
+    /// `hull` or `decomposition` (V-HACD, cached).
+    pub collision: CollisionKind,
+}
+
+impl SimObjectSpec {
+    /// The defaults of the simulate commands for `object`.
+    pub fn new(object: impl Into<PathBuf>) -> SimObjectSpec {
+        SimObjectSpec {
+            object: object.into(),
+            scale: 1.0,
+            mu: 0.8,
+            mass: None,
+            density: 1000.0,
+            collision: CollisionKind::Hull,
+        }
+    }
+}
+
+/// The object's collision shape in the simulator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CollisionKind {
+    /// The convex hull simplified to 400 support points.
+    Hull,
+    /// A V-HACD convex decomposition (concave objects), cached under the user's cache
+    /// folder (`$XDG_CACHE_HOME/graspkit/vhacd` or `~/.cache/graspkit/vhacd`).
+    Decomposition,
+}
+
+/// The decomposition cache folder.
+fn cache_dir() -> Option<PathBuf> {
+    std::env::var_os("XDG_CACHE_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache")))
+        .map(|c| c.join("graspkit").join("vhacd"))
+}
+
+/// The object's mesh and its simulation body; errors name the file.
+pub fn sim_object(spec: &SimObjectSpec) -> Result<(Mesh, SimObject)> {
+    if !(spec.mu.is_finite() && spec.mu >= 0.0) {
+        return Err(Error::bad_input(format!(
+            "mu must be a finite number >= 0, got {}",
+            spec.mu
+        )));
+    }
+    let mesh = load_mesh(&spec.object, spec.scale)?;
+    let model = match spec.collision {
+        CollisionKind::Hull => CollisionModel::Hull,
+        CollisionKind::Decomposition => CollisionModel::Decomposition,
+    };
+    let object = SimObject::with_collision(
+        &mesh,
+        spec.mass,
+        spec.density,
+        DEFAULT_HULL_DIRECTIONS,
+        model,
+        cache_dir().as_deref(),
+    )
+    .map_err(|e| Error::from(e).context(spec.object.display()))?;
+    Ok((mesh, object))
+}
+
+/// How a batch of lift tests went.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LiftSummary {
+    pub held: usize,
+    pub tested: usize,
+    /// The object's mass, kg.
+    pub mass: f64,
+    pub seconds: f64,
+    /// Failures by verdict.
+    pub failures: BTreeMap<&'static str, usize>,
+}
+
+/// Lift-tests `starts` (`X_OG` and the open posture) with `force` per jaw and friction
+/// `mu`, on the current rayon pool.
+pub fn lift_outcomes(
+    g: &Gripper,
+    object: &SimObject,
+    starts: &[(Pose, Vec<f64>)],
+    force: f64,
+    mu: f64,
+) -> (Vec<LiftOutcome>, LiftSummary) {
+    let options = lift_options(force, mu);
+    let t = std::time::Instant::now();
+    let outcomes = graspkit_simulation::lift_tests(g, object, starts, &options);
+    let mut failures = BTreeMap::new();
+    for f in outcomes.iter().filter_map(|o| o.failure) {
+        *failures.entry(f.as_str()).or_default() += 1;
+    }
+    let summary = LiftSummary {
+        held: outcomes.iter().filter(|o| o.success).count(),
+        tested: outcomes.len(),
+        mass: object.mass,
+        seconds: t.elapsed().as_secs_f64(),
+        failures,
+    };
+    (outcomes, summary)
+}
+
+fn lift_options(force: f64, mu: f64) -> LiftOptions {
+    LiftOptions {
+        jaw_force: force,
+        settings: SimSettings {
+            mu,
+            ..SimSettings::default()
+        },
+        ..LiftOptions::default()
+    }
+}
+
+/// `graspkit simulate lift`: every grasp of a grasp file, from the open hand at its `X_OG`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LiftRequest {
+    pub target: SimObjectSpec,
+    pub gripper: GripperRef,
+    /// A grasp file of this object and gripper.
+    pub grasps: PathBuf,
+    /// Squeeze per jaw of a parallel jaw, N.
+    pub force: f64,
+    /// Write the run of grasp `record_id` here (`.json` or `.glb`).
+    pub record: Option<PathBuf>,
+    pub record_id: u64,
+}
+
+/// One grasp's verdict.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LiftVerdict {
+    pub id: u64,
+    pub success: bool,
+    pub failure: Option<&'static str>,
+    /// The open hand's overlap with the object, metres (penetrates at start only).
+    #[serde(skip)]
+    pub penetration: Option<f64>,
+    /// Metres.
+    pub slip: f64,
+    pub contact_links: Vec<String>,
+    /// Sum of the normal forces after closing, N.
+    pub squeeze: f64,
+    pub simulated_seconds: f64,
+    pub wall_seconds: f64,
+}
+
+/// `graspkit simulate lift --json`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct LiftReport {
+    pub object: String,
+    pub gripper: String,
+    pub mass: f64,
+    pub hull_vertices: usize,
+    pub collision_parts: usize,
+    pub grasps: Vec<LiftVerdict>,
+    pub held: usize,
+    pub seconds: f64,
+    /// The grasp file is for another gripper than the one simulated.
+    #[serde(skip)]
+    pub warnings: Vec<String>,
+    #[serde(skip)]
+    pub recorded: Option<PathBuf>,
+}
+
+fn verdict(id: u64, o: &LiftOutcome) -> LiftVerdict {
+    LiftVerdict {
+        id,
+        success: o.success,
+        failure: o.failure.map(|f| f.as_str()),
+        penetration: match o.failure {
+            Some(Failure::PenetratesAtStart { depth }) => Some(depth),
+            _ => None,
+        },
+        slip: o.slip,
+        contact_links: o.contacts_closed.iter().map(|(n, _)| n.clone()).collect(),
+        squeeze: o.contacts_closed.iter().map(|(_, f)| f).sum::<f64>(),
+        simulated_seconds: o.simulated,
+        wall_seconds: o.wall,
+    }
+}
+
+/// Refuses a record path that is neither `.json` nor `.glb`.
+fn check_record(record: Option<&Path>) -> Result<()> {
+    if let Some(p) = record
+        && !(is_glb(p)
+            || p.extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("json")))
+    {
+        return Err(Error::bad_input(format!(
+            "--record {}: trajectories are written as .json or .glb",
+            p.display()
+        )));
+    }
+    Ok(())
+}
+
+fn is_glb(p: &Path) -> bool {
+    p.extension().is_some_and(|e| e.eq_ignore_ascii_case("glb"))
+}
+
+/// `graspkit simulate lift`.
+pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
+    if !(req.force.is_finite() && req.force > 0.0) {
+        return Err(Error::bad_input(
+            "force must be a positive number of newtons",
+        ));
+    }
+    check_record(req.record.as_deref())?;
+    let object_name = req.target.object.display().to_string();
+    let (mesh, object) = sim_object(&req.target)?;
+    let g = resolve_gripper(&req.gripper)?;
+    let file = GraspFile::read(&req.grasps)?;
+    let mut warnings = Vec::new();
+    if file.gripper.name != g.name {
+        warnings.push(format!(
+            "{}: the grasps are for '{}', simulating '{}'",
+            req.grasps.display(),
+            file.gripper.name,
+            g.name
+        ));
+    }
+    let mut starts = Vec::with_capacity(file.grasps.len());
+    for r in &file.grasps {
+        let X_OG = Pose::try_from(r.pose).map_err(|e| {
+            Error::bad_input(format!(
+                "{}: grasp {}: pose.{e}",
+                req.grasps.display(),
+                r.id
+            ))
+        })?;
+        starts.push((X_OG, g.open_posture()));
+    }
+    let (outcomes, summary) = lift_outcomes(&g, &object, &starts, req.force, req.target.mu);
+    let mut recorded = None;
+    if let Some(path) = &req.record {
+        let Some(k) = file.grasps.iter().position(|r| r.id == req.record_id) else {
+            return Err(Error::bad_input(format!(
+                "--record-id {}: no such grasp in {}",
+                req.record_id,
+                req.grasps.display()
+            )));
+        };
+        let run = graspkit_simulation::lift_test(
+            &g,
+            &object,
+            &starts[k].0,
+            &starts[k].1,
+            &LiftOptions {
+                record_every: Some(4),
+                ..lift_options(req.force, req.target.mu)
+            },
+        );
+        let file = TrajectoryFile {
+            format: TRAJECTORY_FORMAT,
+            object: object_name.clone(),
+            gripper: g.name.clone(),
+            grasp_id: Some(req.record_id),
+            verdict: Some(run.failure.map_or("held", |f| f.as_str())),
+            trajectory: run.trajectory,
+        };
+        file.write(path, &g, &mesh)?;
+        recorded = Some(path.clone());
+    }
+    Ok(LiftReport {
+        object: object_name,
+        gripper: g.name.clone(),
+        mass: object.mass,
+        hull_vertices: object.hull_vertices,
+        collision_parts: object.parts,
+        grasps: file
+            .grasps
+            .iter()
+            .zip(&outcomes)
+            .map(|(r, o)| verdict(r.id, o))
+            .collect(),
+        held: summary.held,
+        seconds: summary.seconds,
+        warnings,
+        recorded,
+    })
+}
+
+/// The format tag of recorded runs.
+pub const TRAJECTORY_FORMAT: &str = "graspkit.trajectory/1";
+
+/// A recorded run as written to `.json`: object and link poses over time, in W.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TrajectoryFile {
+    pub format: &'static str,
+    pub object: String,
+    pub gripper: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub grasp_id: Option<u64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub verdict: Option<&'static str>,
+    pub trajectory: Option<Trajectory>,
+}
+
+impl TrajectoryFile {
+    /// Writes the run atomically: an animated binary glTF for `.glb` (the gripper's links
+    /// and the object's mesh moving), else this JSON.
+    pub fn write(&self, path: &Path, gripper: &Gripper, mesh: &Mesh) -> Result<()> {
+        let bytes = if is_glb(path) {
+            self.trajectory
+                .as_ref()
+                .map(|t| t.to_glb(gripper, mesh))
+                .unwrap_or_default()
+        } else {
+            serde_json::to_vec(self)
+                .map_err(|e| Error::from_source(crate::ErrorKind::Internal, e))?
+        };
+        write_file(path, &bytes)
+    }
+}
+
+/// `graspkit simulate pull-in`: belts pull a fingertip grasp into the hand.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PullInRequest {
+    pub target: SimObjectSpec,
+    /// A gripper with belts.
+    pub gripper: GripperRef,
+    /// A grasp pose file: `X_OG` and joints.
+    pub pose: PathBuf,
+    /// Belt surface speed, m/s.
+    pub belt_speed: f64,
+    /// Seconds the belts run.
+    pub duration: f64,
+    pub record: Option<PathBuf>,
+}
+
+/// What the belts did.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PullInReport {
+    pub contacts_before: Vec<String>,
+    pub contacts_after: Vec<String>,
+    /// Toward the palm, metres.
+    pub travel: f64,
+    /// The pull away from the palm the grasp resisted, N (`pull_out_limit` when it never
+    /// let go).
+    pub pull_out_before: f64,
+    pub pull_out_after: f64,
+    pub pull_out_limit: f64,
+    pub q_before: Vec<f64>,
+    pub q_after: Vec<f64>,
+    #[serde(skip)]
+    pub recorded: Option<PathBuf>,
+}
+
+/// `graspkit simulate pull-in`.
+pub fn pull_in(req: &PullInRequest) -> Result<PullInReport> {
+    let ok = req.belt_speed.is_finite() && req.duration.is_finite() && req.duration > 0.0;
+    if !ok {
+        return Err(Error::bad_input(
+            "duration must be > 0 seconds and the belt speed finite",
+        ));
+    }
+    check_record(req.record.as_deref())?;
+    let (mesh, object) = sim_object(&req.target)?;
+    let g = resolve_gripper(&req.gripper)?;
+    let (X_OG, q0) = read_grasp_pose(&req.pose, &g)?;
+    let options = graspkit_simulation::PullInOptions {
+        belt_speed: req.belt_speed,
+        duration: req.duration,
+        settings: SimSettings {
+            mu: req.target.mu,
+            ..SimSettings::default()
+        },
+        record_every: req.record.as_ref().map(|_| 4),
+        ..Default::default()
+    };
+    let r = graspkit_simulation::pull_in(&g, &object, &X_OG, &q0, &options)
+        .map_err(|e| Error::from(e).context(req.pose.display()))?;
+    if let Some(path) = &req.record {
+        let file = TrajectoryFile {
+            format: TRAJECTORY_FORMAT,
+            object: req.target.object.display().to_string(),
+            gripper: g.name.clone(),
+            grasp_id: None,
+            verdict: None,
+            trajectory: r.trajectory.clone(),
+        };
+        file.write(path, &g, &mesh)?;
+    }
+    let links = |c: &[(String, f64)]| c.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
+    Ok(PullInReport {
+        contacts_before: links(&r.contacts_before),
+        contacts_after: links(&r.contacts_after),
+        travel: r.travel,
+        pull_out_before: r.pull_out_before,
+        pull_out_after: r.pull_out_after,
+        pull_out_limit: options.pull_max,
+        q_before: r.q_before,
+        q_after: r.q_after,
+        recorded: req.record.clone(),
+    })
+}
