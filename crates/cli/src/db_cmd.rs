@@ -106,20 +106,7 @@ pub fn run(cmd: DbCommand) -> CliResult {
             if json {
                 return print_json(&objects);
             }
-            let mut s = String::new();
-            for o in &objects {
-                s.push_str(&format!("{}  ({})\n", o.name, o.mesh));
-                for c in &o.grippers {
-                    s.push_str(&format!(
-                        "  {:<16} {:>7} grasps  {} accepted  {} rejected\n",
-                        c.gripper, c.grasps, c.accepted, c.rejected
-                    ));
-                }
-            }
-            if objects.is_empty() {
-                s.push_str("(no objects)\n");
-            }
-            emit(&s)
+            emit(&graspkit::text::objects_table(&objects))
         }
         DbCommand::Review(a) => {
             let (ids, review) = if !a.accept.is_empty() {

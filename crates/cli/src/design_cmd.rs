@@ -4,7 +4,7 @@ use crate::error::{CliResult, print_json, warn_all};
 use crate::progress::bar;
 use crate::values::{at_least_one, at_least_one_u64, non_negative, number, positive, threads};
 use clap::{Args, ValueEnum};
-use graspkit::design::{BaseName, DesignPlannerSpec, DesignReport, DesignRequest, design};
+use graspkit::design::{BaseName, DesignPlannerSpec, DesignRequest, design};
 use std::path::PathBuf;
 
 #[derive(Clone, Copy, ValueEnum)]
@@ -151,67 +151,7 @@ pub fn run(a: DesignArgs) -> CliResult {
     if a.json {
         return print_json(&r);
     }
-    print_table(&r);
-    closing_line(&r, a.q_desired, a.max_modules);
+    print!("{}", r.table());
+    eprintln!("{}", r.conclusion());
     Ok(())
-}
-
-/// The paper's Table I.
-fn print_table(r: &DesignReport) {
-    println!(
-        "{:>9} {:>4} {:>3}  {:<20} {:<10} {:>5}  {:>7} {:>8}",
-        "iteration", "step", "m", "fingers {x_j}", "base", "twist", "Q", "time s"
-    );
-    for t in &r.trials {
-        println!(
-            "{:>9} {:>4} {:>3}  {:<20} {:<10} {:>5.0}  {:>7.4} {:>8.3}",
-            t.iteration,
-            t.step,
-            t.modules,
-            format!("{:?}", t.fingers),
-            t.base,
-            t.twist.to_degrees(),
-            t.epsilon,
-            t.seconds
-        );
-    }
-}
-
-fn closing_line(r: &DesignReport, q_desired: f64, max_modules: usize) {
-    let m = &r.modules_per_finger;
-    match &r.found {
-        Some(f) => eprintln!(
-            "design: {} base, fingers of {:?} modules ({} modules, twist {:.0}°), epsilon {:.4} >= {}; {} configurations in {:.2} s (M_min {}, M_max {}, M {})",
-            f.base,
-            f.fingers,
-            f.modules,
-            f.twist.to_degrees(),
-            f.epsilon,
-            q_desired,
-            r.trials.len(),
-            r.seconds,
-            m.min,
-            m.max,
-            m.used
-        ),
-        None => {
-            let best = r
-                .best
-                .as_ref()
-                .map(|b| {
-                    format!(
-                        "; the best was {} base with fingers of {:?} modules at epsilon {:.4}",
-                        b.base, b.fingers, b.epsilon
-                    )
-                })
-                .unwrap_or_default();
-            eprintln!(
-                "no design reached epsilon {} within {} modules ({} configurations in {:.2} s){best}",
-                q_desired,
-                max_modules,
-                r.trials.len(),
-                r.seconds
-            )
-        }
-    }
 }

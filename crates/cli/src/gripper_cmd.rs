@@ -4,10 +4,9 @@ use crate::error::{CliResult, emit, print_json, warn_all};
 use crate::values::{non_negative, positive};
 use clap::{Args, Subcommand};
 use graspkit::GripperRef;
-use graspkit::grasp::{EvalReport, EvalRequest, evaluate_pose};
+use graspkit::grasp::{EvalRequest, evaluate_pose};
 use graspkit::gripper::{GripperDescription, builtin_grippers, export_gripper, resolve_gripper};
 use graspkit_quality::{DEFAULT_EDGES, DEFAULT_MU};
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 #[derive(Subcommand)]
@@ -125,15 +124,7 @@ pub fn run_gripper(cmd: GripperCommand) -> CliResult {
             if json {
                 return print_json(&rows);
             }
-            let mut out = String::new();
-            for g in rows {
-                let _ = writeln!(
-                    out,
-                    "{:<16} {} links, {} joints ({} actuated), {} eigengrasps",
-                    g.name, g.links, g.joints, g.actuated, g.eigengrasps
-                );
-            }
-            emit(&out)
+            emit(&graspkit::text::gripper_table(&rows))
         }
         GripperCommand::Export { gripper, output } => {
             let written = export_gripper(&gripper.to_ref(), &output)?;
@@ -164,7 +155,7 @@ pub fn run_grasp(cmd: GraspCommand) -> CliResult {
         pose: a.pose,
         close: a.close,
         approach: a.approach.then_some(a.approach_distance),
-        obstacles: a.obstacle.clone(),
+        obstacles: a.obstacle,
         export: a.export,
         mu: a.mu,
         edges: a.edges,
@@ -176,44 +167,5 @@ pub fn run_grasp(cmd: GraspCommand) -> CliResult {
     if a.json {
         return print_json(&r);
     }
-    emit(&table(&r, !a.obstacle.is_empty()))
-}
-
-fn table(r: &EvalReport, obstacles: bool) -> String {
-    let list = |names: &[String], none: &str| {
-        if names.is_empty() {
-            none.to_string()
-        } else {
-            names.join(", ")
-        }
-    };
-    let mut out = String::new();
-    let _ = writeln!(out, "contacts        {}", r.contacts.len());
-    for c in &r.contacts {
-        let _ = writeln!(
-            out,
-            "  {:<14} at ({:.5}, {:.5}, {:.5}) m, normal ({:.3}, {:.3}, {:.3})",
-            c.link, c.point.x, c.point.y, c.point.z, c.normal.x, c.normal.y, c.normal.z
-        );
-    }
-    let q = &r.quality;
-    let _ = writeln!(
-        out,
-        "force closure   {}",
-        if q.force_closure { "yes" } else { "no" }
-    );
-    let _ = writeln!(out, "epsilon (L1)    {:.6}", q.epsilon);
-    let _ = writeln!(out, "GWS volume      {:.6e}", q.volume);
-    for (j, v) in &r.joints {
-        let _ = writeln!(out, "joint           {j} = {v:.6}");
-    }
-    let _ = writeln!(out, "collision       {}", list(&r.collision, "none"));
-    if obstacles {
-        let _ = writeln!(
-            out,
-            "obstacles       {}",
-            list(&r.obstacle_collision, "clear")
-        );
-    }
-    out
+    emit(&r.to_string())
 }

@@ -4,10 +4,8 @@ use crate::error::usage;
 use crate::error::{CliResult, emit, print_json, warn_all};
 use crate::values::{positive, rings, segments};
 use clap::{Args, Subcommand, ValueEnum};
-use graspkit::Xyz;
-use graspkit::mesh::{MeshInfo, MeshInfoRequest, ShapeSpec, make_mesh, mesh_info};
+use graspkit::mesh::{MeshInfoRequest, ShapeSpec, make_mesh, mesh_info};
 use graspkit_geometry::{mass, shapes::BottleSize};
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 #[derive(Subcommand)]
@@ -106,7 +104,7 @@ pub fn run(cmd: MeshCommand) -> CliResult {
                 return print_json(&info);
             }
             warn_all(&info.warnings);
-            emit(&table(&info))
+            emit(&info.to_string())
         }
         MeshCommand::Make(a) => {
             if a.size.len() != 3 {
@@ -167,69 +165,4 @@ fn shape(a: &MakeArgs) -> ShapeSpec {
             segments,
         },
     }
-}
-
-fn table(m: &MeshInfo) -> String {
-    let v = |p: Xyz| format!("({:.6}, {:.6}, {:.6})", p.x, p.y, p.z);
-    let yes = |b: bool, y: &'static str, n: &'static str| if b { y } else { n };
-    let mut out = String::new();
-    let _ = writeln!(out, "file                 {}", m.file);
-    let _ = writeln!(out, "vertices             {}", m.vertices);
-    let _ = writeln!(
-        out,
-        "triangles            {} ({} degenerate)",
-        m.triangles, m.degenerate_triangles
-    );
-    let _ = writeln!(out, "boundary edges       {}", m.boundary_edges);
-    let _ = writeln!(out, "non-manifold edges   {}", m.non_manifold_edges);
-    let _ = writeln!(
-        out,
-        "watertight           {}",
-        yes(m.watertight, "yes", "no")
-    );
-    let _ = writeln!(
-        out,
-        "orientation          {}",
-        yes(m.orientation_consistent, "consistent", "inconsistent")
-    );
-    let _ = writeln!(
-        out,
-        "bounding box         {} .. {} m",
-        v(m.bbox_min),
-        v(m.bbox_max)
-    );
-    let _ = writeln!(out, "area                 {:.6e} m²", m.area);
-    let _ = writeln!(
-        out,
-        "volume               {:.6e} m³ (from {})",
-        m.volume, m.mass_properties_from
-    );
-    let _ = writeln!(
-        out,
-        "mass                 {:.6} kg at {} kg/m³",
-        m.mass, m.density
-    );
-    let _ = writeln!(out, "centre of mass       {} m", v(m.center_of_mass));
-    for (i, row) in m.inertia.iter().enumerate() {
-        let label = if i == 0 { "inertia (kg·m², CoM)" } else { "" };
-        let _ = writeln!(
-            out,
-            "{label:<21}[{:+.6e} {:+.6e} {:+.6e}]",
-            row[0], row[1], row[2]
-        );
-    }
-    let _ = writeln!(
-        out,
-        "rho                  {:.6} m (torque scale {:.4} 1/m)",
-        m.rho, m.torque_scale
-    );
-    let _ = writeln!(
-        out,
-        "bounding sphere      {} r = {:.6} m",
-        v(m.bounding_sphere.center),
-        m.bounding_sphere.radius
-    );
-    let [a0, a1, a2] = m.principal_axes.axes;
-    let _ = writeln!(out, "principal axes       {} {} {}", v(a0), v(a1), v(a2));
-    out
 }

@@ -184,19 +184,7 @@ pub fn run(a: PlanArgs) -> CliResult {
     let outcome = outcome?;
     warn_all(&outcome.warnings);
     if let Some(v) = &outcome.validation {
-        let why: Vec<String> = v.failures.iter().map(|(k, n)| format!("{n} {k}")).collect();
-        eprintln!(
-            "lift test: {} of {} held ({:.2} kg, {:.2} s){}",
-            v.held,
-            v.tested,
-            v.mass,
-            v.seconds,
-            if why.is_empty() {
-                String::new()
-            } else {
-                format!("; {}", why.join(", "))
-            }
-        );
+        eprintln!("{v}");
     }
     match (&a.out, &a.db) {
         (Some(path), _) => {
@@ -218,25 +206,9 @@ pub fn run(a: PlanArgs) -> CliResult {
 }
 
 fn closing_line(a: &PlanArgs, o: &PlanOutcome) {
-    let s = &o.summary;
-    eprintln!(
-        "{} on {} with {}: {:.2} s, {} restarts ({}), {} candidates closed, {} force-closure grasps, {} distinct after the relevance filter, {} written{}",
-        s.planner,
-        s.object,
-        s.gripper,
-        s.seconds,
-        s.restarts,
-        s.stop,
-        s.candidates,
-        s.force_closure,
-        s.relevant,
-        s.written,
-        a.out
-            .as_ref()
-            .or(a.db.as_ref())
-            .map(|p| format!(" to {}", p.display()))
-            .unwrap_or_default()
-    );
+    let to = a.out.as_ref().or(a.db.as_ref());
+    let to = to.map(|p| format!(" to {}", p.display()));
+    eprintln!("{}{}", o.summary, to.unwrap_or_default());
     if let Some(why) = &o.no_grasp {
         eprintln!("no grasp found: {why}");
     }

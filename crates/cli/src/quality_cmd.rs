@@ -3,7 +3,6 @@
 use crate::error::{CliResult, emit, print_json};
 use clap::Args;
 use graspkit::quality::quality_of_file;
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -32,19 +31,5 @@ pub fn run(a: QualityArgs) -> CliResult {
     if a.json {
         return print_json(&q);
     }
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "contacts        {} (mu {}, {} cone edges)",
-        q.contacts, q.mu, q.edges
-    );
-    let _ = writeln!(out, "wrenches        {} (rank {})", q.wrenches, q.rank);
-    let _ = writeln!(
-        out,
-        "force closure   {}",
-        if q.force_closure { "yes" } else { "no" }
-    );
-    let _ = writeln!(out, "epsilon (L1)    {:.6}", q.epsilon);
-    let _ = writeln!(out, "GWS volume      {:.6e}", q.volume);
-    emit(&out)
+    emit(&q.to_string())
 }

@@ -4,9 +4,7 @@
 use crate::error::{CliResult, emit, print_json};
 use crate::values::threads;
 use clap::Args;
-use graspkit::select::{
-    RankedDetail, SceneOrigin, SelectRequest, SelectionService, read_pose_file, read_scene,
-};
+use graspkit::select::{SceneOrigin, SelectRequest, SelectionService, read_pose_file, read_scene};
 use graspkit::{Error, ErrorKind};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -76,29 +74,7 @@ pub fn run(a: SelectArgs) -> CliResult {
     if a.json {
         return print_json(&r);
     }
-    let mut s = String::new();
-    for g in &r.ranked {
-        let line = match &g.detail {
-            RankedDetail::Feasible { arm_joints } => format!(
-                "grasp {:>6}  cost {:.4}  FEASIBLE  arm joints [{}]",
-                g.grasp_id,
-                g.cost,
-                arm_joints
-                    .iter()
-                    .map(|q| format!("{q:.4}"))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-            RankedDetail::Rejected { filter, reason } => format!(
-                "grasp {:>6}  cost {:.4}  rejected by {filter}: {reason}",
-                g.grasp_id, g.cost
-            ),
-            RankedDetail::NotEvaluated {} => continue,
-        };
-        s.push_str(&line);
-        s.push('\n');
-    }
-    emit(&s)?;
+    emit(&r.to_string())?;
     let ms = r.micros / 1000.0;
     match r.best {
         Some(id) => eprintln!(

@@ -165,22 +165,7 @@ fn run_pull_in(a: PullInArgs) -> CliResult {
     if a.json {
         return print_json(&r);
     }
-    let limit = r.pull_out_limit;
-    let force = |f: f64| {
-        if f >= limit {
-            format!(">= {limit:.0} N (never let go)")
-        } else {
-            format!("{f:.1} N")
-        }
-    };
-    println!("before: {}", r.contacts_before.join(", "));
-    println!("after:  {}", r.contacts_after.join(", "));
-    println!("moved toward the palm: {:.1} mm", r.travel * 1e3);
-    println!(
-        "pull-out force: {} before, {} after",
-        force(r.pull_out_before),
-        force(r.pull_out_after)
-    );
+    print!("{r}");
     Ok(())
 }
 
@@ -200,24 +185,7 @@ fn run_lift(a: LiftArgs) -> CliResult {
     if a.json {
         return print_json(&r);
     }
-    println!(
-        "{:>6}  {:<20} {:>8}  contact links",
-        "grasp", "verdict", "slip mm"
-    );
-    for v in &r.grasps {
-        let verdict = match (v.failure, v.penetration) {
-            (None, _) => "held".to_string(),
-            (Some(_), Some(depth)) => format!("penetrates {:.1} mm", depth * 1e3),
-            (Some(f), None) => f.to_string(),
-        };
-        println!(
-            "{:>6}  {:<20} {:>8.1}  {}",
-            v.id,
-            verdict,
-            v.slip * 1e3,
-            v.contact_links.join(", ")
-        );
-    }
+    print!("{r}");
     eprintln!(
         "{} of {} grasps held ({}, {:.2} kg, hull of {} vertices); {:.2} s",
         r.held,

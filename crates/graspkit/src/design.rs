@@ -168,6 +168,11 @@ pub struct DesignReport {
     pub seconds: f64,
     #[serde(skip)]
     pub warnings: Vec<String>,
+    /// The request's Q_desired and module limit, for the conclusion.
+    #[serde(skip)]
+    pub q_desired: f64,
+    #[serde(skip)]
+    pub max_modules: usize,
 }
 
 fn options(req: &DesignRequest) -> Result<DesignOptions> {
@@ -279,5 +284,7 @@ pub fn design(
         written: written.iter().map(|p| p.display().to_string()).collect(),
         seconds,
         warnings,
+        q_desired: req.q_desired,
+        max_modules: req.max_modules,
     })
 }

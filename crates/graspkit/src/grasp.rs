@@ -122,6 +122,9 @@ pub struct EvalReport {
     /// The scene file written, if any.
     #[serde(skip)]
     pub exported: Option<PathBuf>,
+    /// Whether obstacles were given (the table then lists those hit).
+    #[serde(skip)]
+    pub obstacles_checked: bool,
 }
 
 /// The scene file format `path` asks for (by extension).
@@ -216,5 +219,6 @@ pub fn evaluate_pose(req: &EvalRequest) -> Result<EvalReport> {
         approach_distance: approached,
         warnings,
         exported: req.export.clone(),
+        obstacles_checked: !req.obstacles.is_empty(),
     })
 }

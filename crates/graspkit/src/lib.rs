@@ -45,6 +45,7 @@ pub mod planners;
 pub mod quality;
 pub mod select;
 pub mod simulate;
+pub mod text;
 
 pub use error::{Error, ErrorKind, Result};
 pub use gripper::GripperRef;

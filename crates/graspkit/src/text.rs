@@ -1,0 +1,336 @@
+//! The reports as text for a terminal: each report's `Display` is the table `graspkit`
+//! prints without `--json` (the JSON is the report's `Serialize`).
+
+use crate::db::ObjectListing;
+use crate::design::DesignReport;
+use crate::grasp::EvalReport;
+use crate::gripper::GripperSummary;
+use crate::mesh::MeshInfo;
+use crate::plan::PlanSummary;
+use crate::quality::QualityReport;
+use crate::select::{RankedDetail, SelectionReport};
+use crate::simulate::{LiftReport, LiftSummary, PullInReport};
+use graspkit_spatial::Xyz;
+use std::fmt::{self, Display, Formatter};
+
+fn v(p: Xyz) -> String {
+    format!("({:.6}, {:.6}, {:.6})", p.x, p.y, p.z)
+}
+
+fn yes(b: bool) -> &'static str {
+    if b { "yes" } else { "no" }
+}
+
+/// `names` joined, or `none` when empty.
+fn list(names: &[String], none: &str) -> String {
+    if names.is_empty() {
+        none.to_string()
+    } else {
+        names.join(", ")
+    }
+}
+
+impl Display for MeshInfo {
+    fn fmt(&self, f: &mut Formatter) -> fmt::Result {
+        let m = self;
+        writeln!(f, "file                 {}", m.file)?;
+        writeln!(f, "vertices             {}", m.vertices)?;
+        writeln!(
+            f,
+            "triangles            {} ({} degenerate)",
+            m.triangles, m.degenerate_triangles
+        )?;
+        writeln!(f, "boundary edges       {}", m.boundary_edges)?;
+        writeln!(f, "non-manifold edges   {}", m.non_manifold_edges)?;
+        writeln!(f, "watertight           {}", yes(m.watertight))?;
+        let consistent = if m.orientation_consistent {
+            "consistent"
+        } else {
+            "inconsistent"
+        };
+        writeln!(f, "orientation          {consistent}")?;
+        writeln!(
+            f,
+            "bounding box         {} .. {} m",
+            v(m.bbox_min),
+            v(m.bbox_max)
+        )?;
+        writeln!(f, "area                 {:.6e} m²", m.area)?;
+        writeln!(
+            f,
+            "volume               {:.6e} m³ (from {})",
+            m.volume, m.mass_properties_from
+        )?;
+        writeln!(
+            f,
+            "mass                 {:.6} kg at {} kg/m³",
+            m.mass, m.density
+        )?;
+        writeln!(f, "centre of mass       {} m", v(m.center_of_mass))?;
+        for (i, row) in m.inertia.iter().enumerate() {
+            let label = if i == 0 { "inertia (kg·m², CoM)" } else { "" };
+            writeln!(
+                f,
+                "{label:<21}[{:+.6e} {:+.6e} {:+.6e}]",
+                row[0], row[1], row[2]
+            )?;
+        }
+        writeln!(
+            f,
+            "rho                  {:.6} m (torque scale {:.4} 1/m)",
+            m.rho, m.torque_scale
+        )?;
+        let s = &m.bounding_sphere;
+        writeln!(
+            f,
+            "bounding sphere      {} r = {:.6} m",
+            v(s.center),
+            s.radius
+        )?;
+        let [a0, a1, a2] = m.principal_axes.axes;
+        writeln!(f, "principal axes       {} {} {}", v(a0), v(a1), v(a2))
+    }
+}
+
+impl Display for QualityReport {
+    fn fmt(&self, f: &mut Formatter) -> fmt::Result {
+        let q = self;
+        writeln!(
+            f,
+            "contacts        {} (mu {}, {} cone edges)",
+            q.contacts, q.mu, q.edges
+        )?;
+        writeln!(f, "wrenches        {} (rank {})", q.wrenches, q.rank)?;
+        writeln!(f, "force closure   {}", yes(q.force_closure))?;
+        writeln!(f, "epsilon (L1)    {:.6}", q.epsilon)?;
+        writeln!(f, "GWS volume      {:.6e}", q.volume)
+    }
+}
+
+impl Display for EvalReport {
+    fn fmt(&self, f: &mut Formatter) -> fmt::Result {
+        writeln!(f, "contacts        {}", self.contacts.len())?;
+        for c in &self.contacts {
+            let (p, n) = (c.point, c.normal);
+            writeln!(
+                f,
+                "  {:<14} at ({:.5}, {:.5}, {:.5}) m, normal ({:.3}, {:.3}, {:.3})",
+                c.link, p.x, p.y, p.z, n.x, n.y, n.z
+            )?;
+        }
+        let q = &self.quality;
+        writeln!(f, "force closure   {}", yes(q.force_closure))?;
+        writeln!(f, "epsilon (L1)    {:.6}", q.epsilon)?;
+        writeln!(f, "GWS volume      {:.6e}", q.volume)?;
+        for (j, v) in &self.joints {
+            writeln!(f, "joint           {j} = {v:.6}")?;
+        }
+        writeln!(f, "collision       {}", list(&self.collision, "none"))?;
+        if self.obstacles_checked {
+            writeln!(
+                f,
+                "obstacles       {}",
+                list(&self.obstacle_collision, "clear")
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// The table of `graspkit gripper list`.
+pub fn gripper_table(rows: &[GripperSummary]) -> String {
+    rows.iter()
+        .map(|g| {
+            format!(
+                "{:<16} {} links, {} joints ({} actuated), {} eigengrasps\n",
+                g.name, g.links, g.joints, g.actuated, g.eigengrasps
+            )
+        })
+        .collect()
+}
+
+/// The table of `graspkit db list`.
+pub fn objects_table(objects: &[ObjectListing]) -> String {
+    let mut s = String::new();
+    for o in objects {
+        s.push_str(&format!("{}  ({})\n", o.name, o.mesh));
+        for c in &o.grippers {
+            s.push_str(&format!(
+                "  {:<16} {:>7} grasps  {} accepted  {} rejected\n",
+                c.gripper, c.grasps, c.accepted, c.rejected
+            ));
+        }
+    }
+    if objects.is_empty() {
+        s.push_str("(no objects)\n");
+    }
+    s
+}
+
+impl Display for PlanSummary {
+    /// The closing line of a plan (without where the grasps went).
+    fn fmt(&self, f: &mut Formatter) -> fmt::Result {
+        let s = self;
+        write!(
+            f,
+            "{} on {} with {}: {:.2} s, {} restarts ({}), {} candidates closed, {} force-closure grasps, {} distinct after the relevance filter, {} written",
+            s.planner,
+            s.object,
+            s.gripper,
+            s.seconds,
+            s.restarts,
+            s.stop,
+            s.candidates,
+            s.force_closure,
+            s.relevant,
+            s.written
+        )
+    }
+}
+
+impl Display for LiftSummary {
+    fn fmt(&self, f: &mut Formatter) -> fmt::Result {
+        write!(
+            f,
+            "lift test: {} of {} held ({:.2} kg, {:.2} s)",
+            self.held, self.tested, self.mass, self.seconds
+        )?;
+        let why: Vec<String> = self
+            .failures
+            .iter()
+            .map(|(k, n)| format!("{n} {k}"))
+            .collect();
+        if !why.is_empty() {
+            write!(f, "; {}", why.join(", "))?;
+        }
+        Ok(())
+    }
+}
+
+impl Display for LiftReport {
+    fn fmt(&self, f: &mut Formatter) -> fmt::Result {
+        writeln!(
+            f,
+            "{:>6}  {:<20} {:>8}  contact links",
+            "grasp", "verdict", "slip mm"
+        )?;
+        for g in &self.grasps {
+            let verdict = match (g.failure, g.penetration) {
+                (None, _) => "held".to_string(),
+                (Some(_), Some(depth)) => format!("penetrates {:.1} mm", depth * 1e3),
+                (Some(why), None) => why.to_string(),
+            };
+            let links = g.contact_links.join(", ");
+            writeln!(
+                f,
+                "{:>6}  {verdict:<20} {:>8.1}  {links}",
+                g.id,
+                g.slip * 1e3
+            )?;
+        }
+        Ok(())
+    }
+}
+
+impl Display for PullInReport {
+    fn fmt(&self, f: &mut Formatter) -> fmt::Result {
+        let limit = self.pull_out_limit;
+        let force = |x: f64| {
+            if x >= limit {
+                format!(">= {limit:.0} N (never let go)")
+            } else {
+                format!("{x:.1} N")
+            }
+        };
+        writeln!(f, "before: {}", self.contacts_before.join(", "))?;
+        writeln!(f, "after:  {}", self.contacts_after.join(", "))?;
+        writeln!(f, "moved toward the palm: {:.1} mm", self.travel * 1e3)?;
+        let (b, a) = (force(self.pull_out_before), force(self.pull_out_after));
+        writeln!(f, "pull-out force: {b} before, {a} after")
+    }
+}
+
+impl Display for SelectionReport {
+    /// The ranked grasps that were checked, best first.
+    fn fmt(&self, f: &mut Formatter) -> fmt::Result {
+        for g in &self.ranked {
+            let (id, cost) = (g.grasp_id, g.cost);
+            match &g.detail {
+                RankedDetail::Feasible { arm_joints } => {
+                    let q: Vec<String> = arm_joints.iter().map(|q| format!("{q:.4}")).collect();
+                    let q = q.join(", ");
+                    writeln!(
+                        f,
+                        "grasp {id:>6}  cost {cost:.4}  FEASIBLE  arm joints [{q}]"
+                    )?
+                }
+                RankedDetail::Rejected { filter, reason } => writeln!(
+                    f,
+                    "grasp {id:>6}  cost {cost:.4}  rejected by {filter}: {reason}"
+                )?,
+                RankedDetail::NotEvaluated {} => {}
+            }
+        }
+        Ok(())
+    }
+}
+
+impl DesignReport {
+    /// The paper's Table I: every configuration tried.
+    pub fn table(&self) -> String {
+        let mut s = format!(
+            "{:>9} {:>4} {:>3}  {:<20} {:<10} {:>5}  {:>7} {:>8}\n",
+            "iteration", "step", "m", "fingers {x_j}", "base", "twist", "Q", "time s"
+        );
+        for t in &self.trials {
+            s.push_str(&format!(
+                "{:>9} {:>4} {:>3}  {:<20} {:<10} {:>5.0}  {:>7.4} {:>8.3}\n",
+                t.iteration,
+                t.step,
+                t.modules,
+                format!("{:?}", t.fingers),
+                t.base,
+                t.twist.to_degrees(),
+                t.epsilon,
+                t.seconds
+            ));
+        }
+        s
+    }
+
+    /// What was found (or the closest the search came), in a sentence.
+    pub fn conclusion(&self) -> String {
+        let m = &self.modules_per_finger;
+        let n = self.trials.len();
+        match &self.found {
+            Some(t) => format!(
+                "design: {} base, fingers of {:?} modules ({} modules, twist {:.0}°), epsilon {:.4} >= {}; {n} configurations in {:.2} s (M_min {}, M_max {}, M {})",
+                t.base,
+                t.fingers,
+                t.modules,
+                t.twist.to_degrees(),
+                t.epsilon,
+                self.q_desired,
+                self.seconds,
+                m.min,
+                m.max,
+                m.used
+            ),
+            None => {
+                let best = self.best.as_ref().map(|b| {
+                    format!(
+                        "; the best was {} base with fingers of {:?} modules at epsilon {:.4}",
+                        b.base, b.fingers, b.epsilon
+                    )
+                });
+                format!(
+                    "no design reached epsilon {} within {} modules ({n} configurations in {:.2} s){}",
+                    self.q_desired,
+                    self.max_modules,
+                    self.seconds,
+                    best.unwrap_or_default()
+                )
+            }
+        }
+    }
+}
