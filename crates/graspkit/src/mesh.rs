@@ -18,6 +18,22 @@ pub(crate) fn positive(what: &str, value: f64) -> Result<f64> {
     }
 }
 
+/// Longest length of a parametric shape, metres: beyond this its triangles' areas
+/// overflow, and no graspable object is that large.
+pub const MAX_LENGTH: f64 = 1e6;
+
+/// Checks that a shape's length `value` (named `what`) is positive and at most
+/// [`MAX_LENGTH`].
+fn extent(what: &str, value: f64) -> Result<f64> {
+    positive(what, value)?;
+    if value > MAX_LENGTH {
+        return Err(Error::bad_input(format!(
+            "{what} must be at most {MAX_LENGTH:e} m, got {value:e}"
+        )));
+    }
+    Ok(value)
+}
+
 /// Loads a mesh file (STL, OBJ, PLY) in metres and multiplies its coordinates by `scale`.
 pub fn load_mesh(path: &Path, scale: f64) -> Result<Mesh> {
     positive("scale", scale)?;
@@ -230,7 +246,7 @@ pub fn shape_mesh(spec: &ShapeSpec) -> Result<Mesh> {
     Ok(match *spec {
         ShapeSpec::Box { size } => {
             for (axis, v) in ["x", "y", "z"].iter().zip(size) {
-                positive(&format!("size ({axis})"), v)?;
+                extent(&format!("size ({axis})"), v)?;
             }
             shapes::cuboid(Vec3::from(size))
         }
@@ -238,16 +254,16 @@ pub fn shape_mesh(spec: &ShapeSpec) -> Result<Mesh> {
             if rings < 2 {
                 return Err(Error::bad_input("rings must be at least 2 for a sphere"));
             }
-            shapes::sphere(positive("radius", radius)?, segments, rings)
+            shapes::sphere(extent("radius", radius)?, segments, rings)
         }
         ShapeSpec::Cylinder { radius, height, .. } => shapes::cylinder(
-            positive("radius", radius)?,
-            positive("height", height)?,
+            extent("radius", radius)?,
+            extent("height", height)?,
             segments,
         ),
         ShapeSpec::Capsule { radius, length, .. } => shapes::capsule(
-            positive("radius", radius)?,
-            positive("length", length)?,
+            extent("radius", radius)?,
+            extent("length", length)?,
             segments,
             rings,
         ),
@@ -259,7 +275,7 @@ pub fn shape_mesh(spec: &ShapeSpec) -> Result<Mesh> {
                 ("neck-radius", size.neck_radius),
                 ("neck-height", size.neck_height),
             ] {
-                positive(what, v)?;
+                extent(what, v)?;
             }
             if size.neck_radius > size.body_radius {
                 return Err(Error::bad_input("neck-radius must not exceed body-radius"));
@@ -273,9 +289,9 @@ pub fn shape_mesh(spec: &ShapeSpec) -> Result<Mesh> {
             ..
         } => {
             let (r, h, wall) = (
-                positive("radius", radius)?,
-                positive("height", height)?,
-                positive("wall", wall)?,
+                extent("radius", radius)?,
+                extent("height", height)?,
+                extent("wall", wall)?,
             );
             if wall >= r || wall >= h {
                 return Err(Error::bad_input(
