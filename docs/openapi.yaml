@@ -16,7 +16,11 @@ paths:
           description: The server is up.
           content:
             application/json:
-              schema: {type: object, properties: {status: {type: string, enum: [ok]}}}
+              schema:
+                type: object
+                required: [status]
+                additionalProperties: false
+                properties: {status: {type: string, enum: [ok]}}
   /objects:
     get:
       summary: Objects in the database and their grasp counts per gripper.
@@ -29,18 +33,25 @@ paths:
                 type: array
                 items:
                   type: object
+                  required: [name, mesh, mesh_sha256, mass, grippers]
+                  additionalProperties: false
                   properties:
                     name: {type: string}
-                    mesh: {type: string}
+                    mesh: {type: string, description: The mesh file as the grasp file named it.}
+                    mesh_sha256: {type: string, nullable: true, description: SHA-256 of the mesh file, hex.}
+                    mass: {type: number, nullable: true, description: "kg, at 1000 kg/m³ unless stated."}
                     grippers:
                       type: array
                       items:
                         type: object
+                        required: [gripper, grasps, accepted, rejected]
+                        additionalProperties: false
                         properties:
                           gripper: {type: string}
                           grasps: {type: integer}
                           accepted: {type: integer}
                           rejected: {type: integer}
+        "500": {description: "The database failed.", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
   /select:
     post:
       summary: Rank the object's grasps and report the best feasible ones.
@@ -82,6 +93,8 @@ paths:
             application/json:
               schema:
                 type: object
+                required: [object, gripper, best, candidates, micros, reference_pose, ranked]
+                additionalProperties: false
                 properties:
                   object: {type: string}
                   gripper: {type: string}
@@ -93,6 +106,8 @@ paths:
                     type: array
                     items:
                       type: object
+                      required: [grasp_id, cost, contributions, grasp_pose, status, detail]
+                      additionalProperties: false
                       properties:
                         grasp_id: {type: integer}
                         cost: {type: number}
@@ -101,27 +116,37 @@ paths:
                         status: {type: string, enum: [feasible, rejected, not_evaluated]}
                         detail:
                           type: object
+                          description: "feasible: arm_joints (radians, the arm's joint order); rejected: filter and reason; not_evaluated: empty."
+                          additionalProperties: false
                           properties:
                             arm_joints: {type: array, items: {type: number}}
                             filter: {type: string}
                             reason: {type: string}
-        "400": {description: Malformed JSON or invalid values (a non-unit quaternion, a bad scene).}
-        "404": {description: No such object in the database.}
+        "400": {description: "Malformed JSON or invalid values (a non-unit quaternion, a bad scene).", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
+        "404": {description: "No such object in the database.", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
         "413": {description: Body larger than 1 MiB.}
         "415": {description: Not application/json.}
         "422": {description: JSON that does not match the schema (unknown or missing fields).}
 components:
   schemas:
+    Error:
+      type: object
+      required: [error]
+      additionalProperties: false
+      properties: {error: {type: string, description: "What is wrong, naming the field."}}
     Xyz:
       type: object
-      required: [x, y, z]
+      required: [x, "y", z]
+      additionalProperties: false
       properties: {x: {type: number}, y: {type: number}, z: {type: number}}
     Pose:
       type: object
       required: [position, orientation]
+      additionalProperties: false
       properties:
         position: {$ref: "#/components/schemas/Xyz"}
         orientation:
           type: object
-          required: [x, y, z, w]
+          required: [x, "y", z, w]
+          additionalProperties: false
           properties: {x: {type: number}, y: {type: number}, z: {type: number}, w: {type: number}}
