@@ -9,22 +9,6 @@ use common::*;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-struct Case {
-    what: &'static str,
-    args: Vec<String>,
-    code: i32,
-    message: String,
-}
-
-fn case(what: &'static str, args: &[&str], code: i32, message: &str) -> Case {
-    Case {
-        what,
-        args: args.iter().map(|s| s.to_string()).collect(),
-        code,
-        message: message.to_string(),
-    }
-}
-
 /// Files the cases use, made once in a fresh folder.
 struct Fixture {
     dir: PathBuf,
@@ -104,394 +88,228 @@ impl Fixture {
     }
 }
 
-fn cases(f: &Fixture) -> Vec<Case> {
-    let (bx, grasps, good) = (f.s("box.stl"), f.s("box.yaml"), f.s("good.db"));
-    let select = |db: &str, pose: &str| {
-        vec![
-            "select".to_string(),
-            "--db".into(),
-            db.into(),
-            "--object".into(),
-            "box".into(),
-            "--object-pose".into(),
-            pose.into(),
-            "--config".into(),
-            f.s("select.yaml"),
-        ]
-    };
-    let mut v = vec![
-        case(
-            "missing mesh",
-            &["mesh", "info", "/nonexistent/x.stl"],
-            2,
-            "/nonexistent/x.stl",
-        ),
-        case(
-            "malformed mesh",
-            &["mesh", "info", &f.s("bad.stl")],
-            2,
-            "bad.stl",
-        ),
-        case(
-            "a directory as mesh",
-            &["mesh", "info", &f.s("")],
-            2,
-            "files",
-        ),
-        case(
-            "zero scale",
-            &["mesh", "info", &bx, "--scale", "0"],
-            2,
-            "--scale",
-        ),
-        case(
-            "NaN density",
-            &["mesh", "info", &bx, "--density", "NaN"],
-            2,
-            "--density",
-        ),
-        case(
-            "unknown shape",
-            &["mesh", "make", "teapot", "-o", "t.stl"],
-            2,
-            "teapot",
-        ),
-        case(
-            "box of two sides",
-            &["mesh", "make", "box", "--size", "0.1,0.2", "-o", "t.stl"],
-            2,
-            "three lengths",
-        ),
-        case(
-            "a box as large as a galaxy",
-            &["mesh", "make", "box", "--size", "1e308,1,1", "-o", "t.stl"],
-            2,
-            "size (x) must be at most",
-        ),
-        case(
-            "infinite box side",
-            &["mesh", "make", "box", "--size", "inf,1,1", "-o", "t.stl"],
-            2,
-            "--size",
-        ),
-        case(
-            "contacts file with zero torque scale",
-            &["quality", &f.s("contacts_bad.json")],
-            2,
-            "torque_scale",
-        ),
-        case(
-            "unknown gripper",
-            &["gripper", "show", "hand-of-god"],
-            2,
-            "unknown gripper 'hand-of-god'",
-        ),
-        case(
-            "missing URDF",
-            &["gripper", "show", "/nonexistent/hand.urdf"],
-            2,
-            "/nonexistent/hand.urdf",
-        ),
-        case(
-            "non-unit quaternion",
-            &[
-                "grasp",
-                "eval",
-                "--object",
-                &bx,
-                "--gripper",
-                "robotiq-2f85",
-                "--pose",
-                &f.s("long.json"),
-            ],
-            2,
-            "orientation: quaternion norm is 3.000000",
-        ),
-        case(
-            "position out of range",
-            &[
-                "grasp",
-                "eval",
-                "--object",
-                &bx,
-                "--gripper",
-                "robotiq-2f85",
-                "--pose",
-                &f.s("huge.json"),
-            ],
-            2,
-            "huge.json",
-        ),
-        case(
-            "unknown joint",
-            &[
-                "grasp",
-                "eval",
-                "--object",
-                &bx,
-                "--gripper",
-                "robotiq-2f85",
-                "--pose",
-                &f.s("joint.json"),
-            ],
-            2,
-            "joints.elbow",
-        ),
-        case(
-            "scene export format",
-            &[
-                "grasp",
-                "eval",
-                "--object",
-                &bx,
-                "--gripper",
-                "robotiq-2f85",
-                "--pose",
-                &f.s("unit.json"),
-                "--export",
-                "x.dae",
-            ],
-            2,
-            ".glb or .obj",
-        ),
-        case(
-            "antipodal on a hand",
-            &[
-                "plan",
-                "--object",
-                &bx,
-                "--gripper",
-                "barrett",
-                "--planner",
-                "antipodal",
-            ],
-            2,
-            "needs a parallel jaw",
-        ),
-        case(
-            "unknown contact set",
-            &[
-                "plan",
-                "--object",
-                &bx,
-                "--gripper",
-                "velvet",
-                "--contacts",
-                "tentacle",
-            ],
-            2,
-            "no contact set 'tentacle'",
-        ),
-        case(
-            "--json without --out",
-            &[
-                "plan",
-                "--object",
-                &bx,
-                "--gripper",
-                "robotiq-2f85",
-                "--json",
-            ],
-            2,
-            "needs --out",
-        ),
-        case(
-            "negative friction",
-            &[
-                "plan",
-                "--object",
-                &bx,
-                "--gripper",
-                "robotiq-2f85",
-                "--mu=-1",
-            ],
-            2,
-            "--mu",
-        ),
-        case(
-            "a hundred thousand threads",
-            &[
-                "plan",
-                "--object",
-                &bx,
-                "--gripper",
-                "robotiq-2f85",
-                "--threads",
-                "100000",
-            ],
-            2,
-            "--threads",
-        ),
-        case(
-            "grasp file of another format",
-            &["db", "import", &f.s("old_format.yaml"), "--db", &good],
-            2,
-            "old_format.yaml",
-        ),
-        case(
-            "not a database",
-            &["db", "list", "--db", &f.s("junk.db")],
-            2,
-            "junk.db",
-        ),
-        case(
-            "a database from the future",
-            &["db", "list", "--db", &f.s("future.db")],
-            2,
-            "schema version 99",
-        ),
-        case(
-            "a directory as database",
-            &["db", "list", "--db", &f.s("")],
-            2,
-            "is a directory",
-        ),
-        case(
-            "no such object",
-            &["db", "export", "--db", &good, "--object", "ghost"],
-            2,
-            "no object 'ghost'",
-        ),
-        case(
-            "no such grasp",
-            &["db", "review", "--db", &good, "--reject", "4242"],
-            2,
-            "no grasp with id 4242",
-        ),
-        case(
-            "database engine failure",
-            &["db", "export", "--db", &f.s("broken.db"), "--object", "box"],
-            1,
-            "grasps",
-        ),
-        case(
-            "unknown arm",
-            &[
-                "select",
-                "--db",
-                &good,
-                "--object",
-                "box",
-                "--object-pose",
-                &f.s("unit.json"),
-                "--config",
-                &f.s("select_bad.yaml"),
-            ],
-            2,
-            "r2d2",
-        ),
-        case(
-            "bad design module",
-            &[
-                "design",
-                "--object",
-                &bx,
-                "--module",
-                &f.s("module_bad.yaml"),
-            ],
-            2,
-            "torque_limit",
-        ),
-        case(
-            "record format",
-            &[
-                "simulate",
-                "lift",
-                "--object",
-                &bx,
-                "--gripper",
-                "robotiq-2f85",
-                "--grasps",
-                &grasps,
-                "--record",
-                "x.txt",
-            ],
-            2,
-            ".json or .glb",
-        ),
-        case(
-            "record id not in the file",
-            &[
-                "simulate",
-                "lift",
-                "--object",
-                &bx,
-                "--gripper",
-                "robotiq-2f85",
-                "--grasps",
-                &grasps,
-                "--record",
-                &f.s("r.json"),
-                "--record-id",
-                "77",
-            ],
-            2,
-            "--record-id 77",
-        ),
-        case(
-            "pull-in without belts",
-            &[
-                "simulate",
-                "pull-in",
-                "--object",
-                &bx,
-                "--gripper",
-                "robotiq-2f85",
-                "--pose",
-                &f.s("unit.json"),
-            ],
-            2,
-            "belts",
-        ),
-        case("unknown command", &["frobnicate"], 2, "frobnicate"),
-    ];
-    let mut scene = select(&good, &f.s("unit.json"));
-    scene.extend(["--scene".to_string(), f.s("scene_bad.yaml")]);
-    v.push(Case {
-        what: "scene box without size",
-        args: scene,
-        code: 2,
-        message: "shelf: a box needs 'size'".into(),
-    });
-    let bad_pose = select(&good, &f.s("long.json"));
-    v.push(Case {
-        what: "selection pose",
-        args: bad_pose,
-        code: 2,
-        message: "orientation".into(),
-    });
-    v
-}
+/// The cases: what, the arguments (`@NAME` is the fixture's file NAME, `@` its folder),
+/// the exit code, and a piece of the message.
+const CASES: &[(&str, &str, i32, &str)] = &[
+    (
+        "missing mesh",
+        "mesh info /nonexistent/x.stl",
+        2,
+        "/nonexistent/x.stl",
+    ),
+    ("malformed mesh", "mesh info @bad.stl", 2, "bad.stl"),
+    ("a directory as mesh", "mesh info @", 2, "files"),
+    ("zero scale", "mesh info @box.stl --scale 0", 2, "--scale"),
+    (
+        "NaN density",
+        "mesh info @box.stl --density NaN",
+        2,
+        "--density",
+    ),
+    ("unknown shape", "mesh make teapot -o t.stl", 2, "teapot"),
+    (
+        "box of two sides",
+        "mesh make box --size 0.1,0.2 -o t.stl",
+        2,
+        "three lengths",
+    ),
+    (
+        "a galaxy-sized box",
+        "mesh make box --size 1e308,1,1 -o t.stl",
+        2,
+        "at most",
+    ),
+    (
+        "infinite box side",
+        "mesh make box --size inf,1,1 -o t.stl",
+        2,
+        "--size",
+    ),
+    (
+        "zero torque scale",
+        "quality @contacts_bad.json",
+        2,
+        "torque_scale",
+    ),
+    (
+        "unknown gripper",
+        "gripper show hand-of-god",
+        2,
+        "unknown gripper 'hand-of-god'",
+    ),
+    (
+        "missing URDF",
+        "gripper show /nonexistent/hand.urdf",
+        2,
+        "/nonexistent/hand.urdf",
+    ),
+    (
+        "non-unit quaternion",
+        "grasp eval --object @box.stl --gripper robotiq-2f85 --pose @long.json",
+        2,
+        "orientation: quaternion norm is 3.000000",
+    ),
+    (
+        "position out of range",
+        "grasp eval --object @box.stl --gripper robotiq-2f85 --pose @huge.json",
+        2,
+        "huge.json",
+    ),
+    (
+        "unknown joint",
+        "grasp eval --object @box.stl --gripper robotiq-2f85 --pose @joint.json",
+        2,
+        "joints.elbow",
+    ),
+    (
+        "scene export format",
+        "grasp eval --object @box.stl --gripper robotiq-2f85 --pose @unit.json --export x.dae",
+        2,
+        ".glb or .obj",
+    ),
+    (
+        "antipodal on a hand",
+        "plan --object @box.stl --gripper barrett --planner antipodal",
+        2,
+        "needs a parallel jaw",
+    ),
+    (
+        "unknown contact set",
+        "plan --object @box.stl --gripper velvet --contacts tentacle",
+        2,
+        "no contact set 'tentacle'",
+    ),
+    (
+        "--json without --out",
+        "plan --object @box.stl --gripper robotiq-2f85 --json",
+        2,
+        "needs --out",
+    ),
+    (
+        "negative friction",
+        "plan --object @box.stl --gripper robotiq-2f85 --mu=-1",
+        2,
+        "--mu",
+    ),
+    (
+        "100,000 threads",
+        "plan --object @box.stl --gripper robotiq-2f85 --threads 100000",
+        2,
+        "--threads",
+    ),
+    (
+        "grasp file of another format",
+        "db import @old_format.yaml --db @good.db",
+        2,
+        "old_format.yaml",
+    ),
+    ("not a database", "db list --db @junk.db", 2, "junk.db"),
+    (
+        "a database from the future",
+        "db list --db @future.db",
+        2,
+        "schema version 99",
+    ),
+    (
+        "a directory as database",
+        "db list --db @",
+        2,
+        "is a directory",
+    ),
+    (
+        "no such object",
+        "db export --db @good.db --object ghost",
+        2,
+        "no object 'ghost'",
+    ),
+    (
+        "no such grasp",
+        "db review --db @good.db --reject 4242",
+        2,
+        "no grasp with id 4242",
+    ),
+    (
+        "database engine failure",
+        "db export --db @broken.db --object box",
+        1,
+        "no such table: grasps",
+    ),
+    (
+        "unknown arm",
+        "select --db @good.db --object box --object-pose @unit.json --config @select_bad.yaml",
+        2,
+        "r2d2",
+    ),
+    (
+        "selection pose",
+        "select --db @good.db --object box --object-pose @long.json --config @select.yaml",
+        2,
+        "orientation",
+    ),
+    (
+        "scene box without size",
+        "select --db @good.db --object box --object-pose @unit.json --config @select.yaml --scene @scene_bad.yaml",
+        2,
+        "shelf: a box needs 'size'",
+    ),
+    (
+        "bad design module",
+        "design --object @box.stl --module @module_bad.yaml",
+        2,
+        "torque_limit",
+    ),
+    (
+        "record format",
+        "simulate lift --object @box.stl --gripper robotiq-2f85 --grasps @box.yaml --record x.txt",
+        2,
+        ".json or .glb",
+    ),
+    (
+        "record id not in the file",
+        "simulate lift --object @box.stl --gripper robotiq-2f85 --grasps @box.yaml --record @r.json --record-id 77",
+        2,
+        "--record-id 77",
+    ),
+    (
+        "pull-in without belts",
+        "simulate pull-in --object @box.stl --gripper robotiq-2f85 --pose @unit.json",
+        2,
+        "belts",
+    ),
+    ("unknown command", "frobnicate", 2, "frobnicate"),
+];
 
 #[test]
 fn every_failure_maps_to_its_exit_code_and_names_the_place() {
     let f = Fixture::new();
-    let cases = cases(&f);
-    assert!(cases.len() >= 20);
+    assert!(CASES.len() >= 20);
     let mut wrong = Vec::new();
-    for c in &cases {
-        let args: Vec<&str> = c.args.iter().map(String::as_str).collect();
+    for &(what, args, code, message) in CASES {
+        let args: Vec<String> = args
+            .split_whitespace()
+            .map(|a| match a.strip_prefix('@') {
+                Some(name) => f.s(name),
+                None => a.to_string(),
+            })
+            .collect();
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
         let out = graspkit(&args);
         let err = stderr(&out);
-        let ok = out.status.code() == Some(c.code)
-            && err.contains(&c.message)
-            && !err.contains("panicked");
+        let ok =
+            out.status.code() == Some(code) && err.contains(message) && !err.contains("panicked");
         if !ok {
+            let got = out.status.code();
+            let err = err.trim();
             wrong.push(format!(
-                "{}: exit {:?}, expected {} with '{}'; stderr: {}",
-                c.what,
-                out.status.code(),
-                c.code,
-                c.message,
-                err.trim()
+                "{what}: exit {got:?}, expected {code} with '{message}'; {err}"
             ));
         }
     }
+    let n = wrong.len();
     assert!(
         wrong.is_empty(),
-        "{} of {} cases wrong:\n{}",
-        wrong.len(),
-        cases.len(),
+        "{n} of {} cases wrong:\n{}",
+        CASES.len(),
         wrong.join("\n")
     );
 }

@@ -4,7 +4,15 @@
 //! Every import is one transaction: a run killed mid-import leaves the database exactly
 //! as it was. Poses are `X_OG` (grasp frame G in object frame O), metres, unit quaternions.
 
+mod error;
+mod records;
 pub mod schema;
+#[doc(hidden)]
+pub mod testing;
+
+pub use error::DbError;
+use error::sql;
+pub use records::{ImportReport, ObjectProperties, ObjectSummary, Review, StoredGrasp};
 
 use graspkit_grasp_file::{
     ContactRecord, FORMAT, GraspFile, GraspRecord, GripperInfo, ObjectInfo, PlannerRecord,
@@ -14,106 +22,6 @@ use graspkit_spatial::{PoseJson, QuatXyzw, Xyz};
 use rusqlite::{Connection, OptionalExtension, params};
 use std::collections::BTreeMap;
 use std::path::Path;
-
-/// A database operation that failed, with the database file named.
-#[derive(Debug, thiserror::Error)]
-pub enum DbError {
-    /// The database engine failed (a bug, a full disk, a lock held too long).
-    #[error("{path}: {message}")]
-    Sqlite { path: String, message: String },
-    /// The file is not a graspkit database, or its contents are damaged.
-    #[error("{path}: {message}")]
-    Corrupt { path: String, message: String },
-    /// The file cannot be opened or created (no such folder, no permission).
-    #[error("{path}: {message}")]
-    CannotOpen { path: String, message: String },
-    #[error("{path}: schema version {found} is newer than this graspkit's {supported}")]
-    TooNew {
-        path: String,
-        found: i64,
-        supported: i64,
-    },
-    #[error("{path}: no object '{name}' (objects: {known})")]
-    NoObject {
-        path: String,
-        name: String,
-        known: String,
-    },
-    #[error("{path}: no grasp with id {id}")]
-    NoGrasp { path: String, id: i64 },
-}
-
-/// What a human reviewer said of a grasp.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Review {
-    Pending,
-    Accepted,
-    Rejected,
-}
-
-impl Review {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Review::Pending => "pending",
-            Review::Accepted => "accepted",
-            Review::Rejected => "rejected",
-        }
-    }
-
-    fn parse(s: &str) -> Review {
-        match s {
-            "accepted" => Review::Accepted,
-            "rejected" => Review::Rejected,
-            _ => Review::Pending,
-        }
-    }
-}
-
-/// One object in the database with its grasp counts.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ObjectSummary {
-    pub name: String,
-    pub mesh: String,
-    pub mesh_sha256: Option<String>,
-    pub mass: Option<f64>,
-    /// Per gripper: (gripper, grasps, accepted, rejected).
-    pub grippers: Vec<(String, u64, u64, u64)>,
-}
-
-/// A stored grasp: its database id, the record as in a grasp file, and its review.
-#[derive(Clone, Debug, PartialEq)]
-pub struct StoredGrasp {
-    pub id: i64,
-    pub gripper: String,
-    pub record: GraspRecord,
-    pub review: Review,
-    pub review_reason: Option<String>,
-}
-
-/// What is known of an object beyond the grasp file: its mesh's content hash and mass
-/// properties (uniform density), when the mesh was at hand.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct ObjectProperties {
-    /// SHA-256 of the mesh file, hex.
-    pub mesh_sha256: Option<String>,
-    /// m³, kg/m³, kg, and the inertia about the centre of mass (kg·m², rows, axes of O).
-    pub volume: Option<f64>,
-    pub density: Option<f64>,
-    pub mass: Option<f64>,
-    pub inertia: Option<[[f64; 3]; 3]>,
-    /// Where the mass properties came from (`mesh` or `convex_hull`).
-    pub mass_source: Option<String>,
-}
-
-/// What an import did.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ImportReport {
-    pub object: String,
-    pub gripper: String,
-    pub imported: u64,
-    /// Grasps of the same object and gripper removed first (`replace`).
-    pub replaced: u64,
-}
 
 /// An open grasp database.
 pub struct GraspDb {
@@ -635,42 +543,4 @@ pub fn sha256_file(path: &Path) -> std::io::Result<String> {
     let bytes = std::fs::read(path)?;
     let digest = sha2::Sha256::digest(&bytes);
     Ok(digest.iter().map(|b| format!("{b:02x}")).collect())
-}
-
-/// The error for a failed SQLite call: damaged or foreign files and unopenable paths are
-/// told apart from engine failures.
-fn sql(path: &str, e: rusqlite::Error) -> DbError {
-    use rusqlite::ErrorCode as C;
-    let (path, message) = (path.to_string(), e.to_string());
-    match e.sqlite_error_code() {
-        Some(C::NotADatabase | C::DatabaseCorrupt) => DbError::Corrupt { path, message },
-        Some(C::CannotOpen | C::PermissionDenied | C::ReadOnly) => {
-            DbError::CannotOpen { path, message }
-        }
-        _ => DbError::Sqlite { path, message },
-    }
-}
-
-/// Helpers for tests of schema handling.
-#[doc(hidden)]
-pub mod testing {
-    /// Sets `PRAGMA user_version` directly (a database "from the future").
-    pub fn set_user_version(path: &std::path::Path, version: i64) -> rusqlite::Result<()> {
-        let conn = rusqlite::Connection::open(path)?;
-        conn.pragma_update(None, "user_version", version)
-    }
-
-    /// Creates a database at an old schema `version` (its first migrations only).
-    pub fn create_at_version(path: &std::path::Path, version: usize) -> rusqlite::Result<()> {
-        let conn = rusqlite::Connection::open(path)?;
-        for m in &crate::schema::MIGRATIONS[..version] {
-            conn.execute_batch(m)?;
-        }
-        conn.pragma_update(None, "user_version", version as i64)
-    }
-
-    /// Runs raw SQL (to fill an old-version database in a test).
-    pub fn execute(path: &std::path::Path, sql: &str) -> rusqlite::Result<()> {
-        rusqlite::Connection::open(path)?.execute_batch(sql)
-    }
 }

@@ -5,6 +5,8 @@
 //! trajectory; every other link is a dynamic body joined to its parent by a rapier joint at
 //! the URDF joint frame, driven by a force-based motor whose force or torque is capped.
 
+use crate::drive::{FOLLOW_DAMPING, FOLLOW_STIFFNESS, joint_axis, set_drive};
+pub use crate::drive::{JointDrive, Wrap};
 use crate::object::SimObject;
 use graspkit_gripper::kinematics::link_poses;
 use graspkit_gripper::{Gripper, JointKind};
@@ -71,35 +73,6 @@ impl Default for SimSettings {
     }
 }
 
-/// How one joint is driven.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum JointDrive {
-    /// Velocity `target` (m/s or rad/s) with the force or torque capped at `max_effort`
-    /// (N or N·m): once blocked, the joint pushes with `max_effort`.
-    Velocity { target: f64, max_effort: f64 },
-    /// A spring toward `rest` (N/m or N·m/rad) with damping (N·s/m or N·m·s/rad).
-    Spring {
-        rest: f64,
-        stiffness: f64,
-        damping: f64,
-    },
-    /// Follows `multiplier · q_master + offset` (a mimic joint or a transmission), stiffly,
-    /// with the effort capped at `max_effort`.
-    Follow {
-        master: usize,
-        multiplier: f64,
-        offset: f64,
-        max_effort: f64,
-        /// An underactuated joint (the transmission keeps closing it after its master is
-        /// blocked): once squeezing, it is no longer position-coupled but driven by this
-        /// signed torque or force (the master's effort times the multiplier) against its
-        /// spring, so it wraps around the object until blocked.
-        wrap: Option<Wrap>,
-    },
-    /// Held at its starting value.
-    Hold,
-}
-
 /// A joint as rapier holds it: reduced-coordinate (multibody) joints keep chains exact; a
 /// joint that would close a loop falls back to an impulse joint.
 #[derive(Clone, Copy, Debug)]
@@ -117,13 +90,6 @@ fn joint_data(world: &mut PhysicsWorld, h: JointHandle) -> Option<&mut GenericJo
             mb.link_mut(link).map(|l| &mut l.joint.data)
         }
     }
-}
-
-/// The squeeze-phase drive of an underactuated joint.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Wrap {
-    /// Signed effort toward closing, N·m or N (the joint's own spring resists it).
-    pub effort: f64,
 }
 
 /// Collision groups: hand links touch the object only (never each other).
@@ -194,49 +160,6 @@ impl PhysicsHooks for BeltHooks<'_> {
         let v = (drive_W - n * drive_W.dot(n)) * (self.speed * side);
         for c in rigid.solver_contacts.iter_mut() {
             c.tangent_velocity = v;
-        }
-    }
-}
-
-/// The rapier axis a joint moves along.
-fn joint_axis(kind: JointKind) -> JointAxis {
-    match kind {
-        JointKind::Prismatic => JointAxis::LinX,
-        _ => JointAxis::AngX,
-    }
-}
-
-/// Gains of the stiff position motors that hold or follow (per unit of effort).
-const FOLLOW_STIFFNESS: f64 = 2.0e4;
-const FOLLOW_DAMPING: f64 = 2.0e2;
-/// Damping of the velocity motors: the force needed to track the target is reached at a
-/// speed error of max_effort / this, so blocked joints push with their full effort.
-const VELOCITY_GAIN: f64 = 1.0e4;
-
-fn set_drive(joint: &mut GenericJoint, kind: JointKind, drive: &JointDrive, q0: f64) {
-    let axis = joint_axis(kind);
-    joint.set_motor_model(axis, MotorModel::ForceBased);
-    match *drive {
-        JointDrive::Velocity { target, max_effort } => {
-            joint.set_motor_velocity(axis, target, VELOCITY_GAIN * max_effort.max(1e-3));
-            joint.set_motor_max_force(axis, max_effort);
-        }
-        JointDrive::Spring {
-            rest,
-            stiffness,
-            damping,
-        } => {
-            joint.set_motor_position(axis, rest, stiffness, damping);
-            joint.set_motor_max_force(axis, f64::MAX);
-        }
-        JointDrive::Follow { max_effort, .. } => {
-            let k = max_effort.max(1e-3);
-            joint.set_motor_position(axis, q0, FOLLOW_STIFFNESS * k, FOLLOW_DAMPING * k);
-            joint.set_motor_max_force(axis, max_effort);
-        }
-        JointDrive::Hold => {
-            joint.set_motor_position(axis, q0, FOLLOW_STIFFNESS, FOLLOW_DAMPING);
-            joint.set_motor_max_force(axis, f64::MAX);
         }
     }
 }

@@ -1,7 +1,7 @@
 //! Helpers shared by the CLI's end-to-end tests.
 #![allow(dead_code)] // each test binary uses its own subset
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// Runs the `graspkit` binary under test (its caches in a temporary folder, not the
@@ -51,4 +51,25 @@ pub fn make_mesh(path: PathBuf, kind: &str, args: &[&str]) -> PathBuf {
     let out = graspkit(&all);
     assert!(out.status.success(), "{}", stderr(&out));
     path
+}
+
+pub fn examples() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples")
+}
+
+pub fn json(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
+}
+
+/// A user error: exit code 2, a message naming `what`, and no panic.
+pub fn assert_user_error(out: &Output, what: &str) {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "stderr: {stderr}");
+    assert!(stderr.contains(what), "expected '{what}' in: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
 }
