@@ -6,7 +6,7 @@ use clap::{Args, Subcommand};
 use graspkit::GripperRef;
 use graspkit::grasp::{EvalRequest, evaluate_pose};
 use graspkit::gripper::{GripperDescription, builtin_grippers, export_gripper, resolve_gripper};
-use graspkit_quality::{DEFAULT_EDGES, DEFAULT_MU};
+use graspkit::quality::{DEFAULT_EDGES, DEFAULT_MU};
 use std::path::PathBuf;
 
 #[derive(Subcommand)]

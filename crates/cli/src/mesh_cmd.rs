@@ -4,8 +4,8 @@ use crate::error::usage;
 use crate::error::{CliResult, emit, print_json, warn_all};
 use crate::values::{positive, rings, segments};
 use clap::{Args, Subcommand, ValueEnum};
+use graspkit::mesh::{BottleSize, DEFAULT_DENSITY};
 use graspkit::mesh::{MeshInfoRequest, ShapeSpec, make_mesh, mesh_info};
-use graspkit_geometry::{mass, shapes::BottleSize};
 use std::path::PathBuf;
 
 #[derive(Subcommand)]
@@ -30,7 +30,7 @@ pub struct InfoArgs {
     #[arg(long, value_name = "S", default_value_t = 1.0, value_parser = positive)]
     pub scale: f64,
     /// Uniform density for mass and inertia, kg/m³.
-    #[arg(long, value_name = "KG_PER_M3", default_value_t = mass::DEFAULT_DENSITY, value_parser = positive)]
+    #[arg(long, value_name = "KG_PER_M3", default_value_t = DEFAULT_DENSITY, value_parser = positive)]
     pub density: f64,
     /// Print machine-readable JSON.
     #[arg(long)]

@@ -189,9 +189,27 @@ impl GraspFile {
 
     /// Writes the file atomically (temporary sibling, sync, rename).
     pub fn write(&self, path: &Path, syntax: Syntax) -> std::io::Result<()> {
-        graspkit_geometry::io::write_atomically(path, self.to_text(syntax).as_bytes())
+        use std::io::Write;
+        let dir = match path.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        // A temporary file beside the target, renamed over it once synced: readers see
+        // the old file or the new one, never a part.
+        let mut builder = tempfile::Builder::new();
+        builder.prefix(".graspkit-");
+        // As File::create does (the umask applies), not tempfile's private 0600.
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            builder.permissions(std::fs::Permissions::from_mode(0o666));
+        }
+        let mut tmp = builder.tempfile_in(dir)?;
+        tmp.write_all(self.to_text(syntax).as_bytes())?;
+        tmp.as_file().sync_all()?;
+        tmp.persist(path).map_err(|e| e.error)?;
+        Ok(())
     }
-
     /// Checks what consumers rely on; the error is (place, message).
     pub fn validate(&self) -> Result<(), (String, String)> {
         if self.format != FORMAT {

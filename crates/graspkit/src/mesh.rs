@@ -2,6 +2,8 @@
 //! `graspkit mesh info`, and the parametric shapes of `graspkit mesh make`.
 
 use crate::error::{Error, Result};
+pub use graspkit_geometry::mass::DEFAULT_DENSITY;
+pub use graspkit_geometry::shapes::BottleSize;
 use graspkit_geometry::{Mesh, mass, shapes, validate};
 use graspkit_spatial::{Vec3, Xyz};
 use serde::{Deserialize, Serialize};

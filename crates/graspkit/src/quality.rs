@@ -1,7 +1,8 @@
 //! Scoring a grasp given as contacts (`graspkit quality`): the contacts file and its report.
 
 use crate::error::{Error, Result, read_text};
-use graspkit_quality::{Contact, DEFAULT_EDGES, DEFAULT_MU, evaluate};
+use graspkit_quality::{Contact, evaluate};
+pub use graspkit_quality::{DEFAULT_EDGES, DEFAULT_MU};
 use graspkit_spatial::{Vec3, Xyz};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
