@@ -35,6 +35,7 @@ pub mod model;
 pub mod modular;
 pub mod scene;
 pub mod urdf;
+mod validate;
 
 pub use contacts::{ContactOptions, GraspContact};
 pub use error::GripperError;
