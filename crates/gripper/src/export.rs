@@ -8,16 +8,16 @@ use graspkit_spatial::{EulerRot, Vec3};
 use graspkit_spatial::{Pose, Rotation};
 use parry3d_f64::shape::TypedShape;
 use std::collections::BTreeMap;
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-fn origin(p: &Pose) -> String {
+/// A pose as URDF writes it: xyz and fixed-axis roll, pitch, yaw.
+fn origin(p: &Pose) -> urdf_rs::Pose {
     let (yaw, pitch, roll) = p.rotation.to_euler(EulerRot::ZYX);
     let t = p.translation;
-    format!(
-        "<origin xyz=\"{} {} {}\" rpy=\"{roll} {pitch} {yaw}\"/>",
-        t.x, t.y, t.z
-    )
+    urdf_rs::Pose {
+        xyz: urdf_rs::Vec3([t.x, t.y, t.z]),
+        rpy: urdf_rs::Vec3([roll, pitch, yaw]),
+    }
 }
 
 /// Rotation taking URDF's z-axis cylinders and capsules onto parry's y axis (the inverse
@@ -30,108 +30,149 @@ fn z_to_y() -> Pose {
 }
 
 /// Writes `DIR/NAME.urdf`, `DIR/NAME.yaml` and `DIR/meshes/*.obj` (convex hull links), each
-/// atomically. Returns the URDF path.
+/// atomically. Returns the URDF path. The URDF is written by urdf-rs, so names are
+/// escaped as XML needs.
 pub fn export_gripper(g: &Gripper, dir: &Path) -> Result<PathBuf, GripperError> {
     let err =
         |e: std::io::Error| GripperError::new(&dir.display().to_string(), "export", e.to_string());
     std::fs::create_dir_all(dir.join("meshes")).map_err(err)?;
-    let mut urdf = format!(
-        "<?xml version=\"1.0\"?>\n<!-- written by graspkit: {} -->\n<robot name=\"{}\">\n",
-        g.name, g.name
-    );
+    let mut meshes = Vec::new();
+    let mut links = Vec::with_capacity(g.links.len());
     for link in &g.links {
-        let _ = writeln!(urdf, "  <link name=\"{}\">", link.name);
-        for (k, c) in link.collision.iter().enumerate() {
-            let (X_LC, geometry) = match c.shape.as_typed_shape() {
-                TypedShape::Cuboid(b) => {
-                    let h = b.half_extents;
-                    (
-                        c.X_LS,
-                        format!("<box size=\"{} {} {}\"/>", 2.0 * h.x, 2.0 * h.y, 2.0 * h.z),
-                    )
-                }
-                TypedShape::Ball(b) => (c.X_LS, format!("<sphere radius=\"{}\"/>", b.radius)),
-                TypedShape::Cylinder(cy) => (
-                    c.X_LS * z_to_y(),
-                    format!(
-                        "<cylinder radius=\"{}\" length=\"{}\"/>",
-                        cy.radius,
-                        2.0 * cy.half_height
-                    ),
-                ),
-                TypedShape::Capsule(ca) => (
-                    c.X_LS * z_to_y(),
-                    format!(
-                        "<capsule radius=\"{}\" length=\"{}\"/>",
-                        ca.radius,
-                        ca.segment.length()
-                    ),
-                ),
-                TypedShape::ConvexPolyhedron(poly) => {
-                    let (v, t) = poly.to_trimesh();
-                    let file = format!("meshes/{}_{k}.obj", link.name);
-                    let mesh = graspkit_geometry::Mesh::new(&file, v, t).map_err(|e| {
-                        GripperError::new(&g.name, format!("link '{}'", link.name), e.to_string())
-                    })?;
-                    graspkit_geometry::io::write_atomically(
-                        &dir.join(&file),
-                        graspkit_geometry::io::write_obj(&mesh).as_bytes(),
-                    )
-                    .map_err(err)?;
-                    (c.X_LS, format!("<mesh filename=\"{file}\"/>"))
-                }
-                _ => {
-                    return Err(GripperError::new(
-                        &g.name,
-                        format!("link '{}'", link.name),
-                        "a collision shape URDF cannot express",
-                    ));
-                }
-            };
-            let _ = writeln!(
-                urdf,
-                "    <collision>{}<geometry>{geometry}</geometry></collision>",
-                origin(&X_LC)
-            );
-        }
-        let _ = writeln!(urdf, "  </link>");
+        links.push(urdf_link(g, link, &mut meshes)?);
     }
-    for j in &g.joints {
-        let kind = match j.kind {
-            JointKind::Revolute => "revolute",
-            JointKind::Prismatic => "prismatic",
-            JointKind::Fixed => "fixed",
+    let robot = urdf_rs::Robot {
+        name: g.name.clone(),
+        links,
+        joints: g.joints.iter().map(|j| urdf_joint(g, j)).collect(),
+        version: None,
+        materials: vec![],
+    };
+    let urdf = urdf_rs::write_to_string(&robot)
+        .map_err(|e| GripperError::new(&g.name, "URDF", e.to_string()))?;
+    for (file, mesh) in &meshes {
+        let obj = graspkit_geometry::io::write_obj(mesh);
+        graspkit_geometry::io::write_atomically(&dir.join(file), obj.as_bytes()).map_err(err)?;
+    }
+    let yaml = serde_saphyr::to_string(&sidecar(g))
+        .map_err(|e| GripperError::new(&g.name, "sidecar", e.to_string()))?;
+    let stem = g.name.replace(['/', '\\'], "_");
+    let urdf_path = dir.join(format!("{stem}.urdf"));
+    let urdf = format!("<?xml version=\"1.0\"?>\n<!-- written by graspkit -->\n{urdf}\n");
+    graspkit_geometry::io::write_atomically(&urdf_path, urdf.as_bytes()).map_err(err)?;
+    let header = format!("# graspkit gripper sidecar for {stem}.urdf (docs/gripper-format.md)\n");
+    graspkit_geometry::io::write_atomically(
+        &dir.join(format!("{stem}.yaml")),
+        (header + &yaml).as_bytes(),
+    )
+    .map_err(err)?;
+    Ok(urdf_path)
+}
+
+/// A link's collision shapes as URDF; convex hulls become OBJ meshes added to `meshes`
+/// (file name relative to the export folder, and the mesh).
+fn urdf_link(
+    g: &Gripper,
+    link: &crate::model::Link,
+    meshes: &mut Vec<(String, graspkit_geometry::Mesh)>,
+) -> Result<urdf_rs::Link, GripperError> {
+    let el = || format!("link '{}'", link.name);
+    let mut collision = Vec::new();
+    for (k, c) in link.collision.iter().enumerate() {
+        let (X_LC, geometry) = match c.shape.as_typed_shape() {
+            TypedShape::Cuboid(b) => {
+                let h = b.half_extents;
+                let size = urdf_rs::Vec3([2.0 * h.x, 2.0 * h.y, 2.0 * h.z]);
+                (c.X_LS, urdf_rs::Geometry::Box { size })
+            }
+            TypedShape::Ball(b) => (c.X_LS, urdf_rs::Geometry::Sphere { radius: b.radius }),
+            TypedShape::Cylinder(cy) => (
+                c.X_LS * z_to_y(),
+                urdf_rs::Geometry::Cylinder {
+                    radius: cy.radius,
+                    length: 2.0 * cy.half_height,
+                },
+            ),
+            TypedShape::Capsule(ca) => (
+                c.X_LS * z_to_y(),
+                urdf_rs::Geometry::Capsule {
+                    radius: ca.radius,
+                    length: ca.segment.length(),
+                },
+            ),
+            TypedShape::ConvexPolyhedron(poly) => {
+                let (v, t) = poly.to_trimesh();
+                let file = format!("meshes/{}_{k}.obj", link.name.replace(['/', '\\'], "_"));
+                let mesh = graspkit_geometry::Mesh::new(&file, v, t)
+                    .map_err(|e| GripperError::new(&g.name, el(), e.to_string()))?;
+                meshes.push((file.clone(), mesh));
+                let geometry = urdf_rs::Geometry::Mesh {
+                    filename: file,
+                    scale: None,
+                };
+                (c.X_LS, geometry)
+            }
+            _ => {
+                return Err(GripperError::new(
+                    &g.name,
+                    el(),
+                    "a collision shape URDF cannot express",
+                ));
+            }
         };
-        let _ = write!(
-            urdf,
-            "  <joint name=\"{}\" type=\"{kind}\"><parent link=\"{}\"/><child link=\"{}\"/>{}<axis xyz=\"{} {} {}\"/>",
-            j.name,
-            g.links[j.parent].name,
-            g.links[j.child].name,
-            origin(&j.X_PJ),
-            j.axis.x,
-            j.axis.y,
-            j.axis.z
-        );
-        if j.kind != JointKind::Fixed {
-            let _ = write!(
-                urdf,
-                "<limit lower=\"{}\" upper=\"{}\" effort=\"{}\" velocity=\"0\"/>",
-                j.lower,
-                j.upper,
-                j.effort.unwrap_or(0.0)
-            );
-        }
-        if let Some(m) = j.mimic {
-            let _ = write!(
-                urdf,
-                "<mimic joint=\"{}\" multiplier=\"{}\" offset=\"{}\"/>",
-                g.joints[m.joint].name, m.multiplier, m.offset
-            );
-        }
-        let _ = writeln!(urdf, "</joint>");
+        collision.push(urdf_rs::Collision {
+            name: None,
+            origin: origin(&X_LC),
+            geometry,
+        });
     }
-    urdf.push_str("</robot>\n");
+    Ok(urdf_rs::Link {
+        name: link.name.clone(),
+        inertial: Default::default(),
+        visual: vec![],
+        collision,
+    })
+}
+
+/// A joint as URDF (effort 0 when none is given, as URDF writes "not given").
+fn urdf_joint(g: &Gripper, j: &crate::model::Joint) -> urdf_rs::Joint {
+    let joint_type = match j.kind {
+        JointKind::Revolute => urdf_rs::JointType::Revolute,
+        JointKind::Prismatic => urdf_rs::JointType::Prismatic,
+        JointKind::Fixed => urdf_rs::JointType::Fixed,
+    };
+    urdf_rs::Joint {
+        name: j.name.clone(),
+        joint_type,
+        origin: origin(&j.X_PJ),
+        parent: urdf_rs::LinkName {
+            link: g.links[j.parent].name.clone(),
+        },
+        child: urdf_rs::LinkName {
+            link: g.links[j.child].name.clone(),
+        },
+        axis: urdf_rs::Axis {
+            xyz: urdf_rs::Vec3([j.axis.x, j.axis.y, j.axis.z]),
+        },
+        limit: urdf_rs::JointLimit {
+            lower: j.lower,
+            upper: j.upper,
+            effort: j.effort.unwrap_or(0.0),
+            ..Default::default()
+        },
+        mimic: j.mimic.map(|m| urdf_rs::Mimic {
+            joint: g.joints[m.joint].name.clone(),
+            multiplier: Some(m.multiplier),
+            offset: Some(m.offset),
+        }),
+        calibration: None,
+        dynamics: None,
+        safety_controller: None,
+    }
+}
+
+/// The grasp metadata as a sidecar.
+fn sidecar(g: &Gripper) -> Sidecar {
     let by_name = |v: &[f64]| -> BTreeMap<String, f64> {
         g.joints
             .iter()
@@ -140,7 +181,7 @@ pub fn export_gripper(g: &Gripper, dir: &Path) -> Result<PathBuf, GripperError> 
             .map(|(j, x)| (j.name.clone(), *x))
             .collect()
     };
-    let side = Sidecar {
+    Sidecar {
         name: g.name.clone(),
         root_link: Some(g.links[0].name.clone()),
         grasp_frame: g.X_EG.into(),
@@ -210,17 +251,5 @@ pub fn export_gripper(g: &Gripper, dir: &Path) -> Result<PathBuf, GripperError> 
                 Some((j.name.clone(), spec))
             })
             .collect(),
-    };
-    let yaml = serde_saphyr::to_string(&side)
-        .map_err(|e| GripperError::new(&g.name, "sidecar", e.to_string()))?;
-    let stem = g.name.replace(['/', '\\'], "_");
-    let urdf_path = dir.join(format!("{stem}.urdf"));
-    graspkit_geometry::io::write_atomically(&urdf_path, urdf.as_bytes()).map_err(err)?;
-    let header = format!("# graspkit gripper sidecar for {stem}.urdf (docs/gripper-format.md)\n");
-    graspkit_geometry::io::write_atomically(
-        &dir.join(format!("{stem}.yaml")),
-        (header + &yaml).as_bytes(),
-    )
-    .map_err(err)?;
-    Ok(urdf_path)
+    }
 }

@@ -76,3 +76,21 @@ fn every_builtin_round_trips_through_urdf_and_sidecar() {
     }
     std::fs::remove_dir_all(&root).unwrap();
 }
+
+/// Regression: names were pasted into the URDF unescaped, so a link called `a&b` or
+/// `<tip>` wrote a file no XML reader accepts.
+#[test]
+fn names_that_xml_must_escape_survive_the_round_trip() {
+    let mut g = builtin::builtin("robotiq-2f85").unwrap();
+    g.name = "jaw \"A&B\"".into();
+    g.links[1].name = "left<finger>&co".into();
+    g.joints[0].name = "j'1&2".into();
+    let dir = std::env::temp_dir().join(format!("graspkit-export-xml-{}", std::process::id()));
+    let urdf = export::export_gripper(&g, &dir).unwrap();
+    let text = std::fs::read_to_string(&urdf).unwrap();
+    assert!(text.contains("left&lt;finger&gt;&amp;co"), "{text}");
+    let back = load_gripper_files(&urdf, &urdf.with_extension("yaml"), &[]).unwrap();
+    assert_eq!(back.name, g.name);
+    assert!(back.links.iter().any(|l| l.name == "left<finger>&co"));
+    assert!(back.joints.iter().any(|j| j.name == "j'1&2"));
+}
