@@ -107,55 +107,12 @@ impl GraspDb {
         props: &ObjectProperties,
         replace: bool,
     ) -> Result<ImportReport, DbError> {
-        let inertia = props
-            .inertia
-            .map(|m| serde_json::to_string(&m).expect("an array serialises"));
         let path = self.path.clone();
         let e = |err| sql(&path, err);
         let tx = self.conn.transaction().map_err(e)?;
         let o = &file.object;
-        tx.execute(
-            "INSERT INTO objects (name, mesh, mesh_sha256, scale, com_x, com_y, com_z,
-                 volume, density, mass, inertia, mass_source)
-             VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)
-             ON CONFLICT (name) DO UPDATE SET mesh = ?2, mesh_sha256 = COALESCE(?3, mesh_sha256),
-                 scale = ?4, com_x = ?5, com_y = ?6, com_z = ?7,
-                 volume = COALESCE(?8, volume), density = COALESCE(?9, density),
-                 mass = COALESCE(?10, mass), inertia = COALESCE(?11, inertia),
-                 mass_source = COALESCE(?12, mass_source)",
-            params![
-                o.name,
-                o.mesh,
-                props.mesh_sha256,
-                o.scale,
-                o.center_of_mass.x,
-                o.center_of_mass.y,
-                o.center_of_mass.z,
-                props.volume,
-                props.density,
-                props.mass,
-                inertia,
-                props.mass_source
-            ],
-        )
-        .map_err(e)?;
-        let object_id: i64 = tx
-            .query_row("SELECT id FROM objects WHERE name = ?1", [&o.name], |r| {
-                r.get(0)
-            })
-            .map_err(e)?;
-        tx.execute(
-            "INSERT INTO grippers (name) VALUES (?1) ON CONFLICT (name) DO NOTHING",
-            [&file.gripper.name],
-        )
-        .map_err(e)?;
-        let gripper_id: i64 = tx
-            .query_row(
-                "SELECT id FROM grippers WHERE name = ?1",
-                [&file.gripper.name],
-                |r| r.get(0),
-            )
-            .map_err(e)?;
+        let object_id = upsert_object(&tx, o, props).map_err(e)?;
+        let gripper_id = upsert_gripper(&tx, &file.gripper.name).map_err(e)?;
         let replaced = if replace {
             tx.execute(
                 "DELETE FROM grasps WHERE object_id = ?1 AND gripper_id = ?2",
@@ -171,54 +128,7 @@ impl GraspDb {
         )
         .map_err(e)?;
         let import_id = tx.last_insert_rowid();
-        let qm = file.quality_model.as_ref();
-        {
-            let mut insert = tx
-                .prepare_cached(
-                    "INSERT INTO grasps (object_id, gripper_id, px, py, pz, qx, qy, qz, qw, joints,
-                        width, pregrasp_width, epsilon, volume, force_closure, energy, contacts,
-                        planner, seed, restart, mu, edges, rho, import_id)
-                     VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,
-                        ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24)",
-                )
-                .map_err(e)?;
-            for g in &file.grasps {
-                let p = &g.pose.position;
-                let q = &g.pose.orientation;
-                // Our own plain maps and vectors always serialise.
-                let joints = serde_json::to_string(&g.joints).expect("joints serialise");
-                let contacts = serde_json::to_string(&g.contacts).expect("contacts serialise");
-                insert
-                    .execute(params![
-                        object_id,
-                        gripper_id,
-                        p.x,
-                        p.y,
-                        p.z,
-                        q.x,
-                        q.y,
-                        q.z,
-                        q.w,
-                        joints,
-                        g.width,
-                        g.pregrasp_width,
-                        g.quality.epsilon,
-                        g.quality.volume,
-                        g.quality.force_closure,
-                        g.energy,
-                        contacts,
-                        g.planner.name,
-                        // SQLite integers are signed 64-bit: store the bits.
-                        g.planner.seed as i64,
-                        g.planner.restart as i64,
-                        qm.map(|m| m.mu),
-                        qm.map(|m| m.edges as i64),
-                        qm.map(|m| m.rho),
-                        import_id
-                    ])
-                    .map_err(e)?;
-            }
-        }
+        insert_grasps(&tx, file, [object_id, gripper_id, import_id]).map_err(e)?;
         tx.commit().map_err(e)?;
         Ok(ImportReport {
             object: o.name.clone(),
@@ -535,6 +445,107 @@ impl GraspDb {
             .query_row("PRAGMA integrity_check", [], |r| r.get(0))
             .map_err(self.err())
     }
+}
+
+/// Inserts or updates the object's row (known properties are kept when the new ones are
+/// unknown); returns its id.
+fn upsert_object(
+    tx: &rusqlite::Transaction,
+    o: &graspkit_grasp_file::ObjectInfo,
+    props: &ObjectProperties,
+) -> rusqlite::Result<i64> {
+    let inertia = props
+        .inertia
+        .map(|m| serde_json::to_string(&m).expect("an array serialises"));
+    tx.execute(
+        "INSERT INTO objects (name, mesh, mesh_sha256, scale, com_x, com_y, com_z,
+             volume, density, mass, inertia, mass_source)
+         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12)
+         ON CONFLICT (name) DO UPDATE SET mesh = ?2, mesh_sha256 = COALESCE(?3, mesh_sha256),
+             scale = ?4, com_x = ?5, com_y = ?6, com_z = ?7,
+             volume = COALESCE(?8, volume), density = COALESCE(?9, density),
+             mass = COALESCE(?10, mass), inertia = COALESCE(?11, inertia),
+             mass_source = COALESCE(?12, mass_source)",
+        params![
+            o.name,
+            o.mesh,
+            props.mesh_sha256,
+            o.scale,
+            o.center_of_mass.x,
+            o.center_of_mass.y,
+            o.center_of_mass.z,
+            props.volume,
+            props.density,
+            props.mass,
+            inertia,
+            props.mass_source
+        ],
+    )?;
+    tx.query_row("SELECT id FROM objects WHERE name = ?1", [&o.name], |r| {
+        r.get(0)
+    })
+}
+
+/// The gripper's id, inserting it when new.
+fn upsert_gripper(tx: &rusqlite::Transaction, name: &str) -> rusqlite::Result<i64> {
+    tx.execute(
+        "INSERT INTO grippers (name) VALUES (?1) ON CONFLICT (name) DO NOTHING",
+        [name],
+    )?;
+    tx.query_row("SELECT id FROM grippers WHERE name = ?1", [name], |r| {
+        r.get(0)
+    })
+}
+
+/// Inserts every grasp of `file` under `[object id, gripper id, import id]`, in order.
+fn insert_grasps(
+    tx: &rusqlite::Transaction,
+    file: &GraspFile,
+    [object_id, gripper_id, import_id]: [i64; 3],
+) -> rusqlite::Result<()> {
+    let qm = file.quality_model.as_ref();
+    let mut insert = tx.prepare_cached(
+        "INSERT INTO grasps (object_id, gripper_id, px, py, pz, qx, qy, qz, qw, joints,
+            width, pregrasp_width, epsilon, volume, force_closure, energy, contacts,
+            planner, seed, restart, mu, edges, rho, import_id)
+         VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,
+            ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24)",
+    )?;
+    for g in &file.grasps {
+        let p = &g.pose.position;
+        let q = &g.pose.orientation;
+        // Our own plain maps and vectors always serialise.
+        let joints = serde_json::to_string(&g.joints).expect("joints serialise");
+        let contacts = serde_json::to_string(&g.contacts).expect("contacts serialise");
+        insert.execute(params![
+            object_id,
+            gripper_id,
+            p.x,
+            p.y,
+            p.z,
+            q.x,
+            q.y,
+            q.z,
+            q.w,
+            joints,
+            g.width,
+            g.pregrasp_width,
+            g.quality.epsilon,
+            g.quality.volume,
+            g.quality.force_closure,
+            g.energy,
+            contacts,
+            g.planner.name,
+            // SQLite integers are signed 64-bit: store the bits.
+            g.planner.seed as i64,
+            g.planner.restart as i64,
+            qm.map(|m| m.mu),
+            qm.map(|m| m.edges as i64),
+            qm.map(|m| m.rho),
+            import_id
+        ])?;
+    }
+    Ok(())
 }
 
 /// SHA-256 of a file's bytes, hex: the mesh's content identity.
