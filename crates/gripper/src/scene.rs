@@ -195,80 +195,7 @@ impl GraspScene {
                 }
                 continue;
             }
-            let mut positions: Vec<[f32; 3]> = Vec::with_capacity(3 * part.triangles.len());
-            let mut normals: Vec<[f32; 3]> = Vec::with_capacity(3 * part.triangles.len());
-            for t in &part.triangles {
-                let [a, b, c] = t.map(|i| part.vertices[i as usize]);
-                let n = (b - a).cross(c - a).normalize_or_zero();
-                for p in [a, b, c] {
-                    positions.push([p.x as f32, p.y as f32, p.z as f32]);
-                    normals.push([n.x as f32, n.y as f32, n.z as f32]);
-                }
-            }
-            let (min, max) = positions.iter().fold(
-                ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]),
-                |(mut lo, mut hi), p| {
-                    for k in 0..3 {
-                        lo[k] = lo[k].min(p[k]);
-                        hi[k] = hi[k].max(p[k]);
-                    }
-                    (lo, hi)
-                },
-            );
-            let flat = |v: &[[f32; 3]]| v.iter().flatten().copied().collect::<Vec<f32>>();
-            let position = push_floats(
-                &mut root,
-                &mut bin,
-                buffer,
-                &Floats {
-                    data: &flat(&positions),
-                    type_: json::accessor::Type::Vec3,
-                    count: positions.len(),
-                    bounds: Some((min.to_vec(), max.to_vec())),
-                    vertex_attribute: true,
-                },
-            );
-            let normal = push_floats(
-                &mut root,
-                &mut bin,
-                buffer,
-                &Floats {
-                    data: &flat(&normals),
-                    type_: json::accessor::Type::Vec3,
-                    count: normals.len(),
-                    bounds: None,
-                    vertex_attribute: true,
-                },
-            );
-            let material = root.push(json::Material {
-                name: Some(part.name.clone()),
-                double_sided: true,
-                pbr_metallic_roughness: json::material::PbrMetallicRoughness {
-                    base_color_factor: json::material::PbrBaseColorFactor(part.rgba),
-                    metallic_factor: json::material::StrengthFactor(0.0),
-                    roughness_factor: json::material::StrengthFactor(0.8),
-                    ..Default::default()
-                },
-                ..Default::default()
-            });
-            let mesh = root.push(json::Mesh {
-                extensions: None,
-                extras: Default::default(),
-                name: Some(part.name.clone()),
-                primitives: vec![json::mesh::Primitive {
-                    attributes: BTreeMap::from([
-                        (Valid(json::mesh::Semantic::Positions), position),
-                        (Valid(json::mesh::Semantic::Normals), normal),
-                    ]),
-                    extensions: None,
-                    extras: Default::default(),
-                    indices: None,
-                    material: Some(material),
-                    mode: Valid(json::mesh::Mode::Triangles),
-                    targets: None,
-                }],
-                weights: None,
-            });
+            let mesh = part_mesh(&mut root, &mut bin, buffer, part);
             nodes.push(root.push(json::Node {
                 mesh: Some(mesh),
                 name: Some(part.name.clone()),
@@ -299,6 +226,90 @@ impl GraspScene {
         };
         glb.to_vec().expect("GLB of in-memory data serialises")
     }
+}
+
+/// The glTF mesh of one part: flat-shaded triangles (three vertices each, with the face
+/// normal) and its colour, its data appended to `bin`.
+fn part_mesh(
+    root: &mut json::Root,
+    bin: &mut Vec<u8>,
+    buffer: json::Index<json::Buffer>,
+    part: &ScenePart,
+) -> json::Index<json::Mesh> {
+    let mut positions: Vec<[f32; 3]> = Vec::with_capacity(3 * part.triangles.len());
+    let mut normals: Vec<[f32; 3]> = Vec::with_capacity(3 * part.triangles.len());
+    for t in &part.triangles {
+        let [a, b, c] = t.map(|i| part.vertices[i as usize]);
+        let n = (b - a).cross(c - a).normalize_or_zero();
+        for p in [a, b, c] {
+            positions.push([p.x as f32, p.y as f32, p.z as f32]);
+            normals.push([n.x as f32, n.y as f32, n.z as f32]);
+        }
+    }
+    let (min, max) = positions.iter().fold(
+        ([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]),
+        |(mut lo, mut hi), p| {
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+            (lo, hi)
+        },
+    );
+    let flat = |v: &[[f32; 3]]| v.iter().flatten().copied().collect::<Vec<f32>>();
+    let position = push_floats(
+        root,
+        bin,
+        buffer,
+        &Floats {
+            data: &flat(&positions),
+            type_: json::accessor::Type::Vec3,
+            count: positions.len(),
+            bounds: Some((min.to_vec(), max.to_vec())),
+            vertex_attribute: true,
+        },
+    );
+    let normal = push_floats(
+        root,
+        bin,
+        buffer,
+        &Floats {
+            data: &flat(&normals),
+            type_: json::accessor::Type::Vec3,
+            count: normals.len(),
+            bounds: None,
+            vertex_attribute: true,
+        },
+    );
+    let material = root.push(json::Material {
+        name: Some(part.name.clone()),
+        double_sided: true,
+        pbr_metallic_roughness: json::material::PbrMetallicRoughness {
+            base_color_factor: json::material::PbrBaseColorFactor(part.rgba),
+            metallic_factor: json::material::StrengthFactor(0.0),
+            roughness_factor: json::material::StrengthFactor(0.8),
+            ..Default::default()
+        },
+        ..Default::default()
+    });
+    root.push(json::Mesh {
+        extensions: None,
+        extras: Default::default(),
+        name: Some(part.name.clone()),
+        primitives: vec![json::mesh::Primitive {
+            attributes: BTreeMap::from([
+                (Valid(json::mesh::Semantic::Positions), position),
+                (Valid(json::mesh::Semantic::Normals), normal),
+            ]),
+            extensions: None,
+            extras: Default::default(),
+            indices: None,
+            material: Some(material),
+            mode: Valid(json::mesh::Mode::Triangles),
+            targets: None,
+        }],
+        weights: None,
+    })
 }
 
 /// An accessor's f32 data: `count` elements of `type_`.
