@@ -12,6 +12,7 @@
 //! Frames: W is the object's mesh frame O at the start, gravity along −z of W; grasp poses
 //! are `X_OG` as everywhere in graspkit. SI units.
 
+mod build;
 mod drive;
 pub mod lift;
 pub mod object;

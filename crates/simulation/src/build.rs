@@ -1,0 +1,190 @@
+//! Building the rapier world of a grasp: integration settings, the object body, the
+//! links as bodies with their colliders (belts marked for the contact hook), the joints.
+
+use crate::drive::{JointDrive, joint_axis, set_drive};
+use crate::object::SimObject;
+use crate::world::{HAND, JointHandle, OBJECT, SimSettings};
+use graspkit_gripper::kinematics::link_poses;
+use graspkit_gripper::{Gripper, JointKind};
+use graspkit_spatial::{Pose, Rotation, Vec3};
+use rapier3d_f64::prelude::*;
+
+/// An empty world with graspkit's integration settings.
+pub(crate) fn physics_world(gripper: &Gripper, settings: &SimSettings) -> PhysicsWorld {
+    let mut world = PhysicsWorld::new();
+    world.gravity = Vec3::ZERO;
+    world.integration_parameters.dt = settings.dt;
+    world.integration_parameters.num_solver_iterations = settings.solver_iterations.max(1);
+    // rapier's simplified model solves one Coulomb cone per manifold plus a twist
+    // constraint: with per-point Coulomb friction a box held through its centre of
+    // mass turned 38° about the jaw axis during the shake (4 of 30 planned box grasps
+    // slipped; none with this model), and the friction-limit check came out at 1.024
+    // instead of 1.001 of m (g + a) / (2 μ).
+    world.integration_parameters.friction_model = FrictionModel::Simplified;
+    world.integration_parameters.length_unit = settings.length_unit;
+    let chained = gripper.joints.iter().any(|j| {
+        j.kind != JointKind::Fixed
+            && gripper
+                .joints
+                .iter()
+                .any(|p| p.child == j.parent && p.kind != JointKind::Fixed)
+    });
+    world.integration_parameters.num_internal_pgs_iterations = if chained {
+        settings.chain_pgs_iterations.max(settings.pgs_iterations)
+    } else {
+        settings.pgs_iterations
+    };
+    world
+        .integration_parameters
+        .contact_softness
+        .natural_frequency = settings.contact_hz;
+    world
+        .integration_parameters
+        .static_contact_softness
+        .natural_frequency = 2.0 * settings.contact_hz;
+    world
+}
+
+/// The object as a dynamic body at the origin of W (its collider touches only the hand).
+pub(crate) fn add_object(
+    world: &mut PhysicsWorld,
+    object: &SimObject,
+    settings: &SimSettings,
+) -> (RigidBodyHandle, ColliderHandle) {
+    let body = RigidBodyBuilder::dynamic()
+        .additional_mass_properties(MassProperties::with_inertia_matrix(
+            object.center_of_mass,
+            object.mass,
+            object.inertia,
+        ))
+        .can_sleep(false)
+        .build();
+    let object_body = world.bodies.insert(body);
+    let collider = ColliderBuilder::new(object.shape.clone())
+        .density(0.0)
+        .friction(settings.mu)
+        .friction_combine_rule(CoefficientCombineRule::Min)
+        .collision_groups(InteractionGroups::new(
+            OBJECT,
+            HAND,
+            InteractionTestMode::And,
+        ))
+        .build();
+    let object_collider =
+        world
+            .colliders
+            .insert_with_parent(collider, object_body, &mut world.bodies);
+    (object_body, object_collider)
+}
+
+/// The links as bodies at `X_OE` and joints `q0` (the root kinematic, the others
+/// dynamic), their colliders, and the belts' colliders with their drive direction in the
+/// link frame.
+#[allow(clippy::type_complexity)]
+pub(crate) fn add_links(
+    world: &mut PhysicsWorld,
+    gripper: &Gripper,
+    X_OE: &Pose,
+    q0: &[f64],
+    settings: &SimSettings,
+) -> (
+    Vec<RigidBodyHandle>,
+    Vec<(ColliderHandle, RigidBodyHandle, Vec3)>,
+) {
+    let poses = link_poses(gripper, q0);
+    let mut is_child = vec![false; gripper.links.len()];
+    for j in &gripper.joints {
+        is_child[j.child] = true;
+    }
+    let mut links = Vec::with_capacity(gripper.links.len());
+    let mut belts = Vec::new();
+    for (l, link) in gripper.links.iter().enumerate() {
+        let builder = if is_child[l] {
+            RigidBodyBuilder::dynamic()
+        } else {
+            RigidBodyBuilder::kinematic_position_based()
+        };
+        let mut builder = builder.pose(*X_OE * poses[l]).can_sleep(false);
+        if link.collision.is_empty() {
+            // A massless dynamic body would not integrate: give it a token 10 g.
+            builder = builder.additional_mass(0.01);
+        }
+        let h = world.bodies.insert(builder.build());
+        let belt = gripper.active_surfaces.iter().find(|a| a.link == l);
+        for c in &link.collision {
+            let collider = ColliderBuilder::new(c.shape.clone())
+                .position(c.X_LS)
+                .density(settings.link_density)
+                .friction(settings.mu)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .collision_groups(InteractionGroups::new(
+                    HAND,
+                    OBJECT,
+                    InteractionTestMode::And,
+                ))
+                .user_data(l as u128)
+                .active_hooks(if belt.is_some() {
+                    ActiveHooks::MODIFY_SOLVER_CONTACTS
+                } else {
+                    ActiveHooks::empty()
+                })
+                .build();
+            let ch = world
+                .colliders
+                .insert_with_parent(collider, h, &mut world.bodies);
+            if let Some(a) = belt {
+                belts.push((ch, h, a.drive_L.normalize_or(Vec3::ZERO)));
+            }
+        }
+        links.push(h);
+    }
+    (links, belts)
+}
+
+/// The joints at the URDF frames, with limits and drives; multibody joints where the
+/// settings ask for them and the tree allows.
+pub(crate) fn add_joints(
+    world: &mut PhysicsWorld,
+    gripper: &Gripper,
+    links: &[RigidBodyHandle],
+    q0: &[f64],
+    drives: &[JointDrive],
+    settings: &SimSettings,
+) -> Vec<JointHandle> {
+    let mut joints = Vec::with_capacity(gripper.joints.len());
+    for (j, joint) in gripper.joints.iter().enumerate() {
+        let align = Pose::from_rotation(Rotation::from_rotation_arc(
+            Vec3::X,
+            joint.axis.normalize_or(Vec3::X),
+        ));
+        let locked = match joint.kind {
+            JointKind::Revolute => JointAxesMask::LOCKED_REVOLUTE_AXES,
+            JointKind::Prismatic => JointAxesMask::LOCKED_PRISMATIC_AXES,
+            JointKind::Fixed => JointAxesMask::LOCKED_FIXED_AXES,
+        };
+        let mut data = GenericJointBuilder::new(locked)
+            .local_frame1(joint.X_PJ * align)
+            .local_frame2(align)
+            .contacts_enabled(false)
+            .softness(SpringCoefficients {
+                natural_frequency: settings.joint_hz,
+                damping_ratio: 1.0,
+            })
+            .build();
+        if joint.kind != JointKind::Fixed {
+            data.set_limits(joint_axis(joint.kind), [joint.lower, joint.upper]);
+            set_drive(&mut data, joint.kind, &drives[j], q0[j]);
+        }
+        let (p, c) = (links[joint.parent], links[joint.child]);
+        let h = if settings.multibody {
+            world.multibody_joints.insert(p, c, data, true)
+        } else {
+            None
+        };
+        joints.push(match h {
+            Some(h) => JointHandle::Multibody(h),
+            None => JointHandle::Impulse(world.impulse_joints.insert(p, c, data, true)),
+        });
+    }
+    joints
+}
