@@ -63,6 +63,34 @@ pub fn extract_contacts(
     options: &ContactOptions,
 ) -> Vec<GraspContact> {
     let poses = link_poses_in_object(gripper, X_OG, q);
+    let mut accepted = touch_points(gripper, &poses, links, known, object, options);
+    let mut candidates = box_extents(gripper, &poses, links, &accepted, object, options);
+    candidates.extend(virtual_contacts(gripper, &poses, links, object, options));
+    for (mut c, settle_normal) in candidates {
+        if accepted
+            .iter()
+            .all(|a| a.link != c.link || a.point.distance(c.point) > options.cluster_radius)
+        {
+            if settle_normal && let Some(n) = smooth_inward_normal(object, c.point) {
+                c.normal = n;
+            }
+            accepted.push(c);
+        }
+    }
+    hull_of_area_contacts(accepted)
+}
+
+/// The exact touch points: `known`, and for the other `links` the points where parry's
+/// shape–mesh contact query finds them touching, one per cluster; each with its pushing
+/// normal.
+fn touch_points(
+    gripper: &Gripper,
+    poses: &[Pose],
+    links: &[usize],
+    known: &[GraspContact],
+    object: &MeshQuery,
+    options: &ContactOptions,
+) -> Vec<GraspContact> {
     let mut accepted: Vec<GraspContact> = known.to_vec();
     for &l in links
         .iter()
@@ -107,6 +135,19 @@ pub fn extract_contacts(
                 .unwrap_or(-cp.normal)
         };
     }
+    accepted
+}
+
+/// Candidate contacts at the extent of line and area contacts of touching boxes (true:
+/// the normal is settled after clustering).
+fn box_extents(
+    gripper: &Gripper,
+    poses: &[Pose],
+    links: &[usize],
+    accepted: &[GraspContact],
+    object: &MeshQuery,
+    options: &ContactOptions,
+) -> Vec<(GraspContact, bool)> {
     // The extent of line and area contacts of touching boxes, which a single touch point
     // leaves out and which decide whether the grasp resists twisting: box corners resting
     // on an object face (a tilted pad's edge on a face), and object edges lying on a box
@@ -185,6 +226,19 @@ pub fn extract_contacts(
             }
         }
     }
+    candidates
+}
+
+/// Candidate contacts at the virtual contacts of `links` that lie on the surface with the
+/// pad facing it.
+fn virtual_contacts(
+    gripper: &Gripper,
+    poses: &[Pose],
+    links: &[usize],
+    object: &MeshQuery,
+    options: &ContactOptions,
+) -> Vec<(GraspContact, bool)> {
+    let mut candidates = Vec::new();
     for set in &gripper.contact_sets {
         for vc in set.contacts.iter().filter(|vc| links.contains(&vc.link)) {
             let X_OL = poses[vc.link];
@@ -206,18 +260,7 @@ pub fn extract_contacts(
             }
         }
     }
-    for (mut c, settle_normal) in candidates {
-        if accepted
-            .iter()
-            .all(|a| a.link != c.link || a.point.distance(c.point) > options.cluster_radius)
-        {
-            if settle_normal && let Some(n) = smooth_inward_normal(object, c.point) {
-                c.normal = n;
-            }
-            accepted.push(c);
-        }
-    }
-    hull_of_area_contacts(accepted)
+    candidates
 }
 
 /// Contacts of one link with normals within this angle (radians, 3°) count as one area or
