@@ -80,50 +80,24 @@ pub fn boundary_distance<S: SupportMap>(set: &S) -> (Outcome, Stats) {
         return (Outcome::NotInside, stats);
     }
     let tol = RELATIVE_TOLERANCE * scale;
-    let Some(mut verts) = initial_simplex(set, tol, &mut stats) else {
+    let Some(verts) = initial_simplex(set, tol, &mut stats) else {
         return (Outcome::NotInside, stats);
     };
-    let mut interior = [0.0; 6];
-    for v in &verts {
-        for k in 0..6 {
-            interior[k] += v[k] / 7.0;
-        }
-    }
-    let mut facets: Vec<Facet> = Vec::with_capacity(1024);
-    for k in 0..7u32 {
-        let others: Vec<u32> = (0..7).filter(|&j| j != k).collect();
-        let v: [u32; 6] = others.clone().try_into().expect("six vertices");
-        let nb: [u32; 6] = others.try_into().expect("six neighbours");
-        let Some((n, d)) = oriented_plane(&verts, &v, &interior) else {
-            return (Outcome::Numerical, stats);
-        };
-        facets.push(Facet {
-            v,
-            nb,
-            n,
-            d,
-            alive: true,
-            seen: 0,
-            visible: false,
-        });
-    }
+    let Some(mut poly) = Polytope::simplex(verts, tol) else {
+        return (Outcome::Numerical, stats);
+    };
     stats.facets_created = 7;
-    let mut heap: BinaryHeap<Entry> = facets
+    let mut heap: BinaryHeap<Entry> = poly
+        .facets
         .iter()
         .enumerate()
         .map(|(i, f)| Entry(f.d, i as u32))
         .collect();
-    let mut step = 0u32;
-    let mut stack = Vec::new();
-    let mut visible = Vec::new();
-    let mut horizon: Vec<(u32, usize)> = Vec::new();
-    let mut links: Vec<(u128, u32, usize)> = Vec::new();
-    let mut table: Vec<(u128, u32, usize)> = Vec::new();
     while let Some(Entry(d, id)) = heap.pop() {
-        if !facets[id as usize].alive {
+        if !poly.facets[id as usize].alive {
             continue;
         }
-        let n = facets[id as usize].n;
+        let n = poly.facets[id as usize].n;
         let s = set.support(&n);
         stats.support_queries += 1;
         let h = dot(&n, &s);
@@ -131,54 +105,145 @@ pub fn boundary_distance<S: SupportMap>(set: &S) -> (Outcome, Stats) {
             return (Outcome::NotInside, stats);
         }
         if h <= d + tol {
-            return (
-                if d > tol {
-                    Outcome::Inside(d)
-                } else {
-                    Outcome::NotInside
-                },
-                stats,
-            );
+            let outcome = if d > tol {
+                Outcome::Inside(d)
+            } else {
+                Outcome::NotInside
+            };
+            return (outcome, stats);
         }
-        if verts.len() >= u32::MAX as usize / 2 {
+        if poly.verts.len() >= u32::MAX as usize / 2 {
             return (Outcome::Numerical, stats);
         }
-        // Add s: find the connected set of facets that see it, starting from `id`.
-        step += 1;
-        let p = verts.len() as u32;
-        verts.push(s);
-        stats.vertices = verts.len();
-        visible.clear();
-        horizon.clear();
-        stack.clear();
-        stack.push(id);
-        facets[id as usize].seen = step;
-        facets[id as usize].visible = true;
-        while let Some(g) = stack.pop() {
-            visible.push(g);
+        let Some(new) = poly.add_point(s, id) else {
+            return (Outcome::Numerical, stats);
+        };
+        stats.vertices = poly.verts.len();
+        stats.facets_created += new.len();
+        heap.extend(new.map(|f| Entry(poly.facets[f as usize].d, f)));
+    }
+    (Outcome::Numerical, stats)
+}
+
+/// The inner polytope P: its vertices (support points), facets with neighbour links, a
+/// point inside it, and scratch space reused between expansions.
+struct Polytope {
+    verts: Vec<Wrench>,
+    facets: Vec<Facet>,
+    interior: Wrench,
+    tol: f64,
+    /// The expansion step, to mark facets tested in this one.
+    step: u32,
+    stack: Vec<u32>,
+    visible: Vec<u32>,
+    /// Ridges between a visible facet and one that is not: (facet, the vertex it leaves out).
+    horizon: Vec<(u32, usize)>,
+    /// Ridges of new facets to pair: (packed 4 vertex ids, facet, slot).
+    links: Vec<(u128, u32, usize)>,
+    table: Vec<(u128, u32, usize)>,
+}
+
+impl Polytope {
+    /// The 7-vertex simplex with its 7 facets, each facet the neighbour of all others.
+    fn simplex(verts: Vec<Wrench>, tol: f64) -> Option<Polytope> {
+        let mut interior = [0.0; 6];
+        for v in &verts {
             for k in 0..6 {
-                let nbr = facets[g as usize].nb[k];
-                let f = &mut facets[nbr as usize];
+                interior[k] += v[k] / 7.0;
+            }
+        }
+        let mut facets: Vec<Facet> = Vec::with_capacity(1024);
+        for k in 0..7u32 {
+            let others: Vec<u32> = (0..7).filter(|&j| j != k).collect();
+            let v: [u32; 6] = others.clone().try_into().expect("six vertices");
+            let nb: [u32; 6] = others.try_into().expect("six neighbours");
+            let (n, d) = oriented_plane(&verts, &v, &interior)?;
+            facets.push(Facet {
+                v,
+                nb,
+                n,
+                d,
+                alive: true,
+                seen: 0,
+                visible: false,
+            });
+        }
+        Some(Polytope {
+            verts,
+            facets,
+            interior,
+            tol,
+            step: 0,
+            stack: Vec::new(),
+            visible: Vec::new(),
+            horizon: Vec::new(),
+            links: Vec::new(),
+            table: Vec::new(),
+        })
+    }
+
+    /// Adds the support point `s` that facet `id` sees: removes the facets that see it and
+    /// cones the horizon to it. Returns the new facets' ids, or None when floating point
+    /// broke the topology.
+    fn add_point(&mut self, s: Wrench, id: u32) -> Option<std::ops::Range<u32>> {
+        self.step += 1;
+        let p = self.verts.len() as u32;
+        self.verts.push(s);
+        self.find_visible(&s, id);
+        if self.horizon.is_empty() {
+            return None;
+        }
+        let first_new = self.facets.len() as u32;
+        self.cone_horizon(p)?;
+        self.pair_new_facets();
+        let new = first_new..self.facets.len() as u32;
+        if new
+            .clone()
+            .any(|f| self.facets[f as usize].nb.contains(&u32::MAX))
+        {
+            return None;
+        }
+        for &g in &self.visible {
+            self.facets[g as usize].alive = false;
+        }
+        Some(new)
+    }
+
+    /// The connected set of facets that see `s`, starting from `id`, and its horizon.
+    fn find_visible(&mut self, s: &Wrench, id: u32) {
+        let (step, tol) = (self.step, self.tol);
+        self.visible.clear();
+        self.horizon.clear();
+        self.stack.clear();
+        self.stack.push(id);
+        self.facets[id as usize].seen = step;
+        self.facets[id as usize].visible = true;
+        while let Some(g) = self.stack.pop() {
+            self.visible.push(g);
+            for k in 0..6 {
+                let nbr = self.facets[g as usize].nb[k];
+                let f = &mut self.facets[nbr as usize];
                 if f.seen != step {
                     f.seen = step;
-                    f.visible = dot(&f.n, &s) > f.d + tol;
+                    f.visible = dot(&f.n, s) > f.d + tol;
                     if f.visible {
-                        stack.push(nbr);
+                        self.stack.push(nbr);
                     }
                 }
-                if !facets[nbr as usize].visible {
-                    horizon.push((g, k));
+                if !self.facets[nbr as usize].visible {
+                    self.horizon.push((g, k));
                 }
             }
         }
-        if horizon.is_empty() {
-            return (Outcome::Numerical, stats);
-        }
-        // Cone every horizon ridge to p.
-        links.clear();
-        let first_new = facets.len() as u32;
-        for &(g, k) in &horizon {
-            let gf = &facets[g as usize];
+    }
+
+    /// One new facet per horizon ridge, through the ridge and vertex `p`, linked to the
+    /// facet outside the ridge; its other ridges are queued in `links` for pairing.
+    fn cone_horizon(&mut self, p: u32) -> Option<()> {
+        self.links.clear();
+        for h in 0..self.horizon.len() {
+            let (g, k) = self.horizon[h];
+            let gf = &self.facets[g as usize];
             let outside = gf.nb[k];
             let mut v = [0u32; 6];
             let mut m = 0;
@@ -190,25 +255,21 @@ pub fn boundary_distance<S: SupportMap>(set: &S) -> (Outcome, Stats) {
             }
             v[5] = p;
             let pencil = pencil_plane(
-                &verts,
+                &self.verts,
                 &v,
                 &gf.n,
-                &facets[outside as usize].n,
-                &interior,
-                tol,
+                &self.facets[outside as usize].n,
+                &self.interior,
+                self.tol,
             );
-            let Some((nrm, off)) = pencil.or_else(|| oriented_plane(&verts, &v, &interior)) else {
-                return (Outcome::Numerical, stats);
-            };
-            let new_id = facets.len() as u32;
+            let (nrm, off) = pencil.or_else(|| oriented_plane(&self.verts, &v, &self.interior))?;
+            let new_id = self.facets.len() as u32;
             let mut nb = [u32::MAX; 6];
             nb[5] = outside;
             // The outside facet pointed at g across this ridge; it now points at new_id.
-            let of = &mut facets[outside as usize];
-            match of.nb.iter().position(|&x| x == g) {
-                Some(slot) => of.nb[slot] = new_id,
-                None => return (Outcome::Numerical, stats),
-            }
+            let of = &mut self.facets[outside as usize];
+            let slot = of.nb.iter().position(|&x| x == g)?;
+            of.nb[slot] = new_id;
             for i in 0..5 {
                 let mut key = [0u32; 4];
                 let mut m = 0;
@@ -221,9 +282,9 @@ pub fn boundary_distance<S: SupportMap>(set: &S) -> (Outcome, Stats) {
                 // Facet vertex lists stay sorted (p is always the largest index), so the key
                 // needs no sorting.
                 let packed = key.iter().fold(0u128, |acc, &x| acc << 32 | x as u128);
-                links.push((packed, new_id, i));
+                self.links.push((packed, new_id, i));
             }
-            facets.push(Facet {
+            self.facets.push(Facet {
                 v,
                 nb,
                 n: nrm,
@@ -233,44 +294,35 @@ pub fn boundary_distance<S: SupportMap>(set: &S) -> (Outcome, Stats) {
                 visible: false,
             });
         }
-        stats.facets_created += horizon.len();
-        // New facets meet pairwise along ridges made of 4 horizon vertices and p: pair them
-        // through a small open-addressing table keyed by the 4 vertex ids.
-        let size = (2 * links.len()).next_power_of_two();
-        table.clear();
-        table.resize(size, (u128::MAX, 0, 0));
-        for &(key, f, slot) in &links {
+        Some(())
+    }
+
+    /// New facets meet pairwise along ridges made of 4 horizon vertices and p: pairs them
+    /// through a small open-addressing table keyed by the 4 vertex ids.
+    fn pair_new_facets(&mut self) {
+        let size = (2 * self.links.len()).next_power_of_two();
+        self.table.clear();
+        self.table.resize(size, (u128::MAX, 0, 0));
+        for &(key, f, slot) in &self.links {
             let mut h = (key.wrapping_mul(0x9E37_79B9_7F4A_7C15_F39C_C060_5CED_C835) >> 64)
                 as usize
                 & (size - 1);
             loop {
-                let entry = table[h];
+                let entry = self.table[h];
                 if entry.0 == u128::MAX {
-                    table[h] = (key, f, slot);
+                    self.table[h] = (key, f, slot);
                     break;
                 }
                 if entry.0 == key {
-                    facets[f as usize].nb[slot] = entry.1;
-                    facets[entry.1 as usize].nb[entry.2] = f;
-                    table[h].0 = u128::MAX - 1; // consumed: a ridge joins exactly two facets
+                    self.facets[f as usize].nb[slot] = entry.1;
+                    self.facets[entry.1 as usize].nb[entry.2] = f;
+                    self.table[h].0 = u128::MAX - 1; // consumed: a ridge joins exactly two facets
                     break;
                 }
                 h = (h + 1) & (size - 1);
             }
         }
-        for f in first_new..facets.len() as u32 {
-            if facets[f as usize].nb.contains(&u32::MAX) {
-                return (Outcome::Numerical, stats);
-            }
-        }
-        for &g in &visible {
-            facets[g as usize].alive = false;
-        }
-        for f in first_new..facets.len() as u32 {
-            heap.push(Entry(facets[f as usize].d, f));
-        }
     }
-    (Outcome::Numerical, stats)
 }
 
 /// Seven affinely independent support points. Each new point is the support along a
