@@ -79,6 +79,48 @@ const BASE_THICKNESS: f64 = 0.02;
 /// a `modules` contact set on every module's inner face. G sits on the base's axis, one
 /// module length above the plate.
 pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
+    let name = gripper_name(desc);
+    check(desc, &name)?;
+    let m = desc.module;
+    let placements = placements(desc);
+    let (lo, hi) = placements.iter().fold(
+        (Vec3::splat(f64::INFINITY), Vec3::splat(f64::NEG_INFINITY)),
+        |(lo, hi), (p, _)| (lo.min(*p), hi.max(*p)),
+    );
+    let half = 0.5 * (hi - lo) + Vec3::splat(0.5 * m.width);
+    let center = 0.5 * (lo + hi);
+    let base = Link {
+        name: "base".into(),
+        collision: vec![Collision::cuboid(
+            Pose::from_translation(Vec3::new(center.x, center.y, -0.5 * BASE_THICKNESS)),
+            Vec3::new(half.x, half.y, 0.5 * BASE_THICKNESS),
+        )],
+    };
+    let mut links = vec![base];
+    let (joints, contacts, curl) = fingers(desc, &placements, &mut links);
+    let dof = joints.len();
+    let eigengrasps = Eigengrasps {
+        mean: vec![0.0; dof],
+        basis: vec![vec![1.0; dof], curl],
+        bounds: vec![(-m.range, m.range), (-m.range, m.range)],
+    };
+    let X_EG = Pose::from_translation(Vec3::new(center.x, center.y, m.length));
+    Gripper::new(
+        &name,
+        &name,
+        links,
+        joints,
+        X_EG,
+        eigengrasps,
+        vec![ContactSet {
+            name: "modules".into(),
+            contacts,
+        }],
+    )
+}
+
+/// `modular-BASE-N1-N2-…`, with `-tDEG` for a twisted assembly.
+fn gripper_name(desc: &ModularDescription) -> String {
     let mut name = format!(
         "modular-{}-{}",
         desc.base.as_str(),
@@ -91,17 +133,22 @@ pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
     if desc.twist != 0.0 {
         name.push_str(&format!("-t{}", desc.twist.to_degrees().round()));
     }
+    name
+}
+
+/// At least one module per finger, at most 64 in all, a sound module and a finite twist.
+fn check(desc: &ModularDescription, name: &str) -> Result<(), GripperError> {
     let m = desc.module;
     if desc.fingers.is_empty() || desc.fingers.contains(&0) {
         return Err(GripperError::new(
-            &name,
+            name,
             "fingers",
             "every finger needs at least one module",
         ));
     }
     if desc.fingers.iter().sum::<usize>() > 64 {
         return Err(GripperError::new(
-            &name,
+            name,
             "fingers",
             "at most 64 modules in all",
         ));
@@ -115,15 +162,22 @@ pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
         && desc.twist.is_finite())
     {
         return Err(GripperError::new(
-            &name,
+            name,
             "module",
             "length, width and range must be positive and the twist finite",
         ));
     }
+    Ok(())
+}
+
+/// Each finger's base position on the plate and its yaw (so that its local -y points
+/// where it bends), by the base layout (modular-grasping paper, Fig. 3).
+fn placements(desc: &ModularDescription) -> Vec<(Vec3, f64)> {
+    let m = desc.module;
     let k = desc.fingers.len();
     // Finger base positions and yaw (so that local -y points where the finger bends).
     let pitch = m.width * 1.5;
-    let placements: Vec<(Vec3, f64)> = match desc.base {
+    match desc.base {
         BaseType::Linear => (0..k)
             .map(|i| {
                 (
@@ -155,25 +209,21 @@ pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
                 .chain((0..back).map(|i| (Vec3::new(row(back, i), -0.5 * gap, 0.0), PI)))
                 .collect()
         }
-    };
-    let (lo, hi) = placements.iter().fold(
-        (Vec3::splat(f64::INFINITY), Vec3::splat(f64::NEG_INFINITY)),
-        |(lo, hi), (p, _)| (lo.min(*p), hi.max(*p)),
-    );
-    let half = 0.5 * (hi - lo) + Vec3::splat(0.5 * m.width);
-    let center = 0.5 * (lo + hi);
-    let base = Link {
-        name: "base".into(),
-        collision: vec![Collision::cuboid(
-            Pose::from_translation(Vec3::new(center.x, center.y, -0.5 * BASE_THICKNESS)),
-            Vec3::new(half.x, half.y, 0.5 * BASE_THICKNESS),
-        )],
-    };
-    let mut links = vec![base];
+    }
+}
+
+/// The fingers' module links (appended to `links`), their joints, the inner-face virtual
+/// contacts, and the tip-weighted curl eigengrasp.
+fn fingers(
+    desc: &ModularDescription,
+    placements: &[(Vec3, f64)],
+    links: &mut Vec<Link>,
+) -> (Vec<Joint>, Vec<VirtualContact>, Vec<f64>) {
+    let m = desc.module;
     let mut joints = Vec::new();
     let mut contacts = Vec::new();
     let mut curl = Vec::new();
-    for (f, (&n, &(p, yaw))) in desc.fingers.iter().zip(&placements).enumerate() {
+    for (f, (&n, &(p, yaw))) in desc.fingers.iter().zip(placements).enumerate() {
         let mut parent = 0;
         for i in 0..n {
             let child = links.len();
@@ -217,23 +267,5 @@ pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
             parent = child;
         }
     }
-    let dof = joints.len();
-    let eigengrasps = Eigengrasps {
-        mean: vec![0.0; dof],
-        basis: vec![vec![1.0; dof], curl],
-        bounds: vec![(-m.range, m.range), (-m.range, m.range)],
-    };
-    let X_EG = Pose::from_translation(Vec3::new(center.x, center.y, m.length));
-    Gripper::new(
-        &name,
-        &name,
-        links,
-        joints,
-        X_EG,
-        eigengrasps,
-        vec![ContactSet {
-            name: "modules".into(),
-            contacts,
-        }],
-    )
+    (joints, contacts, curl)
 }
