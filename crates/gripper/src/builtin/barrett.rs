@@ -52,123 +52,14 @@ pub fn barrett() -> Gripper {
         ("f3", Vec3::new(0.0, -0.05, PALM_TOP), std::f64::consts::PI),
     ];
     for (name, base, yaw) in fingers {
-        let knuckle = links.len();
-        links.push(Link {
-            name: format!("{name}_knuckle"),
-            collision: vec![],
-        });
-        let proximal = links.len();
-        links.push(Link {
-            name: format!("{name}_proximal"),
-            collision: vec![Collision::bar(PROXIMAL, 0.012, 0.012)],
-        });
-        let distal = links.len();
-        links.push(Link {
-            name: format!("{name}_distal"),
-            collision: vec![Collision::bar(DISTAL, 0.011, 0.011)],
-        });
-        let (spread_lower, spread_upper, spread_mimic) = match name {
-            "f1" => (0.0, std::f64::consts::PI, None),
-            "f2" => (
-                -std::f64::consts::PI,
-                0.0,
-                Some(Mimic {
-                    joint: 0,
-                    multiplier: -1.0,
-                    offset: 0.0,
-                }),
-            ),
-            _ => (0.0, 0.0, None),
-        };
-        joints.push(Joint {
-            name: format!("{name}_spread"),
-            kind: if name == "f3" {
-                JointKind::Fixed
-            } else {
-                JointKind::Revolute
-            },
-            parent: 0,
-            child: knuckle,
-            X_PJ: Pose::from_parts(base, Rotation::from_axis_angle(Vec3::Z, yaw)),
-            axis: Vec3::Z,
-            lower: spread_lower,
-            upper: spread_upper,
-            mimic: spread_mimic,
-            closing_velocity: 0.0,
-            keeps_closing: false,
-            effort: if name == "f3" { None } else { EFFORT },
-            spring: None,
-        });
-        let flex = joints.len();
-        joints.push(Joint {
-            name: format!("{name}_flex"),
-            kind: JointKind::Revolute,
-            parent: knuckle,
-            child: proximal,
-            X_PJ: Pose::IDENTITY,
-            axis: Vec3::X,
-            lower: 0.0,
-            upper: FLEX_MAX,
-            mimic: None,
-            closing_velocity: 1.0,
-            keeps_closing: false,
-            effort: EFFORT,
-            spring: None,
-        });
-        joints.push(Joint {
-            name: format!("{name}_distal"),
-            kind: JointKind::Revolute,
-            parent: proximal,
-            child: distal,
-            X_PJ: Pose::from_translation(Vec3::new(0.0, 0.0, PROXIMAL)),
-            axis: Vec3::X,
-            lower: 0.0,
-            upper: FLEX_MAX / 3.0,
-            mimic: Some(Mimic {
-                joint: flex,
-                multiplier: 1.0 / 3.0,
-                offset: 0.0,
-            }),
-            closing_velocity: 0.0,
-            // Breakaway: the distal joint closes on after the proximal link is blocked.
-            keeps_closing: true,
-            effort: EFFORT,
-            spring: None,
-        });
-        pinch.extend(inner_face(distal, DISTAL, 0.011));
-        envelope.extend(inner_face(proximal, PROXIMAL, 0.012));
-        envelope.extend(inner_face(distal, DISTAL, 0.011));
+        finger(
+            &mut links,
+            &mut joints,
+            [&mut pinch, &mut envelope],
+            (name, base, yaw),
+        );
     }
-    // Joint order: f1_spread, f1_flex, f1_distal, f2_spread, f2_flex, …; mimic indices
-    // above refer to that order (f2_spread mimics joint 0).
-    let dof = joints.len();
-    let mut flex_all = vec![0.0; dof];
-    let mut spread = vec![0.0; dof];
-    for (i, j) in joints.iter().enumerate() {
-        if j.name.ends_with("_flex") {
-            flex_all[i] = 1.0;
-        }
-        if j.name == "f1_spread" {
-            spread[i] = 1.0;
-        }
-    }
-    let eigengrasps = Eigengrasps {
-        mean: joints
-            .iter()
-            .map(|j| {
-                if j.name.ends_with("_flex") {
-                    0.5 * FLEX_MAX
-                } else {
-                    0.0
-                }
-            })
-            .collect(),
-        basis: vec![flex_all, spread],
-        bounds: vec![
-            (-0.5 * FLEX_MAX, 0.5 * FLEX_MAX),
-            (0.0, std::f64::consts::PI),
-        ],
-    };
+    let eigengrasps = eigengrasps(&joints);
     let sets = vec![
         ContactSet {
             name: "pinch".into(),
@@ -189,4 +80,135 @@ pub fn barrett() -> Gripper {
         sets,
     )
     .expect("the built-in barrett hand is valid")
+}
+
+/// One finger: a knuckle (spread joint; f3's fixed, f2's mirroring f1's), a proximal link
+/// on the flex joint and a distal link that follows at a third of its angle and breaks
+/// away; its virtual contacts go to `[pinch, envelope]`.
+fn finger(
+    links: &mut Vec<Link>,
+    joints: &mut Vec<Joint>,
+    [pinch, envelope]: [&mut Vec<VirtualContact>; 2],
+    (name, base, yaw): (&str, Vec3, f64),
+) {
+    let knuckle = links.len();
+    links.push(Link {
+        name: format!("{name}_knuckle"),
+        collision: vec![],
+    });
+    let proximal = links.len();
+    links.push(Link {
+        name: format!("{name}_proximal"),
+        collision: vec![Collision::bar(PROXIMAL, 0.012, 0.012)],
+    });
+    let distal = links.len();
+    links.push(Link {
+        name: format!("{name}_distal"),
+        collision: vec![Collision::bar(DISTAL, 0.011, 0.011)],
+    });
+    let (spread_lower, spread_upper, spread_mimic) = match name {
+        "f1" => (0.0, std::f64::consts::PI, None),
+        "f2" => (
+            -std::f64::consts::PI,
+            0.0,
+            Some(Mimic {
+                joint: 0,
+                multiplier: -1.0,
+                offset: 0.0,
+            }),
+        ),
+        _ => (0.0, 0.0, None),
+    };
+    joints.push(Joint {
+        name: format!("{name}_spread"),
+        kind: if name == "f3" {
+            JointKind::Fixed
+        } else {
+            JointKind::Revolute
+        },
+        parent: 0,
+        child: knuckle,
+        X_PJ: Pose::from_parts(base, Rotation::from_axis_angle(Vec3::Z, yaw)),
+        axis: Vec3::Z,
+        lower: spread_lower,
+        upper: spread_upper,
+        mimic: spread_mimic,
+        closing_velocity: 0.0,
+        keeps_closing: false,
+        effort: if name == "f3" { None } else { EFFORT },
+        spring: None,
+    });
+    let flex = joints.len();
+    joints.push(Joint {
+        name: format!("{name}_flex"),
+        kind: JointKind::Revolute,
+        parent: knuckle,
+        child: proximal,
+        X_PJ: Pose::IDENTITY,
+        axis: Vec3::X,
+        lower: 0.0,
+        upper: FLEX_MAX,
+        mimic: None,
+        closing_velocity: 1.0,
+        keeps_closing: false,
+        effort: EFFORT,
+        spring: None,
+    });
+    joints.push(Joint {
+        name: format!("{name}_distal"),
+        kind: JointKind::Revolute,
+        parent: proximal,
+        child: distal,
+        X_PJ: Pose::from_translation(Vec3::new(0.0, 0.0, PROXIMAL)),
+        axis: Vec3::X,
+        lower: 0.0,
+        upper: FLEX_MAX / 3.0,
+        mimic: Some(Mimic {
+            joint: flex,
+            multiplier: 1.0 / 3.0,
+            offset: 0.0,
+        }),
+        closing_velocity: 0.0,
+        // Breakaway: the distal joint closes on after the proximal link is blocked.
+        keeps_closing: true,
+        effort: EFFORT,
+        spring: None,
+    });
+    pinch.extend(inner_face(distal, DISTAL, 0.011));
+    envelope.extend(inner_face(proximal, PROXIMAL, 0.012));
+    envelope.extend(inner_face(distal, DISTAL, 0.011));
+}
+
+/// The two eigengrasps: all flex joints together, and the spread.
+fn eigengrasps(joints: &[Joint]) -> Eigengrasps {
+    // Joint order: f1_spread, f1_flex, f1_distal, f2_spread, f2_flex, …; mimic indices
+    // above refer to that order (f2_spread mimics joint 0).
+    let dof = joints.len();
+    let mut flex_all = vec![0.0; dof];
+    let mut spread = vec![0.0; dof];
+    for (i, j) in joints.iter().enumerate() {
+        if j.name.ends_with("_flex") {
+            flex_all[i] = 1.0;
+        }
+        if j.name == "f1_spread" {
+            spread[i] = 1.0;
+        }
+    }
+    Eigengrasps {
+        mean: joints
+            .iter()
+            .map(|j| {
+                if j.name.ends_with("_flex") {
+                    0.5 * FLEX_MAX
+                } else {
+                    0.0
+                }
+            })
+            .collect(),
+        basis: vec![flex_all, spread],
+        bounds: vec![
+            (-0.5 * FLEX_MAX, 0.5 * FLEX_MAX),
+            (0.0, std::f64::consts::PI),
+        ],
+    }
 }

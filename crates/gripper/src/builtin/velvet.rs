@@ -65,58 +65,12 @@ pub fn velvet() -> Gripper {
     let mut envelope = Vec::new();
     // Each finger's frame is turned about z so that its local -y faces the other finger.
     for (side, y, yaw) in [("left", 0.04, 0.0), ("right", -0.04, std::f64::consts::PI)] {
-        let proximal = links.len();
-        links.push(phalanx(format!("{side}_proximal"), PROXIMAL));
-        let distal = links.len();
-        links.push(phalanx(format!("{side}_distal"), DISTAL));
-        let master = if side == "left" {
-            None
-        } else {
-            Some(Mimic {
-                joint: 0,
-                multiplier: 1.0,
-                offset: 0.0,
-            })
-        };
-        joints.push(Joint {
-            name: format!("{side}_proximal_joint"),
-            kind: JointKind::Revolute,
-            parent: 0,
-            child: proximal,
-            X_PJ: Pose::from_parts(
-                Vec3::new(0.0, y, PALM_TOP),
-                graspkit_spatial::Rotation::from_axis_angle(Vec3::Z, yaw),
-            ),
-            axis: Vec3::X,
-            lower: -0.3,
-            upper: 1.6,
-            mimic: master,
-            closing_velocity: 1.0,
-            keeps_closing: false,
-            effort: Some(PROXIMAL_TORQUE),
-            spring: None,
-        });
-        joints.push(Joint {
-            name: format!("{side}_distal_joint"),
-            kind: JointKind::Revolute,
-            parent: proximal,
-            child: distal,
-            X_PJ: Pose::from_translation(Vec3::new(0.0, 0.0, PROXIMAL)),
-            axis: Vec3::X,
-            lower: 0.0,
-            upper: 1.6,
-            mimic: Some(Mimic {
-                joint: 0,
-                multiplier: 0.5,
-                offset: 0.0,
-            }),
-            closing_velocity: 0.0,
-            keeps_closing: true,
-            effort: None,
-            spring: Some(DISTAL_SPRING),
-        });
-        pinch.extend(inner_face(distal, DISTAL));
-        envelope.extend(inner_face(proximal, PROXIMAL));
+        finger(
+            &mut links,
+            &mut joints,
+            [&mut pinch, &mut envelope],
+            (side, y, yaw),
+        );
     }
     for x in [-0.02, 0.02] {
         for y in [-0.015, 0.015] {
@@ -149,9 +103,89 @@ pub fn velvet() -> Gripper {
             contacts: envelope,
         },
     ];
-    // One belt along the inner face of each phalanx; its contact side runs toward the palm
-    // (local -z), pulling the object in.
-    let belts: Vec<ActiveSurface> = [
+    let belts = belts(&links);
+    Gripper::new(
+        "velvet",
+        "velvet",
+        links,
+        joints,
+        Pose::from_translation(Vec3::new(0.0, 0.0, 0.1)),
+        eigengrasps,
+        sets,
+    )
+    .and_then(|g| g.with_active_surfaces(belts))
+    // The Velvet Fingers paper plans along surface normals (its Algorithm 1).
+    .map(|g| g.with_planner("normal"))
+    .expect("the built-in velvet gripper is valid")
+}
+
+/// One finger on side `side` at `y` on the palm, turned by `yaw` so that its local -y
+/// faces the other finger: a driven proximal phalanx and a distal one that follows at
+/// half its angle and wraps on against its spring; virtual contacts to `[pinch, envelope]`.
+fn finger(
+    links: &mut Vec<Link>,
+    joints: &mut Vec<Joint>,
+    [pinch, envelope]: [&mut Vec<VirtualContact>; 2],
+    (side, y, yaw): (&str, f64, f64),
+) {
+    let proximal = links.len();
+    links.push(phalanx(format!("{side}_proximal"), PROXIMAL));
+    let distal = links.len();
+    links.push(phalanx(format!("{side}_distal"), DISTAL));
+    let master = if side == "left" {
+        None
+    } else {
+        Some(Mimic {
+            joint: 0,
+            multiplier: 1.0,
+            offset: 0.0,
+        })
+    };
+    joints.push(Joint {
+        name: format!("{side}_proximal_joint"),
+        kind: JointKind::Revolute,
+        parent: 0,
+        child: proximal,
+        X_PJ: Pose::from_parts(
+            Vec3::new(0.0, y, PALM_TOP),
+            graspkit_spatial::Rotation::from_axis_angle(Vec3::Z, yaw),
+        ),
+        axis: Vec3::X,
+        lower: -0.3,
+        upper: 1.6,
+        mimic: master,
+        closing_velocity: 1.0,
+        keeps_closing: false,
+        effort: Some(PROXIMAL_TORQUE),
+        spring: None,
+    });
+    joints.push(Joint {
+        name: format!("{side}_distal_joint"),
+        kind: JointKind::Revolute,
+        parent: proximal,
+        child: distal,
+        X_PJ: Pose::from_translation(Vec3::new(0.0, 0.0, PROXIMAL)),
+        axis: Vec3::X,
+        lower: 0.0,
+        upper: 1.6,
+        mimic: Some(Mimic {
+            joint: 0,
+            multiplier: 0.5,
+            offset: 0.0,
+        }),
+        closing_velocity: 0.0,
+        keeps_closing: true,
+        effort: None,
+        spring: Some(DISTAL_SPRING),
+    });
+    pinch.extend(inner_face(distal, DISTAL));
+    envelope.extend(inner_face(proximal, PROXIMAL));
+}
+
+/// One belt along the inner face of each phalanx; its contact side runs toward the palm
+/// (local -z), pulling the object in.
+fn belts(links: &[Link]) -> Vec<ActiveSurface> {
+    [
         "left_proximal",
         "left_distal",
         "right_proximal",
@@ -178,18 +212,5 @@ pub fn velvet() -> Gripper {
             width: 0.03,
         }
     })
-    .collect();
-    Gripper::new(
-        "velvet",
-        "velvet",
-        links,
-        joints,
-        Pose::from_translation(Vec3::new(0.0, 0.0, 0.1)),
-        eigengrasps,
-        sets,
-    )
-    .and_then(|g| g.with_active_surfaces(belts))
-    // The Velvet Fingers paper plans along surface normals (its Algorithm 1).
-    .map(|g| g.with_planner("normal"))
-    .expect("the built-in velvet gripper is valid")
+    .collect()
 }
