@@ -12,20 +12,7 @@ fn tmp(name: &str) -> PathBuf {
 
 #[test]
 fn design_finds_a_modular_gripper_for_a_ball_and_exports_it() {
-    let ball = tmp("design_ball.stl");
-    assert!(
-        graspkit(&[
-            "mesh",
-            "make",
-            "sphere",
-            "--radius",
-            "0.04",
-            "-o",
-            ball.to_str().unwrap()
-        ])
-        .status
-        .success()
-    );
+    let ball = design_ball();
     let dir = tmp("designed");
     let out = graspkit(&[
         "design",
@@ -69,6 +56,30 @@ fn design_finds_a_modular_gripper_for_a_ball_and_exports_it() {
         file.grasps[0].quality.epsilon,
         found["epsilon"].as_f64().unwrap()
     );
+}
+
+/// A 40 mm ball for the design tests.
+fn design_ball() -> PathBuf {
+    let ball = tmp("design_ball.stl");
+    assert!(
+        graspkit(&[
+            "mesh",
+            "make",
+            "sphere",
+            "--radius",
+            "0.04",
+            "-o",
+            ball.to_str().unwrap()
+        ])
+        .status
+        .success()
+    );
+    ball
+}
+
+#[test]
+fn design_trials_do_not_depend_on_threads_and_bad_input_is_refused() {
+    let ball = design_ball();
     // Thread count does not change the trials (their times aside).
     let trials_on = |threads: &str, extra: &[&str]| {
         let mut args = vec![
@@ -246,7 +257,7 @@ fn simulate_lift_gives_a_verdict_per_grasp_and_records_a_trajectory() {
 }
 
 #[test]
-fn plan_validate_keeps_lift_survivors_and_pull_in_reports_forces() {
+fn plan_validate_keeps_lift_survivors() {
     let ball = make_mesh(tmp("validate_ball.stl"), "sphere", &["--radius", "0.035"]);
     let b = ball.to_str().unwrap();
     let out_path = tmp("validate_ball.yaml");
@@ -301,7 +312,10 @@ fn plan_validate_keeps_lift_survivors_and_pull_in_reports_forces() {
     );
     let file = graspkit_grasp_file::GraspFile::read(&out_path).unwrap();
     assert!(file.grasps.is_empty());
+}
 
+#[test]
+fn pull_in_reports_forces_and_refuses_bad_input() {
     // Pull-in: a 20 mm can held by the Velvet's fingertips.
     let can = make_mesh(
         tmp("pull_can.stl"),

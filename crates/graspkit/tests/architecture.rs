@@ -1,7 +1,7 @@
 //! The shape of the workspace, checked: `docs/architecture.md`'s crate graph is the one the
 //! `Cargo.toml` files declare and is layered (a crate uses only crates above it in the
-//! table); no source file is over 600 lines; the front ends build no JSON by hand; no
-//! crate but spatial names parry's pose type.
+//! table); no source file is over 600 lines and no function over 120; the front ends build
+//! no JSON by hand; no crate but spatial names parry's pose type.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -122,8 +122,42 @@ fn sources() -> Vec<PathBuf> {
     out
 }
 
+/// Functions over 120 lines, by their first line (1-based) and length: a `fn` line and the
+/// first `}` at its indentation after it (rustfmt's layout).
+fn long_functions(text: &str) -> Vec<(usize, usize)> {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut out = Vec::new();
+    for (i, l) in lines.iter().enumerate() {
+        let body = l.trim_start();
+        let indent = &l[..l.len() - body.len()];
+        let rest = ["pub(crate) ", "pub(super) ", "pub ", ""]
+            .iter()
+            .find_map(|p| body.strip_prefix(p))
+            .unwrap_or(body);
+        let rest = rest.strip_prefix("async ").unwrap_or(rest);
+        if !rest.starts_with("fn ") {
+            continue;
+        }
+        let close = format!("{indent}}}");
+        if let Some(end) = lines[i + 1..].iter().position(|m| *m == close) {
+            let n = end + 2;
+            if n > 120 {
+                out.push((i + 1, n));
+            }
+        }
+    }
+    out
+}
+
 #[test]
-fn files_are_short_front_ends_build_no_json_and_one_crate_names_the_pose() {
+fn long_functions_are_found() {
+    let body = "    x();\n".repeat(130);
+    let text = format!("fn short() {{\n}}\n\npub fn long() {{\n{body}}}\n");
+    assert_eq!(long_functions(&text), vec![(4, 132)]);
+}
+
+#[test]
+fn files_and_functions_are_short_front_ends_build_no_json_and_one_crate_names_the_pose() {
     let mut problems = Vec::new();
     for path in sources() {
         let text = std::fs::read_to_string(&path).unwrap();
@@ -140,6 +174,11 @@ fn files_are_short_front_ends_build_no_json_and_one_crate_names_the_pose() {
         if front_end && text.contains("json!(") {
             problems.push(format!("{rel}: builds JSON by hand (json!)"));
         }
+        problems.extend(
+            long_functions(&text)
+                .into_iter()
+                .map(|(line, n)| format!("{rel}:{line}: a function of {n} lines (at most 120)")),
+        );
         if text.contains(concat!("parry3d_f64::math::", "Pose")) {
             problems.push(format!(
                 "{rel}: names parry's Pose (use graspkit_spatial::Pose)"

@@ -78,16 +78,26 @@ fn main() {
     println!("|---|---|---|---|---|---|---|");
     let bottle = PlanObject::new("bottle", shapes::bottle(Default::default(), 128, 60));
     let jaw = builtin::builtin("robotiq-2f85").unwrap();
-    let antipodal = Antipodal {
-        options: AntipodalOptions::default(),
-    };
+    let default_plan = jaw_rows(&bottle, &jaw, threads);
+    barrett_rows(threads);
+    velvet_table(threads);
+    soundness(&default_plan, &jaw, &bottle);
+    determinism(&bottle, &jaw, threads);
+}
+
+/// The bottle with the jaw: antipodal and SA under several budgets; returns the default
+/// plan.
+fn jaw_rows(bottle: &PlanObject, jaw: &Gripper, threads: usize) -> PlanReport {
     let sa = Annealing {
         options: AnnealingOptions::default(),
     };
+    let antipodal = Antipodal {
+        options: AntipodalOptions::default(),
+    };
     let r = run(
         &antipodal,
-        &bottle,
-        &jaw,
+        bottle,
+        jaw,
         "pinch",
         budget(128, Some(300), false),
         threads,
@@ -96,8 +106,8 @@ fn main() {
     let default_plan = r;
     let r = run(
         &antipodal,
-        &bottle,
-        &jaw,
+        bottle,
+        jaw,
         "pinch",
         budget(128, None, false),
         threads,
@@ -105,8 +115,8 @@ fn main() {
     line("bottle, robotiq-2f85, antipodal, whole budget", &r);
     let r = run(
         &sa,
-        &bottle,
-        &jaw,
+        bottle,
+        jaw,
         "pinch",
         budget(64, Some(300), false),
         threads,
@@ -121,8 +131,8 @@ fn main() {
         };
         let r = run(
             &p,
-            &bottle,
-            &jaw,
+            bottle,
+            jaw,
             "pinch",
             budget(restarts, None, false),
             threads,
@@ -140,14 +150,22 @@ fn main() {
     };
     let r = run(
         &graspit,
-        &bottle,
-        &jaw,
+        bottle,
+        jaw,
         "pinch",
         budget(4, None, false),
         threads,
     );
     line("bottle, robotiq-2f85, sa GraspIt! defaults, 4 restarts", &r);
 
+    default_plan
+}
+
+/// SA with the Barrett hand on a sphere, a box and a cup.
+fn barrett_rows(threads: usize) {
+    let sa = Annealing {
+        options: AnnealingOptions::default(),
+    };
     let objects: Vec<(&str, Mesh)> = vec![
         ("sphere", shapes::sphere(0.035, 64, 32)),
         ("box", shapes::cuboid(Vec3::new(0.06, 0.05, 0.08))),
@@ -166,7 +184,10 @@ fn main() {
         );
         line(&format!("{name}, barrett, sa"), &r);
     }
+}
 
+/// The Velvet with the normal-constrained planner: feasible grasps and the links they touch.
+fn velvet_table(threads: usize) {
     println!(
         "\nVelvet, normal-constrained planner, 256 surface vertices (or samples) per object:\n"
     );
@@ -215,32 +236,39 @@ fn main() {
             );
         }
     }
+}
 
-    // Soundness of the default plan's top 10, analytically (until the simulator exists):
-    // both pads touch, the open gripper at X_OG does not penetrate, force closure at 0.5.
+/// Soundness of the default plan's top 10, analytically: both pads touch, the open gripper
+/// at X_OG does not penetrate, force closure at 0.5.
+fn soundness(default_plan: &PlanReport, jaw: &Gripper, bottle: &PlanObject) {
     let mut sound = 0;
     for g in default_plan.grasps.iter().take(10) {
         let pads: BTreeSet<usize> = g.contacts.iter().map(|c| c.link).collect();
-        let open_free = !in_collision(&jaw, &g.X_OG, &g.pregrasp_q, &bottle.query);
+        let open_free = !in_collision(jaw, &g.X_OG, &g.pregrasp_q, &bottle.query);
         if pads.len() == 2 && open_free && g.epsilon > 0.0 {
             sound += 1;
         }
     }
     println!("\nTop 10 of the default bottle plan analytically sound: {sound}/10");
+}
 
-    // Determinism: one thread against all of them.
+/// Determinism: one thread against all of them.
+fn determinism(bottle: &PlanObject, jaw: &Gripper, threads: usize) {
+    let antipodal = Antipodal {
+        options: AntipodalOptions::default(),
+    };
     let one = run(
         &antipodal,
-        &bottle,
-        &jaw,
+        bottle,
+        jaw,
         "pinch",
         budget(32, Some(50), false),
         1,
     );
     let all = run(
         &antipodal,
-        &bottle,
-        &jaw,
+        bottle,
+        jaw,
         "pinch",
         budget(32, Some(50), false),
         threads,
