@@ -48,19 +48,7 @@ fn make_then_info_reports_the_bottle() {
 #[test]
 fn scale_flag_converts_a_millimetre_box() {
     let path = tmp("box_mm.obj");
-    assert!(
-        graspkit(&[
-            "mesh",
-            "make",
-            "box",
-            "--size",
-            "50,80,120",
-            "-o",
-            path.to_str().unwrap()
-        ])
-        .status
-        .success()
-    );
+    make_box(path.clone(), "50,80,120");
     let raw = json(&graspkit(&[
         "mesh",
         "info",

@@ -25,10 +25,11 @@ fn workdir(test: &str) -> PathBuf {
     dir
 }
 
-/// Runs `graspkit` in `dir`, asserting success.
-fn run_in(dir: &Path, args: &[&str]) -> Output {
+/// Runs `graspkit` with the words of `args` in `dir`, asserting success.
+fn run_in(dir: &Path, args: &str) -> Output {
+    let args: Vec<&str> = args.split_whitespace().collect();
     let out = Command::new(env!("CARGO_BIN_EXE_graspkit"))
-        .args(args)
+        .args(&args)
         .current_dir(dir)
         .env(
             "XDG_CACHE_HOME",
@@ -92,27 +93,10 @@ fn json_golden(name: &str, stdout: &[u8]) {
 #[test]
 fn antipodal_plan_of_a_bottle_is_byte_identical() {
     let dir = workdir("antipodal");
-    run_in(&dir, &["mesh", "make", "bottle", "-o", "bottle.stl"]);
+    run_in(&dir, "mesh make bottle -o bottle.stl");
     run_in(
         &dir,
-        &[
-            "plan",
-            "--object",
-            "bottle.stl",
-            "--gripper",
-            "robotiq-2f85",
-            "--grasps",
-            "25",
-            "--restarts",
-            "32",
-            "--seed",
-            "7",
-            "--threads",
-            "2",
-            "--quiet",
-            "--out",
-            "bottle.yaml",
-        ],
+        "plan --object bottle.stl --gripper robotiq-2f85 --grasps 25 --restarts 32 --seed 7 --threads 2 --quiet --out bottle.yaml",
     );
     check_golden(
         "plan_antipodal_bottle.yaml",
@@ -125,40 +109,11 @@ fn annealing_plan_of_a_ball_with_the_barrett_is_byte_identical() {
     let dir = workdir("sa");
     run_in(
         &dir,
-        &[
-            "mesh",
-            "make",
-            "sphere",
-            "--radius",
-            "0.035",
-            "--segments",
-            "32",
-            "--rings",
-            "16",
-            "-o",
-            "ball.stl",
-        ],
+        "mesh make sphere --radius 0.035 --segments 32 --rings 16 -o ball.stl",
     );
     run_in(
         &dir,
-        &[
-            "plan",
-            "--object",
-            "ball.stl",
-            "--gripper",
-            "barrett",
-            "--planner",
-            "sa",
-            "--restarts",
-            "8",
-            "--steps",
-            "4000",
-            "--seed",
-            "3",
-            "--quiet",
-            "--out",
-            "ball.json",
-        ],
+        "plan --object ball.stl --gripper barrett --planner sa --restarts 8 --steps 4000 --seed 3 --quiet --out ball.json",
     );
     check_golden(
         "plan_sa_ball_barrett.json",
@@ -169,37 +124,10 @@ fn annealing_plan_of_a_ball_with_the_barrett_is_byte_identical() {
 #[test]
 fn normal_constrained_plan_of_a_box_with_the_velvet_is_byte_identical() {
     let dir = workdir("normal");
+    run_in(&dir, "mesh make box --size 0.04,0.05,0.08 -o box.stl");
     run_in(
         &dir,
-        &[
-            "mesh",
-            "make",
-            "box",
-            "--size",
-            "0.04,0.05,0.08",
-            "-o",
-            "box.stl",
-        ],
-    );
-    run_in(
-        &dir,
-        &[
-            "plan",
-            "--object",
-            "box.stl",
-            "--gripper",
-            "velvet",
-            "--restarts",
-            "16",
-            "--grasps",
-            "20",
-            "--seed",
-            "5",
-            "--keep-all",
-            "--quiet",
-            "--out",
-            "box.yaml",
-        ],
+        "plan --object box.stl --gripper velvet --restarts 16 --grasps 20 --seed 5 --keep-all --quiet --out box.yaml",
     );
     check_golden(
         "plan_normal_box_velvet.yaml",
@@ -212,26 +140,11 @@ fn design_table_for_a_ball_is_identical() {
     let dir = workdir("design");
     run_in(
         &dir,
-        &[
-            "mesh",
-            "make",
-            "sphere",
-            "--radius",
-            "0.04",
-            "--segments",
-            "32",
-            "--rings",
-            "16",
-            "-o",
-            "ball.stl",
-        ],
+        "mesh make sphere --radius 0.04 --segments 32 --rings 16 -o ball.stl",
     );
     let out = run_in(
         &dir,
-        &[
-            "design", "--object", "ball.stl", "--poses", "20", "--seed", "2", "--json", "--quiet",
-            "--out", "designed",
-        ],
+        "design --object ball.stl --poses 20 --seed 2 --json --quiet --out designed",
     );
     json_golden("design_ball.json", &out.stdout);
     check_golden(
@@ -243,52 +156,14 @@ fn design_table_for_a_ball_is_identical() {
 #[test]
 fn lift_verdicts_are_identical() {
     let dir = workdir("lift");
+    run_in(&dir, "mesh make box --size 0.05,0.06,0.1 -o box.stl");
     run_in(
         &dir,
-        &[
-            "mesh",
-            "make",
-            "box",
-            "--size",
-            "0.05,0.06,0.1",
-            "-o",
-            "box.stl",
-        ],
-    );
-    run_in(
-        &dir,
-        &[
-            "plan",
-            "--object",
-            "box.stl",
-            "--gripper",
-            "robotiq-2f85",
-            "--grasps",
-            "6",
-            "--restarts",
-            "16",
-            "--seed",
-            "4",
-            "--quiet",
-            "--out",
-            "box.yaml",
-        ],
+        "plan --object box.stl --gripper robotiq-2f85 --grasps 6 --restarts 16 --seed 4 --quiet --out box.yaml",
     );
     let out = run_in(
         &dir,
-        &[
-            "simulate",
-            "lift",
-            "--object",
-            "box.stl",
-            "--gripper",
-            "robotiq-2f85",
-            "--grasps",
-            "box.yaml",
-            "--threads",
-            "2",
-            "--json",
-        ],
+        "simulate lift --object box.stl --gripper robotiq-2f85 --grasps box.yaml --threads 2 --json",
     );
     json_golden("lift_box_robotiq.json", &out.stdout);
 }
@@ -298,39 +173,11 @@ fn validated_plan_is_byte_identical() {
     let dir = workdir("validate");
     run_in(
         &dir,
-        &[
-            "mesh",
-            "make",
-            "cylinder",
-            "--radius",
-            "0.03",
-            "--height",
-            "0.1",
-            "--segments",
-            "32",
-            "-o",
-            "can.stl",
-        ],
+        "mesh make cylinder --radius 0.03 --height 0.1 --segments 32 -o can.stl",
     );
     run_in(
         &dir,
-        &[
-            "plan",
-            "--object",
-            "can.stl",
-            "--gripper",
-            "robotiq-2f85",
-            "--grasps",
-            "4",
-            "--restarts",
-            "16",
-            "--seed",
-            "9",
-            "--validate",
-            "--quiet",
-            "--out",
-            "can.yaml",
-        ],
+        "plan --object can.stl --gripper robotiq-2f85 --grasps 4 --restarts 16 --seed 9 --validate --quiet --out can.yaml",
     );
     check_golden(
         "plan_validated_can.yaml",

@@ -10,35 +10,33 @@ fn tmp(name: &str) -> PathBuf {
     tmp_in("gripper", name)
 }
 
-#[test]
-fn grasp_eval_closes_the_parallel_jaw_on_a_box() {
-    let object = tmp("grasp_box.stl");
-    assert!(
-        graspkit(&[
-            "mesh",
-            "make",
-            "box",
-            "--size",
-            "0.06,0.05,0.12",
-            "-o",
-            object.to_str().unwrap()
-        ])
-        .status
-        .success()
-    );
-    let pose = examples().join("box_top_grasp_pose.json");
-    let out = json(&graspkit(&[
+/// `graspkit grasp eval --object OBJECT --gripper GRIPPER --pose POSE EXTRA...` as JSON.
+fn eval_json(object: &str, gripper: &str, pose: &str, extra: &[&str]) -> serde_json::Value {
+    let mut args = vec![
         "grasp",
         "eval",
         "--object",
-        object.to_str().unwrap(),
+        object,
         "--gripper",
-        "robotiq-2f85",
+        gripper,
         "--pose",
+        pose,
+    ];
+    args.extend_from_slice(extra);
+    json(&graspkit(&args))
+}
+
+#[test]
+fn grasp_eval_closes_the_parallel_jaw_on_a_box() {
+    let object = tmp("grasp_box.stl");
+    make_box(object.clone(), "0.06,0.05,0.12");
+    let pose = examples().join("box_top_grasp_pose.json");
+    let out = eval_json(
+        object.to_str().unwrap(),
+        "robotiq-2f85",
         pose.to_str().unwrap(),
-        "--close",
-        "--json",
-    ]));
+        &["--close", "--json"],
+    );
     let opening = out["joints"]["left_finger_joint"].as_f64().unwrap()
         + out["joints"]["right_finger_joint"].as_f64().unwrap();
     assert!((opening - 0.05).abs() < 5e-4, "{opening}");
@@ -51,17 +49,12 @@ fn grasp_eval_closes_the_parallel_jaw_on_a_box() {
         assert!(c["link"].as_str().unwrap().ends_with("finger"));
     }
     // Without --close the fully open jaw touches nothing.
-    let open = json(&graspkit(&[
-        "grasp",
-        "eval",
-        "--object",
+    let open = eval_json(
         object.to_str().unwrap(),
-        "--gripper",
         "robotiq-2f85",
-        "--pose",
         pose.to_str().unwrap(),
-        "--json",
-    ]));
+        &["--json"],
+    );
     assert!(open["contacts"].as_array().unwrap().is_empty());
     assert_eq!(open["quality"]["epsilon"], 0.0);
 }
@@ -188,21 +181,18 @@ fn approach_close_and_export_a_scene() {
     let pose = tmp("above.json");
     std::fs::write(&pose, r#"{"position": {"x": 0, "y": 0, "z": 0.2}, "orientation": {"x": 1, "y": 0, "z": 0, "w": 0}}"#).unwrap();
     let scene = tmp("scene.obj");
-    let out = json(&graspkit(&[
-        "grasp",
-        "eval",
-        "--object",
+    let out = eval_json(
         object.to_str().unwrap(),
-        "--gripper",
         "barrett",
-        "--pose",
         pose.to_str().unwrap(),
-        "--approach",
-        "--close",
-        "--export",
-        scene.to_str().unwrap(),
-        "--json",
-    ]));
+        &[
+            "--approach",
+            "--close",
+            "--export",
+            scene.to_str().unwrap(),
+            "--json",
+        ],
+    );
     assert_eq!(out["quality"]["force_closure"], true);
     assert!((out["approach_distance"].as_f64().unwrap() - 0.2145).abs() < 1e-6);
     let text = std::fs::read_to_string(&scene).unwrap();
@@ -262,48 +252,17 @@ fn gripper_export_writes_a_loadable_urdf() {
 #[test]
 fn obstacles_are_reported() {
     let object = tmp("obst_box.stl");
-    assert!(
-        graspkit(&[
-            "mesh",
-            "make",
-            "box",
-            "--size",
-            "0.06,0.05,0.12",
-            "-o",
-            object.to_str().unwrap()
-        ])
-        .status
-        .success()
-    );
+    make_box(object.clone(), "0.06,0.05,0.12");
     // A wide slab around the box, 90 mm thick: the open fingers reach into it.
     let slab = tmp("slab.stl");
-    assert!(
-        graspkit(&[
-            "mesh",
-            "make",
-            "box",
-            "--size",
-            "0.3,0.3,0.09",
-            "-o",
-            slab.to_str().unwrap()
-        ])
-        .status
-        .success()
-    );
+    make_box(slab.clone(), "0.3,0.3,0.09");
     let pose = examples().join("box_top_grasp_pose.json");
-    let out = json(&graspkit(&[
-        "grasp",
-        "eval",
-        "--object",
+    let out = eval_json(
         object.to_str().unwrap(),
-        "--gripper",
         "robotiq-2f85",
-        "--pose",
         pose.to_str().unwrap(),
-        "--obstacle",
-        slab.to_str().unwrap(),
-        "--json",
-    ]));
+        &["--obstacle", slab.to_str().unwrap(), "--json"],
+    );
     let hits: Vec<&str> = out["obstacle_collision"]
         .as_array()
         .unwrap()
