@@ -107,10 +107,112 @@ impl Heuristic {
     }
 
     pub fn is_filter(&self) -> bool {
-        matches!(
-            self,
-            Heuristic::JointSpaceFilter { .. } | Heuristic::CollisionFilter { .. }
-        )
+        matches!(self.step(), Step::Filter(_))
+    }
+
+    /// What the step does in the cascade: filter, or score with a weight.
+    pub fn step(&self) -> Step {
+        let score = |scorer, weight| Step::Score { scorer, weight };
+        match *self {
+            Heuristic::JointSpaceFilter { margin } => Step::Filter(Filter::JointSpace { margin }),
+            Heuristic::CollisionFilter { pregrasp_offset } => {
+                Step::Filter(Filter::Collision { pregrasp_offset })
+            }
+            Heuristic::EuclideanDistance { weight } => score(Scorer::EuclideanDistance, weight),
+            Heuristic::DepthDistance { weight } => score(Scorer::DepthDistance, weight),
+            Heuristic::RollDistance { weight } => score(Scorer::RollDistance, weight),
+            Heuristic::PitchDistance { weight } => score(Scorer::PitchDistance, weight),
+            Heuristic::YawDistance { weight } => score(Scorer::YawDistance, weight),
+            Heuristic::GraspEnergy { weight } => score(Scorer::GraspEnergy, weight),
+            Heuristic::OrientationChange { weight } => score(Scorer::OrientationChange, weight),
+            Heuristic::Quality { weight } => score(Scorer::Quality, weight),
+        }
+    }
+}
+
+/// A cascade step as the selector runs it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Step {
+    Filter(Filter),
+    Score { scorer: Scorer, weight: f64 },
+}
+
+/// A check a grasp must pass, run in rank order.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Filter {
+    /// An IK solution within the joint limits minus `margin` (radians).
+    JointSpace { margin: f64 },
+    /// No link of the open hand at the pre-grasp (`pregrasp_offset` metres back along −z
+    /// of G) or of the closed hand at the grasp touches the scene.
+    Collision { pregrasp_offset: f64 },
+}
+
+impl Filter {
+    pub fn name(self) -> &'static str {
+        match self {
+            Filter::JointSpace { .. } => "joint_space_filter",
+            Filter::Collision { .. } => "collision_filter",
+        }
+    }
+}
+
+/// A unitless cost (about 0–1) of a grasp, weighted into its rank.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scorer {
+    EuclideanDistance,
+    DepthDistance,
+    RollDistance,
+    PitchDistance,
+    YawDistance,
+    GraspEnergy,
+    OrientationChange,
+    Quality,
+}
+
+/// What the scorers look at for one grasp.
+#[derive(Clone, Copy, Debug)]
+pub struct ScoreInputs {
+    /// `X_RG`: the grasp frame in the reference frame R.
+    pub translation: graspkit_spatial::Vec3,
+    /// Z-Y-X Euler angles of `X_RG`, radians.
+    pub roll: f64,
+    pub pitch: f64,
+    pub yaw: f64,
+    /// The rotation angle of `X_RG`, radians.
+    pub angle: f64,
+    /// The grasp's energy over the largest among the candidates (0 when unknown).
+    pub energy_ratio: f64,
+    /// The grasp's epsilon over the best among the candidates (1 when none has any).
+    pub quality_ratio: f64,
+}
+
+impl Scorer {
+    pub fn name(self) -> &'static str {
+        match self {
+            Scorer::EuclideanDistance => "euclidean_distance",
+            Scorer::DepthDistance => "depth_distance",
+            Scorer::RollDistance => "roll_distance",
+            Scorer::PitchDistance => "pitch_distance",
+            Scorer::YawDistance => "yaw_distance",
+            Scorer::GraspEnergy => "grasp_energy",
+            Scorer::OrientationChange => "orientation_change",
+            Scorer::Quality => "quality",
+        }
+    }
+
+    /// The cost before weighting (see [`Heuristic`] for each one's definition).
+    pub fn cost(self, x: &ScoreInputs) -> f64 {
+        use std::f64::consts::PI;
+        match self {
+            Scorer::EuclideanDistance => x.translation.length(),
+            Scorer::DepthDistance => x.translation.z.abs(),
+            Scorer::RollDistance => x.roll.abs() / PI,
+            Scorer::PitchDistance => x.pitch.abs() / PI,
+            Scorer::YawDistance => x.yaw.abs() / PI,
+            Scorer::GraspEnergy => x.energy_ratio,
+            Scorer::OrientationChange => 1.0 - x.angle.cos(),
+            Scorer::Quality => 1.0 - x.quality_ratio,
+        }
     }
 }
 

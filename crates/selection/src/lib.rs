@@ -8,7 +8,7 @@
 pub mod config;
 pub mod scene;
 
-pub use config::{Heuristic, Mode, RobotSpec, SelectConfig};
+pub use config::{Filter, Heuristic, Mode, RobotSpec, ScoreInputs, Scorer, SelectConfig, Step};
 pub use scene::{Scene, SceneError, SceneFile, SceneObject};
 
 use graspkit_grasp_file::GraspRecord;
@@ -36,7 +36,9 @@ pub struct Selector {
     pub X_TE: Pose,
     /// The arm's current joints (IK starts here).
     pub current: Vec<f64>,
-    pub heuristics: Vec<Heuristic>,
+    /// The scorers with their weights, and the filters, in the configuration's order.
+    pub scorers: Vec<(Scorer, f64)>,
+    pub filters: Vec<Filter>,
     pub mode: Mode,
 }
 
@@ -152,36 +154,27 @@ impl Selector {
                 let X_RG = X_RB * X_BG;
                 let (yaw, pitch, roll) = X_RG.rotation.to_euler(EulerRot::ZYX);
                 let angle = rotation_vector(X_RG.rotation).length();
-                let mut contributions = Vec::new();
-                for h in &self.heuristics {
-                    let (w, cost) = match *h {
-                        Heuristic::EuclideanDistance { weight } => {
-                            (weight, X_RG.translation.length())
-                        }
-                        Heuristic::DepthDistance { weight } => (weight, X_RG.translation.z.abs()),
-                        Heuristic::RollDistance { weight } => (weight, roll.abs() / PI),
-                        Heuristic::PitchDistance { weight } => (weight, pitch.abs() / PI),
-                        Heuristic::YawDistance { weight } => (weight, yaw.abs() / PI),
-                        Heuristic::GraspEnergy { weight } => (
-                            weight,
-                            match (g.energy, max_energy > 0.0) {
-                                (Some(e), true) => e / max_energy,
-                                _ => 0.0,
-                            },
-                        ),
-                        Heuristic::OrientationChange { weight } => (weight, 1.0 - angle.cos()),
-                        Heuristic::Quality { weight } => (
-                            weight,
-                            if best_epsilon > 0.0 {
-                                1.0 - g.quality.epsilon / best_epsilon
-                            } else {
-                                0.0
-                            },
-                        ),
-                        _ => continue,
-                    };
-                    contributions.push((h.name(), w * cost));
-                }
+                let inputs = ScoreInputs {
+                    translation: X_RG.translation,
+                    roll,
+                    pitch,
+                    yaw,
+                    angle,
+                    energy_ratio: match (g.energy, max_energy > 0.0) {
+                        (Some(e), true) => e / max_energy,
+                        _ => 0.0,
+                    },
+                    quality_ratio: if best_epsilon > 0.0 {
+                        g.quality.epsilon / best_epsilon
+                    } else {
+                        1.0
+                    },
+                };
+                let contributions: Vec<(&'static str, f64)> = self
+                    .scorers
+                    .iter()
+                    .map(|&(scorer, weight)| (scorer.name(), weight * scorer.cost(&inputs)))
+                    .collect();
                 Ranked {
                     grasp_id: g.id,
                     X_BG,
@@ -216,9 +209,9 @@ impl Selector {
     /// Runs the filters in their configured order.
     fn check(&self, r: &Ranked, g: &GraspRecord, scene: &Scene) -> Verdict {
         let mut arm_joints: Option<Vec<f64>> = None;
-        for h in &self.heuristics {
-            match *h {
-                Heuristic::JointSpaceFilter { margin } => {
+        for &filter in &self.filters {
+            match filter {
+                Filter::JointSpace { margin } => {
                     let target = self.tip_target(&r.X_BG);
                     let options = IkOptions {
                         margin,
@@ -229,7 +222,7 @@ impl Selector {
                         Some(s) => arm_joints = Some(s.q),
                         None => {
                             return Verdict::Rejected {
-                                filter: h.name(),
+                                filter: filter.name(),
                                 reason: format!(
                                     "no IK solution within the joint limits minus {margin} rad"
                                 ),
@@ -237,51 +230,59 @@ impl Selector {
                         }
                     }
                 }
-                Heuristic::CollisionFilter { pregrasp_offset } => {
-                    let q_grasp = self.joints_of(g);
-                    let q_open = self.gripper.open_posture();
-                    let back = r.X_BG.rotation * Vec3::new(0.0, 0.0, -pregrasp_offset);
-                    let pre = Pose::from_parts(r.X_BG.translation + back, r.X_BG.rotation);
-                    for (what, X, q) in [("pre-grasp", &pre, &q_open), ("grasp", &r.X_BG, &q_grasp)]
-                    {
-                        let hits = links_hitting_obstacles(&self.gripper, X, q, &scene.obstacles);
-                        if !hits.is_empty() {
-                            let hit_obstacles: Vec<&str> = scene
-                                .obstacles
-                                .iter()
-                                .zip(&scene.names)
-                                .filter(|(o, _)| {
-                                    !links_hitting_obstacles(
-                                        &self.gripper,
-                                        X,
-                                        q,
-                                        std::slice::from_ref(o),
-                                    )
-                                    .is_empty()
-                                })
-                                .map(|(_, n)| n.as_str())
-                                .collect();
-                            let links: Vec<&str> = hits
-                                .iter()
-                                .map(|&l| self.gripper.links[l].name.as_str())
-                                .collect();
-                            return Verdict::Rejected {
-                                filter: h.name(),
-                                reason: format!(
-                                    "at the {what} the gripper's {} hits {}",
-                                    links.join(", "),
-                                    hit_obstacles.join(", ")
-                                ),
-                            };
-                        }
+                Filter::Collision { pregrasp_offset } => {
+                    if let Some(v) = self.collision_verdict(r, g, scene, pregrasp_offset) {
+                        return v;
                     }
                 }
-                _ => {}
             }
         }
         Verdict::Feasible {
             arm_joints: arm_joints.unwrap_or_default(),
         }
+    }
+
+    /// The collision filter's rejection, if the open hand at the pre-grasp or the closed
+    /// hand at the grasp touches the scene.
+    fn collision_verdict(
+        &self,
+        r: &Ranked,
+        g: &GraspRecord,
+        scene: &Scene,
+        pregrasp_offset: f64,
+    ) -> Option<Verdict> {
+        let q_grasp = self.joints_of(g);
+        let q_open = self.gripper.open_posture();
+        let back = r.X_BG.rotation * Vec3::new(0.0, 0.0, -pregrasp_offset);
+        let pre = Pose::from_parts(r.X_BG.translation + back, r.X_BG.rotation);
+        for (what, X, q) in [("pre-grasp", &pre, &q_open), ("grasp", &r.X_BG, &q_grasp)] {
+            let hits = links_hitting_obstacles(&self.gripper, X, q, &scene.obstacles);
+            if !hits.is_empty() {
+                let hit_obstacles: Vec<&str> = scene
+                    .obstacles
+                    .iter()
+                    .zip(&scene.names)
+                    .filter(|(o, _)| {
+                        !links_hitting_obstacles(&self.gripper, X, q, std::slice::from_ref(o))
+                            .is_empty()
+                    })
+                    .map(|(_, n)| n.as_str())
+                    .collect();
+                let links: Vec<&str> = hits
+                    .iter()
+                    .map(|&l| self.gripper.links[l].name.as_str())
+                    .collect();
+                return Some(Verdict::Rejected {
+                    filter: Filter::Collision { pregrasp_offset }.name(),
+                    reason: format!(
+                        "at the {what} the gripper's {} hits {}",
+                        links.join(", "),
+                        hit_obstacles.join(", ")
+                    ),
+                });
+            }
+        }
+        None
     }
 
     /// The grasp's joint values in the gripper's joint order (joints not in the record:
@@ -387,7 +388,22 @@ impl Selector {
             gripper,
             X_TE,
             current,
-            heuristics: config.heuristics.clone(),
+            scorers: config
+                .heuristics
+                .iter()
+                .filter_map(|h| match h.step() {
+                    Step::Score { scorer, weight } => Some((scorer, weight)),
+                    Step::Filter(_) => None,
+                })
+                .collect(),
+            filters: config
+                .heuristics
+                .iter()
+                .filter_map(|h| match h.step() {
+                    Step::Filter(f) => Some(f),
+                    Step::Score { .. } => None,
+                })
+                .collect(),
             mode: config.mode,
         })
     }
