@@ -128,7 +128,7 @@ pub struct EvalReport {
 }
 
 /// The scene file format `path` asks for (by extension).
-fn scene_bytes(path: &Path, scene: &graspkit_gripper::scene::GraspScene) -> Result<Vec<u8>> {
+fn scene_bytes(path: &Path, scene: &graspkit_scene::GraspScene) -> Result<Vec<u8>> {
     let ext = path
         .extension()
         .and_then(|e| e.to_str())
@@ -183,7 +183,7 @@ pub fn evaluate_pose(req: &EvalRequest) -> Result<EvalReport> {
     }
     let hits = graspkit_gripper::collision::links_hitting_obstacles(&g, &X_OG, &r.q, &obstacles);
     if let Some(path) = &req.export {
-        let scene = graspkit_gripper::scene::GraspScene::new(&mesh, &g, &X_OG, &r.q, &r.contacts);
+        let scene = graspkit_scene::GraspScene::new(&mesh, &g, &X_OG, &r.q, &r.contacts);
         write_file(path, &scene_bytes(path, &scene)?)?;
     }
     let link = |l: usize| g.links[l].name.clone();

@@ -11,7 +11,6 @@
 //!   until their links touch.
 //! - [`approach`](approach::approach): translate along +z of G until first contact.
 //! - [`contacts`]: contacts on the object (point, inward normal, link) with clustering.
-//! - [`scene`]: object + posed gripper + contact markers as OBJ, for a viewer.
 //! - [`grasp`]: pose, close, extract, score with the Ferrari–Canny epsilon.
 //! - [`urdf`]: a gripper from a URDF and a YAML sidecar of grasp metadata; [`export`]: the
 //!   reverse.
@@ -33,7 +32,6 @@ pub mod grasp;
 pub mod kinematics;
 pub mod model;
 pub mod modular;
-pub mod scene;
 pub mod urdf;
 mod validate;
 

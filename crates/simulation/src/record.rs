@@ -32,7 +32,7 @@ impl Trajectory {
         gripper: &graspkit_gripper::Gripper,
         object: &graspkit_geometry::Mesh,
     ) -> Vec<u8> {
-        use graspkit_gripper::scene::{Animation, GraspScene, link_part, object_part};
+        use graspkit_scene::{Animation, GraspScene, link_part, object_part};
         let mut parts = vec![object_part(object)];
         parts.extend((0..gripper.links.len()).map(|l| link_part(gripper, l)));
         let pose = |p: &PoseJson| {

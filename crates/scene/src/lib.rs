@@ -2,11 +2,11 @@
 //! `object`, one per link, `contacts`) or as binary glTF (`.glb`, one node per part, with
 //! colours), so a grasp can be looked at in any 3-D viewer. Units: metres, object frame O.
 
-use crate::contacts::GraspContact;
-use crate::kinematics::link_poses_in_object;
-use crate::model::Gripper;
 use gltf::json;
 use graspkit_geometry::Mesh;
+use graspkit_gripper::GraspContact;
+use graspkit_gripper::Gripper;
+use graspkit_gripper::kinematics::link_poses_in_object;
 use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
 use json::validation::Checked::Valid;

@@ -1,8 +1,8 @@
 //! The grasp scene read back from its GLB and OBJ forms.
 
 use graspkit_geometry::{MeshQuery, shapes, validate};
-use graspkit_gripper::scene::GraspScene;
 use graspkit_gripper::*;
+use graspkit_scene::GraspScene;
 use graspkit_spatial::Vec3;
 use graspkit_spatial::{Pose, Rotation};
 use std::f64::consts::PI;
