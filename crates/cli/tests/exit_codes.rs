@@ -72,6 +72,10 @@ impl Fixture {
         // A database whose grasps table is gone: the engine fails on a valid file.
         std::fs::copy(f.path("good.db"), f.path("broken.db")).unwrap();
         graspkit_database::testing::execute(&f.path("broken.db"), "DROP TABLE grasps;").unwrap();
+        // A stored grasp whose quaternion is not a rotation: refused, never used as another.
+        std::fs::copy(f.path("good.db"), f.path("bad_pose.db")).unwrap();
+        graspkit_database::testing::execute(&f.path("bad_pose.db"), "UPDATE grasps SET qw = 5.0;")
+            .unwrap();
         f
     }
 
@@ -251,6 +255,12 @@ const CASES: &[(&str, &str, i32, &str)] = &[
         "select --db @good.db --object box --object-pose @unit.json --config @select.yaml --scene @scene_bad.yaml",
         2,
         "shelf: a box needs 'size'",
+    ),
+    (
+        "a stored pose that is no rotation",
+        "select --db @bad_pose.db --object box --object-pose @unit.json --config @select.yaml",
+        2,
+        "stored pose: orientation",
     ),
     (
         "bad design module",

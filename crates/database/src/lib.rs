@@ -257,24 +257,30 @@ impl GraspDb {
                 serde_json::from_str(&joints).map_err(|e| corrupt("joints", e))?;
             let contacts: Vec<ContactRecord> =
                 serde_json::from_str(&contacts).map_err(|e| corrupt("contacts", e))?;
+            let pose = PoseJson {
+                position: Xyz {
+                    x: p[0],
+                    y: p[1],
+                    z: p[2],
+                },
+                orientation: QuatXyzw {
+                    x: q[0],
+                    y: q[1],
+                    z: q[2],
+                    w: q[3],
+                },
+            };
+            // Checked here, once: readers of stored grasps (selection) trust the pose.
+            graspkit_spatial::Pose::try_from(pose).map_err(|e| DbError::Corrupt {
+                path: self.path.clone(),
+                message: format!("grasp {id}: stored pose: {e}"),
+            })?;
             out.push(StoredGrasp {
                 id,
                 gripper,
                 record: GraspRecord {
                     id: id as u64,
-                    pose: PoseJson {
-                        position: Xyz {
-                            x: p[0],
-                            y: p[1],
-                            z: p[2],
-                        },
-                        orientation: QuatXyzw {
-                            x: q[0],
-                            y: q[1],
-                            z: q[2],
-                            w: q[3],
-                        },
-                    },
+                    pose,
                     joints,
                     width,
                     pregrasp_width: pre,

@@ -111,14 +111,12 @@ pub fn home(arm: &SerialChain) -> Vec<f64> {
     }
 }
 
+/// `X_OG` of a stored grasp. Grasp files and the database check every pose when they
+/// are read (finite, unit quaternion), so here it is trusted: normalised, never replaced.
 fn pose_of(r: &GraspRecord) -> Pose {
-    let p = &r.pose;
-    // Grasp files are validated on read: the quaternion is unit to 1e-3.
-    let q = p
-        .orientation
-        .to_unit()
-        .unwrap_or(graspkit_spatial::Quat::IDENTITY);
-    Pose::from_parts(p.position.into(), q)
+    let (p, q) = (r.pose.position, r.pose.orientation);
+    let q = graspkit_spatial::Quat::from_xyzw(q.x, q.y, q.z, q.w);
+    Pose::from_parts(p.into(), q / q.length())
 }
 
 impl Selector {
