@@ -124,6 +124,7 @@ paths:
                             reason: {type: string}
         "400": {description: "Malformed JSON or invalid values (a non-unit quaternion, a bad scene).", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
         "404": {description: "No such object in the database.", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
+        "405": {description: "A method other than POST (every path answers a wrong method with 405 and a JSON error; an unknown path with 404).", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
         "413": {description: Body larger than 1 MiB.}
         "415": {description: Not application/json.}
         "422": {description: JSON that does not match the schema (unknown or missing fields).}

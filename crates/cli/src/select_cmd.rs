@@ -2,7 +2,7 @@
 //! a scene, once or as an HTTP service.
 
 use crate::error::{CliResult, emit, print_json};
-use crate::values::threads;
+use crate::values::{at_least_one, threads};
 use clap::Args;
 use graspkit::select::{SceneOrigin, SelectRequest, SelectionService, read_pose_file, read_scene};
 use graspkit::{Error, ErrorKind};
@@ -41,7 +41,7 @@ pub struct SelectArgs {
     #[arg(long)]
     pub gripper: Option<String>,
     /// How many feasible grasps to report (mode best).
-    #[arg(long, default_value_t = 5)]
+    #[arg(long, default_value_t = 5, value_parser = at_least_one)]
     pub top: usize,
     #[arg(long)]
     pub json: bool,

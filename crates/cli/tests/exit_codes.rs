@@ -69,6 +69,7 @@ impl Fixture {
             r#"{"center_of_mass": {"x": 0, "y": 0, "z": 0}, "torque_scale": 0, "contacts": []}"#,
         );
         graspkit_database::testing::set_user_version(&f.path("future.db"), 99).unwrap();
+        graspkit_database::testing::set_user_version(&f.path("negative.db"), -3).unwrap();
         // A database whose grasps table is gone: the engine fails on a valid file.
         std::fs::copy(f.path("good.db"), f.path("broken.db")).unwrap();
         graspkit_database::testing::execute(&f.path("broken.db"), "DROP TABLE grasps;").unwrap();
@@ -213,6 +214,12 @@ const CASES: &[(&str, &str, i32, &str)] = &[
         "db list --db @future.db",
         2,
         "schema version 99",
+    ),
+    (
+        "a negative schema version",
+        "db list --db @negative.db",
+        2,
+        "schema version -3 is not one graspkit ever wrote",
     ),
     (
         "a directory as database",

@@ -135,6 +135,7 @@ fn the_service_answers_refuses_and_stops_cleanly() {
         assert_eq!(code, want, "{text}");
         assert!(text.contains(what), "expected '{what}' in {text}");
     }
+    wrong_methods_paths_and_counts_get_json_errors(&addr);
     let (code, _) = http(&addr, "GET", "/health", b"");
     assert_eq!(code, 200);
 
@@ -152,4 +153,19 @@ fn the_service_answers_refuses_and_stops_cleanly() {
     let _ = err.read_to_string(&mut rest);
     assert!(status.success(), "{status:?} {rest}");
     assert!(rest.contains("stopped"), "{rest}");
+}
+
+/// Regressions: a wrong method was an empty 405, an unknown path an empty 404, and
+/// `top: 0` was accepted although the API says at least 1.
+fn wrong_methods_paths_and_counts_get_json_errors(addr: &str) {
+    let (code, text) = http(addr, "GET", "/select", b"");
+    assert_eq!(code, 405, "{text}");
+    assert!(text.contains("\"error\""), "{text}");
+    let (code, text) = http(addr, "GET", "/nowhere", b"");
+    assert_eq!(code, 404, "{text}");
+    assert!(text.contains("no such endpoint"), "{text}");
+    let zero = format!(r#"{{"object": "srv_box", "object_pose": {POSE}, "top": 0}}"#);
+    let (code, text) = http(addr, "POST", "/select", zero.as_bytes());
+    assert_eq!(code, 400, "{text}");
+    assert!(text.contains("top must be at least 1"), "{text}");
 }

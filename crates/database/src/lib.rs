@@ -80,7 +80,15 @@ impl GraspDb {
                 supported: schema::VERSION,
             });
         }
-        for m in &schema::MIGRATIONS[version as usize..] {
+        // Regression: a negative version (another tool's, or a damaged file) indexed the
+        // migrations with a huge number and panicked.
+        let Ok(from) = usize::try_from(version) else {
+            return Err(DbError::Corrupt {
+                path,
+                message: format!("schema version {version} is not one graspkit ever wrote"),
+            });
+        };
+        for m in &schema::MIGRATIONS[from..] {
             tx.execute_batch(m).map_err(|e| sql(&path, e))?;
         }
         tx.pragma_update(None, "user_version", schema::VERSION)

@@ -203,6 +203,9 @@ impl SelectionService {
         req: &SelectRequest,
         scene: Option<SceneOrigin>,
     ) -> Result<SelectionReport> {
+        if req.top == 0 {
+            return Err(Error::bad_input("top must be at least 1"));
+        }
         let X_BO = checked_pose(&req.object_pose, "object_pose")?;
         let reference = req
             .reference_pose

@@ -107,12 +107,30 @@ async fn select(
     blocking(move || service.select(&req, None)).await.map(Json)
 }
 
+/// A wrong method on a known path: 405 with a JSON error, like every other refusal.
+async fn method_not_allowed() -> ApiError {
+    ApiError {
+        status: StatusCode::METHOD_NOT_ALLOWED,
+        message: "method not allowed: GET /health, GET /objects, POST /select".into(),
+    }
+}
+
+/// An unknown path: 404 with a JSON error.
+async fn not_found() -> ApiError {
+    ApiError {
+        status: StatusCode::NOT_FOUND,
+        message: "no such endpoint: GET /health, GET /objects, POST /select".into(),
+    }
+}
+
 /// The router (for tests and for [`serve`]).
 pub fn router(service: Arc<SelectionService>) -> Router {
     Router::new()
         .route("/health", get(health))
         .route("/objects", get(objects))
         .route("/select", post(select))
+        .method_not_allowed_fallback(method_not_allowed)
+        .fallback(not_found)
         .layer(DefaultBodyLimit::max(MAX_BODY))
         .with_state(service)
 }
