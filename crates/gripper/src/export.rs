@@ -4,7 +4,7 @@
 use crate::error::GripperError;
 use crate::model::{Gripper, JointKind};
 use crate::urdf::{ActiveSurfaceSpec, ContactSpec, EigengraspSpec, Sidecar, SpringSpec};
-use graspkit_spatial::{EulerRot, Vec3};
+use graspkit_spatial::Vec3;
 use graspkit_spatial::{Pose, Rotation};
 use parry3d_f64::shape::TypedShape;
 use std::collections::BTreeMap;
@@ -12,11 +12,10 @@ use std::path::{Path, PathBuf};
 
 /// A pose as URDF writes it: xyz and fixed-axis roll, pitch, yaw.
 fn origin(p: &Pose) -> urdf_rs::Pose {
-    let (yaw, pitch, roll) = p.rotation.to_euler(EulerRot::ZYX);
-    let t = p.translation;
+    let (xyz, rpy) = graspkit_spatial::xyz_rpy(p);
     urdf_rs::Pose {
-        xyz: urdf_rs::Vec3([t.x, t.y, t.z]),
-        rpy: urdf_rs::Vec3([roll, pitch, yaw]),
+        xyz: urdf_rs::Vec3(xyz),
+        rpy: urdf_rs::Vec3(rpy),
     }
 }
 

@@ -191,8 +191,5 @@ impl SerialChain {
 }
 
 fn urdf_pose(p: &urdf_rs::Pose) -> Pose {
-    let [r, pi, y] = p.rpy.0;
-    // URDF rpy: fixed-axis roll about x, then pitch about y, then yaw about z: R = Rz Ry Rx.
-    let rot = Rotation::from_euler(graspkit_spatial::EulerRot::ZYX, y, pi, r);
-    Pose::from_parts(Vec3::new(p.xyz[0], p.xyz[1], p.xyz[2]), rot)
+    graspkit_spatial::pose_from_xyz_rpy(p.xyz.0, p.rpy.0)
 }

@@ -130,6 +130,21 @@ pub struct PoseJson {
     pub orientation: QuatXyzw,
 }
 
+/// URDF's `<origin xyz="…" rpy="…"/>` as a pose: fixed-axis roll about x, then pitch
+/// about y, then yaw about z (R = Rz · Ry · Rx); metres and radians. The one reader of URDF
+/// poses, for grippers and arms alike.
+pub fn pose_from_xyz_rpy(xyz: [f64; 3], rpy: [f64; 3]) -> Pose {
+    let [roll, pitch, yaw] = rpy;
+    let rotation = Rotation::from_euler(EulerRot::ZYX, yaw, pitch, roll);
+    Pose::from_parts(Vec3::from(xyz), rotation)
+}
+
+/// The reverse of [`pose_from_xyz_rpy`]: `(xyz, rpy)` of a pose.
+pub fn xyz_rpy(X: &Pose) -> ([f64; 3], [f64; 3]) {
+    let (yaw, pitch, roll) = X.rotation.to_euler(EulerRot::ZYX);
+    (X.translation.to_array(), [roll, pitch, yaw])
+}
+
 impl TryFrom<PoseJson> for Pose {
     type Error = SpatialError;
 
@@ -242,6 +257,23 @@ mod tests {
             e.to_string()
                 .starts_with("orientation: quaternion norm is 0.500000")
         );
+    }
+
+    #[test]
+    fn urdf_rpy_is_fixed_axis_roll_pitch_yaw_and_round_trips() {
+        // Roll π/2 about x takes y to z.
+        let X = pose_from_xyz_rpy([0.1, 0.2, 0.3], [std::f64::consts::FRAC_PI_2, 0.0, 0.0]);
+        assert!((X.rotation * Vec3::Y - Vec3::Z).length() < 1e-15);
+        assert_eq!(X.translation, Vec3::new(0.1, 0.2, 0.3));
+        // Yaw applied last: roll then yaw π/2 takes x to y (x is untouched by the roll).
+        let X = pose_from_xyz_rpy([0.0; 3], [0.3, 0.0, std::f64::consts::FRAC_PI_2]);
+        assert!((X.rotation * Vec3::X - Vec3::Y).length() < 1e-15);
+        let rpy = [0.3, -0.4, 1.1];
+        let (xyz, back) = xyz_rpy(&pose_from_xyz_rpy([1.0, 2.0, 3.0], rpy));
+        assert_eq!(xyz, [1.0, 2.0, 3.0]);
+        for (a, b) in rpy.iter().zip(back) {
+            assert!((a - b).abs() < 1e-12);
+        }
     }
 
     #[test]

@@ -216,14 +216,7 @@ pub fn gripper_from_urdf(
 }
 
 pub(crate) fn urdf_pose(p: &urdf_rs::Pose) -> Pose {
-    let [r, pi, y] = p.rpy.0;
-    // URDF rpy: fixed-axis roll about x, then pitch about y, then yaw about z: R = Rz Ry Rx.
-    let rot = Rotation::from_euler(glam_euler(), y, pi, r);
-    Pose::from_parts(Vec3::new(p.xyz[0], p.xyz[1], p.xyz[2]), rot)
-}
-
-fn glam_euler() -> graspkit_spatial::EulerRot {
-    graspkit_spatial::EulerRot::ZYX
+    graspkit_spatial::pose_from_xyz_rpy(p.xyz.0, p.rpy.0)
 }
 
 /// Rotation taking parry's y-axis shapes onto URDF's z axis.
