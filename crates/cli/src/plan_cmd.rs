@@ -195,7 +195,13 @@ pub fn run(a: PlanArgs) -> CliResult {
     }
     if let Some(db) = &a.db {
         let source = format!("graspkit plan ({})", outcome.summary.planner);
-        let r = graspkit::db::import_grasps(db, &outcome.file, &source, &outcome.object, false)?;
+        let r = graspkit::db::import_grasps(
+            db,
+            &outcome.file,
+            &source,
+            &outcome.object_properties(),
+            false,
+        )?;
         eprintln!("imported {} grasps into {}", r.imported, db.display());
     }
     closing_line(&a, &outcome);

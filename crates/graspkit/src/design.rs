@@ -1,7 +1,7 @@
 //! Modular gripper design as a use case (`graspkit design`): the request, the module file,
 //! the search's table, and the written gripper with its best grasps.
 
-use crate::error::{Error, Result, read_text};
+use crate::error::{Error, Result, read_text, write_file};
 use crate::gripper::write_gripper;
 use crate::mesh::positive;
 use crate::object::{object_name, prepare_object};
@@ -262,12 +262,7 @@ pub fn design(
                 std::slice::from_ref(&grasp),
             );
             let path = dir.join(format!("grasps-{}.yaml", object_name(&req.objects[k])));
-            file.write(&path, Syntax::Yaml).map_err(|e| {
-                Error::new(
-                    crate::error::io_kind(&e),
-                    format!("{}: {e}", path.display()),
-                )
-            })?;
+            write_file(&path, file.to_text(Syntax::Yaml).as_bytes())?;
             written.push(path);
         }
     }

@@ -121,13 +121,22 @@ pub struct PlanOutcome {
     pub summary: PlanSummary,
     /// The grasps, best first, as a grasp file.
     pub file: GraspFile,
-    /// What the database records of the object.
-    pub object: ObjectProperties,
+    /// The object's mesh file and mass properties (at 1000 kg/m³), for the database.
+    pub mesh_file: PathBuf,
+    pub mass: graspkit_geometry::mass::MassProperties,
     /// Found while preparing the object (open mesh, millimetres, ...).
     pub warnings: Vec<String>,
     pub validation: Option<LiftSummary>,
     /// Why nothing was found, when nothing was.
     pub no_grasp: Option<String>,
+}
+
+impl PlanOutcome {
+    /// What the database records of the object: its mesh file's SHA-256 (read only now,
+    /// when it is stored) and its mass properties.
+    pub fn object_properties(&self) -> ObjectProperties {
+        object_properties(Some(&self.mesh_file), &self.mass)
+    }
 }
 
 fn check(req: &PlanRequest) -> Result<()> {
@@ -262,7 +271,8 @@ pub fn plan(req: &PlanRequest, progress: &(dyn Fn(&Progress) + Sync)) -> Result<
             best_epsilon: grasps.first().map(|g| g.epsilon),
         },
         file,
-        object: object_properties(Some(&req.object), &object.mass),
+        mesh_file: req.object.clone(),
+        mass: object.mass,
         warnings,
         validation,
         no_grasp,

@@ -131,7 +131,14 @@ fn service() -> (SelectionService, PathBuf) {
     .unwrap();
     let db = dir.join("grasps.db");
     let _ = std::fs::remove_file(&db);
-    graspkit::db::import_grasps(&db, &outcome.file, "test", &outcome.object, false).unwrap();
+    graspkit::db::import_grasps(
+        &db,
+        &outcome.file,
+        "test",
+        &outcome.object_properties(),
+        false,
+    )
+    .unwrap();
     let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/select.yaml");
     (SelectionService::open(&db, &config).unwrap(), dir)
 }
