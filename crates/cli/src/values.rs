@@ -71,7 +71,12 @@ fn count_in(s: &str, lo: usize, hi: usize) -> Result<usize, String> {
 
 /// A count of at least 1.
 pub fn at_least_one(s: &str) -> Result<usize, String> {
-    count_in(s, 1, usize::MAX)
+    let n: usize = s.trim().parse().map_err(|e| format!("{e}"))?;
+    if n >= 1 {
+        Ok(n)
+    } else {
+        Err("must be at least 1".into())
+    }
 }
 
 /// A count of at least 1 (u64).

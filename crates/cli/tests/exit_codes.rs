@@ -288,6 +288,18 @@ const CASES: &[(&str, &str, i32, &str)] = &[
         "--record-id 77",
     ),
     (
+        "a mass that overflows the inertia",
+        "simulate lift --object @box.stl --gripper robotiq-2f85 --grasps @box.yaml --mass 1e308",
+        2,
+        "mass must be a positive number of kilograms up to",
+    ),
+    (
+        "a zero top",
+        "select --db @good.db --object box --object-pose @unit.json --config @select.yaml --top 0",
+        2,
+        "--top",
+    ),
+    (
         "pull-in without belts",
         "simulate pull-in --object @box.stl --gripper robotiq-2f85 --pose @unit.json",
         2,

@@ -43,6 +43,9 @@ pub struct SimObject {
     pub inertia: graspkit_spatial::Mat3,
 }
 
+/// Heaviest object simulated, kg.
+pub const MAX_MASS: f64 = 1e4;
+
 impl SimObject {
     /// The object for `mesh`: collision from the convex hull simplified to the support
     /// points of `hull_directions` directions, mass properties from the mesh at uniform
@@ -75,11 +78,13 @@ impl SimObject {
         collision: CollisionModel,
         cache_dir: Option<&std::path::Path>,
     ) -> Result<SimObject, SimError> {
+        // Regression: 1e308 kg passed and the inertia overflowed to infinity; no object a
+        // hand lifts comes near this bound.
         if let Some(m) = mass_kg
-            && !(m.is_finite() && m > 0.0)
+            && !(m.is_finite() && m > 0.0 && m <= MAX_MASS)
         {
             return Err(SimError::Input(format!(
-                "mass must be a positive number of kilograms, got {m}"
+                "mass must be a positive number of kilograms up to {MAX_MASS:e}, got {m}"
             )));
         }
         if !(density.is_finite() && density > 0.0) {
