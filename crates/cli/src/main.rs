@@ -11,6 +11,7 @@ mod plan_cmd;
 mod progress;
 mod quality_cmd;
 mod select_cmd;
+mod serve_cmd;
 mod simulate_cmd;
 mod values;
 
@@ -30,6 +31,10 @@ use error::{CliError, exit_code};
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Largest file any command reads (bytes; K, M, G suffixes), default 128M or
+    /// $GRASPKIT_MAX_FILE_BYTES.
+    #[arg(long, global = true, value_name = "SIZE", value_parser = values::byte_size)]
+    max_file_size: Option<u64>,
 }
 
 #[derive(Subcommand)]
@@ -53,7 +58,7 @@ enum Command {
     /// Pick the best reachable, collision-free stored grasp for an object seen at a pose.
     Select(select_cmd::SelectArgs),
     /// Serve selection over HTTP/JSON (POST /select, GET /objects, GET /health).
-    Serve(select_cmd::ServeArgs),
+    Serve(serve_cmd::ServeArgs),
     /// Design a modular gripper: add modules until a grasp reaches the desired quality.
     Design(design_cmd::DesignArgs),
     /// Physics validation of grasps (rapier3d): close, lift, shake, hold.
@@ -81,7 +86,7 @@ impl Command {
             Command::Plan(args) => plan_cmd::run(args),
             Command::Db(cmd) => db_cmd::run(cmd),
             Command::Select(args) => select_cmd::run(args),
-            Command::Serve(args) => select_cmd::serve(args),
+            Command::Serve(args) => serve_cmd::serve(args),
             Command::Design(args) => design_cmd::run(args),
             Command::Simulate(cmd) => simulate_cmd::run(cmd),
         }
@@ -89,7 +94,11 @@ impl Command {
 }
 
 fn main() {
-    let command = Cli::parse().command;
+    let cli = Cli::parse();
+    if let Some(n) = cli.max_file_size {
+        graspkit::set_max_file_bytes(n);
+    }
+    let command = cli.command;
     // The library runs on the caller's rayon pool: --threads sizes it here.
     let result = match command.threads() {
         Some(n) => match rayon::ThreadPoolBuilder::new().num_threads(n).build() {

@@ -1,13 +1,10 @@
-//! `graspkit select` and `graspkit serve`: rank an object's stored grasps for a robot and
-//! a scene, once or as an HTTP service.
+//! `graspkit select`: rank an object's stored grasps for a robot and a scene.
 
 use crate::error::{CliResult, emit, print_json};
-use crate::values::{at_least_one, threads};
+use crate::values::at_least_one;
 use clap::Args;
 use graspkit::select::{SceneOrigin, SelectRequest, SelectionService, read_pose_file, read_scene};
-use graspkit::{Error, ErrorKind};
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 
 #[derive(Args)]
 #[command(after_help = "Examples:
@@ -87,54 +84,4 @@ pub fn run(a: SelectArgs) -> CliResult {
         ),
     }
     Ok(())
-}
-
-#[derive(Args)]
-#[command(after_help = "Examples:
-  graspkit serve --db grasps.db --config select.yaml --listen 127.0.0.1:8080
-  curl -s localhost:8080/health
-  curl -s localhost:8080/objects
-  curl -s -X POST localhost:8080/select -H 'content-type: application/json' \\
-      -d '{\"object\": \"bottle\", \"object_pose\": {\"position\": {\"x\": 0.55, \"y\": 0, \"z\": 0.1}, \"orientation\": {\"x\": 0, \"y\": 0, \"z\": 0, \"w\": 1}}}'
-
-The API is described in docs/openapi.yaml. SIGINT or SIGTERM stops the server after the
-requests in flight.")]
-pub struct ServeArgs {
-    #[arg(long)]
-    pub db: PathBuf,
-    #[arg(long, value_name = "select.yaml")]
-    pub config: PathBuf,
-    #[arg(long, default_value = "127.0.0.1:8080", value_name = "HOST:PORT")]
-    pub listen: String,
-    /// Worker threads (default: all cores).
-    #[arg(long, value_parser = threads)]
-    pub threads: Option<usize>,
-}
-
-pub fn serve(a: ServeArgs) -> CliResult {
-    let service = Arc::new(SelectionService::open(&a.db, &a.config)?);
-    let internal =
-        |what: &str, e: std::io::Error| Error::new(ErrorKind::Internal, format!("{what}: {e}"));
-    let mut rt = tokio::runtime::Builder::new_multi_thread();
-    if let Some(t) = a.threads {
-        rt.worker_threads(t);
-    }
-    let rt = rt
-        .enable_all()
-        .build()
-        .map_err(|e| internal("cannot start the runtime", e))?;
-    rt.block_on(async {
-        let listener = tokio::net::TcpListener::bind(&a.listen)
-            .await
-            .map_err(|e| Error::bad_input(format!("--listen {}: {e}", a.listen)))?;
-        let addr = listener
-            .local_addr()
-            .map_err(|e| internal("the listening socket", e))?;
-        eprintln!("graspkit serve: listening on http://{addr}");
-        graspkit_service::serve(listener, service)
-            .await
-            .map_err(|e| internal("the server failed", e))?;
-        eprintln!("graspkit serve: stopped");
-        Ok(())
-    })
 }

@@ -89,6 +89,24 @@ pub fn at_least_one_u64(s: &str) -> Result<u64, String> {
     }
 }
 
+/// A size in bytes: a whole number with an optional K, M or G (powers of 1024), at least 1.
+pub fn byte_size(s: &str) -> Result<u64, String> {
+    let t = s.trim();
+    let (digits, shift) = match t.char_indices().last() {
+        Some((i, c)) if c.eq_ignore_ascii_case(&'k') => (&t[..i], 10),
+        Some((i, c)) if c.eq_ignore_ascii_case(&'m') => (&t[..i], 20),
+        Some((i, c)) if c.eq_ignore_ascii_case(&'g') => (&t[..i], 30),
+        _ => (t, 0),
+    };
+    let n: u64 = digits
+        .trim()
+        .parse()
+        .map_err(|_| format!("expected a size such as 4096, 64K, 16M or 1G, got '{s}'"))?;
+    n.checked_mul(1 << shift)
+        .filter(|&b| b >= 1)
+        .ok_or_else(|| format!("must be between 1 byte and 2^64 bytes, got '{s}'"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -104,5 +122,16 @@ mod tests {
         assert_eq!(threads("2"), Ok(2));
         assert!(threads("0").is_err() && threads("100000").is_err());
         assert!(at_least_one("0").is_err() && at_least_one_u64("0").is_err());
+    }
+
+    #[test]
+    fn sizes_take_binary_suffixes_and_refuse_nonsense() {
+        assert_eq!(byte_size("4096"), Ok(4096));
+        assert_eq!(byte_size("64k"), Ok(64 << 10));
+        assert_eq!(byte_size("16M"), Ok(16 << 20));
+        assert_eq!(byte_size("1G"), Ok(1 << 30));
+        for bad in ["", "0", "-1", "1.5M", "12Q", "99999999999G"] {
+            assert!(byte_size(bad).is_err(), "{bad}");
+        }
     }
 }

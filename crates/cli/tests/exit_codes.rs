@@ -70,9 +70,12 @@ impl Fixture {
         );
         graspkit_database::testing::set_user_version(&f.path("future.db"), 99).unwrap();
         graspkit_database::testing::set_user_version(&f.path("negative.db"), -3).unwrap();
-        // A database whose grasps table is gone: the engine fails on a valid file.
+        // A database whose grasps table is gone: refused on open, naming the table.
         std::fs::copy(f.path("good.db"), f.path("broken.db")).unwrap();
         graspkit_database::testing::execute(&f.path("broken.db"), "DROP TABLE grasps;").unwrap();
+        std::fs::copy(f.path("good.db"), f.path("typed.db")).unwrap();
+        graspkit_database::testing::execute(&f.path("typed.db"), "UPDATE grasps SET px = 'abc';")
+            .unwrap();
         // A stored grasp whose quaternion is not a rotation: refused, never used as another.
         std::fs::copy(f.path("good.db"), f.path("bad_pose.db")).unwrap();
         graspkit_database::testing::execute(&f.path("bad_pose.db"), "UPDATE grasps SET qw = 5.0;")
@@ -240,10 +243,16 @@ const CASES: &[(&str, &str, i32, &str)] = &[
         "no grasp with id 4242",
     ),
     (
-        "database engine failure",
+        "database without a grasps table (was exit 1)",
         "db export --db @broken.db --object box",
-        1,
-        "no such table: grasps",
+        2,
+        "table 'grasps' is missing",
+    ),
+    (
+        "database with text where a number belongs (was exit 1)",
+        "db export --db @typed.db --object box",
+        2,
+        "wrong type",
     ),
     (
         "unknown arm",

@@ -33,6 +33,18 @@ pub enum DbError {
 pub(crate) fn sql(path: &str, e: rusqlite::Error) -> DbError {
     use rusqlite::ErrorCode as C;
     let (path, message) = (path.to_string(), e.to_string());
+    // A value of the wrong type in a column: the file was written by something else.
+    if matches!(
+        e,
+        rusqlite::Error::InvalidColumnType(..)
+            | rusqlite::Error::FromSqlConversionFailure(..)
+            | rusqlite::Error::IntegralValueOutOfRange(..)
+    ) {
+        return DbError::Corrupt {
+            path,
+            message: format!("a stored value has the wrong type: {message}"),
+        };
+    }
     match e.sqlite_error_code() {
         Some(C::NotADatabase | C::DatabaseCorrupt) => DbError::Corrupt { path, message },
         Some(C::CannotOpen | C::PermissionDenied | C::ReadOnly) => {

@@ -33,6 +33,13 @@ impl GraspDb {
     /// Opens (creating if needed) the database at `path` and brings its schema up to date.
     pub fn open(path: &Path) -> Result<GraspDb, DbError> {
         let name = path.display().to_string();
+        // A device or FIFO given as the database would block or be read forever.
+        if path.exists() {
+            graspkit_files::check_regular(path).map_err(|e| DbError::CannotOpen {
+                path: name.clone(),
+                message: e.to_string(),
+            })?;
+        }
         let conn = Connection::open(path).map_err(|e| sql(&name, e))?;
         let mut db = GraspDb { conn, path: name };
         db.configure()?;
@@ -93,6 +100,12 @@ impl GraspDb {
         }
         tx.pragma_update(None, "user_version", schema::VERSION)
             .map_err(|e| sql(&path, e))?;
+        if let Some(problem) = schema::missing_part(&tx).map_err(|e| sql(&path, e))? {
+            return Err(DbError::Corrupt {
+                path,
+                message: format!("{problem}: not a graspkit database, or a damaged one"),
+            });
+        }
         tx.commit().map_err(|e| sql(&path, e))
     }
 
@@ -565,7 +578,7 @@ fn insert_grasps(
 /// SHA-256 of a file's bytes, hex: the mesh's content identity.
 pub fn sha256_file(path: &Path) -> std::io::Result<String> {
     use sha2::Digest;
-    let bytes = std::fs::read(path)?;
+    let bytes = graspkit_files::read(path)?;
     let digest = sha2::Sha256::digest(&bytes);
     Ok(digest.iter().map(|b| format!("{b:02x}")).collect())
 }

@@ -59,5 +59,80 @@ pub const MIGRATIONS: &[&str] = &[
     ",
 ];
 
+/// Every table and the columns the queries read, as the migrations leave them: checked on
+/// open, so a foreign or hand-edited file fails there, naming the table, rather than
+/// inside a query.
+pub const TABLES: &[(&str, &[&str])] = &[
+    (
+        "objects",
+        &[
+            "id",
+            "name",
+            "mesh",
+            "mesh_sha256",
+            "scale",
+            "com_x",
+            "com_y",
+            "com_z",
+            "volume",
+            "density",
+            "mass",
+            "inertia",
+            "mass_source",
+        ],
+    ),
+    ("grippers", &["id", "name"]),
+    (
+        "grasps",
+        &[
+            "id",
+            "object_id",
+            "gripper_id",
+            "px",
+            "py",
+            "pz",
+            "qx",
+            "qy",
+            "qz",
+            "qw",
+            "joints",
+            "width",
+            "pregrasp_width",
+            "epsilon",
+            "volume",
+            "force_closure",
+            "energy",
+            "contacts",
+            "planner",
+            "seed",
+            "restart",
+            "mu",
+            "edges",
+            "rho",
+            "review",
+            "review_reason",
+            "import_id",
+        ],
+    ),
+    ("imports", &["id", "source", "grasps", "at"]),
+];
+
+/// The first table or column of [`TABLES`] that `conn` lacks, as a sentence.
+pub(crate) fn missing_part(conn: &rusqlite::Connection) -> rusqlite::Result<Option<String>> {
+    for (table, columns) in TABLES {
+        let mut stmt = conn.prepare("SELECT name FROM pragma_table_info(?1)")?;
+        let have: Vec<String> = stmt
+            .query_map([table], |r| r.get(0))?
+            .collect::<rusqlite::Result<_>>()?;
+        if have.is_empty() {
+            return Ok(Some(format!("table '{table}' is missing")));
+        }
+        if let Some(c) = columns.iter().find(|c| !have.iter().any(|h| h == *c)) {
+            return Ok(Some(format!("table '{table}' has no column '{c}'")));
+        }
+    }
+    Ok(None)
+}
+
 /// The schema version this build writes.
 pub const VERSION: i64 = MIGRATIONS.len() as i64;

@@ -35,7 +35,8 @@ impl MeshError {
         }
     }
 
-    pub(crate) fn invalid(path: &str, message: impl Into<String>) -> Self {
+    /// A mesh that cannot be used, for `path`: what is wrong, in a sentence.
+    pub fn invalid(path: &str, message: impl Into<String>) -> Self {
         MeshError::Invalid {
             path: path.to_string(),
             message: message.into(),

@@ -166,7 +166,7 @@ impl GraspFile {
     /// Reads and validates a grasp file.
     pub fn read(path: &Path) -> Result<GraspFile, GraspFileError> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| GraspFileError {
+        let text = graspkit_files::read_to_string(path).map_err(|e| GraspFileError {
             file: name.clone(),
             place: "file".into(),
             message: e.to_string(),
@@ -187,29 +187,11 @@ impl GraspFile {
         }
     }
 
-    /// Writes the file atomically (temporary sibling, sync, rename).
+    /// Writes the file atomically (temporary sibling, fsync, rename, fsync of the folder).
     pub fn write(&self, path: &Path, syntax: Syntax) -> std::io::Result<()> {
-        use std::io::Write;
-        let dir = match path.parent() {
-            Some(d) if !d.as_os_str().is_empty() => d,
-            _ => Path::new("."),
-        };
-        // A temporary file beside the target, renamed over it once synced: readers see
-        // the old file or the new one, never a part.
-        let mut builder = tempfile::Builder::new();
-        builder.prefix(".graspkit-");
-        // As File::create does (the umask applies), not tempfile's private 0600.
-        #[cfg(unix)]
-        {
-            use std::os::unix::fs::PermissionsExt;
-            builder.permissions(std::fs::Permissions::from_mode(0o666));
-        }
-        let mut tmp = builder.tempfile_in(dir)?;
-        tmp.write_all(self.to_text(syntax).as_bytes())?;
-        tmp.as_file().sync_all()?;
-        tmp.persist(path).map_err(|e| e.error)?;
-        Ok(())
+        graspkit_files::write_atomically(path, self.to_text(syntax).as_bytes())
     }
+
     /// Checks what consumers rely on; the error is (place, message).
     pub fn validate(&self) -> Result<(), (String, String)> {
         if self.format != FORMAT {

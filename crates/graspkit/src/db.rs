@@ -1,7 +1,7 @@
 //! The grasp database as use cases (`graspkit db import|export|list|review`, `plan --db`):
 //! opening it with clear refusals, importing with the object's properties, listing.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, ErrorKind, Result};
 use crate::object::locate_object_properties;
 use graspkit_database::{GraspDb, ImportReport, ObjectProperties, ObjectSummary, Review};
 use graspkit_grasp_file::GraspFile;
@@ -17,6 +17,66 @@ pub fn open_db(path: &Path) -> Result<GraspDb> {
         )));
     }
     Ok(GraspDb::open(path)?)
+}
+
+/// A pool of connections to one database (r2d2): a service's concurrent requests each
+/// read on their own connection instead of queueing for one.
+pub struct DbPool {
+    pool: r2d2::Pool<DbManager>,
+    path: String,
+}
+
+struct DbManager {
+    path: std::path::PathBuf,
+}
+
+impl r2d2::ManageConnection for DbManager {
+    type Connection = GraspDb;
+    type Error = graspkit_database::DbError;
+
+    fn connect(&self) -> std::result::Result<GraspDb, Self::Error> {
+        GraspDb::open(&self.path)
+    }
+
+    fn is_valid(&self, db: &mut GraspDb) -> std::result::Result<(), Self::Error> {
+        db.version().map(|_| ())
+    }
+
+    fn has_broken(&self, _: &mut GraspDb) -> bool {
+        false
+    }
+}
+
+impl DbPool {
+    /// Opens the database at `path` once (so a bad file fails here, with its own message)
+    /// and a pool of up to `connections` (at least 1) more, opened as needed.
+    pub fn open(path: &Path, connections: u32) -> Result<DbPool> {
+        drop(open_db(path)?);
+        let pool = r2d2::Pool::builder()
+            .max_size(connections.max(1))
+            .min_idle(Some(1))
+            .connection_timeout(std::time::Duration::from_secs(10))
+            .error_handler(Box::new(r2d2::NopErrorHandler))
+            .build(DbManager {
+                path: path.to_path_buf(),
+            })
+            .map_err(|e| Error::new(ErrorKind::Io, format!("{}: {e}", path.display())))?;
+        Ok(DbPool {
+            pool,
+            path: path.display().to_string(),
+        })
+    }
+
+    /// Runs `f` on a connection of the pool, waiting up to 10 s for a free one.
+    pub fn with<T>(&self, f: impl FnOnce(&GraspDb) -> Result<T>) -> Result<T> {
+        let db = self.pool.get().map_err(|e| {
+            Error::new(
+                ErrorKind::Io,
+                format!("{}: no database connection: {e}", self.path),
+            )
+        })?;
+        f(&db)
+    }
 }
 
 /// What an import did.

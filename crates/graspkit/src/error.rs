@@ -109,14 +109,14 @@ pub fn io_kind(e: &std::io::Error) -> ErrorKind {
 
 /// Reads a text file the caller named; the error names it.
 pub fn read_text(path: &std::path::Path) -> Result<String> {
-    std::fs::read_to_string(path)
+    graspkit_files::read_to_string(path)
         .map_err(|e| Error::new(io_kind(&e), format!("{}: {e}", path.display())))
 }
 
 /// Writes `bytes` to `path` atomically (a synced temporary sibling renamed into place); the
 /// error names the file.
 pub fn write_file(path: &std::path::Path, bytes: &[u8]) -> Result<()> {
-    graspkit_geometry::io::write_atomically(path, bytes)
+    graspkit_files::write_atomically(path, bytes)
         .map_err(|e| Error::new(io_kind(&e), format!("{}: {e}", path.display())))
 }
 

@@ -33,6 +33,7 @@
 //! assert_eq!(bad.unwrap_err().kind(), graspkit::ErrorKind::BadInput);
 //! ```
 
+pub mod access;
 pub mod db;
 pub mod design;
 pub mod error;
@@ -48,6 +49,7 @@ pub mod simulate;
 pub mod text;
 
 pub use error::{Error, ErrorKind, Result};
+pub use graspkit_files::{max_bytes as max_file_bytes, set_max_bytes as set_max_file_bytes};
 pub use gripper::GripperRef;
 pub use planners::PlannerName;
 

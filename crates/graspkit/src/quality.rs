@@ -7,6 +7,14 @@ use graspkit_spatial::{Vec3, Xyz};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
+/// Most contacts a contacts file may hold: a hand touches an object at tens of points;
+/// the wrench-space hull grows much faster than linearly (10^4 contacts took 38 s).
+pub const MAX_CONTACTS: usize = 256;
+
+/// Largest `torque_scale` accepted (1/rho for rho = 1 µm): beyond it the torques
+/// overflow nothing useful.
+pub const MAX_TORQUE_SCALE: f64 = 1e6;
+
 /// Largest edge count accepted: beyond this the cone is already a circle to 1e-4.
 pub const MAX_EDGES: usize = 256;
 
@@ -67,6 +75,19 @@ pub fn check_friction(mu: f64, edges: usize) -> Result<()> {
     Ok(())
 }
 
+/// A point in O: finite and within [`graspkit_spatial::MAX_COORDINATE`] of the origin;
+/// the error is the problem, for the caller to prefix with the field.
+fn check_point(p: &Xyz) -> std::result::Result<(), String> {
+    use graspkit_spatial::MAX_COORDINATE;
+    if !p.is_finite() {
+        return Err("has a non-finite component".into());
+    }
+    if [p.x, p.y, p.z].iter().any(|c| c.abs() > MAX_COORDINATE) {
+        return Err(format!("lies more than {MAX_COORDINATE} m from the origin"));
+    }
+    Ok(())
+}
+
 /// Scores `file` (named `name` in errors); `mu` and `edges` override the file's.
 pub fn contacts_quality(
     name: &str,
@@ -77,24 +98,27 @@ pub fn contacts_quality(
     let mu = mu.or(file.mu).unwrap_or(DEFAULT_MU);
     let edges = edges.or(file.edges).unwrap_or(DEFAULT_EDGES);
     check_friction(mu, edges).map_err(|e| e.context(name))?;
-    if !(file.torque_scale.is_finite() && file.torque_scale > 0.0) {
+    if !(file.torque_scale.is_finite()
+        && file.torque_scale > 0.0
+        && file.torque_scale <= MAX_TORQUE_SCALE)
+    {
         return Err(Error::bad_input(format!(
-            "{name}: torque_scale must be a positive number (1/rho), got {}",
+            "{name}: torque_scale must be a positive number (1/rho) up to {MAX_TORQUE_SCALE:e}, got {}",
             file.torque_scale
         )));
     }
-    if !file.center_of_mass.is_finite() {
+    check_point(&file.center_of_mass)
+        .map_err(|p| Error::bad_input(format!("{name}: center_of_mass {p}")))?;
+    if file.contacts.len() > MAX_CONTACTS {
         return Err(Error::bad_input(format!(
-            "{name}: center_of_mass has a non-finite component"
+            "{name}: contacts: {} contacts, at most {MAX_CONTACTS} allowed",
+            file.contacts.len()
         )));
     }
     let mut contacts = Vec::with_capacity(file.contacts.len());
     for (i, c) in file.contacts.iter().enumerate() {
-        if !c.point.is_finite() {
-            return Err(Error::bad_input(format!(
-                "{name}: contacts[{i}].point has a non-finite component"
-            )));
-        }
+        check_point(&c.point)
+            .map_err(|p| Error::bad_input(format!("{name}: contacts[{i}].point {p}")))?;
         let n = Vec3::from(c.normal);
         let len = n.length();
         if !(len.is_finite() && len > 1e-12) {

@@ -2,7 +2,8 @@
 //! an object's stored grasps ranked for an arm and a scene, with the reason for every
 //! rejection.
 
-use crate::db::open_db;
+use crate::access::Access;
+use crate::db::DbPool;
 use crate::error::{Error, Result, read_text};
 use crate::gripper::{GripperRef, resolve_gripper};
 use graspkit_database::GraspDb;
@@ -135,28 +136,43 @@ fn checked_pose(p: &PoseJson, what: &str) -> Result<Pose> {
     Pose::try_from(p).map_err(|e| Error::bad_input(format!("{what}.{e}")))
 }
 
-/// A selection set up once: the grasp database, the configuration (robot, tool,
-/// heuristics, mode) and a selector per gripper, built on first use. Safe to share
-/// between threads; database reads take turns on one connection.
+/// A selection set up once: the grasp database (a pool of connections), the
+/// configuration (robot, tool, heuristics, mode), what requests may read ([`Access`]) and
+/// a selector per gripper, built on first use. Safe to share between threads; concurrent
+/// requests read the database on their own connections.
 pub struct SelectionService {
-    db: Mutex<GraspDb>,
+    db: DbPool,
     config: SelectConfig,
     config_name: String,
     config_dir: PathBuf,
+    access: Access,
     selectors: Mutex<HashMap<String, Arc<Selector>>>,
 }
 
 impl SelectionService {
-    /// Opens the database and reads the configuration `select.yaml`; checks the
-    /// configuration's robot and tool now rather than on the first request.
+    /// Opens the database and reads the configuration `select.yaml` for the local user
+    /// ([`Access::Local`]); checks the configuration's robot and tool now rather than on
+    /// the first request.
     pub fn open(db: &Path, config: &Path) -> Result<SelectionService> {
+        SelectionService::open_with(db, config, Access::Local, 1)
+    }
+
+    /// As [`SelectionService::open`], for `access`, with up to `connections` database
+    /// connections open at once (a service: one per concurrent request).
+    pub fn open_with(
+        db: &Path,
+        config: &Path,
+        access: Access,
+        connections: u32,
+    ) -> Result<SelectionService> {
         let config_name = config.display().to_string();
         let parsed = parse_config(&config_name, &read_text(config)?)?;
         let service = SelectionService {
-            db: Mutex::new(open_db(db)?),
+            db: DbPool::open(db, connections)?,
             config: parsed,
             config_name,
             config_dir: config.parent().unwrap_or(Path::new(".")).to_path_buf(),
+            access,
             selectors: Mutex::new(HashMap::new()),
         };
         let probe = resolve_gripper(&GripperRef::named("robotiq-2f85"))?;
@@ -174,9 +190,14 @@ impl SelectionService {
         &self.config_dir
     }
 
-    /// Runs `f` on the database connection.
+    /// Runs `f` on a database connection of the pool.
     pub fn with_db<T>(&self, f: impl FnOnce(&GraspDb) -> Result<T>) -> Result<T> {
-        f(&self.db.lock().unwrap_or_else(|p| p.into_inner()))
+        self.db.with(f)
+    }
+
+    /// What requests may read.
+    pub fn access(&self) -> &Access {
+        &self.access
     }
 
     fn selector(&self, gripper: &str) -> Result<Arc<Selector>> {
@@ -184,7 +205,7 @@ impl SelectionService {
         if let Some(s) = cache.get(gripper) {
             return Ok(s.clone());
         }
-        let g = resolve_gripper(&GripperRef::named(gripper))?;
+        let g = self.access.gripper(gripper)?;
         let s = Arc::new(Selector::new(
             &self.config_name,
             &self.config,
@@ -206,6 +227,22 @@ impl SelectionService {
         if req.top == 0 {
             return Err(Error::bad_input("top must be at least 1"));
         }
+        if let Access::Service(policy) = &self.access {
+            let limits = &policy.limits;
+            if req.top > limits.max_top {
+                return Err(Error::bad_input(format!(
+                    "top must be at most {} (this service's limit), got {}",
+                    limits.max_top, req.top
+                )));
+            }
+            let objects = req.scene.as_ref().map_or(0, |s| s.objects.len());
+            if objects > limits.max_scene_objects {
+                return Err(Error::bad_input(format!(
+                    "scene.objects: {objects} objects, this service allows at most {}",
+                    limits.max_scene_objects
+                )));
+            }
+        }
         let X_BO = checked_pose(&req.object_pose, "object_pose")?;
         let reference = req
             .reference_pose
@@ -225,15 +262,17 @@ impl SelectionService {
             Ok((gripper, grasps))
         })?;
         let selector = self.selector(&gripper)?;
-        let built = match &req.scene {
-            Some(f) => {
+        let built = match (&req.scene, &self.access) {
+            (Some(f), Access::Local) => {
                 let origin = scene.unwrap_or(SceneOrigin {
                     dir: &self.config_dir,
                     name: "scene",
                 });
                 Scene::build(f, origin.dir).map_err(|e| Error::from(e).context(origin.name))?
             }
-            None => Scene::empty(),
+            (Some(f), Access::Service(policy)) => Scene::build_with(f, &|p| policy.mesh(p))
+                .map_err(|e| Error::from(e).context("scene"))?,
+            (None, _) => Scene::empty(),
         };
         let start = std::time::Instant::now();
         let sel = selector.select(&Request {

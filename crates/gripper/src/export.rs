@@ -51,16 +51,16 @@ pub fn export_gripper(g: &Gripper, dir: &Path) -> Result<PathBuf, GripperError> 
         .map_err(|e| GripperError::new(&g.name, "URDF", e.to_string()))?;
     for (file, mesh) in &meshes {
         let obj = graspkit_geometry::io::write_obj(mesh);
-        graspkit_geometry::io::write_atomically(&dir.join(file), obj.as_bytes()).map_err(err)?;
+        graspkit_files::write_atomically(&dir.join(file), obj.as_bytes()).map_err(err)?;
     }
     let yaml = serde_saphyr::to_string(&sidecar(g))
         .map_err(|e| GripperError::new(&g.name, "sidecar", e.to_string()))?;
     let stem = g.name.replace(['/', '\\'], "_");
     let urdf_path = dir.join(format!("{stem}.urdf"));
     let urdf = format!("<?xml version=\"1.0\"?>\n<!-- written by graspkit -->\n{urdf}\n");
-    graspkit_geometry::io::write_atomically(&urdf_path, urdf.as_bytes()).map_err(err)?;
+    graspkit_files::write_atomically(&urdf_path, urdf.as_bytes()).map_err(err)?;
     let header = format!("# graspkit gripper sidecar for {stem}.urdf (docs/gripper-format.md)\n");
-    graspkit_geometry::io::write_atomically(
+    graspkit_files::write_atomically(
         &dir.join(format!("{stem}.yaml")),
         (header + &yaml).as_bytes(),
     )

@@ -361,7 +361,7 @@ impl Selector {
                 tip_link,
             } => {
                 let path = dir.join(urdf);
-                let text = std::fs::read_to_string(&path)
+                let text = graspkit_files::read_to_string(&path)
                     .map_err(|e| err("robot.urdf", format!("{}: {e}", path.display())))?;
                 SerialChain::from_urdf(&path.display().to_string(), &text, base_link, tip_link)
                     .map_err(|e| err("robot", e.to_string()))?

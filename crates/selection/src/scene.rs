@@ -1,11 +1,15 @@
 //! The scene around the object, in the robot's base frame B: a table, bin walls, the
 //! neighbours in clutter, as boxes, cylinders and meshes at poses.
 
-use graspkit_geometry::{Mesh, MeshQuery, shapes, validate};
+use graspkit_geometry::{Mesh, MeshError, MeshQuery, shapes, validate};
 use graspkit_spatial::Pose;
 use graspkit_spatial::{PoseJson, Vec3, Xyz};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+
+/// Largest obstacle dimension or mesh scale accepted (metres, or a factor): a robot cell
+/// is far smaller, and 1e308 overflows the first product.
+pub const MAX_SIZE: f64 = 1e3;
 
 /// A scene file.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -63,8 +67,18 @@ impl Scene {
         }
     }
 
-    /// Builds the obstacles; mesh paths are relative to `dir`. Errors name the object.
+    /// Builds the obstacles; mesh paths are relative to `dir`, read by
+    /// [`graspkit_geometry::load_mesh`]. Errors name the object.
     pub fn build(file: &SceneFile, dir: &Path) -> Result<Scene, SceneError> {
+        Scene::build_with(file, &|path| graspkit_geometry::load_mesh(dir.join(path)))
+    }
+
+    /// Builds the obstacles, reading each mesh's `path` with `load` (a service confines
+    /// it to a folder). Errors name the object.
+    pub fn build_with(
+        file: &SceneFile,
+        load: &dyn Fn(&str) -> Result<Mesh, MeshError>,
+    ) -> Result<Scene, SceneError> {
         let mut names = Vec::new();
         let mut obstacles = Vec::new();
         for (i, o) in file.objects.iter().enumerate() {
@@ -76,11 +90,11 @@ impl Scene {
             };
             let X_BS = Pose::try_from(o.pose).map_err(|e| err(format!("pose.{e}")))?;
             let positive = |v: f64, what: &str| {
-                if v.is_finite() && v > 0.0 {
+                if v.is_finite() && v > 0.0 && v <= MAX_SIZE {
                     Ok(v)
                 } else {
                     Err(err(format!(
-                        "{what} must be a positive number of metres, got {v}"
+                        "{what} must be a positive number up to {MAX_SIZE}, got {v}"
                     )))
                 }
             };
@@ -105,12 +119,11 @@ impl Scene {
                         .path
                         .as_ref()
                         .ok_or_else(|| err("a mesh needs 'path'".into()))?;
-                    let m =
-                        graspkit_geometry::load_mesh(dir.join(path)).map_err(|e| SceneError {
-                            object: name.clone(),
-                            message: e.to_string(),
-                            source: Some(e),
-                        })?;
+                    let m = load(path).map_err(|e| SceneError {
+                        object: name.clone(),
+                        message: e.to_string(),
+                        source: Some(e),
+                    })?;
                     m.scaled(positive(o.scale.unwrap_or(1.0), "scale")?)
                 }
                 other => {

@@ -1,10 +1,16 @@
 //! The selection service: `POST /select`, `GET /objects`, `GET /health` over one
 //! [`SelectionService`] (a grasp database and a selection configuration), on axum and
-//! tokio. The API is described in `docs/openapi.yaml`; the answers are the application
-//! crate's reports, serialized as they are for `graspkit select --json`. Each selection
+//! tokio. The API is described in `docs/openapi.yaml`, the threat model in
+//! `docs/security.md`; the answers are the application crate's reports, serialized as
+//! they are for `graspkit select --json`. What a request may read is the service's
+//! [`graspkit::access::Access`] (the operator's mesh folder and grippers). Each selection
 //! (database read, scene meshes, IK and collision checks) runs on tokio's blocking pool,
-//! never on the async executor. Malformed or oversized requests get a 4xx and a JSON
-//! `{"error": ...}`; SIGINT or SIGTERM stops the server after in-flight requests.
+//! never on the async executor. Every request passes [`guard`]: a request id, an optional
+//! bearer token, a time budget and a log line. Every refusal is a 4xx (or 503) with a
+//! JSON `{"error": ...}`; SIGINT or SIGTERM stops the server after in-flight requests.
+
+mod guard;
+pub use guard::{MIN_TOKEN_BYTES, ServeOptions, Token};
 
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{DefaultBodyLimit, State};
@@ -37,6 +43,15 @@ pub struct Health {
 pub struct ApiError {
     status: StatusCode,
     message: String,
+}
+
+impl ApiError {
+    pub fn new(status: StatusCode, message: impl Into<String>) -> ApiError {
+        ApiError {
+            status,
+            message: message.into(),
+        }
+    }
 }
 
 /// The HTTP status of an application error: the one place that decides it.
@@ -124,7 +139,7 @@ async fn not_found() -> ApiError {
 }
 
 /// The router (for tests and for [`serve`]).
-pub fn router(service: Arc<SelectionService>) -> Router {
+pub fn router(service: Arc<SelectionService>, options: ServeOptions) -> Router {
     Router::new()
         .route("/health", get(health))
         .route("/objects", get(objects))
@@ -133,14 +148,19 @@ pub fn router(service: Arc<SelectionService>) -> Router {
         .fallback(not_found)
         .layer(DefaultBodyLimit::max(MAX_BODY))
         .with_state(service)
+        .layer(axum::middleware::from_fn_with_state(
+            Arc::new(options),
+            guard::guard,
+        ))
 }
 
 /// Serves on `listener` until SIGINT or SIGTERM, then finishes in-flight requests.
 pub async fn serve(
     listener: tokio::net::TcpListener,
     service: Arc<SelectionService>,
+    options: ServeOptions,
 ) -> std::io::Result<()> {
-    axum::serve(listener, router(service))
+    axum::serve(listener, router(service, options))
         .with_graceful_shutdown(shutdown_signal())
         .await
 }

@@ -176,7 +176,7 @@ fn decomposition(
     let key: String = h.finalize().iter().map(|b| format!("{b:02x}")).collect();
     let path = cache_dir.map(|d| d.join(format!("{key}.json")));
     if let Some(p) = &path
-        && let Ok(text) = std::fs::read_to_string(p)
+        && let Ok(text) = graspkit_files::read_to_string(p)
         && let Ok(parts) = serde_json::from_str::<Vec<Vec<[f64; 3]>>>(&text)
     {
         return Ok(parts
@@ -209,7 +209,7 @@ fn decomposition(
             .collect();
         if let Ok(text) = serde_json::to_string(&arrays) {
             let _ = std::fs::create_dir_all(p.parent().unwrap_or(p))
-                .and_then(|_| graspkit_geometry::io::write_atomically(p, text.as_bytes()));
+                .and_then(|_| graspkit_files::write_atomically(p, text.as_bytes()));
         }
     }
     Ok(parts)

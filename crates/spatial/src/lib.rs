@@ -18,21 +18,32 @@ pub use glam::{DMat3 as Mat3, DQuat as Quat, DVec3 as Vec3, EulerRot};
 pub use glamx::{DPose3 as Pose, DRot3 as Rotation};
 use serde::{Deserialize, Serialize};
 
+/// The largest coordinate (metres) a pose read from a file may have: a robot cell, even a
+/// warehouse, is far smaller, and 1e308 m passes every finite check yet overflows the
+/// first product (a contact 10^308 m away, a "penetrating" simulation).
+pub const MAX_COORDINATE: f64 = 1e3;
+
 /// A vector, quaternion or pose from a file that cannot be used. The message names the
 /// field (`position`, `orientation`); callers prefix the file and the element.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 #[error("{}: {}", self.field(), self.problem())]
 pub enum SpatialError {
     NonFinitePosition,
+    /// A coordinate farther than [`MAX_COORDINATE`] from the origin.
+    FarPosition {
+        value: f64,
+    },
     NonFiniteQuaternion,
-    NotUnitQuaternion { norm: f64 },
+    NotUnitQuaternion {
+        norm: f64,
+    },
 }
 
 impl SpatialError {
     /// The field of a pose the problem is in: `position` or `orientation`.
     pub fn field(&self) -> &'static str {
         match self {
-            SpatialError::NonFinitePosition => "position",
+            SpatialError::NonFinitePosition | SpatialError::FarPosition { .. } => "position",
             _ => "orientation",
         }
     }
@@ -41,6 +52,9 @@ impl SpatialError {
     pub fn problem(&self) -> String {
         match self {
             SpatialError::NonFinitePosition => "has a non-finite component".into(),
+            SpatialError::FarPosition { value } => format!(
+                "has a component of {value:e} m; positions must lie within {MAX_COORDINATE} m of the origin"
+            ),
             SpatialError::NonFiniteQuaternion => "quaternion has a non-finite component".into(),
             SpatialError::NotUnitQuaternion { norm } => {
                 format!("quaternion norm is {norm:.6}, expected a unit quaternion (norm 1)")
@@ -153,6 +167,12 @@ impl TryFrom<PoseJson> for Pose {
         if !p.position.is_finite() {
             return Err(SpatialError::NonFinitePosition);
         }
+        let p_max = [p.position.x, p.position.y, p.position.z]
+            .into_iter()
+            .fold(0.0f64, |m, c| if c.abs() > m.abs() { c } else { m });
+        if p_max.abs() > MAX_COORDINATE {
+            return Err(SpatialError::FarPosition { value: p_max });
+        }
         Ok(Pose::from_parts(
             p.position.into(),
             p.orientation.to_unit()?,
@@ -241,6 +261,15 @@ mod tests {
         let mut bad = PoseJson::from(X);
         bad.position.y = f64::INFINITY;
         assert_eq!(Pose::try_from(bad), Err(SpatialError::NonFinitePosition));
+        // Regression: 1e308 passed the finite check and overflowed every later product.
+        let mut bad = PoseJson::from(X);
+        bad.position.z = -1e308;
+        let e = Pose::try_from(bad).unwrap_err();
+        assert_eq!(e, SpatialError::FarPosition { value: -1e308 });
+        assert!(e.to_string().contains("within 1000 m"), "{e}");
+        let mut edge = PoseJson::from(X);
+        edge.position.x = MAX_COORDINATE;
+        assert!(Pose::try_from(edge).is_ok());
         let mut bad = PoseJson::from(X);
         bad.orientation.w = f64::NAN;
         assert_eq!(Pose::try_from(bad), Err(SpatialError::NonFiniteQuaternion));

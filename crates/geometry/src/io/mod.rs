@@ -14,7 +14,7 @@ mod ply;
 mod stl;
 mod write;
 
-pub use write::{write_atomically, write_mesh, write_obj, write_stl_binary};
+pub use write::{write_mesh, write_obj, write_stl_binary};
 
 use crate::error::MeshError;
 use crate::mesh::Mesh;
@@ -60,11 +60,22 @@ impl MeshFormat {
     }
 }
 
-/// Reads a mesh file (metres assumed; see [`crate::validate`] for the units hint).
+/// Reads a mesh file (metres assumed; see [`crate::validate`] for the units hint). Only
+/// regular files of at most [`graspkit_files::max_bytes`] bytes are read.
 pub fn load_mesh(path: impl AsRef<Path>) -> Result<Mesh, MeshError> {
     let path = path.as_ref();
-    let name = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| MeshError::io(&name, &e))?;
+    load_mesh_named(
+        path,
+        &path.display().to_string(),
+        graspkit_files::max_bytes(),
+    )
+}
+
+/// Reads the mesh file at `path`, at most `limit` bytes, calling it `name` in errors (a
+/// service names a client's relative path, never the server's own folders).
+pub fn load_mesh_named(path: &Path, name: &str, limit: u64) -> Result<Mesh, MeshError> {
+    let name = name.to_string();
+    let bytes = graspkit_files::read_limited(path, limit).map_err(|e| MeshError::io(&name, &e))?;
     let format = match MeshFormat::from_extension(path).or_else(|| MeshFormat::sniff(&bytes)) {
         Some(f) => f,
         None => {

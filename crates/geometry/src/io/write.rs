@@ -2,7 +2,6 @@
 
 use crate::error::MeshError;
 use crate::mesh::Mesh;
-use std::io::Write;
 use std::path::Path;
 
 /// Writes `mesh` to `path` as binary STL (`.stl`) or OBJ (`.obj`), chosen by extension.
@@ -25,7 +24,7 @@ pub fn write_mesh(mesh: &Mesh, path: impl AsRef<Path>) -> Result<(), MeshError> 
             ));
         }
     };
-    write_atomically(path, &bytes).map_err(|e| MeshError::io(&name, &e))
+    graspkit_files::write_atomically(path, &bytes).map_err(|e| MeshError::io(&name, &e))
 }
 
 /// Binary STL bytes (f32 coordinates, face normals from the winding).
@@ -58,33 +57,4 @@ pub fn write_obj(mesh: &Mesh) -> String {
         let _ = writeln!(s, "f {} {} {}", a + 1, b + 1, c + 1);
     }
     s
-}
-
-/// Writes `bytes` to a temporary sibling of `path`, syncs it, then renames it into place.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let file_name = path.file_name().ok_or_else(|| {
-        std::io::Error::new(
-            std::io::ErrorKind::InvalidInput,
-            "the path has no file name",
-        )
-    })?;
-    let tmp = dir.join(format!(
-        ".{}.{}.tmp",
-        file_name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result
 }

@@ -121,7 +121,7 @@ pub fn file_mesh_source(
         } else {
             vec![dir.join(name)]
         };
-        match candidates.iter().find(|p| p.is_file()) {
+        match candidates.iter().find(|p| p.exists()) {
             Some(p) => graspkit_geometry::load_mesh(p).map_err(|e| e.to_string()),
             None => Err(format!(
                 "mesh '{name}' not found (looked for {})",
@@ -143,9 +143,9 @@ pub fn load_gripper_files(
 ) -> Result<Gripper, GripperError> {
     let urdf_name = urdf.display().to_string();
     let sidecar_name = sidecar.display().to_string();
-    let urdf_text = std::fs::read_to_string(urdf)
+    let urdf_text = graspkit_files::read_to_string(urdf)
         .map_err(|e| GripperError::new(&urdf_name, "file", e.to_string()))?;
-    let sidecar_text = std::fs::read_to_string(sidecar)
+    let sidecar_text = graspkit_files::read_to_string(sidecar)
         .map_err(|e| GripperError::new(&sidecar_name, "file", e.to_string()))?;
     let meshes = file_mesh_source(urdf, search_paths);
     gripper_from_urdf(
@@ -171,6 +171,8 @@ pub fn gripper_from_urdf(
     sidecar_text: &str,
     meshes: &MeshSource<'_>,
 ) -> Result<Gripper, GripperError> {
+    graspkit_files::check_xml_depth(urdf_text, graspkit_files::MAX_XML_DEPTH)
+        .map_err(|e| GripperError::new(urdf_name, "URDF", e))?;
     let robot = urdf_rs::read_from_string(urdf_text)
         .map_err(|e| GripperError::new(urdf_name, "URDF", e.to_string()))?;
     let side = parse_sidecar(sidecar_name, sidecar_text)?;

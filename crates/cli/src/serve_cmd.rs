@@ -1,0 +1,143 @@
+//! `graspkit serve`: selection as an HTTP/JSON service, reading only what the operator
+//! configures here (docs/security.md).
+
+use crate::error::{CliResult, usage};
+use crate::values::{at_least_one, byte_size, positive, threads};
+use clap::{Args, ValueEnum};
+use graspkit::access::{Access, RequestLimits, ServicePolicy};
+use graspkit::select::SelectionService;
+use graspkit::{Error, ErrorKind};
+use graspkit_service::{ServeOptions, Token};
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Duration;
+
+#[derive(Args)]
+#[command(after_help = "Examples:
+  graspkit serve --db grasps.db --config select.yaml --listen 127.0.0.1:8080
+  graspkit serve --db grasps.db --config select.yaml --mesh-dir shelf-meshes \\
+      --gripper-urdf hands/my_hand.urdf --token-file /etc/graspkit/token
+  curl -s localhost:8080/health
+  curl -s localhost:8080/objects
+  curl -s -X POST localhost:8080/select -H 'content-type: application/json' \\
+      -d '{\"object\": \"bottle\", \"object_pose\": {\"position\": {\"x\": 0.55, \"y\": 0, \"z\": 0.1}, \"orientation\": {\"x\": 0, \"y\": 0, \"z\": 0, \"w\": 1}}}'
+
+Requests may name built-in grippers and those given with --gripper-urdf, and scene
+meshes inside --mesh-dir only (no mesh files without it). The API is described in
+docs/openapi.yaml, the limits in docs/security.md. One log line per request goes to
+stderr. SIGINT or SIGTERM stops the server after the requests in flight.")]
+pub struct ServeArgs {
+    #[arg(long)]
+    pub db: PathBuf,
+    #[arg(long, value_name = "select.yaml")]
+    pub config: PathBuf,
+    #[arg(long, default_value = "127.0.0.1:8080", value_name = "HOST:PORT")]
+    pub listen: String,
+    /// Worker threads (default: all cores).
+    #[arg(long, value_parser = threads)]
+    pub threads: Option<usize>,
+    /// The folder scene mesh paths are relative to; without it scenes hold boxes and
+    /// cylinders only.
+    #[arg(long, value_name = "DIR")]
+    pub mesh_dir: Option<PathBuf>,
+    /// A URDF gripper requests may name (its sidecar beside it); repeat for more.
+    #[arg(long, value_name = "FILE.urdf")]
+    pub gripper_urdf: Vec<PathBuf>,
+    /// Require `Authorization: Bearer <token>`, the token being this file's first line
+    /// (at least 16 characters). GET /health stays open.
+    #[arg(long, value_name = "FILE")]
+    pub token_file: Option<PathBuf>,
+    /// Longest a request may take, seconds (503 past it).
+    #[arg(long, default_value_t = 10.0, value_parser = positive, value_name = "SECONDS")]
+    pub time_budget: f64,
+    /// Largest `top` a request may ask for.
+    #[arg(long, default_value_t = RequestLimits::default().max_top, value_parser = at_least_one)]
+    pub max_top: usize,
+    /// Most scene objects a request may hold.
+    #[arg(long, default_value_t = RequestLimits::default().max_scene_objects, value_parser = at_least_one)]
+    pub max_scene_objects: usize,
+    /// Largest scene mesh file (bytes; K, M, G suffixes).
+    #[arg(long, default_value = "16M", value_parser = byte_size, value_name = "SIZE")]
+    pub max_mesh_size: u64,
+    /// Database connections open at once (concurrent requests read on their own).
+    #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u32).range(1..=256))]
+    pub db_connections: u32,
+    /// How request logs are written to stderr.
+    #[arg(long, value_enum, default_value_t = LogFormat::Text)]
+    pub log_format: LogFormat,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+pub enum LogFormat {
+    Text,
+    Json,
+    /// No request logs.
+    Off,
+}
+
+fn init_logs(format: LogFormat) {
+    let builder = tracing_subscriber::fmt()
+        .with_writer(std::io::stderr)
+        .with_target(false)
+        .with_ansi(false);
+    // A second subscriber (tests calling serve twice) is harmless: the first stays.
+    let _ = match format {
+        LogFormat::Text => builder.try_init(),
+        LogFormat::Json => builder.json().try_init(),
+        LogFormat::Off => Ok(()),
+    };
+}
+
+pub fn serve(a: ServeArgs) -> CliResult {
+    let time_budget = Duration::try_from_secs_f64(a.time_budget)
+        .map_err(|e| usage(format!("--time-budget {}: {e}", a.time_budget)))?;
+    let token = a
+        .token_file
+        .as_deref()
+        .map(Token::from_file)
+        .transpose()
+        .map_err(Error::bad_input)?;
+    let limits = RequestLimits {
+        max_top: a.max_top,
+        max_scene_objects: a.max_scene_objects,
+        max_mesh_bytes: a.max_mesh_size,
+    };
+    let policy = ServicePolicy::new(a.mesh_dir.as_deref(), &a.gripper_urdf, limits)?;
+    let service = Arc::new(SelectionService::open_with(
+        &a.db,
+        &a.config,
+        Access::Service(policy),
+        a.db_connections,
+    )?);
+    let options = ServeOptions { token, time_budget };
+    let internal =
+        |what: &str, e: std::io::Error| Error::new(ErrorKind::Internal, format!("{what}: {e}"));
+    let mut rt = tokio::runtime::Builder::new_multi_thread();
+    if let Some(t) = a.threads {
+        rt.worker_threads(t);
+    }
+    let rt = rt
+        .enable_all()
+        .build()
+        .map_err(|e| internal("cannot start the runtime", e))?;
+    rt.block_on(async {
+        let listener = tokio::net::TcpListener::bind(&a.listen)
+            .await
+            .map_err(|e| Error::bad_input(format!("--listen {}: {e}", a.listen)))?;
+        let addr = listener
+            .local_addr()
+            .map_err(|e| internal("the listening socket", e))?;
+        eprintln!("graspkit serve: listening on http://{addr}");
+        if !addr.ip().is_loopback() && options.token.is_none() {
+            eprintln!(
+                "graspkit serve: warning: listening beyond this machine without --token-file; any host that reaches {addr} can query the database"
+            );
+        }
+        init_logs(a.log_format);
+        graspkit_service::serve(listener, service, options)
+            .await
+            .map_err(|e| internal("the server failed", e))?;
+        eprintln!("graspkit serve: stopped");
+        Ok(())
+    })
+}

@@ -1,0 +1,162 @@
+//! What every request passes through before its handler: a request id, the bearer-token
+//! check, the per-request time budget, and one structured log line with the outcome.
+
+use crate::ApiError;
+use axum::extract::{Request, State};
+use axum::http::{HeaderValue, StatusCode, header};
+use axum::middleware::Next;
+use axum::response::{IntoResponse, Response};
+use std::path::Path;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
+use std::time::{Duration, Instant};
+
+/// Shortest token accepted: shorter ones can be guessed.
+pub const MIN_TOKEN_BYTES: usize = 16;
+
+/// How the server guards its endpoints.
+#[derive(Clone, Debug)]
+pub struct ServeOptions {
+    /// Clients must send `Authorization: Bearer <token>` (except to `GET /health`).
+    pub token: Option<Token>,
+    /// Longest a request may take, reading its body included; past it the client gets a
+    /// 503 and the work's result is dropped.
+    pub time_budget: Duration,
+}
+
+impl Default for ServeOptions {
+    /// No token, a 10 s budget.
+    fn default() -> Self {
+        ServeOptions {
+            token: None,
+            time_budget: Duration::from_secs(10),
+        }
+    }
+}
+
+/// A bearer token, compared in constant time.
+#[derive(Clone)]
+pub struct Token(Vec<u8>);
+
+impl std::fmt::Debug for Token {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Token(…)")
+    }
+}
+
+impl Token {
+    /// The token in `text` (surrounding white space removed), at least
+    /// [`MIN_TOKEN_BYTES`] long.
+    pub fn new(text: &str) -> Result<Token, String> {
+        let t = text.trim();
+        if t.len() < MIN_TOKEN_BYTES || t.chars().any(char::is_whitespace) {
+            return Err(format!(
+                "a token must be at least {MIN_TOKEN_BYTES} characters without spaces"
+            ));
+        }
+        Ok(Token(t.as_bytes().to_vec()))
+    }
+
+    /// Reads the token from `path` (the first line); the error names the file.
+    pub fn from_file(path: &Path) -> Result<Token, String> {
+        let text = graspkit::error::read_text(path).map_err(|e| format!("--token-file {e}"))?;
+        Token::new(text.lines().next().unwrap_or(""))
+            .map_err(|e| format!("--token-file {}: {e}", path.display()))
+    }
+
+    /// Whether an `Authorization` header value carries this token. The comparison takes
+    /// the same time wherever the first difference lies.
+    fn admits(&self, authorization: Option<&HeaderValue>) -> bool {
+        use subtle::ConstantTimeEq;
+        let Some(given) = authorization
+            .and_then(|v| v.as_bytes().strip_prefix(b"Bearer "))
+            .map(<[u8]>::trim_ascii)
+        else {
+            return false;
+        };
+        given.ct_eq(&self.0).into()
+    }
+}
+
+static NEXT_ID: AtomicU64 = AtomicU64::new(1);
+
+/// The client's `x-request-id` when it is a short plain token, else a new one.
+fn request_id(req: &Request) -> String {
+    req.headers()
+        .get("x-request-id")
+        .and_then(|v| v.to_str().ok())
+        .filter(|v| {
+            !v.is_empty()
+                && v.len() <= 64
+                && v.bytes()
+                    .all(|b| b.is_ascii_alphanumeric() || b"-_.:".contains(&b))
+        })
+        .map(str::to_string)
+        .unwrap_or_else(|| format!("r{}", NEXT_ID.fetch_add(1, Ordering::Relaxed)))
+}
+
+/// The middleware: id, token, budget, log.
+pub(crate) async fn guard(
+    State(options): State<Arc<ServeOptions>>,
+    req: Request,
+    next: Next,
+) -> Response {
+    let start = Instant::now();
+    let id = request_id(&req);
+    let method = req.method().clone();
+    let path = req.uri().path().to_string();
+    let open = path == "/health";
+    let mut response = match &options.token {
+        Some(t) if !open && !t.admits(req.headers().get(header::AUTHORIZATION)) => {
+            let mut r = ApiError::new(
+                StatusCode::UNAUTHORIZED,
+                "missing or wrong bearer token (send Authorization: Bearer <token>)",
+            )
+            .into_response();
+            r.headers_mut()
+                .insert(header::WWW_AUTHENTICATE, HeaderValue::from_static("Bearer"));
+            r
+        }
+        _ => match tokio::time::timeout(options.time_budget, next.run(req)).await {
+            Ok(r) => r,
+            Err(_) => ApiError::new(
+                StatusCode::SERVICE_UNAVAILABLE,
+                format!(
+                    "the request took longer than this service's budget of {} s",
+                    options.time_budget.as_secs_f64()
+                ),
+            )
+            .into_response(),
+        },
+    };
+    if let Ok(v) = HeaderValue::from_str(&id) {
+        response.headers_mut().insert("x-request-id", v);
+    }
+    let status = response.status().as_u16();
+    let micros = start.elapsed().as_micros() as u64;
+    if status >= 500 {
+        tracing::warn!(request_id = %id, %method, %path, status, micros, "request");
+    } else {
+        tracing::info!(request_id = %id, %method, %path, status, micros, "request");
+    }
+    response
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tokens_must_be_long_and_match_exactly() {
+        assert!(Token::new("short").is_err());
+        assert!(Token::new("has a space in the middle").is_err());
+        let t = Token::new("  0123456789abcdef\n").unwrap();
+        let h = |s: &str| HeaderValue::from_str(s).unwrap();
+        assert!(t.admits(Some(&h("Bearer 0123456789abcdef"))));
+        assert!(!t.admits(Some(&h("Bearer 0123456789abcdeX"))));
+        assert!(!t.admits(Some(&h("Bearer 0123456789abcdef0"))));
+        assert!(!t.admits(Some(&h("Basic 0123456789abcdef"))));
+        assert!(!t.admits(None));
+        assert_eq!(format!("{t:?}"), "Token(…)");
+    }
+}
