@@ -6,11 +6,23 @@ info:
     `graspkit serve --db DB --config select.yaml --listen HOST:PORT`. Ranks an object's stored
     grasps for the configured robot arm and a scene (see docs/selection.md). SI units;
     poses in the robot's base frame B, quaternions {x, y, z, w}. Errors are
-    `{"error": message}` with a 4xx (bad request) or 5xx status.
+    `{"error": message}` with a 4xx (bad request) or 5xx status, for every status.
+    What a request may name is the operator's choice (docs/security.md): grippers are
+    built-ins or those given with `--gripper-urdf`; scene mesh paths are relative to
+    `--mesh-dir` (no mesh files without it). Limits (defaults; `graspkit serve --help`
+    changes them): body 1 MiB, `top` at most 100 (`--max-top`), 64 scene objects
+    (`--max-scene-objects`), scene mesh files 16 MiB (`--max-mesh-size`), 10 s per request
+    (`--time-budget`, 503 past it). With `--token-file`, every path but /health needs
+    `Authorization: Bearer <token>` (401 without). Every answer carries `x-request-id`
+    (the client's, when it sends a short one; else the server's).
+security:
+  - {}
+  - bearer: []
 paths:
   /health:
     get:
-      summary: Liveness.
+      summary: Liveness (never needs the token).
+      security: []
       responses:
         "200":
           description: The server is up.
@@ -51,7 +63,9 @@ paths:
                           grasps: {type: integer}
                           accepted: {type: integer}
                           rejected: {type: integer}
+        "401": {$ref: "#/components/responses/Unauthorized"}
         "500": {description: "The database failed.", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
+        "503": {$ref: "#/components/responses/OverBudget"}
   /select:
     post:
       summary: Rank the object's grasps and report the best feasible ones.
@@ -67,13 +81,15 @@ paths:
                 object: {type: string, description: Object name in the database.}
                 object_pose: {$ref: "#/components/schemas/Pose"}
                 reference_pose: {$ref: "#/components/schemas/Pose"}
-                gripper: {type: string, description: "Default: the gripper with most grasps of the object."}
-                top: {type: integer, minimum: 1, default: 5, description: Feasible grasps to find (mode best).}
+                gripper: {type: string, description: "A built-in gripper or one the operator configured (never a path). Default: the gripper with most grasps of the object."}
+                top: {type: integer, minimum: 1, maximum: 100, default: 5, description: "Feasible grasps to find (mode best); the maximum is the service's --max-top."}
                 scene:
                   type: object
                   properties:
                     objects:
                       type: array
+                      maxItems: 64
+                      description: "Obstacles in B; at most the service's --max-scene-objects. Sizes, radii, heights and scales are positive and at most 1000; positions within 1000 m."
                       items:
                         type: object
                         required: [type, pose]
@@ -84,7 +100,7 @@ paths:
                           size: {$ref: "#/components/schemas/Xyz"}
                           radius: {type: number}
                           height: {type: number}
-                          path: {type: string}
+                          path: {type: string, description: "A mesh file relative to the service's --mesh-dir, without '..'; a path outside it, missing or not a regular file gets the same 400."}
                           scale: {type: number}
       responses:
         "200":
@@ -122,13 +138,24 @@ paths:
                             arm_joints: {type: array, items: {type: number}}
                             filter: {type: string}
                             reason: {type: string}
-        "400": {description: "Malformed JSON or invalid values (a non-unit quaternion, a bad scene).", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
+        "400": {description: "Malformed JSON or invalid values (a non-unit quaternion, a bad scene, a mesh or gripper the service does not offer, a limit exceeded).", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
+        "401": {$ref: "#/components/responses/Unauthorized"}
         "404": {description: "No such object in the database.", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
         "405": {description: "A method other than POST (every path answers a wrong method with 405 and a JSON error; an unknown path with 404).", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
-        "413": {description: Body larger than 1 MiB.}
-        "415": {description: Not application/json.}
-        "422": {description: JSON that does not match the schema (unknown or missing fields).}
+        "413": {description: Body larger than 1 MiB.,  content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
+        "415": {description: Not application/json., content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
+        "422": {description: JSON that does not match the schema (unknown or missing fields)., content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
+        "503": {$ref: "#/components/responses/OverBudget"}
 components:
+  securitySchemes:
+    bearer: {type: http, scheme: bearer, description: "Only when the service was started with --token-file."}
+  responses:
+    Unauthorized:
+      description: "The service has a token and the request did not carry it (Authorization: Bearer <token>)."
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
+    OverBudget:
+      description: The request took longer than the service's --time-budget.
+      content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}
   schemas:
     Error:
       type: object

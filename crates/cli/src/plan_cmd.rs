@@ -2,7 +2,9 @@
 
 use crate::error::{CliResult, emit, print_json, usage, warn_all};
 use crate::progress::bar;
-use crate::values::{at_least_one_u64, half_turn_degrees, non_negative, positive, threads};
+use crate::values::{
+    at_least_one, at_least_one_u64, half_turn_degrees, non_negative, positive, threads,
+};
 use clap::{Args, ValueEnum};
 use graspkit::plan::{PlanOutcome, PlanRequest, ValidateOptions, plan};
 use graspkit::{GripperRef, PlannerName, Progress, Syntax};
@@ -49,7 +51,7 @@ pub struct PlanArgs {
     #[arg(long, value_enum)]
     pub planner: Option<PlannerKind>,
     /// How many distinct grasps to write; planning stops once it has them.
-    #[arg(long, default_value_t = 300)]
+    #[arg(long, default_value_t = 300, value_parser = at_least_one)]
     pub grasps: usize,
     /// Restarts (SA runs, batches of antipodal samples, surface vertices for normal).
     #[arg(long)]

@@ -5,8 +5,8 @@ use common::*;
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
-use std::path::PathBuf;
-use std::process::{Command, Stdio};
+use std::path::{Path, PathBuf};
+use std::process::{Child, ChildStderr, Command, Stdio};
 
 fn tmp(name: &str) -> PathBuf {
     tmp_in("serve", name)
@@ -14,9 +14,14 @@ fn tmp(name: &str) -> PathBuf {
 
 /// One HTTP/1.1 request; returns (status, body).
 fn http(addr: &str, method: &str, path: &str, body: &[u8]) -> (u16, String) {
+    http_with(addr, method, path, body, "")
+}
+
+/// One HTTP/1.1 request with extra header lines (each ending in CRLF).
+fn http_with(addr: &str, method: &str, path: &str, body: &[u8], headers: &str) -> (u16, String) {
     let mut s = TcpStream::connect(addr).unwrap();
     let head = format!(
-        "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nContent-Length: {}\r\n{headers}Connection: close\r\n\r\n",
         body.len()
     );
     s.write_all(head.as_bytes()).unwrap();
@@ -36,13 +41,54 @@ fn http(addr: &str, method: &str, path: &str, body: &[u8]) -> (u16, String) {
     (status, body)
 }
 
+/// Starts `graspkit serve` on a free loopback port; returns the child, its address and
+/// its stderr after the "listening" line.
+fn start(db: &Path, config: &Path, extra: &[&str]) -> (Child, String, BufReader<ChildStderr>) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_graspkit"))
+        .args(["serve", "--db"])
+        .arg(db)
+        .arg("--config")
+        .arg(config)
+        .args(["--listen", "127.0.0.1:0"])
+        .args(extra)
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut err = BufReader::new(child.stderr.take().unwrap());
+    let mut line = String::new();
+    err.read_line(&mut line).unwrap();
+    let addr = line.trim().rsplit("http://").next().unwrap().to_string();
+    assert!(line.contains("listening"), "{line}");
+    (child, addr, err)
+}
+
+/// Stops a server with SIGTERM; returns what it wrote to stderr since.
+fn stop(mut child: Child, mut err: BufReader<ChildStderr>) -> String {
+    let pid = child.id().to_string();
+    assert!(
+        Command::new("kill")
+            .args(["-TERM", &pid])
+            .status()
+            .unwrap()
+            .success()
+    );
+    let status = child.wait().unwrap();
+    let mut rest = String::new();
+    let _ = err.read_to_string(&mut rest);
+    assert!(status.success(), "{status:?} {rest}");
+    assert!(rest.contains("stopped"), "{rest}");
+    rest
+}
+
 const POSE: &str = r#"{"position": {"x": 0.55, "y": 0, "z": 0.06}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}"#;
 
-#[test]
-fn the_service_answers_refuses_and_stops_cleanly() {
-    let object = make_box(tmp("srv_box.stl"), "0.05,0.06,0.12");
+/// A database with 30 panda-hand grasps of the box `srv_box` and a selection
+/// configuration, under `tag`.
+fn fixture(tag: &str) -> (PathBuf, PathBuf) {
+    std::fs::create_dir_all(tmp(tag)).unwrap();
+    let object = make_box(tmp(&format!("{tag}/srv_box.stl")), "0.05,0.06,0.12");
     let s = |p: &PathBuf| p.to_str().unwrap().to_string();
-    let db = tmp("srv.db");
+    let db = tmp(&format!("{tag}/srv.db"));
     assert!(
         graspkit(&[
             "plan",
@@ -59,28 +105,15 @@ fn the_service_answers_refuses_and_stops_cleanly() {
         .status
         .success()
     );
-    let config = tmp("select.yaml");
+    let config = tmp(&format!("{tag}/select.yaml"));
     std::fs::write(&config, "robot: {builtin: panda}\nheuristics:\n  - {type: joint_space_filter, margin: 0.05}\n  - {type: collision_filter, pregrasp_offset: 0.1}\n  - {type: euclidean_distance, weight: 1.0}\n  - {type: quality, weight: 1.0}\nmode: first_feasible\n").unwrap();
-    let mut child = Command::new(env!("CARGO_BIN_EXE_graspkit"))
-        .args([
-            "serve",
-            "--db",
-            &s(&db),
-            "--config",
-            &s(&config),
-            "--listen",
-            "127.0.0.1:0",
-            "--threads",
-            "2",
-        ])
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut err = BufReader::new(child.stderr.take().unwrap());
-    let mut line = String::new();
-    err.read_line(&mut line).unwrap();
-    let addr = line.trim().rsplit("http://").next().unwrap().to_string();
-    assert!(line.contains("listening"), "{line}");
+    (db, config)
+}
+
+#[test]
+fn the_service_answers_refuses_and_stops_cleanly() {
+    let (db, config) = fixture("plain");
+    let (mut child, addr, mut err) = start(&db, &config, &["--threads", "2"]);
 
     let (code, body) = http(&addr, "GET", "/health", b"");
     assert_eq!((code, body.contains("ok")), (200, true), "{body}");
@@ -139,20 +172,10 @@ fn the_service_answers_refuses_and_stops_cleanly() {
     let (code, _) = http(&addr, "GET", "/health", b"");
     assert_eq!(code, 200);
 
-    // SIGTERM: a clean stop.
-    let pid = child.id().to_string();
-    assert!(
-        Command::new("kill")
-            .args(["-TERM", &pid])
-            .status()
-            .unwrap()
-            .success()
-    );
-    let status = child.wait().unwrap();
-    let mut rest = String::new();
-    let _ = err.read_to_string(&mut rest);
-    assert!(status.success(), "{status:?} {rest}");
-    assert!(rest.contains("stopped"), "{rest}");
+    // SIGTERM: a clean stop; every request was logged with its id, status and latency.
+    let log = stop(child, err);
+    assert!(log.contains("request_id=r1 "), "{log}");
+    assert!(log.contains("path=/select status=200 micros="), "{log}");
 }
 
 /// Regressions: a wrong method was an empty 405, an unknown path an empty 404, and
@@ -168,4 +191,137 @@ fn wrong_methods_paths_and_counts_get_json_errors(addr: &str) {
     let (code, text) = http(addr, "POST", "/select", zero.as_bytes());
     assert_eq!(code, 400, "{text}");
     assert!(text.contains("top must be at least 1"), "{text}");
+}
+
+/// A scene of one object of `kind` with the extra JSON fields `fields`.
+fn scene_request(objects: &[(&str, &str)], extra: &str) -> String {
+    let objects: Vec<String> = objects
+        .iter()
+        .map(|(kind, fields)| {
+            format!(
+                r#"{{"type": "{kind}", "pose": {{"position": {{"x": 0.55, "y": 0.4, "z": 0.1}}, "orientation": {{"x": 0, "y": 0, "z": 0, "w": 1}}}}, {fields}}}"#
+            )
+        })
+        .collect();
+    format!(
+        r#"{{"object": "srv_box", "object_pose": {POSE}, "scene": {{"objects": [{}]}}{extra}}}"#,
+        objects.join(", ")
+    )
+}
+
+/// Regressions (issue 13): a client could make the server open any file (`/etc/passwd`
+/// as a scene mesh, `../` out of the folder, an absolute URDF as the gripper) and tell
+/// existing files from missing ones by the answer; there was no authentication and no
+/// limit on `top` or the scene.
+#[test]
+fn the_service_reads_only_what_its_operator_allows() {
+    let (db, config) = fixture("policy");
+    let root = tmp("policy/meshes");
+    std::fs::create_dir_all(&root).unwrap();
+    make_box(root.join("shelf.stl"), "0.3,0.02,0.3");
+    let outside = make_box(tmp("policy/outside.stl"), "0.1,0.1,0.1");
+    let token = tmp("policy/token");
+    std::fs::write(&token, "s3cret-token-0123456789\n").unwrap();
+    let s = |p: &Path| p.to_str().unwrap().to_string();
+    let (child, addr, err) = start(
+        &db,
+        &config,
+        &[
+            "--mesh-dir",
+            &s(&root),
+            "--token-file",
+            &s(&token),
+            "--max-top",
+            "10",
+            "--max-scene-objects",
+            "2",
+            "--log-format",
+            "json",
+        ],
+    );
+    let auth = "Authorization: Bearer s3cret-token-0123456789\r\n";
+    let post = |body: &str| http_with(&addr, "POST", "/select", body.as_bytes(), auth);
+
+    // The token: /health is open, the rest needs it.
+    assert_eq!(http(&addr, "GET", "/health", b"").0, 200);
+    let (code, body) = http(&addr, "GET", "/objects", b"");
+    assert_eq!(code, 401, "{body}");
+    assert!(body.contains("bearer token"), "{body}");
+    let wrong = "Authorization: Bearer s3cret-token-0123456780\r\n";
+    assert_eq!(http_with(&addr, "GET", "/objects", b"", wrong).0, 401);
+    assert_eq!(http_with(&addr, "GET", "/objects", b"", auth).0, 200);
+
+    // A mesh inside the folder is used; the same request with the token only.
+    let good = scene_request(&[("mesh", r#""path": "shelf.stl""#)], "");
+    let (code, body) = post(&good);
+    assert_eq!(code, 200, "{body}");
+    assert_eq!(http(&addr, "POST", "/select", good.as_bytes()).0, 401);
+
+    // Each attack, on an existing and on a missing file: the same refusal.
+    let pairs = [
+        ("/etc/passwd".to_string(), "/etc/no-such-file".to_string()),
+        ("../outside.stl".into(), "../no-such.stl".into()),
+        (s(&outside), s(&outside.with_file_name("no-such.stl"))),
+        ("meshes/../../outside.stl".into(), "missing.stl".into()),
+    ];
+    for (existing, missing) in &pairs {
+        let answer = |p: &str| {
+            let (code, body) = post(&scene_request(
+                &[("mesh", &format!(r#""path": "{p}""#))],
+                "",
+            ));
+            (code, body.replace(p, "PATH"))
+        };
+        let (a, b) = (answer(existing), answer(missing));
+        assert_eq!(a, b, "{existing} vs {missing}");
+        assert_eq!(a.0, 400, "{a:?}");
+        assert!(
+            a.1.contains("not a mesh file in the service's mesh folder"),
+            "{a:?}"
+        );
+        assert!(
+            !a.1.contains(&s(&root)),
+            "the server's folder leaked: {a:?}"
+        );
+    }
+    let urdf = |p: &str| {
+        let (code, body) = post(&format!(
+            r#"{{"object": "srv_box", "object_pose": {POSE}, "gripper": "{p}"}}"#
+        ));
+        (code, body.replace(p, "PATH"))
+    };
+    let existing_urdf = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../gripper/assets/franka_panda_hand/panda_hand.urdf");
+    assert!(existing_urdf.is_file());
+    let (a, b) = (urdf(&s(&existing_urdf)), urdf("/no/such/hand.urdf"));
+    assert_eq!(a, b);
+    assert!(a.1.contains("this service offers"), "{a:?}");
+
+    // Limits.
+    let (code, body) = post(&format!(
+        r#"{{"object": "srv_box", "object_pose": {POSE}, "top": 11}}"#
+    ));
+    assert_eq!(code, 400, "{body}");
+    assert!(body.contains("top must be at most 10"), "{body}");
+    let three = scene_request(
+        &[("box", r#""size": {"x": 0.1, "y": 0.1, "z": 0.1}"#); 3],
+        "",
+    );
+    let (code, body) = post(&three);
+    assert_eq!(code, 400, "{body}");
+    assert!(body.contains("at most 2"), "{body}");
+    let far = scene_request(
+        &[("box", r#""size": {"x": 1e308, "y": 0.1, "z": 0.1}"#)],
+        "",
+    );
+    let (code, body) = post(&far);
+    assert_eq!(code, 400, "{body}");
+    assert!(
+        body.contains("size.x must be a positive number up to 1000"),
+        "{body}"
+    );
+
+    let log = stop(child, err);
+    assert!(log.contains(r#""status":401"#), "{log}");
+    assert!(log.contains(r#""request_id":"r"#), "{log}");
 }

@@ -75,38 +75,7 @@ impl GraspDb {
     }
 
     fn migrate(&mut self) -> Result<(), DbError> {
-        let path = self.path.clone();
-        let tx = self.conn.transaction().map_err(|e| sql(&path, e))?;
-        let version: i64 = tx
-            .query_row("PRAGMA user_version", [], |r| r.get(0))
-            .map_err(|e| sql(&path, e))?;
-        if version > schema::VERSION {
-            return Err(DbError::TooNew {
-                path,
-                found: version,
-                supported: schema::VERSION,
-            });
-        }
-        // Regression: a negative version (another tool's, or a damaged file) indexed the
-        // migrations with a huge number and panicked.
-        let Ok(from) = usize::try_from(version) else {
-            return Err(DbError::Corrupt {
-                path,
-                message: format!("schema version {version} is not one graspkit ever wrote"),
-            });
-        };
-        for m in &schema::MIGRATIONS[from..] {
-            tx.execute_batch(m).map_err(|e| sql(&path, e))?;
-        }
-        tx.pragma_update(None, "user_version", schema::VERSION)
-            .map_err(|e| sql(&path, e))?;
-        if let Some(problem) = schema::missing_part(&tx).map_err(|e| sql(&path, e))? {
-            return Err(DbError::Corrupt {
-                path,
-                message: format!("{problem}: not a graspkit database, or a damaged one"),
-            });
-        }
-        tx.commit().map_err(|e| sql(&path, e))
+        schema::migrate(&mut self.conn, &self.path)
     }
 
     /// The schema version of the open database.

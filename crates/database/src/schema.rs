@@ -2,6 +2,8 @@
 //! database from version i to i + 1 inside the opening transaction, so a database is
 //! always at one version or the next, never in between.
 
+use crate::error::{DbError, sql};
+
 /// Migration i brings the schema from version i to i + 1.
 pub const MIGRATIONS: &[&str] = &[
     // 0 → 1: objects, grippers, grasps with review state.
@@ -132,6 +134,62 @@ pub(crate) fn missing_part(conn: &rusqlite::Connection) -> rusqlite::Result<Opti
         }
     }
     Ok(None)
+}
+
+/// Brings the schema of `conn` (the database at `path`) up to [`VERSION`] and checks its
+/// tables.
+pub(crate) fn migrate(conn: &mut rusqlite::Connection, path: &str) -> Result<(), DbError> {
+    let path = path.to_string();
+    // Regression: every open wrote `user_version`, so processes opening one database
+    // at once (a service's pool, two `select`s) failed with "database is locked"
+    // (a read transaction upgraded to a write is not retried by the busy handler).
+    // An up-to-date database is now only read; a migration takes the write lock
+    // first (IMMEDIATE, which does wait).
+    let current: i64 = conn
+        .query_row("PRAGMA user_version", [], |r| r.get(0))
+        .map_err(|e| sql(&path, e))?;
+    if current == VERSION {
+        return match missing_part(conn).map_err(|e| sql(&path, e))? {
+            Some(problem) => Err(DbError::Corrupt {
+                path,
+                message: format!("{problem}: not a graspkit database, or a damaged one"),
+            }),
+            None => Ok(()),
+        };
+    }
+    let tx = conn
+        .transaction_with_behavior(rusqlite::TransactionBehavior::Immediate)
+        .map_err(|e| sql(&path, e))?;
+    let version: i64 = tx
+        .query_row("PRAGMA user_version", [], |r| r.get(0))
+        .map_err(|e| sql(&path, e))?;
+    if version > VERSION {
+        return Err(DbError::TooNew {
+            path,
+            found: version,
+            supported: VERSION,
+        });
+    }
+    // Regression: a negative version (another tool's, or a damaged file) indexed the
+    // migrations with a huge number and panicked.
+    let Ok(from) = usize::try_from(version) else {
+        return Err(DbError::Corrupt {
+            path,
+            message: format!("schema version {version} is not one graspkit ever wrote"),
+        });
+    };
+    for m in &MIGRATIONS[from..] {
+        tx.execute_batch(m).map_err(|e| sql(&path, e))?;
+    }
+    tx.pragma_update(None, "user_version", VERSION)
+        .map_err(|e| sql(&path, e))?;
+    if let Some(problem) = missing_part(&tx).map_err(|e| sql(&path, e))? {
+        return Err(DbError::Corrupt {
+            path,
+            message: format!("{problem}: not a graspkit database, or a damaged one"),
+        });
+    }
+    tx.commit().map_err(|e| sql(&path, e))
 }
 
 /// The schema version this build writes.

@@ -207,8 +207,19 @@ impl GraspFile {
         if !(o.scale.is_finite() && o.scale > 0.0) {
             return Err(("object.scale".into(), "must be a positive number".into()));
         }
-        if !o.center_of_mass.is_finite() {
-            return Err(("object.center_of_mass".into(), "must be finite".into()));
+        let com = o.center_of_mass;
+        if !com.is_finite()
+            || [com.x, com.y, com.z]
+                .iter()
+                .any(|c| c.abs() > graspkit_spatial::MAX_COORDINATE)
+        {
+            return Err((
+                "object.center_of_mass".into(),
+                format!(
+                    "must be finite and within {} m of the origin",
+                    graspkit_spatial::MAX_COORDINATE
+                ),
+            ));
         }
         if let Some(m) = &self.quality_model
             && !(m.mu.is_finite()

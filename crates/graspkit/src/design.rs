@@ -98,14 +98,21 @@ pub fn read_module(path: &Path) -> Result<ModuleSpec> {
     let text = read_text(path)?;
     let m: ModuleFile =
         serde_saphyr::from_str(&text).map_err(|e| Error::bad_input(format!("{name}: {e}")))?;
-    for (field, v) in [
-        ("length", m.length),
-        ("width", m.width),
-        ("torque_limit", m.torque_limit),
-        ("mass", m.mass),
-        ("range", m.range),
+    // Upper bounds a real module keeps far from; 1e308 overflowed the collision
+    // queries into a panic.
+    for (field, v, max) in [
+        ("length", m.length, 1.0),
+        ("width", m.width, 1.0),
+        ("torque_limit", m.torque_limit, 1e4),
+        ("mass", m.mass, 100.0),
+        ("range", m.range, std::f64::consts::TAU),
     ] {
         positive(field, v).map_err(|e| e.context(&name))?;
+        if v > max {
+            return Err(Error::bad_input(format!(
+                "{name}: {field} must be at most {max}, got {v:e}"
+            )));
+        }
     }
     Ok(ModuleSpec {
         length: m.length,

@@ -209,6 +209,31 @@ fn verdict(id: u64, o: &LiftOutcome) -> LiftVerdict {
     }
 }
 
+/// Largest jaw force accepted, newtons: industrial grippers squeeze with hundreds; 1e308
+/// overflowed the contact solver into "dropped".
+pub const MAX_FORCE: f64 = 1e5;
+
+/// Refuses a joint name in `file`'s grasps that `g` (the file's own gripper) does not
+/// have: a misspelt name was silently ignored (issue 13).
+fn check_joint_names(path: &Path, file: &GraspFile, g: &Gripper) -> Result<()> {
+    for (i, r) in file.grasps.iter().enumerate() {
+        if let Some(name) = r
+            .joints
+            .keys()
+            .find(|n| !g.joints.iter().any(|j| &j.name == *n))
+        {
+            let known: Vec<&str> = g.joints.iter().map(|j| j.name.as_str()).collect();
+            return Err(Error::bad_input(format!(
+                "{}: grasps[{i}].joints.{name}: no such joint in {} (joints: {})",
+                path.display(),
+                g.name,
+                known.join(", ")
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// Refuses a record path that is neither `.json` nor `.glb`.
 fn check_record(record: Option<&Path>) -> Result<()> {
     if let Some(p) = record
@@ -230,10 +255,11 @@ fn is_glb(p: &Path) -> bool {
 
 /// `graspkit simulate lift`.
 pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
-    if !(req.force.is_finite() && req.force > 0.0) {
-        return Err(Error::bad_input(
-            "force must be a positive number of newtons",
-        ));
+    if !(req.force.is_finite() && req.force > 0.0 && req.force <= MAX_FORCE) {
+        return Err(Error::bad_input(format!(
+            "force must be a positive number of newtons up to {MAX_FORCE:e}, got {}",
+            req.force
+        )));
     }
     check_record(req.record.as_deref())?;
     let object_name = req.target.object.display().to_string();
@@ -248,6 +274,8 @@ pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
             file.gripper.name,
             g.name
         ));
+    } else {
+        check_joint_names(&req.grasps, &file, &g)?;
     }
     let mut starts = Vec::with_capacity(file.grasps.len());
     for r in &file.grasps {

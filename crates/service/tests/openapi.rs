@@ -247,3 +247,29 @@ fn the_request_schema_is_the_request_type() {
     unknown["tele"] = 1.into();
     assert!(serde_json::from_value::<SelectRequest>(unknown).is_err());
 }
+
+#[test]
+fn the_documented_limits_are_the_defaults() {
+    let doc = document();
+    let limits = graspkit::access::RequestLimits::default();
+    let props = &doc["paths"]["/select"]["post"]["requestBody"]["content"]["application/json"]["schema"]
+        ["properties"];
+    assert_eq!(props["top"]["maximum"], limits.max_top as u64);
+    assert_eq!(
+        props["scene"]["properties"]["objects"]["maxItems"],
+        limits.max_scene_objects as u64
+    );
+    let text = doc["info"]["description"].as_str().unwrap();
+    assert!(
+        text.contains(&format!("{} MiB", limits.max_mesh_bytes >> 20)),
+        "{text}"
+    );
+    assert!(
+        text.contains(&format!("body {} MiB", graspkit_service::MAX_BODY >> 20)),
+        "{text}"
+    );
+    for status in ["400", "401", "413", "415", "422", "503"] {
+        let r = &doc["paths"]["/select"]["post"]["responses"][status];
+        assert!(!r.is_null(), "{status} is not documented");
+    }
+}

@@ -4,7 +4,7 @@
 use super::{MAX_LINKS, MeshSource, urdf_pose, y_to_z};
 use crate::error::GripperError;
 use crate::model::{Collision, Joint, JointKind, Link, Mimic};
-use graspkit_spatial::{Pose, Vec3};
+use graspkit_spatial::{MAX_COORDINATE, Pose, Vec3};
 use parry3d_f64::shape::SharedShape;
 use std::collections::HashMap;
 
@@ -149,11 +149,13 @@ fn link(urdf: &str, l: &urdf_rs::Link, meshes: &MeshSource<'_>) -> Result<Link, 
     for (k, c) in l.collision.iter().enumerate() {
         let el = || format!("link '{}', collision {k}", l.name);
         let X_LC = urdf_pose(&c.origin);
-        if !dimensions_ok(&c.geometry) || !X_LC.is_finite() {
+        if !dimensions_ok(&c.geometry) || !bounded(&X_LC) {
             return Err(GripperError::new(
                 urdf,
                 el(),
-                "dimensions must be positive finite numbers and the origin finite",
+                format!(
+                    "dimensions must be positive numbers up to {MAX_COORDINATE} m and the origin within {MAX_COORDINATE} m"
+                ),
             ));
         }
         let (X_CS, shape) =
@@ -169,14 +171,21 @@ fn link(urdf: &str, l: &urdf_rs::Link, meshes: &MeshSource<'_>) -> Result<Link, 
     })
 }
 
-/// Positive, finite sizes (a mesh's are checked when its hull is built).
+/// A finite origin within [`MAX_COORDINATE`] of its parent frame: 1e308 passed the
+/// finite check and overflowed every later product.
+fn bounded(X: &Pose) -> bool {
+    X.is_finite() && X.translation.abs().max_element() <= MAX_COORDINATE
+}
+
+/// Positive sizes up to [`MAX_COORDINATE`] (a mesh's are checked when its hull is built).
 fn dimensions_ok(g: &urdf_rs::Geometry) -> bool {
+    let size = |x: f64| x.is_finite() && x > 0.0 && x <= MAX_COORDINATE;
     match g {
-        urdf_rs::Geometry::Box { size } => size.iter().all(|x| x.is_finite() && *x > 0.0),
-        urdf_rs::Geometry::Sphere { radius } => radius.is_finite() && *radius > 0.0,
+        urdf_rs::Geometry::Box { size: s } => s.iter().all(|&x| size(x)),
+        urdf_rs::Geometry::Sphere { radius } => size(*radius),
         urdf_rs::Geometry::Cylinder { radius, length }
         | urdf_rs::Geometry::Capsule { radius, length } => {
-            radius.is_finite() && *radius > 0.0 && length.is_finite() && *length >= 0.0
+            size(*radius) && (*length == 0.0 || size(*length))
         }
         urdf_rs::Geometry::Mesh { .. } => true,
     }
@@ -270,6 +279,14 @@ fn joint(
             })
         }
     };
+    let X_PJ = urdf_pose(&j.origin);
+    if !bounded(&X_PJ) {
+        return Err(GripperError::new(
+            urdf,
+            el(),
+            format!("origin must be finite and within {MAX_COORDINATE} m"),
+        ));
+    }
     // URDF writes effort="0" for "not given"; a NaN is a typo worth reporting.
     let effort = match j.limit.effort {
         e if e.is_nan() || e < 0.0 => {
@@ -287,7 +304,7 @@ fn joint(
         kind,
         parent: index[&j.parent.link],
         child: index[&j.child.link],
-        X_PJ: urdf_pose(&j.origin),
+        X_PJ,
         axis,
         lower,
         upper,
