@@ -113,7 +113,7 @@ fn fixture(tag: &str) -> (PathBuf, PathBuf) {
 #[test]
 fn the_service_answers_refuses_and_stops_cleanly() {
     let (db, config) = fixture("plain");
-    let (mut child, addr, mut err) = start(&db, &config, &["--threads", "2"]);
+    let (child, addr, err) = start(&db, &config, &["--threads", "2"]);
 
     let (code, body) = http(&addr, "GET", "/health", b"");
     assert_eq!((code, body.contains("ok")), (200, true), "{body}");
