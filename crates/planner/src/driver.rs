@@ -3,7 +3,7 @@
 //! threads (unless a wall-clock limit cuts the run short).
 
 use crate::candidate::Grasp;
-use crate::relevance::{RelevanceOptions, relevant, sort_best_first};
+use crate::relevance::{RelevanceOptions, relevant_indices, sort_best_first};
 use crate::{PlanContext, Planner};
 use rayon::prelude::*;
 use std::time::{Duration, Instant};
@@ -20,8 +20,10 @@ pub struct Budget {
     /// Stop once this many distinct (relevant) force-closure grasps are found, checked
     /// after each batch of [`BATCH`] restarts; the output keeps the best this many.
     pub grasps: Option<usize>,
-    /// Stop after this wall time (checked between batches). Cuts the work short, so the
-    /// output then depends on the machine's speed.
+    /// Stop after this wall time: no restart starts after it, and the grasps' volumes are
+    /// computed as they are found, so the run ends within about one restart of the
+    /// limit (it overshot by 26 % when the volumes came after the loop). Cuts the work
+    /// short, so the output then depends on the machine's speed.
     pub time_limit: Option<Duration>,
     /// Also keep closed grasps without force closure (ranked after those with it). For
     /// underactuated hands, whose hard-contact epsilon says little (the Velvet paper).
@@ -97,18 +99,25 @@ pub fn plan(
     let mut force_closure: Vec<Grasp> = Vec::new();
     let mut kept: Vec<Grasp> = Vec::new();
     let (mut closed, mut candidates, mut done, mut n_fc) = (0usize, 0u64, 0u64, 0usize);
+    let mut n_relevant = 0;
     let mut stop = if limit < budget.restarts {
         StopReason::Exhausted
     } else {
         StopReason::Restarts
     };
+    let deadline = budget.time_limit.map(|t| start + t);
+    let past_deadline = || deadline.is_some_and(|d| Instant::now() >= d);
     while done < limit {
         let end = (done + BATCH).min(limit);
         let outcomes: Vec<_> = (done..end)
             .into_par_iter()
-            .map(|r| planner.restart(ctx, seed, r))
+            .map(|r| (!past_deadline()).then(|| planner.restart(ctx, seed, r)))
             .collect();
-        for o in outcomes {
+        // Only the restarts before the first one skipped count, so the output is that of
+        // the first `done` restarts.
+        let ran = outcomes.iter().take_while(|o| o.is_some()).count();
+        let cut = ran < outcomes.len();
+        for o in outcomes.into_iter().map_while(|o| o) {
             candidates += o.candidates;
             closed += o.grasps.len();
             n_fc += o.grasps.iter().filter(|g| g.force_closure()).count();
@@ -119,9 +128,28 @@ pub fn plan(
                     .filter(|g| keep_all || g.force_closure()),
             );
         }
-        done = end;
+        done += ran as u64;
         sort_best_first(&mut force_closure);
-        kept = relevant(&force_closure, relevance);
+        let mut keep = relevant_indices(&force_closure, relevance);
+        n_relevant = keep.len();
+        if let Some(n) = budget.grasps {
+            keep.truncate(n);
+        }
+        let mut fresh: Vec<&mut Grasp> = Vec::new();
+        let mut wanted = keep.iter().copied().peekable();
+        for (i, g) in force_closure.iter_mut().enumerate() {
+            if wanted.next_if_eq(&i).is_some() && g.volume.is_none() {
+                fresh.push(g);
+            }
+        }
+        // Past the deadline the rest stay without a volume and are not returned: the
+        // output is the best grasps finished in time.
+        fresh.into_par_iter().for_each(|g| {
+            if !past_deadline() {
+                g.compute_volume(&ctx.frame);
+            }
+        });
+        kept = keep.iter().map(|&i| force_closure[i].clone()).collect();
         progress(&Progress {
             restarts_done: done,
             restarts_total: limit,
@@ -134,21 +162,16 @@ pub fn plan(
             stop = StopReason::EnoughGrasps;
             break;
         }
-        if done < limit && budget.time_limit.is_some_and(|t| start.elapsed() >= t) {
+        if cut || (done < limit && past_deadline()) {
             stop = StopReason::TimeLimit;
             break;
         }
     }
-    let relevant = kept.len();
-    if let Some(n) = budget.grasps {
-        kept.truncate(n);
-    }
-    kept.par_iter_mut()
-        .for_each(|g| g.compute_volume(&ctx.frame));
+    kept.retain(|g| g.volume.is_some());
     PlanReport {
         grasps: kept,
         force_closure: n_fc,
-        relevant,
+        relevant: n_relevant,
         closed,
         candidates,
         restarts: done,

@@ -61,10 +61,18 @@ pub fn sort_best_first(grasps: &mut [Grasp]) {
 /// Keeps, from grasps sorted best first, each grasp that is not the same as a better one
 /// already kept (greedy, so every dropped grasp has a better twin among those kept).
 pub fn relevant(grasps: &[Grasp], options: &RelevanceOptions) -> Vec<Grasp> {
-    let mut kept: Vec<Grasp> = Vec::new();
-    for g in grasps {
-        if !kept.iter().any(|k| options.same(&k.X_OG, &g.X_OG)) {
-            kept.push(g.clone());
+    relevant_indices(grasps, options)
+        .into_iter()
+        .map(|i| grasps[i].clone())
+        .collect()
+}
+
+/// The positions in `grasps` of those [`relevant`] keeps, in order.
+pub fn relevant_indices(grasps: &[Grasp], options: &RelevanceOptions) -> Vec<usize> {
+    let mut kept: Vec<usize> = Vec::new();
+    for (i, g) in grasps.iter().enumerate() {
+        if !kept.iter().any(|&k| options.same(&grasps[k].X_OG, &g.X_OG)) {
+            kept.push(i);
         }
     }
     kept

@@ -277,3 +277,49 @@ fn a_noisy_open_scan_still_gives_sound_jaw_grasps() {
         );
     }
 }
+
+/// Regression: the time limit was checked only between batches and the grasps' volumes
+/// were computed after the loop, so `--time-limit 10` returned after 12.6 s. A limit that
+/// has already passed now starts no restart and returns nothing.
+#[test]
+fn a_spent_time_limit_starts_no_restart() {
+    let (object, g) = setup(shapes::cuboid(Vec3::new(0.06, 0.05, 0.12)), "robotiq-2f85");
+    let ctx = PlanContext::new(
+        &object,
+        &g,
+        object.frame(0.5, 8),
+        &ContactChoice::Set("pinch".into()),
+    )
+    .unwrap();
+    let spent = Budget {
+        time_limit: Some(std::time::Duration::ZERO),
+        ..budget(64)
+    };
+    let report = plan(
+        &antipodal(),
+        &ctx,
+        &spent,
+        7,
+        &RelevanceOptions::default(),
+        &|_| {},
+    );
+    assert_eq!(report.restarts, 0);
+    assert_eq!(report.stop, StopReason::TimeLimit);
+    assert!(report.grasps.is_empty());
+    // Without a limit the same call finds grasps, each with its volume.
+    let report = plan(
+        &antipodal(),
+        &ctx,
+        &budget(16),
+        7,
+        &RelevanceOptions::default(),
+        &|_| {},
+    );
+    assert!(!report.grasps.is_empty());
+    assert!(
+        report
+            .grasps
+            .iter()
+            .all(|g| g.volume.is_some_and(|v| v > 0.0))
+    );
+}
