@@ -50,6 +50,13 @@ pub struct ServeArgs {
     /// Longest a request may take, seconds (503 past it).
     #[arg(long, default_value_t = 10.0, value_parser = positive, value_name = "SECONDS")]
     pub time_budget: f64,
+    /// Longest a client may take to send a request's headers, seconds (then the
+    /// connection is closed).
+    #[arg(long, default_value_t = 10.0, value_parser = positive, value_name = "SECONDS")]
+    pub header_timeout: f64,
+    /// Most connections open at once (more wait to be accepted).
+    #[arg(long, default_value_t = 1024, value_parser = at_least_one)]
+    pub max_connections: usize,
     /// Largest `top` a request may ask for.
     #[arg(long, default_value_t = RequestLimits::default().max_top, value_parser = at_least_one)]
     pub max_top: usize,
@@ -89,8 +96,11 @@ fn init_logs(format: LogFormat) {
 }
 
 pub fn serve(a: ServeArgs) -> CliResult {
-    let time_budget = Duration::try_from_secs_f64(a.time_budget)
-        .map_err(|e| usage(format!("--time-budget {}: {e}", a.time_budget)))?;
+    let seconds = |flag: &str, v: f64| {
+        Duration::try_from_secs_f64(v).map_err(|e| usage(format!("--{flag} {v}: {e}")))
+    };
+    let time_budget = seconds("time-budget", a.time_budget)?;
+    let header_timeout = seconds("header-timeout", a.header_timeout)?;
     let token = a
         .token_file
         .as_deref()
@@ -109,7 +119,12 @@ pub fn serve(a: ServeArgs) -> CliResult {
         Access::Service(policy),
         a.db_connections,
     )?);
-    let options = ServeOptions { token, time_budget };
+    let options = ServeOptions {
+        token,
+        time_budget,
+        header_timeout,
+        max_connections: a.max_connections,
+    };
     let internal =
         |what: &str, e: std::io::Error| Error::new(ErrorKind::Internal, format!("{what}: {e}"));
     let mut rt = tokio::runtime::Builder::new_multi_thread();

@@ -193,6 +193,56 @@ fn wrong_methods_paths_and_counts_get_json_errors(addr: &str) {
     assert!(text.contains("top must be at least 1"), "{text}");
 }
 
+/// The three file-read attacks, each on an existing and a missing file: the same refusal,
+/// naming no server folder. `hidden`: the mesh folder and a mesh outside it.
+fn each_attack_reads_the_same(post: &dyn Fn(&str) -> (u16, String), hidden: &[String; 2]) {
+    // Each attack, on an existing and on a missing file: the same refusal.
+    let pairs = [
+        ("/etc/passwd".to_string(), "/etc/no-such-file".to_string()),
+        ("../outside.stl".into(), "../no-such.stl".into()),
+        (
+            hidden[1].clone(),
+            hidden[1].replace("outside.stl", "no-such.stl"),
+        ),
+        ("meshes/../../outside.stl".into(), "missing.stl".into()),
+    ];
+    for (existing, missing) in &pairs {
+        let answer = |p: &str| {
+            let (code, body) = post(&scene_request(
+                &[("mesh", &format!(r#""path": "{p}""#))],
+                "",
+            ));
+            (code, body.replace(p, "PATH"))
+        };
+        let (a, b) = (answer(existing), answer(missing));
+        assert_eq!(a, b, "{existing} vs {missing}");
+        assert_eq!(a.0, 400, "{a:?}");
+        assert!(
+            a.1.contains("not a mesh file in the service's mesh folder"),
+            "{a:?}"
+        );
+        assert!(
+            !a.1.contains(&hidden[0]),
+            "the server's folder leaked: {a:?}"
+        );
+    }
+    let urdf = |p: &str| {
+        let (code, body) = post(&format!(
+            r#"{{"object": "srv_box", "object_pose": {POSE}, "gripper": "{p}"}}"#
+        ));
+        (code, body.replace(p, "PATH"))
+    };
+    let existing_urdf = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../gripper/assets/franka_panda_hand/panda_hand.urdf");
+    assert!(existing_urdf.is_file());
+    let (a, b) = (
+        urdf(existing_urdf.to_str().unwrap()),
+        urdf("/no/such/hand.urdf"),
+    );
+    assert_eq!(a, b);
+    assert!(a.1.contains("this service offers"), "{a:?}");
+}
+
 /// A scene of one object of `kind` with the extra JSON fields `fields`.
 fn scene_request(objects: &[(&str, &str)], extra: &str) -> String {
     let objects: Vec<String> = objects
@@ -237,7 +287,20 @@ fn the_service_reads_only_what_its_operator_allows() {
             "2",
             "--log-format",
             "json",
+            "--header-timeout",
+            "1",
         ],
+    );
+    // Regression: a client that connected and sent nothing kept its connection forever
+    // (axum's loop set no timer); now it is closed once the header timeout passes.
+    let mut idle = TcpStream::connect(&addr).unwrap();
+    idle.set_read_timeout(Some(std::time::Duration::from_secs(20)))
+        .unwrap();
+    let mut buf = [0u8; 16];
+    assert_eq!(
+        idle.read(&mut buf).unwrap(),
+        0,
+        "the idle connection was not closed"
     );
     let auth = "Authorization: Bearer s3cret-token-0123456789\r\n";
     let post = |body: &str| http_with(&addr, "POST", "/select", body.as_bytes(), auth);
@@ -257,45 +320,8 @@ fn the_service_reads_only_what_its_operator_allows() {
     assert_eq!(code, 200, "{body}");
     assert_eq!(http(&addr, "POST", "/select", good.as_bytes()).0, 401);
 
-    // Each attack, on an existing and on a missing file: the same refusal.
-    let pairs = [
-        ("/etc/passwd".to_string(), "/etc/no-such-file".to_string()),
-        ("../outside.stl".into(), "../no-such.stl".into()),
-        (s(&outside), s(&outside.with_file_name("no-such.stl"))),
-        ("meshes/../../outside.stl".into(), "missing.stl".into()),
-    ];
-    for (existing, missing) in &pairs {
-        let answer = |p: &str| {
-            let (code, body) = post(&scene_request(
-                &[("mesh", &format!(r#""path": "{p}""#))],
-                "",
-            ));
-            (code, body.replace(p, "PATH"))
-        };
-        let (a, b) = (answer(existing), answer(missing));
-        assert_eq!(a, b, "{existing} vs {missing}");
-        assert_eq!(a.0, 400, "{a:?}");
-        assert!(
-            a.1.contains("not a mesh file in the service's mesh folder"),
-            "{a:?}"
-        );
-        assert!(
-            !a.1.contains(&s(&root)),
-            "the server's folder leaked: {a:?}"
-        );
-    }
-    let urdf = |p: &str| {
-        let (code, body) = post(&format!(
-            r#"{{"object": "srv_box", "object_pose": {POSE}, "gripper": "{p}"}}"#
-        ));
-        (code, body.replace(p, "PATH"))
-    };
-    let existing_urdf = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../gripper/assets/franka_panda_hand/panda_hand.urdf");
-    assert!(existing_urdf.is_file());
-    let (a, b) = (urdf(&s(&existing_urdf)), urdf("/no/such/hand.urdf"));
-    assert_eq!(a, b);
-    assert!(a.1.contains("this service offers"), "{a:?}");
+    let hidden = [s(&root), s(&outside)];
+    each_attack_reads_the_same(&post, &hidden);
 
     // Limits.
     let (code, body) = post(&format!(

@@ -85,6 +85,14 @@ impl GraspDb {
             .map_err(self.err())
     }
 
+    /// A number that changes when another connection commits to the database (SQLite's
+    /// `PRAGMA data_version`): a reader's cache is valid while it stays the same.
+    pub fn data_version(&self) -> Result<i64, DbError> {
+        self.conn
+            .query_row("PRAGMA data_version", [], |r| r.get(0))
+            .map_err(self.err())
+    }
+
     /// Imports a grasp file in one transaction (all of it or nothing). The object is
     /// created or updated (mesh, scale, centre of mass; `mesh_sha256` if given); with
     /// `replace`, the object's grasps for this gripper are removed first. `source` (the

@@ -173,6 +173,23 @@ proptest! {
     }
 
     #[test]
+    fn corrupted_files_parse_or_name_the_place(
+        yaml in any::<bool>(),
+        flips in prop::collection::vec((0.0f64..1.0, any::<u8>()), 1..6),
+    ) {
+        let text = sample(3).to_text(if yaml { Syntax::Yaml } else { Syntax::Json });
+        let mut bytes = text.into_bytes();
+        for (pos, b) in flips {
+            let i = (pos * bytes.len() as f64) as usize % bytes.len();
+            bytes[i] = b;
+        }
+        let text = String::from_utf8_lossy(&bytes);
+        if let Err(e) = GraspFile::parse("f.yaml", &text) {
+            prop_assert!(e.to_string().starts_with("f.yaml: "), "{e}");
+        }
+    }
+
+    #[test]
     fn truncated_files_are_errors_not_panics(cut in 0usize..2000) {
         let text = sample(2).to_text(Syntax::Json);
         let cut = cut.min(text.len() - 2);

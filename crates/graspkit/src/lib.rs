@@ -38,6 +38,7 @@ pub mod db;
 pub mod design;
 pub mod error;
 pub mod grasp;
+mod grasp_cache;
 pub mod gripper;
 pub mod mesh;
 pub mod object;

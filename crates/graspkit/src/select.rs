@@ -5,6 +5,7 @@
 use crate::access::Access;
 use crate::db::DbPool;
 use crate::error::{Error, Result, read_text};
+use crate::grasp_cache::{GraspCache, StoredGrasps};
 use crate::gripper::{GripperRef, resolve_gripper};
 use graspkit_database::GraspDb;
 use graspkit_selection::{
@@ -142,6 +143,7 @@ fn checked_pose(p: &PoseJson, what: &str) -> Result<Pose> {
 /// requests read the database on their own connections.
 pub struct SelectionService {
     db: DbPool,
+    grasps: GraspCache,
     config: SelectConfig,
     config_name: String,
     config_dir: PathBuf,
@@ -169,6 +171,7 @@ impl SelectionService {
         let parsed = parse_config(&config_name, &read_text(config)?)?;
         let service = SelectionService {
             db: DbPool::open(db, connections)?,
+            grasps: GraspCache::open(db)?,
             config: parsed,
             config_name,
             config_dir: config.parent().unwrap_or(Path::new(".")).to_path_buf(),
@@ -249,19 +252,22 @@ impl SelectionService {
             .as_ref()
             .map(|p| checked_pose(p, "reference_pose"))
             .transpose()?;
-        let (gripper, grasps) = self.with_db(|db| {
-            let gripper = match &req.gripper {
-                Some(g) => g.clone(),
-                None => db.export(&req.object, None)?.gripper.name,
-            };
-            let grasps: Vec<_> = db
-                .grasps(&req.object, Some(&gripper), false)?
-                .into_iter()
-                .map(|s| s.record)
-                .collect();
-            Ok((gripper, grasps))
+        let stored = self.grasps.get(&req.object, req.gripper.as_deref(), || {
+            self.with_db(|db| {
+                let gripper = match &req.gripper {
+                    Some(g) => g.clone(),
+                    None => db.export(&req.object, None)?.gripper.name,
+                };
+                let grasps: Vec<_> = db
+                    .grasps(&req.object, Some(&gripper), false)?
+                    .into_iter()
+                    .map(|s| s.record)
+                    .collect();
+                Ok(StoredGrasps { gripper, grasps })
+            })
         })?;
-        let selector = self.selector(&gripper)?;
+        let (gripper, grasps) = (&stored.gripper, &stored.grasps);
+        let selector = self.selector(gripper)?;
         let built = match (&req.scene, &self.access) {
             (Some(f), Access::Local) => {
                 let origin = scene.unwrap_or(SceneOrigin {
@@ -276,7 +282,7 @@ impl SelectionService {
         };
         let start = std::time::Instant::now();
         let sel = selector.select(&Request {
-            grasps: &grasps,
+            grasps,
             X_BO,
             reference,
             scene: &built,
@@ -285,7 +291,7 @@ impl SelectionService {
         let micros = start.elapsed().as_secs_f64() * 1e6;
         Ok(SelectionReport::new(
             &req.object,
-            &gripper,
+            gripper,
             grasps.len(),
             micros,
             &sel,

@@ -22,14 +22,21 @@ pub struct ServeOptions {
     /// Longest a request may take, reading its body included; past it the client gets a
     /// 503 and the work's result is dropped.
     pub time_budget: Duration,
+    /// Longest a client may take to send a request's headers (and to start the next
+    /// request on a kept-alive connection); then the connection is closed.
+    pub header_timeout: Duration,
+    /// Most connections open at once; more wait in the kernel's accept queue.
+    pub max_connections: usize,
 }
 
 impl Default for ServeOptions {
-    /// No token, a 10 s budget.
+    /// No token, a 10 s budget, 10 s for headers, 1024 connections.
     fn default() -> Self {
         ServeOptions {
             token: None,
             time_budget: Duration::from_secs(10),
+            header_timeout: Duration::from_secs(10),
+            max_connections: 1024,
         }
     }
 }

@@ -10,7 +10,9 @@
 //! JSON `{"error": ...}`; SIGINT or SIGTERM stops the server after in-flight requests.
 
 mod guard;
+mod server;
 pub use guard::{MIN_TOKEN_BYTES, ServeOptions, Token};
+pub use server::serve;
 
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{DefaultBodyLimit, State};
@@ -152,36 +154,4 @@ pub fn router(service: Arc<SelectionService>, options: ServeOptions) -> Router {
             Arc::new(options),
             guard::guard,
         ))
-}
-
-/// Serves on `listener` until SIGINT or SIGTERM, then finishes in-flight requests.
-pub async fn serve(
-    listener: tokio::net::TcpListener,
-    service: Arc<SelectionService>,
-    options: ServeOptions,
-) -> std::io::Result<()> {
-    axum::serve(listener, router(service, options))
-        .with_graceful_shutdown(shutdown_signal())
-        .await
-}
-
-async fn shutdown_signal() {
-    let ctrl_c = async {
-        let _ = tokio::signal::ctrl_c().await;
-    };
-    #[cfg(unix)]
-    let term = async {
-        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
-            Ok(mut s) => {
-                s.recv().await;
-            }
-            Err(_) => std::future::pending::<()>().await,
-        }
-    };
-    #[cfg(not(unix))]
-    let term = std::future::pending::<()>();
-    tokio::select! {
-        _ = ctrl_c => {},
-        _ = term => {},
-    }
 }
