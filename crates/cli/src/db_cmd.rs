@@ -43,6 +43,14 @@ pub enum DbCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Check a database: SQLite's integrity check, then every stored grasp read back.
+    #[command(after_help = "Examples:\n  graspkit db check --db grasps.db")]
+    Check {
+        #[arg(long)]
+        db: PathBuf,
+        #[arg(long)]
+        json: bool,
+    },
     /// Human review: accept or reject grasps by id (selection skips rejected ones).
     #[command(
         after_help = "Examples:\n  graspkit db review --db grasps.db --reject 12 40 --reason \"fingers hit the handle\"\n  graspkit db review --db grasps.db --accept 3"
@@ -107,6 +115,18 @@ pub fn run(cmd: DbCommand) -> CliResult {
                 return print_json(&objects);
             }
             emit(&graspkit::text::objects_table(&objects))
+        }
+        DbCommand::Check { db, json } => {
+            let c = graspkit::db::check_db(&db)?;
+            if json {
+                return print_json(&c);
+            }
+            emit(&format!(
+                "{}: sound ({} objects, {} grasps read back)\n",
+                db.display(),
+                c.objects,
+                c.grasps
+            ))
         }
         DbCommand::Review(a) => {
             let (ids, review) = if !a.accept.is_empty() {

@@ -45,6 +45,11 @@ fn plan_import_review_export() {
     let v: serde_json::Value = serde_json::from_slice(&list.stdout).unwrap();
     assert_eq!(v[0]["name"], "box");
     assert_eq!(v[0]["grippers"][0]["grasps"], 12);
+    let check = json(&graspkit(&["db", "check", "--db", s(&db), "--json"]));
+    assert_eq!(
+        (check["objects"].as_u64(), check["grasps"].as_u64()),
+        (Some(1), Some(12))
+    );
     assert_eq!(v[0]["mesh_sha256"].as_str().map(str::len), Some(64));
     // 60 × 50 × 120 mm at 1000 kg/m³; binary STL keeps coordinates as f32 (7 digits).
     assert!(

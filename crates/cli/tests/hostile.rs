@@ -137,12 +137,14 @@ const DAMAGED_GRASPS: &[(&str, &str)] = &[
 ];
 
 const DB_COMMANDS: &[&str] = &[
+    "db check --db {}",
     "db list --db {}",
     "db export --db {} --object box",
     "select --db {} --object box --object-pose @pose.json --config @select.yaml",
     "serve --db {} --config @select.yaml --listen 127.0.0.1:0",
 ];
 const GRASP_DB_COMMANDS: &[&str] = &[
+    "db check --db {}",
     "db export --db {} --object box",
     "select --db {} --object box --object-pose @pose.json --config @select.yaml",
 ];
@@ -351,6 +353,11 @@ const FLAGS: &[(&str, &str, &str)] = &[
         "a device as a mesh",
         "mesh info /dev/zero",
         "character device",
+    ),
+    (
+        "a damaged page",
+        "db check --db @damaged_page.db",
+        "the integrity check found",
     ),
     (
         "a device as a database",

@@ -85,6 +85,21 @@ impl GraspDb {
             .map_err(self.err())
     }
 
+    /// SQLite's `PRAGMA quick_check`: the problems it finds in the file's structure
+    /// (pages, indices, NOT NULL and CHECK constraints); empty when the file is sound.
+    pub fn quick_check(&self) -> Result<Vec<String>, DbError> {
+        let mut stmt = self
+            .conn
+            .prepare("PRAGMA quick_check")
+            .map_err(self.err())?;
+        let rows: Vec<String> = stmt
+            .query_map([], |r| r.get(0))
+            .map_err(self.err())?
+            .collect::<rusqlite::Result<_>>()
+            .map_err(self.err())?;
+        Ok(rows.into_iter().filter(|r| r != "ok").collect())
+    }
+
     /// A number that changes when another connection commits to the database (SQLite's
     /// `PRAGMA data_version`): a reader's cache is valid while it stays the same.
     pub fn data_version(&self) -> Result<i64, DbError> {

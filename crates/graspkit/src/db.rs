@@ -172,6 +172,42 @@ pub fn list(db: &GraspDb) -> Result<Vec<ObjectListing>> {
     Ok(db.objects()?.into_iter().map(ObjectListing::from).collect())
 }
 
+/// What `graspkit db check` found: a sound file whose every stored grasp reads back.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct DbCheck {
+    pub objects: usize,
+    pub grasps: usize,
+}
+
+/// `graspkit db check`: SQLite's structural check (`PRAGMA quick_check`), then every
+/// stored grasp read and validated as selection would. The first problem is a
+/// corrupt-data error naming it.
+pub fn check_db(path: &Path) -> Result<DbCheck> {
+    let db = open_db(path)?;
+    let problems = db.quick_check()?;
+    if !problems.is_empty() {
+        let shown: Vec<&str> = problems.iter().take(5).map(String::as_str).collect();
+        return Err(Error::new(
+            ErrorKind::CorruptData,
+            format!(
+                "{}: the integrity check found {} problem(s): {}",
+                path.display(),
+                problems.len(),
+                shown.join("; ")
+            ),
+        ));
+    }
+    let objects = db.objects()?;
+    let mut grasps = 0;
+    for o in &objects {
+        grasps += db.grasps(&o.name, None, true)?.len();
+    }
+    Ok(DbCheck {
+        objects: objects.len(),
+        grasps,
+    })
+}
+
 /// `graspkit db list`.
 pub fn list_objects(db: &Path) -> Result<Vec<ObjectListing>> {
     list(&open_db(db)?)

@@ -321,6 +321,11 @@ impl Files {
         self.db_with("far.db", "UPDATE grasps SET px = 1e308;");
         self.db_with("nan.db", "UPDATE grasps SET py = 'NaN';");
         self.fifo("fifo.db");
+        // The page header of the grasps index (page 7: the migrations create the tables
+        // in a fixed order) overwritten: only SQLite's integrity check sees it.
+        let mut page = good.clone();
+        page[4096 * 6 + 8..4096 * 6 + 17].copy_from_slice(&[0, 0, 0, 0, 7, 7, 7, 7, 7]);
+        self.write("damaged_page.db", page);
     }
 
     fn grippers(&self) {
