@@ -27,8 +27,10 @@ meshes inside --mesh-dir only (no mesh files without it). The API is described i
 docs/openapi.yaml, the limits in docs/security.md. One log line per request goes to
 stderr. SIGINT or SIGTERM stops the server after the requests in flight.")]
 pub struct ServeArgs {
+    /// The grasp database (read only; `db import` may write it while the server runs).
     #[arg(long)]
     pub db: PathBuf,
+    /// The selection configuration: robot, tool, heuristics, mode (docs/selection.md).
     #[arg(long, value_name = "select.yaml")]
     pub config: PathBuf,
     #[arg(long, default_value = "127.0.0.1:8080", value_name = "HOST:PORT")]

@@ -125,6 +125,10 @@ const DATABASES: &[(&str, &str)] = &[
     ("future.db", "newer"),
     ("no_grasps.db", "table 'grasps' is missing"),
     ("no_column.db", "no column 'seed'"),
+    (
+        "retyped.db",
+        "column 'grasps.px' is declared TEXT, not REAL",
+    ),
     ("dir.db", "directory"),
     ("fifo.db", "FIFO"),
 ];

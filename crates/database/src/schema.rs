@@ -61,76 +61,63 @@ pub const MIGRATIONS: &[&str] = &[
     ",
 ];
 
-/// Every table and the columns the queries read, as the migrations leave them: checked on
-/// open, so a foreign or hand-edited file fails there, naming the table, rather than
-/// inside a query.
-pub const TABLES: &[(&str, &[&str])] = &[
-    (
-        "objects",
-        &[
-            "id",
-            "name",
-            "mesh",
-            "mesh_sha256",
-            "scale",
-            "com_x",
-            "com_y",
-            "com_z",
-            "volume",
-            "density",
-            "mass",
-            "inertia",
-            "mass_source",
-        ],
-    ),
-    ("grippers", &["id", "name"]),
-    (
-        "grasps",
-        &[
-            "id",
-            "object_id",
-            "gripper_id",
-            "px",
-            "py",
-            "pz",
-            "qx",
-            "qy",
-            "qz",
-            "qw",
-            "joints",
-            "width",
-            "pregrasp_width",
-            "epsilon",
-            "volume",
-            "force_closure",
-            "energy",
-            "contacts",
-            "planner",
-            "seed",
-            "restart",
-            "mu",
-            "edges",
-            "rho",
-            "review",
-            "review_reason",
-            "import_id",
-        ],
-    ),
-    ("imports", &["id", "source", "grasps", "at"]),
-];
-
-/// The first table or column of [`TABLES`] that `conn` lacks, as a sentence.
-pub(crate) fn missing_part(conn: &rusqlite::Connection) -> rusqlite::Result<Option<String>> {
-    for (table, columns) in TABLES {
-        let mut stmt = conn.prepare("SELECT name FROM pragma_table_info(?1)")?;
-        let have: Vec<String> = stmt
-            .query_map([table], |r| r.get(0))?
-            .collect::<rusqlite::Result<_>>()?;
-        if have.is_empty() {
-            return Ok(Some(format!("table '{table}' is missing")));
+/// Every table, column and declared column type as the migrations leave them, read
+/// once from an in-memory database built by the migrations themselves (so the check
+/// cannot drift from the schema).
+fn reference() -> &'static [(String, Vec<(String, String)>)] {
+    static REFERENCE: std::sync::OnceLock<Vec<(String, Vec<(String, String)>)>> =
+        std::sync::OnceLock::new();
+    REFERENCE.get_or_init(|| {
+        // Built from constants: a failure here is a bug in the migrations, caught by
+        // every test that opens a database.
+        let conn = rusqlite::Connection::open_in_memory().expect("an in-memory database");
+        for m in MIGRATIONS {
+            conn.execute_batch(m).expect("the migrations run");
         }
-        if let Some(c) = columns.iter().find(|c| !have.iter().any(|h| h == *c)) {
-            return Ok(Some(format!("table '{table}' has no column '{c}'")));
+        tables(&conn).expect("the schema reads")
+    })
+}
+
+/// The tables of `conn` with their columns and declared types (upper case), by name.
+fn tables(conn: &rusqlite::Connection) -> rusqlite::Result<Vec<(String, Vec<(String, String)>)>> {
+    let mut names = conn.prepare(
+        "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name",
+    )?;
+    let names: Vec<String> = names
+        .query_map([], |r| r.get(0))?
+        .collect::<rusqlite::Result<_>>()?;
+    let mut columns = conn.prepare("SELECT name, upper(type) FROM pragma_table_info(?1)")?;
+    names
+        .into_iter()
+        .map(|t| {
+            let cols = columns
+                .query_map([&t], |r| Ok((r.get(0)?, r.get(1)?)))?
+                .collect::<rusqlite::Result<_>>()?;
+            Ok((t, cols))
+        })
+        .collect()
+}
+
+/// The first table, column or column type of the current schema that `conn` lacks or
+/// declares otherwise, as a sentence: checked on open, so a foreign or hand-edited file
+/// fails there, naming the table, rather than inside a query. Extra tables and columns
+/// are allowed.
+pub(crate) fn missing_part(conn: &rusqlite::Connection) -> rusqlite::Result<Option<String>> {
+    let have = tables(conn)?;
+    for (table, columns) in reference() {
+        let Some((_, found)) = have.iter().find(|(t, _)| t == table) else {
+            return Ok(Some(format!("table '{table}' is missing")));
+        };
+        for (column, kind) in columns {
+            match found.iter().find(|(c, _)| c == column) {
+                None => return Ok(Some(format!("table '{table}' has no column '{column}'"))),
+                Some((_, k)) if k != kind => {
+                    return Ok(Some(format!(
+                        "column '{table}.{column}' is declared {k}, not {kind}"
+                    )));
+                }
+                Some(_) => {}
+            }
         }
     }
     Ok(None)

@@ -316,6 +316,10 @@ impl Files {
         self.db_with("no_grasps.db", "DROP TABLE grasps;");
         self.db_with("no_column.db", "ALTER TABLE grasps DROP COLUMN seed;");
         self.db_with("typed.db", "UPDATE grasps SET px = 'abc';");
+        self.db_with(
+            "retyped.db",
+            "ALTER TABLE grasps RENAME COLUMN px TO px_old; ALTER TABLE grasps ADD COLUMN px TEXT;",
+        );
         self.db_with("bad_json.db", "UPDATE grasps SET joints = '{not json';");
         self.db_with("bad_quat.db", "UPDATE grasps SET qw = 5.0;");
         self.db_with("far.db", "UPDATE grasps SET px = 1e308;");
