@@ -64,9 +64,8 @@ pub const MIGRATIONS: &[&str] = &[
 /// Every table, column and declared column type as the migrations leave them, read
 /// once from an in-memory database built by the migrations themselves (so the check
 /// cannot drift from the schema).
-fn reference() -> &'static [(String, Vec<(String, String)>)] {
-    static REFERENCE: std::sync::OnceLock<Vec<(String, Vec<(String, String)>)>> =
-        std::sync::OnceLock::new();
+fn reference() -> &'static [Table] {
+    static REFERENCE: std::sync::OnceLock<Vec<Table>> = std::sync::OnceLock::new();
     REFERENCE.get_or_init(|| {
         // Built from constants: a failure here is a bug in the migrations, caught by
         // every test that opens a database.
@@ -78,8 +77,11 @@ fn reference() -> &'static [(String, Vec<(String, String)>)] {
     })
 }
 
-/// The tables of `conn` with their columns and declared types (upper case), by name.
-fn tables(conn: &rusqlite::Connection) -> rusqlite::Result<Vec<(String, Vec<(String, String)>)>> {
+/// A table's name and its columns with their declared types (upper case).
+type Table = (String, Vec<(String, String)>);
+
+/// The tables of `conn`, by name.
+fn tables(conn: &rusqlite::Connection) -> rusqlite::Result<Vec<Table>> {
     let mut names = conn.prepare(
         "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'sqlite_%' ORDER BY name",
     )?;
