@@ -289,8 +289,23 @@ fn the_service_reads_only_what_its_operator_allows() {
             "json",
             "--header-timeout",
             "1",
+            "--time-budget",
+            "1",
         ],
     );
+    // A body that never finishes: the budget answers 503 with a JSON error.
+    let mut slow = TcpStream::connect(&addr).unwrap();
+    slow.set_read_timeout(Some(std::time::Duration::from_secs(20)))
+        .unwrap();
+    write!(
+        slow,
+        "POST /select HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: 100\r\nAuthorization: Bearer s3cret-token-0123456789\r\n\r\n{{"
+    )
+    .unwrap();
+    let mut answer = String::new();
+    let _ = slow.read_to_string(&mut answer);
+    assert!(answer.starts_with("HTTP/1.1 503"), "{answer}");
+    assert!(answer.contains("budget of 1 s"), "{answer}");
     // Regression: a client that connected and sent nothing kept its connection forever
     // (axum's loop set no timer); now it is closed once the header timeout passes.
     let mut idle = TcpStream::connect(&addr).unwrap();
