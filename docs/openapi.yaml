@@ -11,7 +11,7 @@ info:
     built-ins or those given with `--gripper-urdf`; scene mesh paths are relative to
     `--mesh-dir` (no mesh files without it). Limits (defaults; `graspkit serve --help`
     changes them): body 1 MiB, `top` at most 100 (`--max-top`), 64 scene objects
-    (`--max-scene-objects`), scene mesh files 16 MiB (`--max-mesh-size`), 10 s per request
+    (`--max-scene-objects`), scene mesh files 16 MiB each (`--max-mesh-size`) and 64 MiB per request (`--max-scene-mesh-size`), 10 s per request
     (`--time-budget`, 503 past it). With `--token-file`, every path but /health needs
     `Authorization: Bearer <token>` (401 without). Every answer carries `x-request-id`
     (the client's, when it sends a short one; else the server's).

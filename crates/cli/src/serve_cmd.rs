@@ -68,6 +68,9 @@ pub struct ServeArgs {
     /// Largest scene mesh file (bytes; K, M, G suffixes).
     #[arg(long, default_value = "16M", value_parser = byte_size, value_name = "SIZE")]
     pub max_mesh_size: u64,
+    /// Most bytes of mesh files one request's scene may read in all (K, M, G suffixes).
+    #[arg(long, default_value = "64M", value_parser = byte_size, value_name = "SIZE")]
+    pub max_scene_mesh_size: u64,
     /// Database connections open at once (concurrent requests read on their own).
     #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u32).range(1..=256))]
     pub db_connections: u32,
@@ -113,6 +116,7 @@ pub fn serve(a: ServeArgs) -> CliResult {
         max_top: a.max_top,
         max_scene_objects: a.max_scene_objects,
         max_mesh_bytes: a.max_mesh_size,
+        max_scene_mesh_bytes: a.max_scene_mesh_size,
     };
     let policy = ServicePolicy::new(a.mesh_dir.as_deref(), &a.gripper_urdf, limits)?;
     let service = Arc::new(SelectionService::open_with(

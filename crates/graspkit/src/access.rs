@@ -23,16 +23,20 @@ pub struct RequestLimits {
     pub max_scene_objects: usize,
     /// Largest scene mesh file, bytes.
     pub max_mesh_bytes: u64,
+    /// Most bytes of mesh files one request's scene may read in all.
+    pub max_scene_mesh_bytes: u64,
 }
 
 impl Default for RequestLimits {
-    /// `top` ≤ 100, 64 scene objects, 16 MiB meshes: a cluttered shelf has tens of
-    /// obstacles, and a 16 MiB mesh (330k triangles) builds its BVH in well under a second.
+    /// `top` ≤ 100, 64 scene objects, 16 MiB meshes and 64 MiB in all: a cluttered
+    /// shelf has tens of obstacles, and a 16 MiB mesh (330k triangles) builds its BVH in
+    /// well under a second; 64 such meshes in one request would take tens of seconds.
     fn default() -> Self {
         RequestLimits {
             max_top: 100,
             max_scene_objects: 64,
             max_mesh_bytes: 16 << 20,
+            max_scene_mesh_bytes: 64 << 20,
         }
     }
 }
@@ -112,9 +116,14 @@ impl ServicePolicy {
         })
     }
 
-    /// Reads the scene mesh `path` (as the client wrote it) from the mesh folder. Errors
-    /// name `path`, never the folder.
-    pub fn mesh(&self, path: &str) -> std::result::Result<Mesh, MeshError> {
+    /// Reads the scene mesh `path` (as the client wrote it) from the mesh folder, taking
+    /// its size from `budget` (the bytes the request's scene may still read). Errors name
+    /// `path`, never the folder.
+    pub fn mesh(
+        &self,
+        path: &str,
+        budget: &std::cell::Cell<u64>,
+    ) -> std::result::Result<Mesh, MeshError> {
         let Some(root) = &self.mesh_dir else {
             return Err(MeshError::invalid(
                 path,
@@ -127,6 +136,17 @@ impl ServicePolicy {
                 "not a mesh file in the service's mesh folder (give a path relative to it, without '..')",
             )
         })?;
+        let size = std::fs::metadata(&file).map_or(0, |m| m.len());
+        if size > budget.get() && size <= self.limits.max_mesh_bytes {
+            return Err(MeshError::invalid(
+                path,
+                format!(
+                    "the scene's meshes exceed this service's total of {} bytes",
+                    self.limits.max_scene_mesh_bytes
+                ),
+            ));
+        }
+        budget.set(budget.get().saturating_sub(size));
         graspkit_geometry::io::load_mesh_named(&file, path, self.limits.max_mesh_bytes)
     }
 }
@@ -185,6 +205,10 @@ mod tests {
         (dir, root)
     }
 
+    fn plenty() -> std::cell::Cell<u64> {
+        std::cell::Cell::new(u64::MAX)
+    }
+
     fn policy(root: &Path) -> ServicePolicy {
         ServicePolicy::new(Some(root), &[], RequestLimits::default()).unwrap()
     }
@@ -193,8 +217,8 @@ mod tests {
     fn meshes_inside_the_folder_load_and_every_escape_reads_the_same() {
         let (dir, root) = folder_with_mesh();
         let p = policy(&root);
-        assert!(p.mesh("cube.stl").is_ok());
-        assert!(p.mesh("./sub/cube.stl").is_ok());
+        assert!(p.mesh("cube.stl", &plenty()).is_ok());
+        assert!(p.mesh("./sub/cube.stl", &plenty()).is_ok());
         let outside = dir.path().join("outside.stl");
         #[cfg(unix)]
         std::os::unix::fs::symlink(&outside, root.join("link.stl")).unwrap();
@@ -212,7 +236,7 @@ mod tests {
         ]
         .iter()
         .map(|path| {
-            let e = p.mesh(path).unwrap_err().to_string();
+            let e = p.mesh(path, &plenty()).unwrap_err().to_string();
             assert!(!e.contains(root.to_str().unwrap()), "{e}");
             e.replacen(path, "PATH", 1)
         })
@@ -228,15 +252,27 @@ mod tests {
         let (_dir, root) = folder_with_mesh();
         let mut p = policy(&root);
         p.limits.max_mesh_bytes = 100;
-        let e = p.mesh("cube.stl").unwrap_err().to_string();
+        let e = p.mesh("cube.stl", &plenty()).unwrap_err().to_string();
         assert!(e.starts_with("cube.stl: "), "{e}");
         assert!(e.contains("limit of 100 bytes"), "{e}");
     }
 
     #[test]
+    fn a_scene_stops_reading_once_its_total_is_spent() {
+        let (_dir, root) = folder_with_mesh();
+        let p = policy(&root);
+        let size = std::fs::metadata(root.join("cube.stl")).unwrap().len();
+        let budget = std::cell::Cell::new(2 * size);
+        assert!(p.mesh("cube.stl", &budget).is_ok());
+        assert!(p.mesh("sub/cube.stl", &budget).is_ok());
+        let e = p.mesh("cube.stl", &budget).unwrap_err().to_string();
+        assert!(e.contains("exceed this service's total"), "{e}");
+    }
+
+    #[test]
     fn without_a_mesh_folder_no_file_is_read() {
         let p = ServicePolicy::default();
-        let e = p.mesh("cube.stl").unwrap_err().to_string();
+        let e = p.mesh("cube.stl", &plenty()).unwrap_err().to_string();
         assert!(e.contains("reads no mesh files"), "{e}");
     }
 

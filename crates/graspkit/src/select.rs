@@ -276,8 +276,11 @@ impl SelectionService {
                 });
                 Scene::build(f, origin.dir).map_err(|e| Error::from(e).context(origin.name))?
             }
-            (Some(f), Access::Service(policy)) => Scene::build_with(f, &|p| policy.mesh(p))
-                .map_err(|e| Error::from(e).context("scene"))?,
+            (Some(f), Access::Service(policy)) => {
+                let budget = std::cell::Cell::new(policy.limits.max_scene_mesh_bytes);
+                Scene::build_with(f, &|p| policy.mesh(p, &budget))
+                    .map_err(|e| Error::from(e).context("scene"))?
+            }
             (None, _) => Scene::empty(),
         };
         let start = std::time::Instant::now();
