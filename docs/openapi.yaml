@@ -98,10 +98,10 @@ paths:
                           type: {type: string, enum: [box, cylinder, mesh]}
                           pose: {$ref: "#/components/schemas/Pose"}
                           size: {$ref: "#/components/schemas/Xyz"}
-                          radius: {type: number}
-                          height: {type: number}
+                          radius: {type: number, minimum: 0, exclusiveMinimum: true, maximum: 1000}
+                          height: {type: number, minimum: 0, exclusiveMinimum: true, maximum: 1000}
                           path: {type: string, description: "A mesh file relative to the service's --mesh-dir, without '..'; a path outside it, missing or not a regular file gets the same 400."}
-                          scale: {type: number}
+                          scale: {type: number, minimum: 0, exclusiveMinimum: true, maximum: 1000}
       responses:
         "200":
           description: The ranking.
@@ -164,9 +164,13 @@ components:
       properties: {error: {type: string, description: "What is wrong, naming the field."}}
     Xyz:
       type: object
+      description: "Metres. Positions lie within 1000 m of the origin; a box's size is positive in each axis."
       required: [x, "y", z]
       additionalProperties: false
-      properties: {x: {type: number}, y: {type: number}, z: {type: number}}
+      properties:
+        x: {type: number, minimum: -1000, maximum: 1000}
+        "y": {type: number, minimum: -1000, maximum: 1000}
+        z: {type: number, minimum: -1000, maximum: 1000}
     Pose:
       type: object
       required: [position, orientation]
@@ -177,4 +181,9 @@ components:
           type: object
           required: [x, "y", z, w]
           additionalProperties: false
-          properties: {x: {type: number}, y: {type: number}, z: {type: number}, w: {type: number}}
+          description: A unit quaternion (norm 1 within 1e-3; normalised on read).
+          properties:
+            x: {type: number, minimum: -1, maximum: 1}
+            "y": {type: number, minimum: -1, maximum: 1}
+            z: {type: number, minimum: -1, maximum: 1}
+            w: {type: number, minimum: -1, maximum: 1}
