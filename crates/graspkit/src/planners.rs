@@ -56,13 +56,16 @@ impl PlannerName {
         }
     }
 
-    /// Restarts run by default: each about 1–3 s of work on two cores for a 16k-triangle
-    /// object (see docs/benchmarks.md).
+    /// The most restarts run when the request gives none.
     pub fn default_restarts(self) -> u64 {
+        // A cap far above what an easy object needs: runs end when they have `--grasps`,
+        // at the time limit, or when the grasp set is exhausted (no new distinct grasp in
+        // 128 restarts). The caps were 64, 256 and 128, which stopped `--grasps 5000` on
+        // the mustard bottle at 97 grasps although 4,742 existed.
         match self {
-            PlannerName::Sa => 64,
-            PlannerName::Normal => 256,
-            PlannerName::Antipodal => 128,
+            PlannerName::Sa => 6_400,
+            PlannerName::Normal => 25_600,
+            PlannerName::Antipodal => 12_800,
         }
     }
 

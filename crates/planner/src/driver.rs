@@ -12,6 +12,10 @@ use std::time::{Duration, Instant};
 /// count) so that where a run stops does not depend on the machine.
 pub const BATCH: u64 = 16;
 
+/// Restarts without a new distinct grasp after which the object's grasp set counts as
+/// exhausted and the run stops, whatever budget is left (eight batches).
+pub const SATURATION_WINDOW: u64 = 8 * BATCH;
+
 /// When to stop.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Budget {
@@ -38,15 +42,20 @@ pub enum StopReason {
     TimeLimit,
     /// The planner has no restarts left (the normal planner ran out of vertices).
     Exhausted,
+    /// [`SATURATION_WINDOW`] restarts in a row added no distinct grasp.
+    Saturated,
 }
 
 impl StopReason {
     pub fn as_str(self) -> &'static str {
         match self {
-            StopReason::Restarts => "restart budget used",
+            StopReason::Restarts => "restart cap reached: raise --restarts for more",
             StopReason::EnoughGrasps => "enough grasps found",
             StopReason::TimeLimit => "time limit reached",
             StopReason::Exhausted => "no restarts left",
+            StopReason::Saturated => {
+                "the object's grasp set is exhausted: no new distinct grasp in the last 128 restarts"
+            }
         }
     }
 }
@@ -106,6 +115,8 @@ pub fn plan(
         StopReason::Restarts
     };
     let deadline = budget.time_limit.map(|t| start + t);
+    // The distinct-grasp count after each batch, by restarts done: the saturation test.
+    let mut history: Vec<(u64, usize)> = vec![(0, 0)];
     let past_deadline = || deadline.is_some_and(|d| Instant::now() >= d);
     while done < limit {
         let end = (done + BATCH).min(limit);
@@ -164,6 +175,15 @@ pub fn plan(
         }
         if cut || (done < limit && past_deadline()) {
             stop = StopReason::TimeLimit;
+            break;
+        }
+        history.push((done, n_relevant));
+        let window_start = history
+            .iter()
+            .rev()
+            .find(|(d, _)| done - d >= SATURATION_WINDOW);
+        if done < limit && window_start.is_some_and(|&(_, n)| n == n_relevant) {
+            stop = StopReason::Saturated;
             break;
         }
     }

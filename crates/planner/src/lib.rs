@@ -22,7 +22,7 @@ pub mod records;
 pub mod relevance;
 
 pub use candidate::Grasp;
-pub use driver::{Budget, PlanReport, Progress, StopReason, plan};
+pub use driver::{Budget, PlanReport, Progress, SATURATION_WINDOW, StopReason, plan};
 pub use object::PlanObject;
 pub use relevance::RelevanceOptions;
 

@@ -323,3 +323,54 @@ fn a_spent_time_limit_starts_no_restart() {
             .all(|g| g.volume.is_some_and(|v| v > 0.0))
     );
 }
+
+/// Issue 21: `--grasps N` on an object with fewer distinct grasps than N used to stop at a
+/// small fixed restart budget; now a run goes on until the grasp set is exhausted
+/// ([`SATURATION_WINDOW`] restarts without a new distinct grasp), deterministically.
+#[test]
+fn asking_for_more_grasps_than_exist_ends_when_the_set_is_exhausted() {
+    let (object, g) = setup(shapes::cuboid(Vec3::new(0.05, 0.05, 0.05)), "robotiq-2f85");
+    let ctx = PlanContext::new(
+        &object,
+        &g,
+        object.frame(0.5, 8),
+        &ContactChoice::Set("pinch".into()),
+    )
+    .unwrap();
+    let greedy = Budget {
+        restarts: 1_000_000,
+        grasps: Some(1_000_000),
+        ..budget(0)
+    };
+    // Coarse merging (5 cm, 90°): a handful of distinct grasps, found in the first
+    // batches, so the run saturates soon after.
+    let options = RelevanceOptions {
+        distance: 0.05,
+        angle: std::f64::consts::FRAC_PI_2,
+        half_turn_symmetric: true,
+    };
+    let on = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| plan(&antipodal(), &ctx, &greedy, 11, &options, &|_| {}))
+    };
+    let report = on(2);
+    assert_eq!(report.stop, StopReason::Saturated);
+    assert!(report.restarts >= SATURATION_WINDOW && report.restarts < 1_000_000);
+    assert!(!report.grasps.is_empty());
+    assert_eq!(report.relevant, report.grasps.len());
+    // The last window added nothing: the same run cut one window short has them all.
+    let shorter = Budget {
+        restarts: report.restarts - SATURATION_WINDOW,
+        ..greedy
+    };
+    let cut = plan(&antipodal(), &ctx, &shorter, 11, &options, &|_| {});
+    assert_eq!(cut.relevant, report.relevant);
+    let again = on(1);
+    assert_eq!(
+        (again.restarts, again.grasps.len()),
+        (report.restarts, report.grasps.len())
+    );
+}
