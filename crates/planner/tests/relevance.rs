@@ -67,6 +67,28 @@ proptest! {
         }
     }
 
+    /// The grid-accelerated filter keeps exactly what comparing with every kept grasp
+    /// keeps, for merge distances from none to larger than the whole set.
+    #[test]
+    fn the_grid_filter_equals_the_exhaustive_one(
+        mut gs in grasps(), symmetric in any::<bool>(),
+        distance in prop_oneof![Just(0.0), 1e-4..0.05f64, Just(1.0)],
+    ) {
+        let options = RelevanceOptions { distance, half_turn_symmetric: symmetric, ..Default::default() };
+        sort_best_first(&mut gs);
+        let mut exhaustive: Vec<&Grasp> = Vec::new();
+        for g in &gs {
+            if !exhaustive.iter().any(|k| options.same(&k.X_OG, &g.X_OG)) {
+                exhaustive.push(g);
+            }
+        }
+        let kept = relevant(&gs, &options);
+        prop_assert_eq!(kept.len(), exhaustive.len());
+        for (a, b) in kept.iter().zip(&exhaustive) {
+            prop_assert_eq!(a.restart, b.restart);
+        }
+    }
+
     #[test]
     fn sameness_is_symmetric(
         a in prop::array::uniform3(-0.01..0.01f64), b in prop::array::uniform3(-0.01..0.01f64),
