@@ -19,24 +19,7 @@ impl Fixture {
         let dir = tmp_in("exit", "files");
         std::fs::create_dir_all(&dir).unwrap();
         let f = Fixture { dir };
-        make_box(f.path("box.stl"), "0.05,0.06,0.1");
-        let out = graspkit(&[
-            "plan",
-            "--object",
-            &f.s("box.stl"),
-            "--gripper",
-            "robotiq-2f85",
-            "--grasps",
-            "4",
-            "--restarts",
-            "16",
-            "--quiet",
-            "--out",
-            &f.s("box.yaml"),
-        ]);
-        assert!(out.status.success(), "{}", stderr(&out));
-        let out = graspkit(&["db", "import", &f.s("box.yaml"), "--db", &f.s("good.db")]);
-        assert!(out.status.success(), "{}", stderr(&out));
+        box_grasps_and_db(&f.dir);
         f.write(
             "junk.db",
             "this is not an SQLite database, it is a text file\n",

@@ -138,13 +138,7 @@ pub(crate) fn migrate(conn: &mut rusqlite::Connection, path: &str) -> Result<(),
         .query_row("PRAGMA user_version", [], |r| r.get(0))
         .map_err(|e| sql(&path, e))?;
     if current == VERSION {
-        return match missing_part(conn).map_err(|e| sql(&path, e))? {
-            Some(problem) => Err(DbError::Corrupt {
-                path,
-                message: format!("{problem}: not a graspkit database, or a damaged one"),
-            }),
-            None => Ok(()),
-        };
+        return check_parts(conn, &path);
     }
     let tx = conn
         .transaction_with_behavior(rusqlite::TransactionBehavior::Immediate)
@@ -172,13 +166,19 @@ pub(crate) fn migrate(conn: &mut rusqlite::Connection, path: &str) -> Result<(),
     }
     tx.pragma_update(None, "user_version", VERSION)
         .map_err(|e| sql(&path, e))?;
-    if let Some(problem) = missing_part(&tx).map_err(|e| sql(&path, e))? {
-        return Err(DbError::Corrupt {
-            path,
-            message: format!("{problem}: not a graspkit database, or a damaged one"),
-        });
-    }
+    check_parts(&tx, &path)?;
     tx.commit().map_err(|e| sql(&path, e))
+}
+
+/// Refuses, as corrupt, a database at `path` missing a part of the current schema.
+fn check_parts(conn: &rusqlite::Connection, path: &str) -> Result<(), DbError> {
+    match missing_part(conn).map_err(|e| sql(path, e))? {
+        Some(problem) => Err(DbError::Corrupt {
+            path: path.to_string(),
+            message: format!("{problem}: not a graspkit database, or a damaged one"),
+        }),
+        None => Ok(()),
+    }
 }
 
 /// The schema version this build writes.

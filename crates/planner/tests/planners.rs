@@ -28,6 +28,17 @@ fn budget(restarts: u64) -> Budget {
     }
 }
 
+/// The planning context of `object` for `g`'s contact set `set` (μ 0.5, 8 cone edges).
+fn context<'a>(object: &'a PlanObject, g: &'a Gripper, set: &str) -> PlanContext<'a> {
+    PlanContext::new(
+        object,
+        g,
+        object.frame(0.5, 8),
+        &ContactChoice::Set(set.into()),
+    )
+    .unwrap()
+}
+
 fn run(
     planner: &dyn Planner,
     object: &PlanObject,
@@ -36,13 +47,7 @@ fn run(
     restarts: u64,
     threads: usize,
 ) -> PlanReport {
-    let ctx = PlanContext::new(
-        object,
-        g,
-        object.frame(0.5, 8),
-        &ContactChoice::Set(set.into()),
-    )
-    .unwrap();
+    let ctx = context(object, g, set);
     let relevance = RelevanceOptions {
         half_turn_symmetric: g.max_jaw_opening().is_some(),
         ..Default::default()
@@ -193,13 +198,7 @@ fn velvet_pinch_and_envelope_grasp_with_different_links() {
 #[test]
 fn a_grasp_count_stops_the_run_early_and_truncates() {
     let (object, g) = setup(shapes::cuboid(Vec3::new(0.06, 0.05, 0.12)), "robotiq-2f85");
-    let ctx = PlanContext::new(
-        &object,
-        &g,
-        object.frame(0.5, 8),
-        &ContactChoice::Set("pinch".into()),
-    )
-    .unwrap();
+    let ctx = context(&object, &g, "pinch");
     let report = plan(
         &antipodal(),
         &ctx,
@@ -284,13 +283,7 @@ fn a_noisy_open_scan_still_gives_sound_jaw_grasps() {
 #[test]
 fn a_spent_time_limit_starts_no_restart() {
     let (object, g) = setup(shapes::cuboid(Vec3::new(0.06, 0.05, 0.12)), "robotiq-2f85");
-    let ctx = PlanContext::new(
-        &object,
-        &g,
-        object.frame(0.5, 8),
-        &ContactChoice::Set("pinch".into()),
-    )
-    .unwrap();
+    let ctx = context(&object, &g, "pinch");
     let spent = Budget {
         time_limit: Some(std::time::Duration::ZERO),
         ..budget(64)
@@ -330,13 +323,7 @@ fn a_spent_time_limit_starts_no_restart() {
 #[test]
 fn asking_for_more_grasps_than_exist_ends_when_the_set_is_exhausted() {
     let (object, g) = setup(shapes::cuboid(Vec3::new(0.05, 0.05, 0.05)), "robotiq-2f85");
-    let ctx = PlanContext::new(
-        &object,
-        &g,
-        object.frame(0.5, 8),
-        &ContactChoice::Set("pinch".into()),
-    )
-    .unwrap();
+    let ctx = context(&object, &g, "pinch");
     let greedy = Budget {
         restarts: 1_000_000,
         grasps: Some(1_000_000),

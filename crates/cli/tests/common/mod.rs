@@ -73,3 +73,27 @@ pub fn assert_user_error(out: &Output, what: &str) {
     assert!(stderr.contains(what), "expected '{what}' in: {stderr}");
     assert!(!stderr.contains("panicked"), "{stderr}");
 }
+
+/// In `dir`: `box.stl` (50 × 60 × 100 mm), `box.yaml` (4 Robotiq grasps of it, seed 0)
+/// and `good.db` holding them, each made by the CLI, asserting it worked.
+pub fn box_grasps_and_db(dir: &Path) {
+    let s = |name: &str| dir.join(name).to_str().unwrap().to_string();
+    make_box(dir.join("box.stl"), "0.05,0.06,0.1");
+    let out = graspkit(&[
+        "plan",
+        "--object",
+        &s("box.stl"),
+        "--gripper",
+        "robotiq-2f85",
+        "--grasps",
+        "4",
+        "--restarts",
+        "16",
+        "--quiet",
+        "--out",
+        &s("box.yaml"),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let out = graspkit(&["db", "import", &s("box.yaml"), "--db", &s("good.db")]);
+    assert!(out.status.success(), "{}", stderr(&out));
+}

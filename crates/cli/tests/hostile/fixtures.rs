@@ -103,30 +103,7 @@ impl Files {
     }
 
     fn good_files(&self) {
-        make_box(self.path("box.stl"), "0.05,0.06,0.1");
-        let out = graspkit(&[
-            "plan",
-            "--object",
-            &self.s("box.stl"),
-            "--gripper",
-            "robotiq-2f85",
-            "--grasps",
-            "4",
-            "--restarts",
-            "16",
-            "--quiet",
-            "--out",
-            &self.s("box.yaml"),
-        ]);
-        assert!(out.status.success(), "{}", stderr(&out));
-        let out = graspkit(&[
-            "db",
-            "import",
-            &self.s("box.yaml"),
-            "--db",
-            &self.s("good.db"),
-        ]);
-        assert!(out.status.success(), "{}", stderr(&out));
+        box_grasps_and_db(&self.dir);
         self.write("pose.json", POSE_OK);
         let select = std::fs::read_to_string(examples().join("select.yaml")).unwrap();
         self.write("select.yaml", select);
