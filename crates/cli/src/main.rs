@@ -51,7 +51,7 @@ enum Command {
     #[command(subcommand)]
     Grasp(gripper_cmd::GraspCommand),
     /// Plan grasps for an object: SA over eigengrasps, normal-constrained or antipodal.
-    Plan(plan_cmd::PlanArgs),
+    Plan(Box<plan_cmd::PlanArgs>),
     /// The grasp database: import, export, list and review grasps.
     #[command(subcommand)]
     Db(db_cmd::DbCommand),
@@ -83,7 +83,7 @@ impl Command {
             Command::Quality(args) => quality_cmd::run(args),
             Command::Gripper(cmd) => gripper_cmd::run_gripper(cmd),
             Command::Grasp(cmd) => gripper_cmd::run_grasp(cmd),
-            Command::Plan(args) => plan_cmd::run(args),
+            Command::Plan(args) => plan_cmd::run(*args),
             Command::Db(cmd) => db_cmd::run(cmd),
             Command::Select(args) => select_cmd::run(args),
             Command::Serve(args) => serve_cmd::serve(args),

@@ -4,7 +4,7 @@ use crate::error::usage;
 use crate::error::{CliResult, emit, print_json, warn_all};
 use crate::values::{positive, rings, segments};
 use clap::{Args, Subcommand, ValueEnum};
-use graspkit::mesh::{BottleSize, DEFAULT_DENSITY};
+use graspkit::mesh::{BottleSize, DEFAULT_DENSITY, Part};
 use graspkit::mesh::{MeshInfoRequest, ShapeSpec, make_mesh, mesh_info};
 use std::path::PathBuf;
 
@@ -15,9 +15,9 @@ pub enum MeshCommand {
         after_help = "Examples:\n  graspkit mesh info mug.obj\n  graspkit mesh info part.stl --scale 0.001 --json\n  graspkit mesh info scan.ply --density 700"
     )]
     Info(InfoArgs),
-    /// Write a parametric object (box, sphere, cylinder, capsule, bottle, cup) as STL or OBJ.
+    /// Write a parametric object (box, sphere, cylinder, capsule, bottle, cup, or a test part) as STL or OBJ.
     #[command(
-        after_help = "Examples:\n  graspkit mesh make bottle -o bottle.stl\n  graspkit mesh make box --size 0.05,0.08,0.12 -o box.obj\n  graspkit mesh make cylinder --radius 0.033 --height 0.12 --segments 128 -o can.stl\n  graspkit mesh make capsule --radius 0.02 --length 0.06 -o capsule.stl"
+        after_help = "Examples:\n  graspkit mesh make bottle -o bottle.stl\n  graspkit mesh make box --size 0.05,0.08,0.12 -o box.obj\n  graspkit mesh make cylinder --radius 0.033 --height 0.12 --segments 128 -o can.stl\n  graspkit mesh make capsule --radius 0.02 --length 0.06 -o capsule.stl\n  graspkit mesh make l-bracket -o bracket.stl"
     )]
     Make(MakeArgs),
 }
@@ -46,6 +46,13 @@ pub enum Shape {
     Bottle,
     /// A mug without its handle: --radius (0.04), --height (0.1), --wall (0.005).
     Cup,
+    /// Test parts of the synthesis table (fixed sizes; docs/synthesis-table.md).
+    LBracket,
+    ZBracket,
+    UBracket,
+    HoledPlate,
+    MultiSideBracket,
+    FlangedCylinder,
 }
 
 #[derive(Args)]
@@ -125,6 +132,10 @@ pub fn run(cmd: MeshCommand) -> CliResult {
     }
 }
 
+fn part(part: Part) -> ShapeSpec {
+    ShapeSpec::Part { part }
+}
+
 fn shape(a: &MakeArgs) -> ShapeSpec {
     let (segments, rings) = (a.segments, a.rings);
     match a.shape {
@@ -164,5 +175,11 @@ fn shape(a: &MakeArgs) -> ShapeSpec {
             wall: a.wall,
             segments,
         },
+        Shape::LBracket => part(Part::LBracket),
+        Shape::ZBracket => part(Part::ZBracket),
+        Shape::UBracket => part(Part::UBracket),
+        Shape::HoledPlate => part(Part::HoledPlate),
+        Shape::MultiSideBracket => part(Part::MultiSideBracket),
+        Shape::FlangedCylinder => part(Part::FlangedCylinder),
     }
 }

@@ -192,6 +192,23 @@ const CONFIGS: &[(&str, &str)] = &[
     ("cfg_fifo.yaml", "FIFO"),
 ];
 
+/// Launch files of `plan --config` and a piece of their message besides the file name.
+const PLAN_CONFIGS: &[(&str, &str)] = &[
+    ("pc_key.yaml", "planner.annealing.t00"),
+    ("pc_top.yaml", "budgett"),
+    ("pc_nan.yaml", "t0"),
+    ("pc_steps.yaml", "steps"),
+    ("pc_many.yaml", "steps"),
+    ("pc_scale.yaml", "scale"),
+    ("pc_eps.yaml", "min_epsilon"),
+    ("pc_samples.yaml", "samples_per_restart"),
+    ("pc_grasps.yaml", "lots"),
+    ("pc_list.yaml", "mapping"),
+    ("pc_laughs.yaml", ""),
+    ("pc_deep.yaml", ""),
+    ("pc_fifo.yaml", "FIFO"),
+];
+
 const CONFIG_COMMANDS: &[&str] = &[
     "select --db @good.db --object box --object-pose @pose.json --config {}",
     "serve --db @good.db --listen 127.0.0.1:0 --config {}",
@@ -402,6 +419,13 @@ fn cases() -> Vec<Case> {
     matrix(URDFS, URDF_COMMANDS);
     matrix(CONTACTS, &["quality {}"]);
     matrix(CONFIGS, CONFIG_COMMANDS);
+    matrix(
+        PLAN_CONFIGS,
+        &[
+            "plan --config {} --quiet",
+            "plan --config {} --print-config",
+        ],
+    );
     matrix(
         SCENES,
         &[

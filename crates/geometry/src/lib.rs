@@ -28,6 +28,7 @@ pub mod error;
 pub mod io;
 pub mod mass;
 pub mod mesh;
+pub mod parts;
 pub mod query;
 pub mod sample;
 pub mod shapes;

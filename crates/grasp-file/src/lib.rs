@@ -121,7 +121,8 @@ pub struct GraspFileError {
 }
 
 /// Serialisation syntax.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Syntax {
     Yaml,
     Json,

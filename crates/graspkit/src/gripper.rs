@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 /// Which gripper a request means: a built-in name (`graspkit gripper list`) or the path of
 /// a `.urdf` file, with its grasp-metadata sidecar (default: the URDF's path with `.yaml`).
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GripperRef {
     pub name: String,

@@ -43,6 +43,7 @@ pub mod gripper;
 pub mod mesh;
 pub mod object;
 pub mod plan;
+pub mod plan_request;
 pub mod planners;
 pub mod quality;
 pub mod select;

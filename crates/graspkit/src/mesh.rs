@@ -3,6 +3,7 @@
 
 use crate::error::{Error, Result};
 pub use graspkit_geometry::mass::DEFAULT_DENSITY;
+pub use graspkit_geometry::parts::Part;
 pub use graspkit_geometry::shapes::BottleSize;
 use graspkit_geometry::{Mesh, mass, shapes, validate};
 use graspkit_spatial::{Vec3, Xyz};
@@ -202,6 +203,10 @@ pub enum ShapeSpec {
         segments: usize,
         rings: usize,
     },
+    /// One of the industrial test parts of the synthesis table (fixed dimensions).
+    Part {
+        part: graspkit_geometry::parts::Part,
+    },
     /// A mug without its handle.
     Cup {
         radius: f64,
@@ -222,7 +227,7 @@ pub struct MadeMesh {
 /// Builds the shape; errors name the parameter.
 pub fn shape_mesh(spec: &ShapeSpec) -> Result<Mesh> {
     let (segments, rings) = match *spec {
-        ShapeSpec::Box { .. } => (3, 1),
+        ShapeSpec::Box { .. } | ShapeSpec::Part { .. } => (3, 1),
         ShapeSpec::Sphere {
             segments, rings, ..
         }
@@ -246,6 +251,7 @@ pub fn shape_mesh(spec: &ShapeSpec) -> Result<Mesh> {
     }
     let rings = rings.max(1);
     Ok(match *spec {
+        ShapeSpec::Part { part } => part.mesh(),
         ShapeSpec::Box { size } => {
             for (axis, v) in ["x", "y", "z"].iter().zip(size) {
                 extent(&format!("size ({axis})"), v)?;

@@ -1,11 +1,12 @@
 //! The planners by name: which one a gripper gets by default, with what budget.
 
 use crate::error::{Error, Result};
+use crate::plan_request::PlannerSpec;
 use graspkit_gripper::Gripper;
 use graspkit_planner::Planner;
-use graspkit_planner::annealing::{Annealing, AnnealingOptions};
-use graspkit_planner::antipodal::{Antipodal, AntipodalOptions};
-use graspkit_planner::normal_constrained::{NormalConstrained, NormalOptions};
+use graspkit_planner::annealing::Annealing;
+use graspkit_planner::antipodal::Antipodal;
+use graspkit_planner::normal_constrained::NormalConstrained;
 use serde::{Deserialize, Serialize};
 
 /// A grasp planner, by the name grasp files record.
@@ -79,22 +80,29 @@ impl PlannerName {
         self != PlannerName::Antipodal
     }
 
-    /// The planner with its default options; `steps` sets SA's steps per restart.
-    pub fn build(self, steps: Option<u64>) -> Box<dyn Planner> {
+    /// The planner with the options of `spec` (its section for this planner).
+    pub fn build(self, spec: &PlannerSpec) -> Box<dyn Planner> {
         match self {
             PlannerName::Sa => Box::new(Annealing {
-                options: AnnealingOptions {
-                    steps: steps.unwrap_or(AnnealingOptions::default().steps).max(1),
-                    ..AnnealingOptions::default()
-                },
+                options: spec.annealing,
             }),
             PlannerName::Normal => Box::new(NormalConstrained {
-                options: NormalOptions::default(),
+                options: spec.normal,
             }),
             PlannerName::Antipodal => Box::new(Antipodal {
-                options: AntipodalOptions::default(),
+                options: spec.antipodal,
             }),
         }
+    }
+
+    /// Checks this planner's section of `spec`; the error names the field.
+    pub fn check_options(self, spec: &PlannerSpec) -> Result<()> {
+        let (section, checked) = match self {
+            PlannerName::Sa => ("annealing", spec.annealing.check()),
+            PlannerName::Normal => ("normal", spec.normal.check()),
+            PlannerName::Antipodal => ("antipodal", spec.antipodal.check()),
+        };
+        checked.map_err(|e| Error::bad_input(format!("planner.{section}.{e}")))
     }
 }
 
@@ -130,7 +138,7 @@ mod tests {
     fn names_round_trip() {
         for p in PlannerName::ALL {
             assert_eq!(PlannerName::parse(p.as_str()).unwrap(), p);
-            assert_eq!(p.build(None).name(), p.as_str());
+            assert_eq!(p.build(&PlannerSpec::default()).name(), p.as_str());
         }
     }
 }

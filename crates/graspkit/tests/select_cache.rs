@@ -17,10 +17,10 @@ fn a_concurrent_import_shows_in_the_next_selection() {
     graspkit::mesh::make_mesh(&spec, &mesh).unwrap();
     let planned = |grasps| {
         plan(
-            &PlanRequest {
-                grasps,
-                restarts: Some(32),
-                ..PlanRequest::new(&mesh, GripperRef::named("panda-hand"))
+            &{
+                let mut r = PlanRequest::new(&mesh, GripperRef::named("panda-hand"));
+                (r.budget.grasps, r.budget.max_restarts) = (grasps, Some(32));
+                r
             },
             &|_| {},
         )

@@ -118,6 +118,7 @@ fn default_plan_robotiq_two_threads() -> usize {
                 grasps: Some(300),
                 time_limit: None,
                 keep_without_force_closure: false,
+                min_epsilon: 0.0,
             },
             1,
             &RelevanceOptions {

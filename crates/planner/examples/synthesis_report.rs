@@ -21,6 +21,7 @@ fn budget(restarts: u64, grasps: Option<usize>, keep_all: bool) -> Budget {
         grasps,
         time_limit: None,
         keep_without_force_closure: keep_all,
+        min_epsilon: 0.0,
     }
 }
 

@@ -31,7 +31,8 @@ use std::f64::consts::PI;
 
 /// Annealing parameters. [`AnnealingOptions::graspit`] are GraspIt!'s defaults;
 /// [`Default`] is graspkit's tuned preset (see `docs/benchmarks.md` for the comparison).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct AnnealingOptions {
     /// Steps per restart.
     pub steps: u64,
@@ -63,6 +64,28 @@ pub struct AnnealingOptions {
 }
 
 impl AnnealingOptions {
+    /// Most steps per restart a request may ask for (GraspIt! uses 70,000).
+    pub const MAX_STEPS: u64 = 10_000_000;
+
+    /// `Err` naming the first option out of its range.
+    pub fn check(&self) -> Result<(), String> {
+        use crate::bounds::{count, positive, within};
+        count("steps", self.steps, 1, Self::MAX_STEPS)?;
+        count("schedule_span", self.schedule_span, 1, Self::MAX_STEPS)?;
+        positive("t0", self.t0, 1e12)?;
+        count("k0", self.k0, 0, u64::from(u32::MAX))?;
+        within("neighbour_c", self.neighbour_c, 0.0, 1e3)?;
+        within("error_c", self.error_c, 0.0, 1e3)?;
+        positive("neighbour_dims", self.neighbour_dims, 1e3)?;
+        positive("error_dims", self.error_dims, 1e3)?;
+        positive("neighbour_adjust", self.neighbour_adjust, 1e3)?;
+        positive("error_adjust", self.error_adjust, 1e12)?;
+        count("best_list", self.best_list as u64, 1, 10_000)?;
+        positive("distance_scale", self.distance_scale, 10.0)?;
+        within("duplicate_distance", self.duplicate_distance, 0.0, 10.0)?;
+        within("duplicate_angle", self.duplicate_angle, 0.0, PI)
+    }
+
     /// GraspIt!'s ANNEAL_DEFAULT schedule (T0 = 1e6, K0 = 30000, c = 7, D = 8, ε = 1e-6)
     /// with its 70,000 steps per planning run and a best list of 20.
     pub fn graspit() -> AnnealingOptions {

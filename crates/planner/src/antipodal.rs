@@ -16,7 +16,8 @@ use rand::Rng;
 use std::f64::consts::TAU;
 
 /// Settings of the antipodal sampler.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct AntipodalOptions {
     /// Surface points tried per restart.
     pub samples_per_restart: usize,
@@ -26,6 +27,23 @@ pub struct AntipodalOptions {
     pub depth: Option<f64>,
     /// Width left free on each side when checking that the pair fits the open jaws, metres.
     pub clearance: f64,
+}
+
+impl AntipodalOptions {
+    /// `Err` naming the first option out of its range.
+    pub fn check(&self) -> Result<(), String> {
+        use crate::bounds::{count, within};
+        count(
+            "samples_per_restart",
+            self.samples_per_restart as u64,
+            1,
+            1_000_000,
+        )?;
+        if let Some(d) = self.depth {
+            within("depth", d, 0.0, 1.0)?;
+        }
+        within("clearance", self.clearance, 0.0, 1.0)
+    }
 }
 
 impl Default for AntipodalOptions {

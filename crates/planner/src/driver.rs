@@ -32,6 +32,17 @@ pub struct Budget {
     /// Also keep closed grasps without force closure (ranked after those with it). For
     /// underactuated hands, whose hard-contact epsilon says little (the Velvet paper).
     pub keep_without_force_closure: bool,
+    /// Keep only force-closure grasps with epsilon at least this (the launch file's ε
+    /// threshold of the pipeline paper, §4.1); 0 keeps every force-closure grasp. Grasps
+    /// kept by `keep_without_force_closure` are kept whatever their epsilon.
+    pub min_epsilon: f64,
+}
+
+impl Budget {
+    /// Whether a closed grasp is eligible for output under this budget.
+    fn keeps(&self, g: &Grasp) -> bool {
+        self.keep_without_force_closure || (g.force_closure() && g.epsilon >= self.min_epsilon)
+    }
 }
 
 /// Why the run ended.
@@ -132,12 +143,7 @@ pub fn plan(
             candidates += o.candidates;
             closed += o.grasps.len();
             n_fc += o.grasps.iter().filter(|g| g.force_closure()).count();
-            let keep_all = budget.keep_without_force_closure;
-            force_closure.extend(
-                o.grasps
-                    .into_iter()
-                    .filter(|g| keep_all || g.force_closure()),
-            );
+            force_closure.extend(o.grasps.into_iter().filter(|g| budget.keeps(g)));
         }
         done += ran as u64;
         sort_best_first(&mut force_closure);
@@ -146,20 +152,13 @@ pub fn plan(
         if let Some(n) = budget.grasps {
             keep.truncate(n);
         }
-        let mut fresh: Vec<&mut Grasp> = Vec::new();
-        let mut wanted = keep.iter().copied().peekable();
-        for (i, g) in force_closure.iter_mut().enumerate() {
-            if wanted.next_if_eq(&i).is_some() && g.volume.is_none() {
-                fresh.push(g);
-            }
+        // Under a time limit the kept grasps get their volumes batch by batch, so that the
+        // run ends within about one restart of the limit; otherwise once, at the end: a
+        // volume (a full 6-D hull) costs 50-100 times an epsilon on area contacts, and the
+        // kept set churns as better grasps arrive (1,400 volumes for 496 grasps kept).
+        if deadline.is_some() {
+            add_volumes(&mut force_closure, &keep, ctx, &past_deadline);
         }
-        // Past the deadline the rest stay without a volume and are not returned: the
-        // output is the best grasps finished in time.
-        fresh.into_par_iter().for_each(|g| {
-            if !past_deadline() {
-                g.compute_volume(&ctx.frame);
-            }
-        });
         kept = keep.iter().map(|&i| force_closure[i].clone()).collect();
         progress(&Progress {
             restarts_done: done,
@@ -187,6 +186,12 @@ pub fn plan(
             break;
         }
     }
+    if deadline.is_none() {
+        let all: Vec<usize> = (0..kept.len()).collect();
+        add_volumes(&mut kept, &all, ctx, &|| false);
+    }
+    // Past the deadline the rest stay without a volume and are not returned: the output is
+    // the best grasps finished in time.
     kept.retain(|g| g.volume.is_some());
     PlanReport {
         grasps: kept,
@@ -198,4 +203,26 @@ pub fn plan(
         stop,
         elapsed: start.elapsed(),
     }
+}
+
+/// Computes, in parallel, the volume of each grasp at the (ascending) indices `wanted` that
+/// has none yet, unless `stop` says the time is up.
+fn add_volumes(
+    grasps: &mut [Grasp],
+    wanted: &[usize],
+    ctx: &PlanContext,
+    stop: &(dyn Fn() -> bool + Sync),
+) {
+    let mut fresh: Vec<&mut Grasp> = Vec::new();
+    let mut wanted = wanted.iter().copied().peekable();
+    for (i, g) in grasps.iter_mut().enumerate() {
+        if wanted.next_if_eq(&i).is_some() && g.volume.is_none() {
+            fresh.push(g);
+        }
+    }
+    fresh.into_par_iter().for_each(|g| {
+        if !stop() {
+            g.compute_volume(&ctx.frame);
+        }
+    });
 }

@@ -13,6 +13,7 @@
 
 pub mod annealing;
 pub mod antipodal;
+mod bounds;
 pub mod candidate;
 pub mod driver;
 pub mod energy;

@@ -20,7 +20,8 @@ use graspkit_spatial::{Pose, Rotation};
 use std::f64::consts::PI;
 
 /// Settings (the paper's defaults where it gives them).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct NormalOptions {
     /// Initial rolls per vertex, n_J.
     pub rolls: usize,
@@ -36,6 +37,20 @@ pub struct NormalOptions {
     pub evaluations: usize,
     /// The energy's distance scale s, metres.
     pub distance_scale: f64,
+}
+
+impl NormalOptions {
+    /// `Err` naming the first option out of its range.
+    pub fn check(&self) -> Result<(), String> {
+        use crate::bounds::{count, positive, within};
+        count("rolls", self.rolls as u64, 1, 360)?;
+        within("delta_roll", self.delta_roll, 0.0, PI)?;
+        within("delta_pitch", self.delta_pitch, 0.0, PI)?;
+        within("delta_offset", self.delta_offset, 0.0, 10.0)?;
+        within("max_energy", self.max_energy, -1e12, 1e12)?;
+        count("evaluations", self.evaluations as u64, 1, 1_000_000)?;
+        positive("distance_scale", self.distance_scale, 10.0)
+    }
 }
 
 impl Default for NormalOptions {

@@ -25,6 +25,7 @@ fn budget(restarts: u64) -> Budget {
         grasps: Some(20),
         time_limit: None,
         keep_without_force_closure: false,
+        min_epsilon: 0.0,
     }
 }
 
@@ -172,6 +173,7 @@ fn velvet_pinch_and_envelope_grasp_with_different_links() {
             &ctx,
             &Budget {
                 keep_without_force_closure: true,
+                min_epsilon: 0.0,
                 ..budget(24)
             },
             3,

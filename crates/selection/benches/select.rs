@@ -29,6 +29,7 @@ fn grasps() -> Vec<graspkit_grasp_file::GraspRecord> {
             grasps: Some(150),
             time_limit: None,
             keep_without_force_closure: false,
+            min_epsilon: 0.0,
         },
         1,
         &RelevanceOptions {

@@ -27,6 +27,7 @@ static GRASPS: LazyLock<Vec<graspkit_grasp_file::GraspRecord>> = LazyLock::new(|
             grasps: Some(40),
             time_limit: None,
             keep_without_force_closure: false,
+            min_epsilon: 0.0,
         },
         1,
         &RelevanceOptions {

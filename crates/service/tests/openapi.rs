@@ -121,10 +121,10 @@ fn service() -> (SelectionService, PathBuf) {
     )
     .unwrap();
     let outcome = plan(
-        &PlanRequest {
-            grasps: 30,
-            restarts: Some(32),
-            ..PlanRequest::new(&mesh, GripperRef::named("panda-hand"))
+        &{
+            let mut r = PlanRequest::new(&mesh, GripperRef::named("panda-hand"));
+            (r.budget.grasps, r.budget.max_restarts) = (30, Some(32));
+            r
         },
         &|_| {},
     )

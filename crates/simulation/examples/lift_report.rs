@@ -85,6 +85,7 @@ fn grasp_set(g: &Gripper, po: &PlanObject) -> (PlanReport, Vec<(&'static str, Po
         grasps: Some(30),
         time_limit: None,
         keep_without_force_closure: false,
+        min_epsilon: 0.0,
     };
     let relevance = RelevanceOptions {
         distance: 0.01,

@@ -99,6 +99,7 @@ impl Files {
         f.databases();
         f.grippers();
         f.yaml_files();
+        f.plan_configs();
         f
     }
 
@@ -477,6 +478,44 @@ impl Files {
             "module_far.yaml",
             "length: 1e308\nwidth: 0.05\ntorque_limit: 1\nmass: 0.06\nrange: 1.5\n",
         );
+    }
+
+    /// Launch files for `plan --config`: each names the box so that only its flaw stops it.
+    fn plan_configs(&self) {
+        let good = "object: {mesh: box.stl}\ngripper: {name: robotiq-2f85}\n";
+        let with = |name: &str, extra: &str| self.write(name, format!("{good}{extra}"));
+        with("pc_key.yaml", "planner: {annealing: {t00: 1}}\n");
+        with("pc_top.yaml", "budgett: {grasps: 3}\n");
+        with(
+            "pc_nan.yaml",
+            "planner: {name: sa, annealing: {t0: .nan}}\n",
+        );
+        with(
+            "pc_steps.yaml",
+            "planner: {name: sa, annealing: {steps: 1e12}}\n",
+        );
+        with(
+            "pc_many.yaml",
+            "planner: {name: sa, annealing: {steps: 100000000000}}\n",
+        );
+        with("pc_scale.yaml", "object: {mesh: box.stl, scale: 1e308}\n");
+        with("pc_eps.yaml", "quality: {min_epsilon: -1}\n");
+        with(
+            "pc_samples.yaml",
+            "planner: {antipodal: {samples_per_restart: 0}}\n",
+        );
+        with("pc_grasps.yaml", "budget: {grasps: lots}\n");
+        self.write(
+            "pc_dev.yaml",
+            "object: {mesh: /dev/zero}\ngripper: {name: robotiq-2f85}\n",
+        );
+        self.write("pc_list.yaml", "- object\n- gripper\n");
+        self.write("pc_laughs.yaml", billion_laughs());
+        self.write(
+            "pc_deep.yaml",
+            format!("object: {}1{}", "[".repeat(10_000), "]".repeat(10_000)),
+        );
+        self.fifo("pc_fifo.yaml");
     }
 }
 

@@ -1,0 +1,51 @@
+//! Range checks for planner options read from files or flags: each names the option and
+//! the range it must lie in, so a launch file's mistake is reported, not run.
+
+/// `Ok` when `value` is finite and within `lo..=hi`.
+pub(crate) fn within(name: &str, value: f64, lo: f64, hi: f64) -> Result<(), String> {
+    if value.is_finite() && (lo..=hi).contains(&value) {
+        Ok(())
+    } else {
+        Err(format!(
+            "{name} must be between {lo} and {hi} (got {value})"
+        ))
+    }
+}
+
+/// `Ok` when `value` is finite and strictly positive, at most `hi`.
+pub(crate) fn positive(name: &str, value: f64, hi: f64) -> Result<(), String> {
+    if value.is_finite() && value > 0.0 && value <= hi {
+        Ok(())
+    } else {
+        Err(format!("{name} must be > 0 and at most {hi} (got {value})"))
+    }
+}
+
+/// `Ok` when the count `value` is within `lo..=hi`.
+pub(crate) fn count(name: &str, value: u64, lo: u64, hi: u64) -> Result<(), String> {
+    if (lo..=hi).contains(&value) {
+        Ok(())
+    } else {
+        Err(format!(
+            "{name} must be between {lo} and {hi} (got {value})"
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn messages_name_the_option_and_its_range() {
+        assert!(within("a", 0.5, 0.0, 1.0).is_ok());
+        assert_eq!(
+            within("a", f64::NAN, 0.0, 1.0).unwrap_err(),
+            "a must be between 0 and 1 (got NaN)"
+        );
+        assert!(positive("t0", 0.0, 1e12).is_err());
+        assert!(positive("t0", 1e300, 1e12).is_err());
+        assert!(count("steps", 0, 1, 10).is_err());
+        assert!(count("steps", 10, 1, 10).is_ok());
+    }
+}
