@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job on built-in example data: make a bottle, report it, score grasps on it,
-# close a gripper on a box, plan grasps on the bottle and on a ball, and store a box's
+# close a gripper on a box, plan grasps on the bottle, on a ball and (from the launch file
+# examples/plan.yaml) on an L-bracket, and store a box's
 # grasps in a database and select one for a Panda arm on a table; design a modular
 # gripper for the ball; lift-test grasps of the bottle in physics and pull a can into the
 # Velvet hand with its belts.
@@ -23,6 +24,7 @@ $gk grasp eval --object "$out/box.stl" --gripper robotiq-2f85 --pose examples/bo
 $gk plan --object "$out/bottle.stl" --gripper robotiq-2f85 --out "$out/bottle_grasps.yaml"
 $gk mesh make sphere --radius 0.035 -o "$out/ball.stl"
 $gk plan --object "$out/ball.stl" --gripper barrett --grasps 50 --out "$out/ball_grasps.json"
+$gk plan --config examples/plan.yaml --out "$out/bracket_grasps.yaml" --quiet
 rm -f "$out"/grasps.db*
 $gk plan --object "$out/box.stl" --gripper panda-hand --grasps 150 --db "$out/grasps.db"
 $gk db list --db "$out/grasps.db"

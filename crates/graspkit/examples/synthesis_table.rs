@@ -3,7 +3,9 @@
 //!
 //! For each part ([`Part`], `graspkit mesh make l-bracket` …) and the Robotiq-like jaw:
 //! - the paper's protocol: simulated annealing, 30 iterations (restarts; 80 for the
-//!   multi-side bracket), every force-closure grasp kept, the relevance filter at 1 cm / 20°;
+//!   multi-side bracket) of 100,000 poses each, every force-closure grasp kept, the
+//!   relevance filter at 1 cm / 20°;
+//! - the same with graspkit's default 4,000 steps per restart;
 //! - graspkit's default run (`graspkit plan --object PART --gripper robotiq-2f85`:
 //!   antipodal sampler, 300 distinct grasps wanted);
 //!
@@ -55,15 +57,23 @@ struct Row {
     found: usize,
 }
 
-fn requests(part: Part, mesh: &Path) -> [(&'static str, PlanRequest); 2] {
+/// Poses tested per SA iteration in the paper (§5).
+const PAPER_POSES: u64 = 100_000;
+
+fn requests(part: Part, mesh: &Path) -> [(&'static str, PlanRequest); 3] {
     let base = PlanRequest::new(mesh, GripperRef::named("robotiq-2f85"));
-    let mut paper = base.clone();
-    paper.planner.name = Some(PlannerName::Sa);
-    paper.budget.max_restarts = Some(PAPER[part as usize].0);
-    paper.budget.grasps = 1_000_000;
+    let mut short = base.clone();
+    short.planner.name = Some(PlannerName::Sa);
+    short.budget.max_restarts = Some(PAPER[part as usize].0);
+    short.budget.grasps = 1_000_000;
+    let mut paper = short.clone();
+    // One iteration is one annealing run over the whole schedule, 100,000 poses long.
+    paper.planner.annealing.steps = PAPER_POSES;
+    paper.planner.annealing.schedule_span = PAPER_POSES;
     [
-        ("paper: SA, iterations as Table 1", paper),
-        ("default: antipodal, 300", base),
+        ("SA, Table 1 iterations × 100,000 steps", paper),
+        ("SA, Table 1 iterations × 4,000 steps", short),
+        ("antipodal, 300 wanted (default)", base),
     ]
 }
 
