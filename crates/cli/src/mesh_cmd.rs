@@ -37,22 +37,55 @@ pub struct InfoArgs {
     pub json: bool,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
+/// What `mesh make` builds: a parametric shape, or one of the synthesis table's test parts
+/// (their names come from [`Part::name`], so the list cannot drift from the library).
+#[derive(Clone, Copy)]
 pub enum Shape {
     Box,
     Sphere,
     Cylinder,
     Capsule,
     Bottle,
-    /// A mug without its handle: --radius (0.04), --height (0.1), --wall (0.005).
     Cup,
-    /// Test parts of the synthesis table (fixed sizes; docs/synthesis-table.md).
-    LBracket,
-    ZBracket,
-    UBracket,
-    HoledPlate,
-    MultiSideBracket,
-    FlangedCylinder,
+    /// Fixed sizes; docs/synthesis-table.md.
+    Part(Part),
+}
+
+const SHAPES: [Shape; 12] = [
+    Shape::Box,
+    Shape::Sphere,
+    Shape::Cylinder,
+    Shape::Capsule,
+    Shape::Bottle,
+    Shape::Cup,
+    Shape::Part(Part::ALL[0]),
+    Shape::Part(Part::ALL[1]),
+    Shape::Part(Part::ALL[2]),
+    Shape::Part(Part::ALL[3]),
+    Shape::Part(Part::ALL[4]),
+    Shape::Part(Part::ALL[5]),
+];
+
+impl ValueEnum for Shape {
+    fn value_variants<'a>() -> &'a [Self] {
+        &SHAPES
+    }
+
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        let (name, help) = match self {
+            Shape::Box => ("box", "--size X,Y,Z"),
+            Shape::Sphere => ("sphere", "--radius (0.03)"),
+            Shape::Cylinder => ("cylinder", "--radius (0.03), --height (0.1)"),
+            Shape::Capsule => ("capsule", "--radius (0.02), --length (0.08)"),
+            Shape::Bottle => ("bottle", "--body-radius, --neck-radius, ..."),
+            Shape::Cup => (
+                "cup",
+                "a mug without its handle: --radius, --height, --wall",
+            ),
+            Shape::Part(p) => (p.name(), "a test part of the synthesis table (fixed size)"),
+        };
+        Some(clap::builder::PossibleValue::new(name).help(help))
+    }
 }
 
 #[derive(Args)]
@@ -132,10 +165,6 @@ pub fn run(cmd: MeshCommand) -> CliResult {
     }
 }
 
-fn part(part: Part) -> ShapeSpec {
-    ShapeSpec::Part { part }
-}
-
 fn shape(a: &MakeArgs) -> ShapeSpec {
     let (segments, rings) = (a.segments, a.rings);
     match a.shape {
@@ -175,11 +204,6 @@ fn shape(a: &MakeArgs) -> ShapeSpec {
             wall: a.wall,
             segments,
         },
-        Shape::LBracket => part(Part::LBracket),
-        Shape::ZBracket => part(Part::ZBracket),
-        Shape::UBracket => part(Part::UBracket),
-        Shape::HoledPlate => part(Part::HoledPlate),
-        Shape::MultiSideBracket => part(Part::MultiSideBracket),
-        Shape::FlangedCylinder => part(Part::FlangedCylinder),
+        Shape::Part(part) => ShapeSpec::Part { part },
     }
 }
