@@ -158,7 +158,7 @@ fn urdf_grippers_load_from_files_and_report_sidecar_errors() {
     std::fs::remove_file(dir.join("finger.obj")).unwrap();
     assert_user_error(
         &graspkit(&["gripper", "show", urdf.to_str().unwrap()]),
-        "mesh 'finger.obj' not found",
+        "finger.obj: mesh not found",
     );
 }
 

@@ -181,6 +181,7 @@ mod tests {
                 source_name: "hand.urdf".into(),
                 element: "joint j1".into(),
                 message: "lower > upper".into(),
+                cause: None,
             },
         )
         .context("--gripper");

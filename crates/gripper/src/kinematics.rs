@@ -1,15 +1,11 @@
 //! Forward kinematics.
 
 use crate::model::{Gripper, JointKind};
-use graspkit_spatial::{Pose, Rotation};
+use graspkit_spatial::Pose;
 
 /// Motion of a joint's child relative to the joint frame at value `q`.
 pub fn joint_motion(kind: JointKind, axis: graspkit_spatial::Vec3, q: f64) -> Pose {
-    match kind {
-        JointKind::Revolute => Pose::from_rotation(Rotation::from_axis_angle(axis, q)),
-        JointKind::Prismatic => Pose::from_translation(axis * q),
-        JointKind::Fixed => Pose::IDENTITY,
-    }
+    kind.motion(axis, q)
 }
 
 /// Pose `X_EL` of every link in the mount frame E for joint values `q` (one per joint, in

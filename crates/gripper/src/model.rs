@@ -39,26 +39,8 @@ pub struct Link {
     pub collision: Vec<Collision>,
 }
 
-/// How a joint moves its child link.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum JointKind {
-    /// Rotation about `axis` by the joint value (radians).
-    Revolute,
-    /// Translation along `axis` by the joint value (metres).
-    Prismatic,
-    /// No motion.
-    Fixed,
-}
-
-impl JointKind {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            JointKind::Revolute => "revolute",
-            JointKind::Prismatic => "prismatic",
-            JointKind::Fixed => "fixed",
-        }
-    }
-}
+/// How a joint moves its child link (shared with the arms of `graspkit-robot`).
+pub use graspkit_spatial::JointKind;
 
 /// A coupled joint: `q = multiplier * q_master + offset` (URDF `<mimic>`).
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -59,11 +59,26 @@ fn urdf(joints: &str, links: &str) -> String {
 
 fn load(urdf_text: &str, sidecar: &str) -> Result<Gripper, GripperError> {
     gripper_from_urdf("t.urdf", urdf_text, "t.yaml", sidecar, &|name| {
-        Err(format!("mesh '{name}' not found"))
+        Err(graspkit_geometry::MeshError::invalid(
+            name,
+            "mesh not found",
+        ))
     })
 }
 
 const J1: &str = "<joint name=\"j1\" type=\"prismatic\"><parent link=\"base\"/><child link=\"a\"/><axis xyz=\"0 1 0\"/><limit lower=\"0\" upper=\"0.04\" effort=\"1\" velocity=\"1\"/></joint>";
+
+#[test]
+fn a_missing_link_mesh_is_the_error_s_cause() {
+    let links = "<link name=\"a\"><collision><geometry><mesh filename=\"pad.stl\"/></geometry></collision></link>";
+    let e = load(&urdf(J1, links), SIDECAR).err().unwrap();
+    assert_eq!(
+        e.to_string(),
+        "t.urdf: link 'a', collision 0: pad.stl: mesh not found"
+    );
+    let cause = std::error::Error::source(&e).expect("the mesh error is kept");
+    assert_eq!(cause.to_string(), "pad.stl: mesh not found");
+}
 
 #[test]
 fn sidecar_belts_load() {
@@ -106,7 +121,7 @@ fn malformed_descriptions_name_the_file_and_element() {
                 "<link name=\"a\"><collision><geometry><mesh filename=\"missing.stl\"/></geometry></collision></link>",
             ),
             SIDECAR.into(),
-            "mesh 'missing.stl' not found",
+            "missing.stl: mesh not found",
         ),
         (
             urdf(&J1.replace("prismatic", "floating"), a),

@@ -3,24 +3,16 @@
 
 use crate::RobotError;
 use graspkit_spatial::Vec3;
-use graspkit_spatial::{Pose, Rotation};
+use graspkit_spatial::{JointKind, Pose};
 use std::collections::HashMap;
-
-/// How a joint moves.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ChainJointKind {
-    /// Radians about the axis.
-    Revolute,
-    /// Metres along the axis.
-    Prismatic,
-}
 
 /// One joint of the chain: its frame J in the previous joint's moving frame (or B) at zero,
 /// its unit axis in J, and limits.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ChainJoint {
     pub name: String,
-    pub kind: ChainJointKind,
+    /// Revolute or prismatic (fixed joints are folded into `X_PJ`).
+    pub kind: JointKind,
     pub X_PJ: Pose,
     pub axis: Vec3,
     pub lower: f64,
@@ -38,13 +30,6 @@ pub struct SerialChain {
     pub X_LT: Pose,
 }
 
-fn motion(kind: ChainJointKind, axis: Vec3, q: f64) -> Pose {
-    match kind {
-        ChainJointKind::Revolute => Pose::from_rotation(Rotation::from_axis_angle(axis, q)),
-        ChainJointKind::Prismatic => Pose::from_translation(axis * q),
-    }
-}
-
 impl SerialChain {
     pub fn dof(&self) -> usize {
         self.joints.len()
@@ -54,7 +39,7 @@ impl SerialChain {
     pub fn fk(&self, q: &[f64]) -> Pose {
         let mut X = Pose::IDENTITY;
         for (j, &v) in self.joints.iter().zip(q) {
-            X = X * j.X_PJ * motion(j.kind, j.axis, v);
+            X = X * j.X_PJ * j.kind.motion(j.axis, v);
         }
         X * self.X_LT
     }
@@ -68,14 +53,16 @@ impl SerialChain {
         for (j, &v) in self.joints.iter().zip(q) {
             X *= j.X_PJ;
             axes.push((X.rotation * j.axis, X.translation, j.kind));
-            X *= motion(j.kind, j.axis, v);
+            X *= j.kind.motion(j.axis, v);
         }
         let X_BT = X * self.X_LT;
         let mut J = nalgebra::DMatrix::zeros(6, n);
         for (c, (z, p, kind)) in axes.into_iter().enumerate() {
             let (lin, ang) = match kind {
-                ChainJointKind::Revolute => (z.cross(X_BT.translation - p), z),
-                ChainJointKind::Prismatic => (z, Vec3::ZERO),
+                JointKind::Revolute => (z.cross(X_BT.translation - p), z),
+                JointKind::Prismatic => (z, Vec3::ZERO),
+                // A chain folds fixed joints into the next joint's frame.
+                JointKind::Fixed => (Vec3::ZERO, Vec3::ZERO),
             };
             for k in 0..3 {
                 J[(k, c)] = lin[k];
@@ -143,9 +130,9 @@ impl SerialChain {
                     continue;
                 }
                 urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
-                    ChainJointKind::Revolute
+                    JointKind::Revolute
                 }
-                urdf_rs::JointType::Prismatic => ChainJointKind::Prismatic,
+                urdf_rs::JointType::Prismatic => JointKind::Prismatic,
                 _ => {
                     return Err(err(format!(
                         "{at}: only revolute, continuous, prismatic and fixed joints form a serial arm"

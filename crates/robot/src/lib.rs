@@ -7,7 +7,8 @@ pub mod chain;
 pub mod ik;
 pub mod ur;
 
-pub use chain::{ChainJoint, ChainJointKind, SerialChain};
+pub use chain::{ChainJoint, SerialChain};
+pub use graspkit_spatial::JointKind;
 pub use ik::{IkOptions, IkSolution, pose_distance, rotation_vector, solve};
 
 /// A robot description that could not be used, with its source named.

@@ -4,7 +4,8 @@
 //! elbow up/down). Base frame: DH frame 0 (z up along joint 1); tip: DH frame 6 (the tool
 //! flange, z out of it). The pipeline paper's robot was a UR10.
 
-use crate::chain::{ChainJoint, ChainJointKind, SerialChain};
+use crate::chain::{ChainJoint, SerialChain};
+use graspkit_spatial::JointKind;
 use graspkit_spatial::{Mat3, Vec3};
 use graspkit_spatial::{Pose, Rotation};
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -77,7 +78,7 @@ impl UrDh {
         let joints = (0..6)
             .map(|i| ChainJoint {
                 name: format!("joint{}", i + 1),
-                kind: ChainJointKind::Revolute,
+                kind: JointKind::Revolute,
                 X_PJ: if i == 0 { Pose::IDENTITY } else { fixed(i - 1) },
                 axis: Vec3::Z,
                 lower: -2.0 * PI,

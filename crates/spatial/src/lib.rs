@@ -9,10 +9,15 @@
 //!   type parry3d-f64 and rapier3d-f64 take, so shapes are placed without conversion), and
 //!   [`PoseJson`], its file form. `Pose::try_from(PoseJson)` checks a pose once, at the
 //!   edge (finite position, unit quaternion); code after that trusts it.
+//! - [`JointKind`]: how a revolute, prismatic or fixed joint moves its child (grippers
+//!   and arms).
 //! - [`SpatialError`]: what is wrong with a vector, quaternion or pose read from a file.
 //!
 //! Frames follow monogram notation: `p_OC` is point C measured in frame O, `X_OG` the pose
 //! of frame G measured in O. All lengths are metres, angles radians.
+
+mod joint;
+pub use joint::JointKind;
 
 pub use glam::{DMat3 as Mat3, DQuat as Quat, DVec3 as Vec3, EulerRot};
 pub use glamx::{DPose3 as Pose, DRot3 as Rotation};

@@ -3,7 +3,7 @@
 
 use crate::model::Gripper;
 use crate::urdf::gripper_from_urdf;
-use graspkit_geometry::{MeshFormat, parse_mesh};
+use graspkit_geometry::{MeshError, MeshFormat, parse_mesh};
 
 const URDF: &str = include_str!("../../assets/franka_panda_hand/panda_hand.urdf");
 const SIDECAR: &str = include_str!("../../assets/franka_panda_hand/panda_hand.yaml");
@@ -15,9 +15,9 @@ pub fn panda_hand() -> Gripper {
         let bytes = match name {
             "hand.obj" => HAND,
             "finger.obj" => FINGER,
-            other => return Err(format!("no embedded mesh '{other}'")),
+            other => return Err(MeshError::invalid(other, "no such embedded mesh")),
         };
-        parse_mesh(bytes, MeshFormat::Obj, name).map_err(|e| e.to_string())
+        parse_mesh(bytes, MeshFormat::Obj, name)
     };
     gripper_from_urdf(
         "panda_hand.urdf (built-in)",

@@ -10,7 +10,7 @@ mod tree;
 
 use crate::error::GripperError;
 use crate::model::*;
-use graspkit_geometry::Mesh;
+use graspkit_geometry::{Mesh, MeshError};
 use graspkit_spatial::{Pose, Rotation};
 use graspkit_spatial::{PoseJson, Vec3, Xyz};
 use serde::{Deserialize, Serialize};
@@ -96,8 +96,9 @@ pub struct ContactSpec {
 /// hostile file, and every query's cost grows with the link count.
 pub const MAX_LINKS: usize = 256;
 
-/// Where mesh files come from: a URDF `filename` -> the mesh (or a sentence why not).
-pub type MeshSource<'a> = dyn Fn(&str) -> Result<Mesh, String> + 'a;
+/// Where mesh files come from: a URDF `filename` -> the mesh, or why not (a missing file is
+/// a [`MeshError::Io`] naming the places looked in).
+pub type MeshSource<'a> = dyn Fn(&str) -> Result<Mesh, MeshError> + 'a;
 
 /// Resolves URDF mesh names against the URDF's folder and `search_paths`: a plain relative
 /// path against the folder; `package://PKG/REST` as `SEARCH/PKG/REST`, then `SEARCH/REST`,
@@ -105,7 +106,7 @@ pub type MeshSource<'a> = dyn Fn(&str) -> Result<Mesh, String> + 'a;
 pub fn file_mesh_source(
     urdf: &Path,
     search_paths: &[PathBuf],
-) -> impl Fn(&str) -> Result<Mesh, String> {
+) -> impl Fn(&str) -> Result<Mesh, MeshError> {
     let dir = urdf.parent().map(Path::to_path_buf).unwrap_or_default();
     let search: Vec<PathBuf> = search_paths.to_vec();
     move |name: &str| {
@@ -122,15 +123,18 @@ pub fn file_mesh_source(
             vec![dir.join(name)]
         };
         match candidates.iter().find(|p| p.exists()) {
-            Some(p) => graspkit_geometry::load_mesh(p).map_err(|e| e.to_string()),
-            None => Err(format!(
-                "mesh '{name}' not found (looked for {})",
-                candidates
-                    .iter()
-                    .map(|p| p.display().to_string())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )),
+            Some(p) => graspkit_geometry::load_mesh(p),
+            None => Err(MeshError::Io {
+                path: name.to_string(),
+                message: format!(
+                    "mesh not found (looked for {})",
+                    candidates
+                        .iter()
+                        .map(|p| p.display().to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            }),
         }
     }
 }

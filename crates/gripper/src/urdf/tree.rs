@@ -158,8 +158,10 @@ fn link(urdf: &str, l: &urdf_rs::Link, meshes: &MeshSource<'_>) -> Result<Link, 
                 ),
             ));
         }
-        let (X_CS, shape) =
-            shape(&c.geometry, meshes).map_err(|m| GripperError::new(urdf, el(), m))?;
+        let (X_CS, shape) = shape(&c.geometry, meshes).map_err(|e| match e {
+            ShapeError::Mesh(m) => GripperError::mesh(urdf, el(), m),
+            ShapeError::Flat(m) => GripperError::new(urdf, el(), m),
+        })?;
         collision.push(Collision {
             X_LS: X_LC * X_CS,
             shape,
@@ -191,8 +193,17 @@ fn dimensions_ok(g: &urdf_rs::Geometry) -> bool {
     }
 }
 
+/// Why a URDF geometry has no shape: its mesh could not be had, or it is flat.
+enum ShapeError {
+    Mesh(graspkit_geometry::MeshError),
+    Flat(String),
+}
+
 /// The parry shape of a URDF geometry and its pose in the collision frame.
-fn shape(g: &urdf_rs::Geometry, meshes: &MeshSource<'_>) -> Result<(Pose, SharedShape), String> {
+fn shape(
+    g: &urdf_rs::Geometry,
+    meshes: &MeshSource<'_>,
+) -> Result<(Pose, SharedShape), ShapeError> {
     Ok(match g {
         urdf_rs::Geometry::Box { size } => (
             Pose::IDENTITY,
@@ -207,13 +218,14 @@ fn shape(g: &urdf_rs::Geometry, meshes: &MeshSource<'_>) -> Result<(Pose, Shared
             (y_to_z(), SharedShape::capsule_y(length / 2.0, *radius))
         }
         urdf_rs::Geometry::Mesh { filename, scale } => {
-            let mesh = meshes(filename)?;
+            let mesh = meshes(filename).map_err(ShapeError::Mesh)?;
             let s = scale
                 .as_ref()
                 .map_or(Vec3::ONE, |s| Vec3::new(s[0], s[1], s[2]));
             let points: Vec<Vec3> = mesh.vertices().iter().map(|v| *v * s).collect();
-            let hull = SharedShape::convex_hull(&points)
-                .ok_or_else(|| format!("mesh '{filename}' is flat: no convex hull"))?;
+            let hull = SharedShape::convex_hull(&points).ok_or_else(|| {
+                ShapeError::Flat(format!("mesh '{filename}' is flat: no convex hull"))
+            })?;
             (Pose::IDENTITY, hull)
         }
     })
