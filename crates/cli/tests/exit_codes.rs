@@ -253,7 +253,7 @@ const CASES: &[(&str, &str, i32, &str)] = &[
         "scene box without size",
         "select --db @good.db --object box --object-pose @unit.json --config @select.yaml --scene @scene_bad.yaml",
         2,
-        "shelf: a box needs 'size'",
+        "scene_bad.yaml: error: line 2 column 5: missing field `size`",
     ),
     (
         "a stored pose that is no rotation",

@@ -217,7 +217,7 @@ const CONFIG_COMMANDS: &[&str] = &[
 const SCENES: &[(&str, &str)] = &[
     ("sc_type.yaml", "pyramid"),
     ("sc_far_size.yaml", "size.x"),
-    ("sc_nan_size.yaml", "size.x"),
+    ("sc_nan_size.yaml", "non-finite"),
     ("sc_negative.yaml", "radius"),
     ("sc_dev.yaml", "/dev/zero"),
     ("sc_fifo.yaml", "FIFO"),

@@ -20,26 +20,55 @@ pub struct SceneFile {
 }
 
 /// One obstacle: a named shape at `pose` (`X_BS`, its frame in B; boxes and cylinders are
-/// centred on their frame, cylinders along its z). `type` is `box` (with `size`),
-/// `cylinder` (with `radius` and `height`) or `mesh` (with `path` and optional `scale`).
+/// centred on their frame, cylinders along its z), tagged by `type` in files.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SceneObject {
-    #[serde(default)]
-    pub name: Option<String>,
-    #[serde(rename = "type")]
-    pub kind: String,
-    pub pose: PoseJson,
-    #[serde(default)]
-    pub size: Option<Xyz>,
-    #[serde(default)]
-    pub radius: Option<f64>,
-    #[serde(default)]
-    pub height: Option<f64>,
-    #[serde(default)]
-    pub path: Option<String>,
-    #[serde(default)]
-    pub scale: Option<f64>,
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum SceneObject {
+    /// Edge lengths `size`, metres.
+    Box {
+        #[serde(default)]
+        name: Option<String>,
+        pose: PoseJson,
+        size: Xyz,
+    },
+    /// Along z of its frame; metres.
+    Cylinder {
+        #[serde(default)]
+        name: Option<String>,
+        pose: PoseJson,
+        radius: f64,
+        height: f64,
+    },
+    /// A mesh file (`path`, relative to the scene file or the service's mesh folder),
+    /// scaled by `scale` (default 1).
+    Mesh {
+        #[serde(default)]
+        name: Option<String>,
+        pose: PoseJson,
+        path: String,
+        #[serde(default)]
+        scale: Option<f64>,
+    },
+}
+
+impl SceneObject {
+    /// The name the file gives, if any.
+    pub fn name(&self) -> Option<&str> {
+        match self {
+            SceneObject::Box { name, .. }
+            | SceneObject::Cylinder { name, .. }
+            | SceneObject::Mesh { name, .. } => name.as_deref(),
+        }
+    }
+
+    /// `X_BS` as written.
+    pub fn pose(&self) -> PoseJson {
+        match self {
+            SceneObject::Box { pose, .. }
+            | SceneObject::Cylinder { pose, .. }
+            | SceneObject::Mesh { pose, .. } => *pose,
+        }
+    }
 }
 
 /// An obstacle of a scene file that cannot be built: the object (its name or
@@ -82,13 +111,15 @@ impl Scene {
         let mut names = Vec::new();
         let mut obstacles = Vec::new();
         for (i, o) in file.objects.iter().enumerate() {
-            let name = o.name.clone().unwrap_or_else(|| format!("objects[{i}]"));
+            let name = o
+                .name()
+                .map_or_else(|| format!("objects[{i}]"), str::to_string);
             let err = |message: String| SceneError {
                 object: name.clone(),
                 message,
                 source: None,
             };
-            let X_BS = Pose::try_from(o.pose).map_err(|e| err(format!("pose.{e}")))?;
+            let X_BS = Pose::try_from(o.pose()).map_err(|e| err(format!("pose.{e}")))?;
             let positive = |v: f64, what: &str| {
                 if v.is_finite() && v > 0.0 && v <= MAX_SIZE {
                     Ok(v)
@@ -98,38 +129,24 @@ impl Scene {
                     )))
                 }
             };
-            let need = |v: Option<f64>, what: &str| {
-                v.ok_or_else(|| err(format!("a {} needs '{what}'", o.kind)))
-                    .and_then(|v| positive(v, what))
-            };
-            let mesh: Mesh = match o.kind.as_str() {
-                "box" => {
-                    let size = o.size.ok_or_else(|| err("a box needs 'size'".into()))?;
-                    shapes::cuboid(Vec3::new(
-                        positive(size.x, "size.x")?,
-                        positive(size.y, "size.y")?,
-                        positive(size.z, "size.z")?,
-                    ))
-                }
-                "cylinder" => {
-                    shapes::cylinder(need(o.radius, "radius")?, need(o.height, "height")?, 48)
-                }
-                "mesh" => {
-                    let path = o
-                        .path
-                        .as_ref()
-                        .ok_or_else(|| err("a mesh needs 'path'".into()))?;
+            let mesh: Mesh = match o {
+                SceneObject::Box { size, .. } => shapes::cuboid(Vec3::new(
+                    positive(size.x, "size.x")?,
+                    positive(size.y, "size.y")?,
+                    positive(size.z, "size.z")?,
+                )),
+                SceneObject::Cylinder { radius, height, .. } => shapes::cylinder(
+                    positive(*radius, "radius")?,
+                    positive(*height, "height")?,
+                    48,
+                ),
+                SceneObject::Mesh { path, scale, .. } => {
                     let m = load(path).map_err(|e| SceneError {
                         object: name.clone(),
                         message: e.to_string(),
                         source: Some(e),
                     })?;
-                    m.scaled(positive(o.scale.unwrap_or(1.0), "scale")?)
-                }
-                other => {
-                    return Err(err(format!(
-                        "unknown type '{other}' (box, cylinder or mesh)"
-                    )));
+                    m.scaled(positive(scale.unwrap_or(1.0), "scale")?)
                 }
             };
             let placed = mesh.transformed(&X_BS);

@@ -256,11 +256,24 @@ fn bad_configurations_name_the_place() {
             .to_string();
         assert!(e.contains(what), "expected '{what}' in {e}");
     }
-    let bad_scene: SceneFile = serde_saphyr::from_str(
-        "objects: [{name: wall, type: box, pose: {position: {x: 0, y: 0, z: 0}, orientation: {x: 0, y: 0, z: 0, w: 1}}}]",
-    )
+    // A box without its size is refused by the reader (the type says which fields it has);
+    // one with a bad size by the builder, naming the object.
+    let pose = "pose: {position: {x: 0, y: 0, z: 0}, orientation: {x: 0, y: 0, z: 0, w: 1}}";
+    let missing = serde_saphyr::from_str::<SceneFile>(&format!(
+        "objects: [{{name: wall, type: box, {pose}}}]"
+    ))
+    .unwrap_err()
+    .to_string();
+    assert!(missing.contains("missing field `size`"), "{missing}");
+    let bad_scene: SceneFile = serde_saphyr::from_str(&format!(
+        "objects: [{{name: wall, type: box, size: {{x: 0.1, y: -1, z: 0.1}}, {pose}}}]"
+    ))
     .unwrap();
     let e = Scene::build(&bad_scene, Path::new(".")).err().unwrap();
     assert_eq!(e.object, "wall");
-    assert!(e.to_string().contains("wall: a box needs 'size'"), "{e}");
+    assert!(
+        e.to_string()
+            .contains("wall: size.y must be a positive number"),
+        "{e}"
+    );
 }
