@@ -5,6 +5,8 @@
 //! - the paper's protocol: simulated annealing, 30 iterations (restarts; 80 for the
 //!   multi-side bracket) of 100,000 poses each, every force-closure grasp kept, the
 //!   relevance filter at 1 cm / 20°;
+//! - the same with three virtual contacts per pad instead of fifteen (the paper's Fig. 8
+//!   ICR models; the `pinch-line` contact set);
 //! - the same with graspkit's default 4,000 steps per restart;
 //! - graspkit's default run (`graspkit plan --object PART --gripper robotiq-2f85`:
 //!   antipodal sampler, 300 distinct grasps wanted);
@@ -60,7 +62,7 @@ struct Row {
 /// Poses tested per SA iteration in the paper (§5).
 const PAPER_POSES: u64 = 100_000;
 
-fn requests(part: Part, mesh: &Path) -> [(&'static str, PlanRequest); 3] {
+fn requests(part: Part, mesh: &Path) -> [(&'static str, PlanRequest); 4] {
     let base = PlanRequest::new(mesh, GripperRef::named("robotiq-2f85"));
     let mut short = base.clone();
     short.planner.name = Some(PlannerName::Sa);
@@ -70,8 +72,12 @@ fn requests(part: Part, mesh: &Path) -> [(&'static str, PlanRequest); 3] {
     // One iteration is one annealing run over the whole schedule, 100,000 poses long.
     paper.planner.annealing.steps = PAPER_POSES;
     paper.planner.annealing.schedule_span = PAPER_POSES;
+    // The paper's Fig. 8: fewer ICR points per finger, cheaper energy.
+    let mut line = paper.clone();
+    line.planner.contacts = Some("pinch-line".into());
     [
         ("SA, Table 1 iterations × 100,000 steps", paper),
+        ("the same, 3-point ICR per pad (pinch-line)", line),
         ("SA, Table 1 iterations × 4,000 steps", short),
         ("antipodal, 300 wanted (default)", base),
     ]

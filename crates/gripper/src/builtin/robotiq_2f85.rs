@@ -33,10 +33,11 @@ fn finger(name: &str, side: f64) -> Link {
     }
 }
 
-fn pad_grid(link: usize, side: f64) -> Vec<VirtualContact> {
+/// Virtual contacts on a pad: a grid `xs` across by `dzs` along the approach.
+fn pad_grid(link: usize, side: f64, xs: &[f64], dzs: &[f64]) -> Vec<VirtualContact> {
     let mut v = Vec::new();
-    for x in [-0.008, 0.0, 0.008] {
-        for dz in [-0.016, -0.008, 0.0, 0.008, 0.016] {
+    for &x in xs {
+        for &dz in dzs {
             v.push(VirtualContact {
                 link,
                 p_L: Vec3::new(x, 0.0, PAD_Z + dz),
@@ -94,12 +95,24 @@ pub fn robotiq_2f85() -> Gripper {
         basis: vec![vec![1.0, 1.0]],
         bounds: vec![(-0.5 * MAX_Q, 0.5 * MAX_Q)],
     };
-    let mut pads = pad_grid(1, 1.0);
-    pads.extend(pad_grid(2, -1.0));
-    let sets = vec![ContactSet {
-        name: "pinch".into(),
-        contacts: pads,
-    }];
+    // The pipeline paper's ICR models (Fig. 8): more contact points model the pad better but
+    // cost more per energy evaluation; `pinch` (3 × 5 per pad) is the default,
+    // `pinch-line` (3 along the approach per pad) five times cheaper.
+    let pads = |xs: &[f64], dzs: &[f64]| {
+        let mut v = pad_grid(1, 1.0, xs, dzs);
+        v.extend(pad_grid(2, -1.0, xs, dzs));
+        v
+    };
+    let sets = vec![
+        ContactSet {
+            name: "pinch".into(),
+            contacts: pads(&[-0.008, 0.0, 0.008], &[-0.016, -0.008, 0.0, 0.008, 0.016]),
+        },
+        ContactSet {
+            name: "pinch-line".into(),
+            contacts: pads(&[0.0], &[-0.016, 0.0, 0.016]),
+        },
+    ];
     Gripper::new(
         "robotiq-2f85",
         "robotiq-2f85",
