@@ -401,7 +401,11 @@ impl PlanRequest {
         {
             join(p);
         }
-        if graspkit_gripper::builtin::builtin(&self.gripper.name).is_none() {
+        // A URDF's path follows the file; a built-in name (or a misspelt one) stays a name.
+        let urdf = Path::new(&self.gripper.name)
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("urdf"));
+        if urdf && graspkit_gripper::builtin::builtin(&self.gripper.name).is_none() {
             let mut p = PathBuf::from(&self.gripper.name);
             join(&mut p);
             self.gripper.name = p.display().to_string();

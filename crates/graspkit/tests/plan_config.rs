@@ -124,6 +124,9 @@ fn relative_paths_follow_the_file_and_absolute_ones_stay() {
         PlanRequest::load(&path).unwrap().gripper.name,
         "robotiq-2f85"
     );
+    // Nor is a misspelt one: the error names what the user wrote.
+    std::fs::write(&path, "gripper: {name: robotiq}\n").unwrap();
+    assert_eq!(PlanRequest::load(&path).unwrap().gripper.name, "robotiq");
 }
 
 #[test]
