@@ -13,6 +13,7 @@ use crate::model::*;
 use graspkit_geometry::{Mesh, MeshError};
 use graspkit_spatial::{Pose, Rotation};
 use graspkit_spatial::{PoseJson, Vec3, Xyz};
+use indexmap::IndexMap;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -38,10 +39,10 @@ pub struct Sidecar {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub eigengrasps: Option<EigengraspSpec>,
     #[serde(default)]
-    pub contact_sets: BTreeMap<String, Vec<ContactSpec>>,
+    pub contact_sets: IndexMap<String, Vec<ContactSpec>>,
     /// Driven belts on links, by name.
     #[serde(default)]
-    pub active_surfaces: BTreeMap<String, ActiveSurfaceSpec>,
+    pub active_surfaces: IndexMap<String, ActiveSurfaceSpec>,
     /// Springs on joints (flexures, passive joints), by joint name.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub springs: BTreeMap<String, SpringSpec>,

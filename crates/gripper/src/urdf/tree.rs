@@ -140,7 +140,60 @@ fn subtree<'r>(
             ),
         ));
     }
-    Ok((order, sub_joints, seen))
+    Ok(
+        file_order(robot, root, order, sub_joints).unwrap_or_else(|(order, joints)| {
+            let index = order
+                .iter()
+                .enumerate()
+                .map(|(i, l)| (l.clone(), i))
+                .collect();
+            (order, joints, index)
+        }),
+    )
+}
+
+/// The subtree's links (root first) and joints in the URDF file's order, when every joint's
+/// parent is the root or an earlier joint's child — so that a description keeps the order
+/// its author (or `gripper export`) wrote; otherwise `Err` with the breadth-first order.
+#[allow(clippy::type_complexity)]
+fn file_order<'r>(
+    robot: &'r urdf_rs::Robot,
+    root: &str,
+    bfs: Vec<String>,
+    bfs_joints: Vec<&'r urdf_rs::Joint>,
+) -> Result<
+    (Vec<String>, Vec<&'r urdf_rs::Joint>, HashMap<String, usize>),
+    (Vec<String>, Vec<&'r urdf_rs::Joint>),
+> {
+    let in_tree: std::collections::HashSet<&str> = bfs.iter().map(String::as_str).collect();
+    let joints: Vec<&urdf_rs::Joint> = robot
+        .joints
+        .iter()
+        .filter(|j| {
+            in_tree.contains(j.child.link.as_str()) && in_tree.contains(j.parent.link.as_str())
+        })
+        .collect();
+    let mut placed: std::collections::HashSet<&str> = [root].into();
+    for j in &joints {
+        if !placed.contains(j.parent.link.as_str()) {
+            return Err((bfs, bfs_joints));
+        }
+        placed.insert(j.child.link.as_str());
+    }
+    let mut order = vec![root.to_string()];
+    order.extend(
+        robot
+            .links
+            .iter()
+            .map(|l| l.name.clone())
+            .filter(|l| l != root && in_tree.contains(l.as_str())),
+    );
+    let index = order
+        .iter()
+        .enumerate()
+        .map(|(i, l)| (l.clone(), i))
+        .collect();
+    Ok((order, joints, index))
 }
 
 /// A link with its collision shapes (meshes as their convex hulls).
