@@ -307,3 +307,27 @@ fn panda_virtual_contacts_lie_on_both_pads() {
         );
     }
 }
+
+/// Regression: the sidecar's contact sets were sorted by name, so the default (first) set
+/// was the alphabetically first rather than the one written first; and the URDF's links
+/// were re-ordered breadth first.
+#[test]
+fn the_file_s_order_of_sets_links_and_joints_is_kept() {
+    let side = format!(
+        "{SIDECAR}contact_sets:\n  zeta:\n    - {{link: a, point: {{x: 0, y: 0, z: 0.01}}, normal: {{x: 0, y: -1, z: 0}}}}\n  alpha:\n    - {{link: b, point: {{x: 0, y: 0, z: 0.01}}, normal: {{x: 0, y: 1, z: 0}}}}\n"
+    );
+    // Depth first in the file: base → a → c, then base → b (breadth first would be a, b, c).
+    let joints = format!(
+        "{J1}\n<joint name=\"j3\" type=\"revolute\"><parent link=\"a\"/><child link=\"c\"/><axis xyz=\"1 0 0\"/><limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n<joint name=\"j2\" type=\"prismatic\"><parent link=\"base\"/><child link=\"b\"/><axis xyz=\"0 -1 0\"/><limit lower=\"0\" upper=\"0.04\" effort=\"1\" velocity=\"1\"/></joint>"
+    );
+    let links = "<link name=\"a\"/><link name=\"c\"/><link name=\"b\"/>";
+    let g = load(&urdf(&joints, links), &side).unwrap();
+    let sets: Vec<&str> = g.contact_sets.iter().map(|s| s.name.as_str()).collect();
+    assert_eq!(sets, ["zeta", "alpha"]);
+    // Joints are then sorted parent-first by the model (the root's joints first), in the
+    // file's order within a level.
+    let names: Vec<&str> = g.joints.iter().map(|j| j.name.as_str()).collect();
+    assert_eq!(names, ["j1", "j2", "j3"]);
+    let links: Vec<&str> = g.links.iter().map(|l| l.name.as_str()).collect();
+    assert_eq!(links, ["base", "a", "c", "b"]);
+}
