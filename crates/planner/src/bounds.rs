@@ -1,6 +1,16 @@
 //! Range checks for planner options read from files or flags: each names the option and
 //! the range it must lie in, so a launch file's mistake is reported, not run.
 
+/// A number for a message: plain, or in exponent form when very large or small (1e308
+/// written out is 309 digits).
+fn show(v: f64) -> String {
+    if v.is_finite() && v != 0.0 && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// `Ok` when `value` is finite and within `lo..=hi`.
 pub(crate) fn within(name: &str, value: f64, lo: f64, hi: f64) -> Result<(), String> {
     if value.is_finite() && (lo..=hi).contains(&value) {
@@ -17,7 +27,11 @@ pub(crate) fn positive(name: &str, value: f64, hi: f64) -> Result<(), String> {
     if value.is_finite() && value > 0.0 && value <= hi {
         Ok(())
     } else {
-        Err(format!("{name} must be > 0 and at most {hi} (got {value})"))
+        Err(format!(
+            "{name} must be > 0 and at most {} (got {})",
+            show(hi),
+            show(value)
+        ))
     }
 }
 
@@ -44,7 +58,10 @@ mod tests {
             "a must be between 0 and 1 (got NaN)"
         );
         assert!(positive("t0", 0.0, 1e12).is_err());
-        assert!(positive("t0", 1e300, 1e12).is_err());
+        assert_eq!(
+            positive("t0", 1e300, 1e12).unwrap_err(),
+            "t0 must be > 0 and at most 1e12 (got 1e300)"
+        );
         assert!(count("steps", 0, 1, 10).is_err());
         assert!(count("steps", 10, 1, 10).is_ok());
     }
