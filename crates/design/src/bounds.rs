@@ -1,6 +1,6 @@
 //! How many modules a finger may have.
 
-use graspkit_gripper::modular::ModuleSpec;
+use crate::modular::ModuleSpec;
 
 /// Standard gravity, m/s².
 pub const GRAVITY: f64 = 9.80665;

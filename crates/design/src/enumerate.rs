@@ -4,7 +4,7 @@
 //! finger first, partitions in decreasing lexicographic order); for each partition, every
 //! base layout that applies to its finger count.
 
-use graspkit_gripper::modular::BaseType;
+use crate::modular::BaseType;
 
 /// One gripper to try: modules per finger (non-increasing), the base layout and the
 /// assembly orientation.

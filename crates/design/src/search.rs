@@ -11,9 +11,9 @@
 
 use crate::bounds::{modules_per_finger, modules_per_finger_max, modules_per_finger_min};
 use crate::enumerate::{Configuration, configurations_among};
+use crate::modular::{BaseType, ModularDescription, ModuleSpec, modular};
 use graspkit_gripper::Gripper;
-use graspkit_gripper::approach::approach;
-use graspkit_gripper::modular::{BaseType, ModularDescription, ModuleSpec, modular};
+use graspkit_mechanics::approach::approach;
 use graspkit_planner::annealing::{Annealing, AnnealingOptions};
 use graspkit_planner::{ContactChoice, Grasp, PlanContext, PlanObject, Planner};
 use graspkit_spatial::Vec3;

@@ -1,7 +1,7 @@
 //! Module bounds and the enumeration order of the design search.
 
+use graspkit_design::modular::{BaseType, ModuleSpec};
 use graspkit_design::*;
-use graspkit_gripper::modular::{BaseType, ModuleSpec};
 use proptest::prelude::*;
 use std::collections::BTreeSet;
 
@@ -101,7 +101,7 @@ proptest! {
 
 #[test]
 fn every_enumerated_configuration_builds_a_gripper() {
-    use graspkit_gripper::modular::{ModularDescription, modular};
+    use graspkit_design::modular::{ModularDescription, modular};
     for m in 1..=6 {
         for c in configurations(m, 3) {
             let desc = ModularDescription {

@@ -8,9 +8,9 @@
 //! so a client cannot probe the server's file system.
 
 use crate::error::{Error, Result};
-use crate::gripper::{GripperRef, resolve_gripper};
+use crate::gripper::{BUILTIN_NAMES, GripperRef, builtin_gripper, resolve_gripper};
 use graspkit_geometry::{Mesh, MeshError};
-use graspkit_gripper::{Gripper, builtin};
+use graspkit_gripper::Gripper;
 use std::collections::BTreeMap;
 use std::path::{Component, Path, PathBuf};
 
@@ -78,7 +78,7 @@ impl ServicePolicy {
         for path in urdfs {
             let r = GripperRef::named(&path.display().to_string());
             let g = resolve_gripper(&r)?;
-            if builtin::NAMES.contains(&g.name.as_str()) {
+            if BUILTIN_NAMES.contains(&g.name.as_str()) {
                 return Err(Error::bad_input(format!(
                     "{}: the gripper is named '{}', like a built-in one; rename its robot",
                     path.display(),
@@ -96,7 +96,7 @@ impl ServicePolicy {
 
     /// The names a client may give as `gripper`.
     pub fn gripper_names(&self) -> Vec<&str> {
-        builtin::NAMES
+        BUILTIN_NAMES
             .iter()
             .copied()
             .chain(self.grippers.keys().map(String::as_str))
@@ -105,7 +105,7 @@ impl ServicePolicy {
 
     /// The gripper `name` means: a built-in or a configured one. No file is looked at.
     pub fn gripper(&self, name: &str) -> Result<Gripper> {
-        if let Some(g) = builtin::builtin(name) {
+        if let Some(g) = builtin_gripper(name) {
             return Ok(g);
         }
         self.grippers.get(name).cloned().ok_or_else(|| {

@@ -5,9 +5,9 @@ use crate::error::{Error, Result, read_text, write_file};
 use crate::gripper::write_gripper;
 use crate::mesh::positive;
 use crate::object::{object_name, prepare_object};
+use graspkit_design::modular::{BaseType, ModuleSpec};
 use graspkit_design::{DesignOptions, DesignPlanner, DesignProgress, Trial, gripper_of};
 use graspkit_grasp_file::Syntax;
-use graspkit_gripper::modular::{BaseType, ModuleSpec};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 

@@ -6,7 +6,8 @@ use crate::gripper::{GripperRef, resolve_gripper};
 use crate::mesh::{load_mesh, positive};
 use crate::quality::check_friction;
 use graspkit_geometry::{MeshQuery, mass, validate};
-use graspkit_gripper::{Gripper, ObjectFrame, evaluate_grasp};
+use graspkit_gripper::Gripper;
+use graspkit_mechanics::{ObjectFrame, evaluate_grasp};
 use graspkit_spatial::{Pose, PoseJson, QuatXyzw, Xyz};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -170,7 +171,7 @@ pub fn evaluate_pose(req: &EvalRequest) -> Result<EvalReport> {
     }
     let (X_OG, approached) = match req.approach {
         Some(d) => {
-            let ap = graspkit_gripper::approach::approach(&g, &X_OG, &q, &object, d);
+            let ap = graspkit_mechanics::approach::approach(&g, &X_OG, &q, &object, d);
             (ap.X_OG, Some(ap.distance))
         }
         None => (X_OG, None),
@@ -181,7 +182,7 @@ pub fn evaluate_pose(req: &EvalRequest) -> Result<EvalReport> {
         let m = load_mesh(path, req.scale)?;
         obstacles.push(MeshQuery::new(&m, &validate(&m)));
     }
-    let hits = graspkit_gripper::collision::links_hitting_obstacles(&g, &X_OG, &r.q, &obstacles);
+    let hits = graspkit_mechanics::collision::links_hitting_obstacles(&g, &X_OG, &r.q, &obstacles);
     if let Some(path) = &req.export {
         let scene = graspkit_scene::GraspScene::new(&mesh, &g, &X_OG, &r.q, &r.contacts);
         write_file(path, &scene_bytes(path, &scene)?)?;

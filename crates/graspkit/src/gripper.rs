@@ -1,6 +1,7 @@
 //! Resolving a gripper (a built-in name, or a URDF with its sidecar) and describing it.
 
 use crate::error::{Error, Result};
+use graspkit_design::modular::{ModularDescription, modular};
 use graspkit_gripper::{Gripper, builtin};
 use graspkit_spatial::{PoseJson, Xyz};
 use serde::{Deserialize, Serialize};
@@ -26,9 +27,29 @@ impl GripperRef {
     }
 }
 
+/// Names of the built-in grippers: the embedded assets and the generated `modular`.
+pub const BUILTIN_NAMES: &[&str] = &[
+    "robotiq-2f85",
+    "panda-hand",
+    "barrett",
+    "velvet",
+    "modular",
+    "bop",
+    "frog",
+];
+
+/// A built-in gripper by name: an embedded asset, or `modular` (two opposing fingers of
+/// two Y1 modules, from the design crate's generator).
+pub fn builtin_gripper(name: &str) -> Option<Gripper> {
+    match name {
+        "modular" => modular(&ModularDescription::default_pair()).ok(),
+        _ => builtin::builtin(name),
+    }
+}
+
 /// Loads the gripper `r` names; an unknown name lists the built-in ones.
 pub fn resolve_gripper(r: &GripperRef) -> Result<Gripper> {
-    if let Some(g) = builtin::builtin(&r.name) {
+    if let Some(g) = builtin_gripper(&r.name) {
         return Ok(g);
     }
     let path = Path::new(&r.name);
@@ -49,7 +70,7 @@ pub fn resolve_gripper(r: &GripperRef) -> Result<Gripper> {
     Err(Error::bad_input(format!(
         "unknown gripper '{}': built-in grippers are {}, or give a .urdf file (with --sidecar)",
         r.name,
-        builtin::NAMES.join(", ")
+        BUILTIN_NAMES.join(", ")
     )))
 }
 
@@ -75,11 +96,11 @@ impl GripperSummary {
     }
 }
 
-/// The built-in grippers, in `builtin::NAMES` order.
+/// The built-in grippers, in [`BUILTIN_NAMES`] order.
 pub fn builtin_grippers() -> Vec<GripperSummary> {
-    builtin::NAMES
+    BUILTIN_NAMES
         .iter()
-        .filter_map(|n| builtin::builtin(n))
+        .filter_map(|n| builtin_gripper(n))
         .map(|g| GripperSummary::of(&g))
         .collect()
 }
@@ -231,7 +252,14 @@ mod tests {
 
     #[test]
     fn built_in_names_resolve_and_unknown_ones_list_them() {
-        for (name, s) in builtin::NAMES.iter().zip(builtin_grippers()) {
+        let assets: Vec<&str> = BUILTIN_NAMES
+            .iter()
+            .copied()
+            .filter(|n| *n != "modular")
+            .collect();
+        assert_eq!(assets, builtin::NAMES, "every asset is offered, in order");
+        assert_eq!(builtin_grippers().len(), BUILTIN_NAMES.len());
+        for (name, s) in BUILTIN_NAMES.iter().zip(builtin_grippers()) {
             let Ok(g) = resolve_gripper(&GripperRef::named(name)) else {
                 panic!("{name} did not resolve")
             };

@@ -405,7 +405,7 @@ impl PlanRequest {
         let urdf = Path::new(&self.gripper.name)
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("urdf"));
-        if urdf && graspkit_gripper::builtin::builtin(&self.gripper.name).is_none() {
+        if urdf && crate::gripper::builtin_gripper(&self.gripper.name).is_none() {
             let mut p = PathBuf::from(&self.gripper.name);
             join(&mut p);
             self.gripper.name = p.display().to_string();

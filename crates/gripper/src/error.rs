@@ -14,11 +14,9 @@ pub struct GripperError {
 }
 
 impl GripperError {
-    pub(crate) fn new(
-        source: &str,
-        element: impl Into<String>,
-        message: impl Into<String>,
-    ) -> Self {
+    /// `source`'s `element` is wrong: `message` says how (for generators of descriptions,
+    /// such as the design crate's modular grippers, as for files).
+    pub fn new(source: &str, element: impl Into<String>, message: impl Into<String>) -> Self {
         GripperError {
             source_name: source.to_string(),
             element: element.into(),

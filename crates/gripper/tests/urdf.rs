@@ -1,14 +1,12 @@
 //! Grippers from URDF + sidecar: the built-in Franka hand, and malformed descriptions.
 
-use graspkit_geometry::{MeshQuery, shapes, validate};
+use graspkit_geometry::shapes;
 use graspkit_gripper::urdf::{gripper_from_urdf, load_gripper_files};
 use graspkit_gripper::*;
 use graspkit_spatial::Vec3;
-use graspkit_spatial::{Pose, Rotation};
-use std::f64::consts::PI;
 
 #[test]
-fn panda_hand_loads_from_its_urdf_and_closes_on_a_box() {
+fn panda_hand_loads_from_its_urdf_with_its_coupled_fingers() {
     let g = builtin::builtin("panda-hand").unwrap();
     assert_eq!(g.links.len(), 4); // hand, two fingers, grasp target
     let j2 = g.joint_index("panda_finger_joint2").unwrap();
@@ -17,38 +15,6 @@ fn panda_hand_loads_from_its_urdf_and_closes_on_a_box() {
         g.joint_index("panda_finger_joint1").unwrap()
     );
     assert_eq!((g.joints[j2].lower, g.joints[j2].upper), (0.0, 0.04));
-    let object = {
-        let m = shapes::cuboid(Vec3::new(0.06, 0.05, 0.12));
-        MeshQuery::new(&m, &validate(&m))
-    };
-    // From above; the hand body reaches 0.066 m past the flange, G is 0.1034 m out: G 20 mm
-    // below the box top leaves the hand clear.
-    let X_OG = Pose::from_parts(
-        Vec3::new(0.0, 0.0, 0.04),
-        Rotation::from_axis_angle(Vec3::X, PI),
-    );
-    let frame = ObjectFrame {
-        center: Vec3::ZERO,
-        torque_scale: 1.0 / 0.078,
-        mu: 0.5,
-        edges: 8,
-    };
-    let r = evaluate_grasp(
-        &g,
-        &object,
-        &frame,
-        &X_OG,
-        &g.posture(&[f64::INFINITY]),
-        true,
-    );
-    assert!(r.collision.is_empty(), "{:?}", r.collision);
-    assert!(r.contacts.len() >= 2, "{:?}", r.contacts);
-    for c in &r.contacts {
-        assert!((c.point.y.abs() - 0.025).abs() < 1e-6, "{c:?}");
-    }
-    let sides: std::collections::HashSet<usize> = r.contacts.iter().map(|c| c.link).collect();
-    assert_eq!(sides.len(), 2, "both fingers touch");
-    assert!(r.quality.force_closure);
 }
 
 const SIDECAR: &str = "name: test\ngrasp_frame:\n  position: {x: 0, y: 0, z: 0.1}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\nclosing: {j1: -1.0}\n";
@@ -281,31 +247,6 @@ fn files_on_disk_resolve_relative_and_package_paths() {
         .to_string();
     assert!(e.contains("nope.urdf"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
-}
-
-#[test]
-fn panda_virtual_contacts_lie_on_both_pads() {
-    // Closing on a box face-on, every pad point of both fingers is on the face.
-    let g = builtin::builtin("panda-hand").unwrap();
-    let m = shapes::cuboid(Vec3::new(0.06, 0.05, 0.12));
-    let object = MeshQuery::new(&m, &validate(&m));
-    let X_OG = Pose::from_parts(
-        Vec3::new(0.0, 0.0, 0.04),
-        Rotation::from_axis_angle(Vec3::X, PI),
-    );
-    let c = close::close(&g, &X_OG, &g.posture(&[f64::INFINITY]), &object);
-    let options = ContactOptions {
-        cluster_radius: 1e-3,
-        ..ContactOptions::default()
-    };
-    let contacts = contacts::extract_contacts(&g, &X_OG, &c.q, &c.touching, &[], &object, &options);
-    for finger in ["panda_leftfinger", "panda_rightfinger"] {
-        let l = g.link_index(finger).unwrap();
-        assert!(
-            contacts.iter().filter(|c| c.link == l).count() >= 4,
-            "{finger}: {contacts:?}"
-        );
-    }
 }
 
 /// Regression: the sidecar's contact sets were sorted by name, so the default (first) set

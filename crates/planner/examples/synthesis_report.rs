@@ -6,8 +6,8 @@
 //! line is one plan with the CLI's defaults unless it says otherwise.
 
 use graspkit_geometry::{Mesh, shapes};
-use graspkit_gripper::collision::in_collision;
 use graspkit_gripper::{Gripper, builtin};
+use graspkit_mechanics::collision::in_collision;
 use graspkit_planner::annealing::{Annealing, AnnealingOptions};
 use graspkit_planner::antipodal::{Antipodal, AntipodalOptions};
 use graspkit_planner::normal_constrained::{NormalConstrained, NormalOptions};

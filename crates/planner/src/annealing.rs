@@ -22,7 +22,7 @@ use crate::energy::{DEFAULT_DISTANCE_SCALE, contact_energy};
 use crate::relevance::RelevanceOptions;
 use crate::{PlanContext, Planner, RestartOutcome, restart_rng};
 use graspkit_geometry::SurfaceSampler;
-use graspkit_gripper::collision::in_collision;
+use graspkit_mechanics::collision::in_collision;
 use graspkit_spatial::{EulerRot, Vec3};
 use graspkit_spatial::{Pose, Rotation};
 use rand::Rng;

@@ -9,7 +9,7 @@
 
 use crate::{PlanContext, Planner, RestartOutcome, restart_rng};
 use graspkit_geometry::SurfaceSampler;
-use graspkit_gripper::collision::in_collision;
+use graspkit_mechanics::collision::in_collision;
 use graspkit_spatial::{Mat3, Vec3};
 use graspkit_spatial::{Pose, Rotation};
 use rand::Rng;

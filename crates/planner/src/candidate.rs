@@ -1,7 +1,7 @@
 //! A planned grasp and how a planner closes a pre-grasp state into one.
 
 use crate::PlanContext;
-use graspkit_gripper::{GraspContact, ObjectFrame, grasp_geometry_centred, quality_contacts};
+use graspkit_mechanics::{GraspContact, ObjectFrame, grasp_geometry_centred, quality_contacts};
 use graspkit_quality::{epsilon_l1, gws_volume, primitive_wrenches};
 use graspkit_spatial::Pose;
 

@@ -27,7 +27,8 @@ pub use driver::{Budget, PlanReport, Progress, SATURATION_WINDOW, StopReason, pl
 pub use object::PlanObject;
 pub use relevance::RelevanceOptions;
 
-use graspkit_gripper::{Gripper, ObjectFrame, VirtualContact};
+use graspkit_gripper::{Gripper, VirtualContact};
+use graspkit_mechanics::ObjectFrame;
 
 /// What a planner plans for: the object, the gripper, the quality model and the virtual
 /// contacts its energy uses.

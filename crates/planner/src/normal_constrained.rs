@@ -14,7 +14,7 @@
 use crate::energy::{DEFAULT_DISTANCE_SCALE, contact_energy};
 use crate::{PlanContext, Planner, RestartOutcome, restart_rng};
 use graspkit_geometry::SurfaceSampler;
-use graspkit_gripper::collision::in_collision;
+use graspkit_mechanics::collision::in_collision;
 use graspkit_spatial::{Mat3, Vec3};
 use graspkit_spatial::{Pose, Rotation};
 use std::f64::consts::PI;

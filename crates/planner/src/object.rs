@@ -2,7 +2,7 @@
 
 use graspkit_geometry::mass::{self, PrincipalAxes};
 use graspkit_geometry::{Mesh, MeshQuery, MeshReport, validate};
-use graspkit_gripper::ObjectFrame;
+use graspkit_mechanics::ObjectFrame;
 use graspkit_spatial::Vec3;
 
 /// An object prepared for planning, in its own frame O (metres).

@@ -6,7 +6,8 @@ use graspkit_grasp_file::{
     ContactRecord, FORMAT, GraspFile, GraspRecord, GripperInfo, ObjectInfo, PlannerRecord,
     QualityModel, QualityRecord,
 };
-use graspkit_gripper::{Gripper, ObjectFrame};
+use graspkit_gripper::Gripper;
+use graspkit_mechanics::ObjectFrame;
 use graspkit_spatial::{PoseJson, QuatXyzw, Xyz};
 
 /// The grasp file for `grasps` (already best first), ids 0, 1, … in that order. `mesh` and

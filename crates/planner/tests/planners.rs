@@ -2,8 +2,8 @@
 //! grasp families the paper methods are known for.
 
 use graspkit_geometry::{Mesh, shapes};
-use graspkit_gripper::collision::in_collision;
 use graspkit_gripper::{Gripper, builtin};
+use graspkit_mechanics::collision::in_collision;
 use graspkit_planner::annealing::{Annealing, AnnealingOptions};
 use graspkit_planner::antipodal::{Antipodal, AntipodalOptions};
 use graspkit_planner::normal_constrained::{NormalConstrained, NormalOptions};

@@ -4,9 +4,9 @@
 
 use gltf::json;
 use graspkit_geometry::Mesh;
-use graspkit_gripper::GraspContact;
 use graspkit_gripper::Gripper;
 use graspkit_gripper::kinematics::link_poses_in_object;
+use graspkit_mechanics::GraspContact;
 use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
 use json::validation::Checked::Valid;

@@ -2,6 +2,7 @@
 
 use graspkit_geometry::{MeshQuery, shapes, validate};
 use graspkit_gripper::*;
+use graspkit_mechanics::*;
 use graspkit_scene::GraspScene;
 use graspkit_spatial::Vec3;
 use graspkit_spatial::{Pose, Rotation};

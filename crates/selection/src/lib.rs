@@ -13,7 +13,7 @@ pub use scene::{Scene, SceneError, SceneFile, SceneObject};
 
 use graspkit_grasp_file::GraspRecord;
 use graspkit_gripper::Gripper;
-use graspkit_gripper::collision::links_hitting_obstacles;
+use graspkit_mechanics::collision::links_hitting_obstacles;
 use graspkit_robot::{IkOptions, SerialChain, rotation_vector};
 use graspkit_spatial::Pose;
 use graspkit_spatial::{EulerRot, Vec3};

@@ -2,7 +2,7 @@
 
 use graspkit_geometry::shapes;
 use graspkit_gripper::builtin;
-use graspkit_gripper::collision::links_hitting_obstacles;
+use graspkit_mechanics::collision::links_hitting_obstacles;
 use graspkit_planner::antipodal::{Antipodal, AntipodalOptions};
 use graspkit_planner::*;
 use graspkit_selection::*;

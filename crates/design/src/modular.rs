@@ -1,9 +1,9 @@
 //! Modular grippers generated from a description: fingers as chains of identical 1-DoF
 //! modules on a base of type linear, circular or opposable (the modular-grasping paper's
-//! Fig. 2–3). The design search (a later issue) enumerates these descriptions.
+//! Fig. 2–3). The design search ([`crate::search`]) enumerates these descriptions.
 
-use crate::error::GripperError;
-use crate::model::*;
+use graspkit_gripper::GripperError;
+use graspkit_gripper::model::*;
 use graspkit_spatial::Vec3;
 use graspkit_spatial::{Pose, Rotation};
 use std::f64::consts::PI;
@@ -68,6 +68,18 @@ pub struct ModularDescription {
     /// one plane; π/2: alternating pitch and yaw joints, as in the modular-grasping
     /// paper's aircraft-model experiment).
     pub twist: f64,
+}
+
+impl ModularDescription {
+    /// The `modular` built-in: two opposing fingers of two Y1 modules each.
+    pub fn default_pair() -> ModularDescription {
+        ModularDescription {
+            base: BaseType::Opposable,
+            fingers: vec![2, 2],
+            module: ModuleSpec::Y1,
+            twist: 0.0,
+        }
+    }
 }
 
 /// Base plate thickness, metres.

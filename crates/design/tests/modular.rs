@@ -1,8 +1,9 @@
 //! Modular grippers from descriptions.
 
+use graspkit_design::modular::*;
 use graspkit_geometry::{MeshQuery, shapes, validate};
-use graspkit_gripper::modular::*;
-use graspkit_gripper::*;
+use graspkit_gripper::kinematics;
+use graspkit_mechanics::*;
 use graspkit_spatial::Vec3;
 use graspkit_spatial::{Pose, Rotation};
 use std::f64::consts::PI;
@@ -53,7 +54,7 @@ fn circular_fingers_bend_toward_the_centre() {
 
 #[test]
 fn opposable_two_by_two_grasps_a_box() {
-    let g = builtin::builtin("modular").unwrap();
+    let g = modular(&ModularDescription::default_pair()).unwrap();
     // 40 mm deep: narrower than the 50 mm modules, so its corners press inside their faces.
     let m = shapes::cuboid(Vec3::new(0.04, 0.06, 0.05));
     let object = MeshQuery::new(&m, &validate(&m));

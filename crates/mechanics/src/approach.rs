@@ -3,9 +3,9 @@
 //! palm normal until the object is hit.
 
 use crate::collision::cast_shape;
-use crate::kinematics::link_poses_in_object;
-use crate::model::Gripper;
 use graspkit_geometry::MeshQuery;
+use graspkit_gripper::kinematics::link_poses_in_object;
+use graspkit_gripper::model::Gripper;
 use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
 

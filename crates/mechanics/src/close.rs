@@ -12,9 +12,9 @@
 
 use crate::collision::{adjacent, cast_shape, colliding_links, link_collides, links_overlap};
 use crate::contacts::GraspContact;
-use crate::kinematics::link_poses_in_object;
-use crate::model::{Gripper, JointKind};
 use graspkit_geometry::MeshQuery;
+use graspkit_gripper::kinematics::link_poses_in_object;
+use graspkit_gripper::model::{Gripper, JointKind};
 use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
 

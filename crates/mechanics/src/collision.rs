@@ -1,8 +1,8 @@
 //! Gripper-vs-object collision (parry3d-f64).
 
-use crate::kinematics::link_poses_in_object;
-use crate::model::Gripper;
 use graspkit_geometry::{MeshQuery, OrientedBox};
+use graspkit_gripper::kinematics::link_poses_in_object;
+use graspkit_gripper::model::Gripper;
 use graspkit_spatial::Pose;
 use parry3d_f64::bounding_volume::BoundingVolume;
 use parry3d_f64::query;
@@ -117,7 +117,7 @@ pub fn links_overlap(gripper: &Gripper, a: usize, X_Oa: &Pose, b: usize, X_Ob: &
 
 /// Pairs of non-adjacent links of the gripper that overlap each other at joint values `q`.
 pub fn self_collisions(gripper: &Gripper, q: &[f64]) -> Vec<(usize, usize)> {
-    let poses = crate::kinematics::link_poses(gripper, q);
+    let poses = graspkit_gripper::kinematics::link_poses(gripper, q);
     let n = gripper.links.len();
     let mut pairs = Vec::new();
     for a in 0..n {
@@ -152,7 +152,7 @@ pub fn links_hitting_obstacles(
 /// `0 <= t <= max_t`, with the object: the travel and the contact point on the object (O).
 /// Boxes take the oriented-box cast; other shapes parry's general shape cast.
 pub fn cast_shape(
-    col: &crate::model::Collision,
+    col: &graspkit_gripper::model::Collision,
     X_OS: &Pose,
     v: graspkit_spatial::Vec3,
     max_t: f64,

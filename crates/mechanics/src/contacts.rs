@@ -14,9 +14,9 @@
 //! corners' wrenches, so dropping it leaves the grasp wrench space, and every quality
 //! computed from it, unchanged.
 
-use crate::kinematics::link_poses_in_object;
-use crate::model::Gripper;
 use graspkit_geometry::{MeshQuery, OrientedBox};
+use graspkit_gripper::kinematics::link_poses_in_object;
+use graspkit_gripper::model::Gripper;
 use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
 use parry3d_f64::query;

@@ -2,9 +2,9 @@
 
 use crate::close::close;
 use crate::contacts::{ContactOptions, GraspContact, extract_contacts};
-use crate::kinematics::link_poses_in_object;
-use crate::model::Gripper;
 use graspkit_geometry::{MeshQuery, OrientedBox};
+use graspkit_gripper::kinematics::link_poses_in_object;
+use graspkit_gripper::model::Gripper;
 use graspkit_quality::{Contact, GraspQuality, evaluate};
 use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
@@ -192,7 +192,7 @@ fn links_with_shape(
     gripper: &Gripper,
     X_OG: &Pose,
     q: &[f64],
-    hit: impl Fn(&crate::model::Collision, &Pose) -> bool,
+    hit: impl Fn(&graspkit_gripper::model::Collision, &Pose) -> bool,
 ) -> Vec<usize> {
     let poses = link_poses_in_object(gripper, X_OG, q);
     (0..gripper.links.len())

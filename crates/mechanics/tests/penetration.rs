@@ -1,8 +1,8 @@
 //! Cross-check: the box path of `penetrating_links` against parry's penetration depth.
 
 use graspkit_geometry::{MeshQuery, shapes, validate};
-use graspkit_gripper::grasp::{PENETRATION_TOLERANCE, penetrating_links};
 use graspkit_gripper::*;
+use graspkit_mechanics::evaluate::{PENETRATION_TOLERANCE, penetrating_links};
 use graspkit_spatial::Vec3;
 use graspkit_spatial::{Pose, Rotation};
 use parry3d_f64::query;

@@ -1,10 +1,11 @@
 //! Closing the parallel jaw and extracting its contacts, and gripper-vs-object collision
 //! checks, on a 16k-triangle object.
 //!
-//! `cargo bench -p graspkit-gripper --bench close`
+//! `cargo bench -p graspkit-mechanics --bench close`
 
 use graspkit_geometry::{MeshQuery, shapes, validate};
 use graspkit_gripper::*;
+use graspkit_mechanics::*;
 use graspkit_spatial::Vec3;
 use graspkit_spatial::{Pose, Rotation};
 
