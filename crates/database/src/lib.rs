@@ -16,7 +16,7 @@ pub use records::{ImportReport, ObjectProperties, ObjectSummary, Review, StoredG
 
 use graspkit_grasp_file::{
     ContactRecord, FORMAT, GraspFile, GraspRecord, GripperInfo, ObjectInfo, PlannerRecord,
-    QualityModel, QualityRecord,
+    QualityModelRecord, QualityRecord,
 };
 use graspkit_spatial::{PoseJson, QuatXyzw, Xyz};
 use rusqlite::{Connection, OptionalExtension, params};
@@ -373,14 +373,14 @@ impl GraspDb {
                 .map_err(self.err())?
                 .unwrap_or_default(),
         };
-        let quality_model: Option<QualityModel> = self
+        let quality_model: Option<QualityModelRecord> = self
             .conn
             .query_row(
                 "SELECT s.mu, s.edges, s.rho FROM grasps s JOIN grippers g ON g.id = s.gripper_id
                  WHERE s.object_id = ?1 AND g.name = ?2 AND s.mu IS NOT NULL LIMIT 1",
                 params![id, gripper],
                 |r| {
-                    Ok(QualityModel {
+                    Ok(QualityModelRecord {
                         mu: r.get(0)?,
                         edges: r.get::<_, i64>(1)? as usize,
                         rho: r.get(2)?,

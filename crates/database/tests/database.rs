@@ -21,7 +21,7 @@ fn file(object: &str, gripper: &str, n: usize) -> GraspFile {
         gripper: GripperInfo {
             name: gripper.into(),
         },
-        quality_model: Some(QualityModel {
+        quality_model: Some(QualityModelRecord {
             mu: 0.5,
             edges: 8,
             rho: 0.1,

@@ -69,9 +69,11 @@ fn opposable_two_by_two_grasps_a_box() {
     assert!(collision::colliding_links(&g, &X_OG, &q0, &object).is_empty());
     let frame = ObjectFrame {
         center: Vec3::ZERO,
-        torque_scale: 1.0 / 0.043,
-        mu: 0.5,
-        edges: 8,
+        model: QualityModel {
+            torque_scale: 1.0 / 0.043,
+            mu: 0.5,
+            edges: 8,
+        },
     };
     let r = evaluate_grasp(&g, &object, &frame, &X_OG, &q0, true);
     assert!(r.collision.is_empty(), "{:?}", r.collision);

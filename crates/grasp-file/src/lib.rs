@@ -24,7 +24,7 @@ pub struct GraspFile {
     pub gripper: GripperInfo,
     /// How the stored qualities were computed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub quality_model: Option<QualityModel>,
+    pub quality_model: Option<QualityModelRecord>,
     /// Best first (by epsilon).
     pub grasps: Vec<GraspRecord>,
 }
@@ -47,16 +47,27 @@ pub struct GripperInfo {
     pub name: String,
 }
 
-/// The friction and wrench-space model behind every `quality` in the file.
+/// The friction and wrench-space model behind every `quality` in the file: the file's form
+/// of [`graspkit_quality::QualityModel`], which holds 1/ρ.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct QualityModel {
+pub struct QualityModelRecord {
     /// Coulomb friction coefficient.
     pub mu: f64,
     /// Friction cone edges per contact.
     pub edges: usize,
     /// Torque scale length rho (metres): torques are divided by it.
     pub rho: f64,
+}
+
+impl From<&graspkit_quality::QualityModel> for QualityModelRecord {
+    fn from(m: &graspkit_quality::QualityModel) -> QualityModelRecord {
+        QualityModelRecord {
+            mu: m.mu,
+            edges: m.edges,
+            rho: m.rho(),
+        }
+    }
 }
 
 /// One stored grasp.

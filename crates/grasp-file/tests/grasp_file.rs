@@ -21,7 +21,7 @@ fn sample(n: usize) -> GraspFile {
         gripper: GripperInfo {
             name: "robotiq-2f85".into(),
         },
-        quality_model: Some(QualityModel {
+        quality_model: Some(QualityModelRecord {
             mu: 0.5,
             edges: 8,
             rho: 0.12,

@@ -8,6 +8,7 @@ use crate::quality::check_friction;
 use graspkit_geometry::{MeshQuery, mass, validate};
 use graspkit_gripper::Gripper;
 use graspkit_mechanics::{ObjectFrame, evaluate_grasp};
+use graspkit_quality::QualityModel;
 use graspkit_spatial::{Pose, PoseJson, QuatXyzw, Xyz};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -158,9 +159,7 @@ pub fn evaluate_pose(req: &EvalRequest) -> Result<EvalReport> {
     let object = MeshQuery::new(&mesh, &report);
     let frame = ObjectFrame {
         center: mp.center_of_mass,
-        torque_scale: 1.0 / rho,
-        mu: req.mu,
-        edges: req.edges,
+        model: QualityModel::with_rho(req.mu, req.edges, rho),
     };
     if let Some(d) = req.approach
         && !(d.is_finite() && d >= 0.0)

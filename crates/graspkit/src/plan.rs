@@ -93,7 +93,7 @@ pub fn plan(req: &PlanRequest, progress: &(dyn Fn(&Progress) + Sync)) -> Result<
         .collect();
     let mut frame = object.frame(req.quality.mu, req.quality.edges);
     if let Some(t) = req.quality.torque_scale {
-        frame.torque_scale = t;
+        frame.model.torque_scale = t;
     }
     let ctx = PlanContext::new(&object, &g, frame, &choice).map_err(Error::bad_input)?;
     if ctx.contacts.is_empty() && kind.uses_energy() {

@@ -82,9 +82,11 @@ fn evaluate_with_epsilon(bencher: divan::Bencher) {
     let q0 = g.posture(&[f64::INFINITY]);
     let frame = ObjectFrame {
         center: Vec3::ZERO,
-        torque_scale: 1.0 / 0.03,
-        mu: 0.5,
-        edges: 8,
+        model: QualityModel {
+            torque_scale: 1.0 / 0.03,
+            mu: 0.5,
+            edges: 8,
+        },
     };
     bencher
         .counter(divan::counter::ItemsCount::new(poses.len()))

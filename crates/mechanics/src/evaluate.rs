@@ -5,20 +5,17 @@ use crate::contacts::{ContactOptions, GraspContact, extract_contacts};
 use graspkit_geometry::{MeshQuery, OrientedBox};
 use graspkit_gripper::kinematics::link_poses_in_object;
 use graspkit_gripper::model::Gripper;
-use graspkit_quality::{Contact, GraspQuality, evaluate};
+use graspkit_quality::{Contact, GraspQuality, QualityModel, evaluate};
 use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
 use parry3d_f64::query;
 
-/// What the object is to the quality metric.
+/// What the object is to the quality metric: the torque reference and the model.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ObjectFrame {
     /// Torque reference (centre of mass) in O, metres.
     pub center: Vec3,
-    /// 1/rho, 1/metres.
-    pub torque_scale: f64,
-    pub mu: f64,
-    pub edges: usize,
+    pub model: QualityModel,
 }
 
 /// The result of [`evaluate_grasp`].
@@ -125,11 +122,11 @@ pub fn grasp_geometry_centred(
     )
 }
 
-/// The contacts as quality-metric contacts (friction `frame.mu`).
+/// The contacts as quality-metric contacts (friction `frame.model.mu`).
 pub fn quality_contacts(contacts: &[GraspContact], frame: &ObjectFrame) -> Vec<Contact> {
     contacts
         .iter()
-        .map(|c| Contact::new(c.point, c.normal, frame.mu))
+        .map(|c| Contact::new(c.point, c.normal, frame.model.mu))
         .collect()
 }
 
@@ -138,8 +135,8 @@ pub fn contacts_quality(contacts: &[GraspContact], frame: &ObjectFrame) -> Grasp
     evaluate(
         &quality_contacts(contacts, frame),
         frame.center,
-        frame.torque_scale,
-        frame.edges,
+        frame.model.torque_scale,
+        frame.model.edges,
     )
 }
 

@@ -21,3 +21,4 @@ pub use evaluate::{
     GraspEvaluation, GraspGeometry, ObjectFrame, contacts_quality, evaluate_grasp, grasp_geometry,
     grasp_geometry_centred, quality_contacts,
 };
+pub use graspkit_quality::QualityModel;

@@ -19,9 +19,11 @@ fn closing_on_a_sphere_from_above_is_force_closure() {
     assert!(collision::colliding_links(&g, &X_OG, &q0, &object).is_empty());
     let frame = ObjectFrame {
         center: Vec3::ZERO,
-        torque_scale: 1.0 / r,
-        mu: 0.5,
-        edges: 8,
+        model: QualityModel {
+            torque_scale: 1.0 / r,
+            mu: 0.5,
+            edges: 8,
+        },
     };
     let result = evaluate_grasp(&g, &object, &frame, &X_OG, &q0, true);
     let fingers: std::collections::HashSet<&str> = result
@@ -111,9 +113,11 @@ fn approach_then_close_from_twenty_centimetres_above() {
     );
     let frame = ObjectFrame {
         center: Vec3::ZERO,
-        torque_scale: 1.0 / r,
-        mu: 0.5,
-        edges: 8,
+        model: QualityModel {
+            torque_scale: 1.0 / r,
+            mu: 0.5,
+            edges: 8,
+        },
     };
     let result = evaluate_grasp(&g, &object, &frame, &ap.X_OG, &q0, true);
     assert!(result.quality.force_closure, "{result:?}");

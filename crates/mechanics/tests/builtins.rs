@@ -114,9 +114,11 @@ fn frog_wraps_a_sphere_with_all_five_fingers() {
     assert!(collision::colliding_links(&g, &X_OG, &q0, &object).is_empty());
     let frame = ObjectFrame {
         center: Vec3::ZERO,
-        torque_scale: 1.0 / r,
-        mu: 0.5,
-        edges: 8,
+        model: QualityModel {
+            torque_scale: 1.0 / r,
+            mu: 0.5,
+            edges: 8,
+        },
     };
     let res = evaluate_grasp(&g, &object, &frame, &X_OG, &q0, true);
     let fingers: std::collections::BTreeSet<&str> = res

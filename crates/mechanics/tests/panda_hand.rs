@@ -22,9 +22,11 @@ fn panda_hand_closes_on_a_box_with_both_fingers() {
     );
     let frame = ObjectFrame {
         center: Vec3::ZERO,
-        torque_scale: 1.0 / 0.078,
-        mu: 0.5,
-        edges: 8,
+        model: QualityModel {
+            torque_scale: 1.0 / 0.078,
+            mu: 0.5,
+            edges: 8,
+        },
     };
     let r = evaluate_grasp(
         &g,

@@ -32,9 +32,11 @@ fn closing_across_a_box_stops_at_its_width_with_face_contacts() {
     let X_OG = from_above(0.03);
     let frame = ObjectFrame {
         center: Vec3::ZERO,
-        torque_scale: 1.0 / 0.0781,
-        mu: 0.5,
-        edges: 8,
+        model: QualityModel {
+            torque_scale: 1.0 / 0.0781,
+            mu: 0.5,
+            edges: 8,
+        },
     };
     let result = evaluate_grasp(&g, &object, &frame, &X_OG, &open(&g), true);
     let opening = result.q[0] + result.q[1];
@@ -72,9 +74,11 @@ fn closing_on_a_sphere_touches_at_the_predicted_points() {
     let X_OG = from_above(0.0);
     let frame = ObjectFrame {
         center: Vec3::ZERO,
-        torque_scale: 1.0 / r,
-        mu: 0.5,
-        edges: 8,
+        model: QualityModel {
+            torque_scale: 1.0 / r,
+            mu: 0.5,
+            edges: 8,
+        },
     };
     let result = evaluate_grasp(&g, &object, &frame, &X_OG, &open(&g), true);
     assert_eq!(result.contacts.len(), 2, "{:?}", result.contacts);

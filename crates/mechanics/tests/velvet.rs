@@ -28,9 +28,11 @@ fn close_at_depth(depth: f64) -> (BTreeSet<String>, GraspEvaluation, Gripper) {
     );
     let frame = ObjectFrame {
         center: Vec3::ZERO,
-        torque_scale: 1.0 / 0.0346,
-        mu: 0.5,
-        edges: 8,
+        model: QualityModel {
+            torque_scale: 1.0 / 0.0346,
+            mu: 0.5,
+            edges: 8,
+        },
     };
     let r = evaluate_grasp(&g, &object, &frame, &X_OG, &q0, true);
     let links = r
@@ -98,9 +100,11 @@ fn closing_on_nothing_stops_where_the_fingers_meet() {
     );
     let frame = ObjectFrame {
         center: Vec3::ZERO,
-        torque_scale: 10.0,
-        mu: 0.5,
-        edges: 8,
+        model: QualityModel {
+            torque_scale: 10.0,
+            mu: 0.5,
+            edges: 8,
+        },
     };
     assert!(
         evaluate_grasp(&g, &object, &frame, &X_OG, &q0, true)

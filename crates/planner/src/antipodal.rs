@@ -82,7 +82,7 @@ impl Planner for Antipodal {
         let mut rng = restart_rng(seed, restart);
         let sampler = SurfaceSampler::new(&ctx.object.mesh);
         let depth = self.options.depth.unwrap_or_else(|| contact_depth(ctx));
-        let cos_cone = ctx.frame.mu.atan().cos();
+        let cos_cone = ctx.frame.model.mu.atan().cos();
         let q_open = ctx.gripper.open_posture();
         let max_width = max_open - 2.0 * self.options.clearance;
         for _ in 0..self.options.samples_per_restart {

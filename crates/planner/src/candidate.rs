@@ -67,8 +67,8 @@ fn wrenches(contacts: &[GraspContact], frame: &ObjectFrame) -> Vec<graspkit_qual
     primitive_wrenches(
         &quality_contacts(contacts, frame),
         frame.center,
-        frame.torque_scale,
-        frame.edges,
+        frame.model.torque_scale,
+        frame.model.edges,
     )
 }
 

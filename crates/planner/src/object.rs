@@ -3,6 +3,7 @@
 use graspkit_geometry::mass::{self, PrincipalAxes};
 use graspkit_geometry::{Mesh, MeshQuery, MeshReport, validate};
 use graspkit_mechanics::ObjectFrame;
+use graspkit_quality::QualityModel;
 use graspkit_spatial::Vec3;
 
 /// An object prepared for planning, in its own frame O (metres).
@@ -66,9 +67,7 @@ impl PlanObject {
     pub fn frame(&self, mu: f64, edges: usize) -> ObjectFrame {
         ObjectFrame {
             center: self.center_of_mass,
-            torque_scale: 1.0 / self.rho,
-            mu,
-            edges,
+            model: QualityModel::with_rho(mu, edges, self.rho),
         }
     }
 }

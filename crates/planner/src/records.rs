@@ -4,7 +4,7 @@ use crate::candidate::Grasp;
 use crate::object::PlanObject;
 use graspkit_grasp_file::{
     ContactRecord, FORMAT, GraspFile, GraspRecord, GripperInfo, ObjectInfo, PlannerRecord,
-    QualityModel, QualityRecord,
+    QualityModelRecord, QualityRecord,
 };
 use graspkit_gripper::Gripper;
 use graspkit_mechanics::ObjectFrame;
@@ -31,11 +31,7 @@ pub fn grasp_file(
         gripper: GripperInfo {
             name: gripper.name.clone(),
         },
-        quality_model: Some(QualityModel {
-            mu: frame.mu,
-            edges: frame.edges,
-            rho: 1.0 / frame.torque_scale,
-        }),
+        quality_model: Some(QualityModelRecord::from(&frame.model)),
         grasps: grasps
             .iter()
             .enumerate()

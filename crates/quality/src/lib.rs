@@ -42,6 +42,35 @@ pub use wrench::{Wrench, grasp_map, primitive_wrenches, wrench_rank};
 
 use graspkit_spatial::Vec3;
 
+/// The model the metric scores a grasp under: Coulomb friction `mu` at every contact,
+/// `edges` per linearised friction cone, and `torque_scale` (1/m), the factor torques are
+/// multiplied by so that they compare with forces — 1/ρ, ρ the object's torque scale
+/// length (CONVENTIONS.md; `graspkit_geometry`'s mass properties). Grasp files store ρ
+/// itself (`graspkit_grasp_file::QualityModelRecord`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct QualityModel {
+    pub mu: f64,
+    pub edges: usize,
+    /// 1/ρ, 1/metres.
+    pub torque_scale: f64,
+}
+
+impl QualityModel {
+    /// The model with torque scale 1/`rho`.
+    pub fn with_rho(mu: f64, edges: usize, rho: f64) -> QualityModel {
+        QualityModel {
+            mu,
+            edges,
+            torque_scale: 1.0 / rho,
+        }
+    }
+
+    /// ρ, metres.
+    pub fn rho(&self) -> f64 {
+        1.0 / self.torque_scale
+    }
+}
+
 /// The quality report of one grasp.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GraspQuality {

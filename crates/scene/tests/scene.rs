@@ -18,9 +18,11 @@ fn jaw_on_box() -> (GraspScene, GraspEvaluation) {
     );
     let frame = ObjectFrame {
         center: Vec3::ZERO,
-        torque_scale: 1.0 / 0.0781,
-        mu: 0.5,
-        edges: 8,
+        model: QualityModel {
+            torque_scale: 1.0 / 0.0781,
+            mu: 0.5,
+            edges: 8,
+        },
     };
     let r = evaluate_grasp(
         &g,
