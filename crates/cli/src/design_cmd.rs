@@ -2,7 +2,9 @@
 
 use crate::error::{CliResult, print_json, warn_all};
 use crate::progress::bar;
-use crate::values::{at_least_one, at_least_one_u64, non_negative, number, positive, threads};
+use crate::values::{
+    at_least_one, at_least_one_u64, named, non_negative, number, positive, threads,
+};
 use clap::{Args, ValueEnum};
 use graspkit::design::{BaseName, DesignPlannerSpec, DesignRequest, design};
 use std::path::PathBuf;
@@ -13,13 +15,6 @@ pub enum PlannerKind {
     Sampled,
     /// Simulated annealing over eigengrasps and wrist pose (--sa-restarts × --sa-steps).
     Sa,
-}
-
-#[derive(Clone, Copy, PartialEq, ValueEnum)]
-pub enum BaseArg {
-    Linear,
-    Circular,
-    Opposable,
 }
 
 #[derive(Args)]
@@ -64,11 +59,11 @@ pub struct DesignArgs {
     /// Base layouts to try, comma-separated.
     #[arg(
         long,
-        value_enum,
+        value_parser = named(&BaseName::ALL),
         value_delimiter = ',',
         default_value = "linear,circular,opposable"
     )]
-    pub bases: Vec<BaseArg>,
+    pub bases: Vec<BaseName>,
     /// Assembly orientations to try, degrees, comma-separated: every second module of a
     /// finger turned by this much about the finger's axis (0: all parallel; 90: alternating
     /// pitch and yaw joints).
@@ -114,15 +109,7 @@ impl DesignArgs {
                     steps: self.sa_steps,
                 },
             },
-            bases: self
-                .bases
-                .iter()
-                .map(|b| match b {
-                    BaseArg::Linear => BaseName::Linear,
-                    BaseArg::Circular => BaseName::Circular,
-                    BaseArg::Opposable => BaseName::Opposable,
-                })
-                .collect(),
+            bases: self.bases.clone(),
             twists: self.twists.clone(),
             mu: self.mu,
             seed: self.seed,

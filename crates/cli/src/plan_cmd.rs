@@ -3,28 +3,12 @@
 use crate::error::{CliResult, emit, print_json, usage, warn_all};
 use crate::progress::bar;
 use crate::values::{
-    at_least_one, at_least_one_u64, half_turn_degrees, non_negative, positive, threads,
+    at_least_one, at_least_one_u64, half_turn_degrees, named, non_negative, positive, threads,
 };
-use clap::{Args, ValueEnum};
+use clap::Args;
 use graspkit::plan::{OutputSpec, PlanOutcome, PlanRequest, ValidateOptions, plan};
 use graspkit::{PlannerName, Progress, Syntax};
 use std::path::PathBuf;
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum PlannerKind {
-    /// Simulated annealing over eigengrasps and wrist pose (GraspIt!-style).
-    Sa,
-    /// Surface-normal-constrained search (Velvet Fingers, Algorithm 1).
-    Normal,
-    /// Antipodal point pairs (parallel jaws only).
-    Antipodal,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum FormatKind {
-    Yaml,
-    Json,
-}
 
 #[derive(Args)]
 #[command(after_help = "Examples:
@@ -68,8 +52,11 @@ pub struct PlanArgs {
     /// Sidecar YAML for a URDF gripper (default: the URDF's path with .yaml).
     #[arg(long)]
     pub sidecar: Option<PathBuf>,
-    #[arg(long, value_enum)]
-    pub planner: Option<PlannerKind>,
+    /// sa: simulated annealing over eigengrasps and wrist pose (GraspIt!-style); normal:
+    /// surface-normal-constrained search (Velvet Fingers, Algorithm 1); antipodal: point
+    /// pairs (parallel jaws only).
+    #[arg(long, value_parser = named(&PlannerName::ALL))]
+    pub planner: Option<PlannerName>,
     /// How many distinct grasps to write; planning stops once it has them [default: 300].
     #[arg(long, value_parser = at_least_one)]
     pub grasps: Option<usize>,
@@ -111,8 +98,8 @@ pub struct PlanArgs {
     #[arg(long)]
     pub db: Option<PathBuf>,
     /// Syntax of the grasp file (default: from --out's extension, else yaml).
-    #[arg(long, value_enum)]
-    pub format: Option<FormatKind>,
+    #[arg(long, value_parser = named(&Syntax::ALL))]
+    pub format: Option<Syntax>,
     /// Print the run's summary as JSON on stdout (needs --out).
     #[arg(long)]
     pub json: bool,
@@ -173,12 +160,7 @@ impl PlanArgs {
         put(&mut r.object.mass, self.mass.map(Some));
         put(&mut r.gripper.name, self.gripper.clone());
         put(&mut r.gripper.sidecar, self.sidecar.clone().map(Some));
-        let planner = self.planner.map(|p| match p {
-            PlannerKind::Sa => PlannerName::Sa,
-            PlannerKind::Normal => PlannerName::Normal,
-            PlannerKind::Antipodal => PlannerName::Antipodal,
-        });
-        put(&mut r.planner.name, planner.map(Some));
+        put(&mut r.planner.name, self.planner.map(Some));
         put(&mut r.planner.seed, self.seed);
         put(&mut r.planner.contacts, self.contacts.clone().map(Some));
         put(&mut r.planner.annealing.steps, self.steps);
@@ -200,11 +182,7 @@ impl PlanArgs {
         }
         put(&mut r.output.file, self.out.clone().map(Some));
         put(&mut r.output.db, self.db.clone().map(Some));
-        let format = self.format.map(|f| match f {
-            FormatKind::Json => Syntax::Json,
-            FormatKind::Yaml => Syntax::Yaml,
-        });
-        put(&mut r.output.format, format.map(Some));
+        put(&mut r.output.format, self.format.map(Some));
         Ok(r)
     }
 }

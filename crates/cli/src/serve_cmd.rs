@@ -2,12 +2,12 @@
 //! configures here (docs/security.md).
 
 use crate::error::{CliResult, usage};
-use crate::values::{at_least_one, byte_size, positive, threads};
-use clap::{Args, ValueEnum};
+use crate::values::{at_least_one, byte_size, named, positive, threads};
+use clap::Args;
+use graspkit::Error;
 use graspkit::access::{Access, RequestLimits, ServicePolicy};
 use graspkit::select::SelectionService;
-use graspkit::{Error, ErrorKind};
-use graspkit_service::{ServeOptions, Token};
+use graspkit_service::{Listen, LogFormat, ServeOptions, Token};
 use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Duration;
@@ -75,29 +75,8 @@ pub struct ServeArgs {
     #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u32).range(1..=256))]
     pub db_connections: u32,
     /// How request logs are written to stderr.
-    #[arg(long, value_enum, default_value_t = LogFormat::Text)]
+    #[arg(long, value_parser = named(&LogFormat::ALL), default_value = "text")]
     pub log_format: LogFormat,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-pub enum LogFormat {
-    Text,
-    Json,
-    /// No request logs.
-    Off,
-}
-
-fn init_logs(format: LogFormat) {
-    let builder = tracing_subscriber::fmt()
-        .with_writer(std::io::stderr)
-        .with_target(false)
-        .with_ansi(false);
-    // A second subscriber (tests calling serve twice) is harmless: the first stays.
-    let _ = match format {
-        LogFormat::Text => builder.try_init(),
-        LogFormat::Json => builder.json().try_init(),
-        LogFormat::Off => Ok(()),
-    };
 }
 
 pub fn serve(a: ServeArgs) -> CliResult {
@@ -131,34 +110,10 @@ pub fn serve(a: ServeArgs) -> CliResult {
         header_timeout,
         max_connections: a.max_connections,
     };
-    let internal =
-        |what: &str, e: std::io::Error| Error::new(ErrorKind::Internal, format!("{what}: {e}"));
-    let mut rt = tokio::runtime::Builder::new_multi_thread();
-    if let Some(t) = a.threads {
-        rt.worker_threads(t);
-    }
-    let rt = rt
-        .enable_all()
-        .build()
-        .map_err(|e| internal("cannot start the runtime", e))?;
-    rt.block_on(async {
-        let listener = tokio::net::TcpListener::bind(&a.listen)
-            .await
-            .map_err(|e| Error::bad_input(format!("--listen {}: {e}", a.listen)))?;
-        let addr = listener
-            .local_addr()
-            .map_err(|e| internal("the listening socket", e))?;
-        eprintln!("graspkit serve: listening on http://{addr}");
-        if !addr.ip().is_loopback() && options.token.is_none() {
-            eprintln!(
-                "graspkit serve: warning: listening beyond this machine without --token-file; any host that reaches {addr} can query the database"
-            );
-        }
-        init_logs(a.log_format);
-        graspkit_service::serve(listener, service, options)
-            .await
-            .map_err(|e| internal("the server failed", e))?;
-        eprintln!("graspkit serve: stopped");
-        Ok(())
-    })
+    let listen = Listen {
+        address: a.listen,
+        threads: a.threads,
+        logs: a.log_format,
+    };
+    Ok(graspkit_service::run(&listen, service, options)?)
 }

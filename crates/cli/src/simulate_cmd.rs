@@ -1,17 +1,11 @@
 //! `graspkit simulate lift|pull-in`: physics validation of grasps.
 
 use crate::error::{CliResult, print_json, warn_all};
-use crate::values::{non_negative, number, positive, threads};
-use clap::{Args, Subcommand, ValueEnum};
+use crate::values::{named, non_negative, number, positive, threads};
+use clap::{Args, Subcommand};
 use graspkit::GripperRef;
 use graspkit::simulate::{CollisionKind, LiftRequest, PullInRequest, SimObjectSpec, lift, pull_in};
 use std::path::PathBuf;
-
-#[derive(Clone, Copy, ValueEnum)]
-pub enum CollisionArg {
-    Hull,
-    Decomposition,
-}
 
 /// The object and its physics, shared by the simulate commands.
 #[derive(Args)]
@@ -33,8 +27,8 @@ pub struct SimObjectArgs {
     pub scale: f64,
     /// The object's collision shape: its convex hull, or a V-HACD convex decomposition
     /// (for concave objects such as mugs; cached under ~/.cache/graspkit/vhacd).
-    #[arg(long, value_enum, default_value = "hull")]
-    pub collision: CollisionArg,
+    #[arg(long, value_parser = named(&CollisionKind::ALL), default_value = "hull")]
+    pub collision: CollisionKind,
     /// Grasp-metadata sidecar of a URDF gripper (default: the URDF path with .yaml).
     #[arg(long)]
     pub sidecar: Option<PathBuf>,
@@ -48,10 +42,7 @@ impl SimObjectArgs {
             mu: self.mu,
             mass: self.mass,
             density: self.density,
-            collision: match self.collision {
-                CollisionArg::Hull => CollisionKind::Hull,
-                CollisionArg::Decomposition => CollisionKind::Decomposition,
-            },
+            collision: self.collision,
         }
     }
 

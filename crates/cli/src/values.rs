@@ -1,6 +1,8 @@
 //! Flag value parsers: numbers in range are checked when the flags are read, so the error
 //! names the flag (clap exits 2).
 
+use clap::builder::TypedValueParser;
+
 /// A finite number > 0.
 pub fn positive(s: &str) -> Result<f64, String> {
     let v = number(s)?;
@@ -107,6 +109,31 @@ pub fn byte_size(s: &str) -> Result<u64, String> {
         .ok_or_else(|| format!("must be between 1 byte and 2^64 bytes, got '{s}'"))
 }
 
+/// A flag taking one of the names the library's values `all` serialize as, so that flags,
+/// launch files and JSON reports share one vocabulary (and `--help` lists them).
+pub fn named<T>(all: &'static [T]) -> impl TypedValueParser<Value = T>
+where
+    T: serde::Serialize + Clone + Send + Sync + 'static,
+{
+    let named: Vec<(String, T)> = all
+        .iter()
+        .filter_map(|v| {
+            Some((
+                serde_json::to_value(v).ok()?.as_str()?.to_owned(),
+                v.clone(),
+            ))
+        })
+        .collect();
+    let names: Vec<String> = named.iter().map(|(n, _)| n.clone()).collect();
+    clap::builder::PossibleValuesParser::new(names).try_map(move |s| {
+        named
+            .iter()
+            .find(|(n, _)| *n == s)
+            .map(|(_, v)| v.clone())
+            .ok_or_else(|| format!("unknown value '{s}'"))
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -122,6 +149,20 @@ mod tests {
         assert_eq!(threads("2"), Ok(2));
         assert!(threads("0").is_err() && threads("100000").is_err());
         assert!(at_least_one("0").is_err() && at_least_one_u64("0").is_err());
+    }
+
+    #[test]
+    fn named_values_are_the_library_s_names() {
+        let cmd = clap::Command::new("t");
+        let parser = named(&graspkit::PlannerName::ALL);
+        let parse = |s: &str| parser.parse_ref(&cmd, None, std::ffi::OsStr::new(s));
+        assert_eq!(
+            parse("antipodal").unwrap(),
+            graspkit::PlannerName::Antipodal
+        );
+        assert_eq!(parse("sa").unwrap(), graspkit::PlannerName::Sa);
+        let e = parse("annealing").unwrap_err().to_string();
+        assert!(e.contains("sa, normal, antipodal"), "{e}");
     }
 
     #[test]

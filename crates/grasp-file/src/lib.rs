@@ -140,6 +140,8 @@ pub enum Syntax {
 }
 
 impl Syntax {
+    pub const ALL: [Syntax; 2] = [Syntax::Yaml, Syntax::Json];
+
     /// From a file name: `.json` is JSON, `.yaml` / `.yml` YAML.
     pub fn from_path(path: &Path) -> Option<Syntax> {
         match path.extension()?.to_str()?.to_ascii_lowercase().as_str() {

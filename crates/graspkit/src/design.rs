@@ -76,6 +76,10 @@ pub enum BaseName {
     Opposable,
 }
 
+impl BaseName {
+    pub const ALL: [BaseName; 3] = [BaseName::Linear, BaseName::Circular, BaseName::Opposable];
+}
+
 /// A module description file (SI units).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

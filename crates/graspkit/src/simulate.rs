@@ -59,6 +59,10 @@ pub enum CollisionKind {
     Decomposition,
 }
 
+impl CollisionKind {
+    pub const ALL: [CollisionKind; 2] = [CollisionKind::Hull, CollisionKind::Decomposition];
+}
+
 /// The decomposition cache folder.
 fn cache_dir() -> Option<PathBuf> {
     std::env::var_os("XDG_CACHE_HOME")

@@ -12,7 +12,7 @@
 mod guard;
 mod server;
 pub use guard::{MIN_TOKEN_BYTES, ServeOptions, Token};
-pub use server::serve;
+pub use server::{Listen, LogFormat, run, serve};
 
 use axum::extract::rejection::JsonRejection;
 use axum::extract::{DefaultBodyLimit, State};

@@ -5,15 +5,95 @@
 
 use crate::{ServeOptions, router};
 use graspkit::select::SelectionService;
+use graspkit::{Error, ErrorKind};
 use hyper_util::rt::{TokioIo, TokioTimer};
 use hyper_util::server::graceful::GracefulShutdown;
 use hyper_util::service::TowerToHyperService;
+use serde::{Deserialize, Serialize};
 use std::sync::Arc;
 use std::time::Duration;
 use tokio::sync::Semaphore;
 
 /// Longest the server waits for requests in flight once told to stop.
 const DRAIN: Duration = Duration::from_secs(30);
+
+/// How request logs are written to stderr (one line per request).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LogFormat {
+    Text,
+    Json,
+    /// No request logs.
+    Off,
+}
+
+impl LogFormat {
+    pub const ALL: [LogFormat; 3] = [LogFormat::Text, LogFormat::Json, LogFormat::Off];
+}
+
+/// Where and on how many threads [`run`] serves.
+#[derive(Clone, Debug)]
+pub struct Listen {
+    /// `HOST:PORT`; port 0 picks a free one (the address is printed).
+    pub address: String,
+    /// Runtime worker threads (None: one per core).
+    pub threads: Option<usize>,
+    pub logs: LogFormat,
+}
+
+/// Starts a runtime, binds `listen.address` and serves until SIGINT or SIGTERM (blocking).
+/// Prints the bound address to stderr, and a warning when it is reachable from other
+/// hosts without a token. A bad address is bad input; a runtime or socket failure is
+/// internal.
+pub fn run(
+    listen: &Listen,
+    service: Arc<SelectionService>,
+    options: ServeOptions,
+) -> Result<(), Error> {
+    let internal =
+        |what: &str, e: std::io::Error| Error::new(ErrorKind::Internal, format!("{what}: {e}"));
+    let mut rt = tokio::runtime::Builder::new_multi_thread();
+    if let Some(t) = listen.threads {
+        rt.worker_threads(t);
+    }
+    let rt = rt
+        .enable_all()
+        .build()
+        .map_err(|e| internal("cannot start the runtime", e))?;
+    rt.block_on(async {
+        let listener = tokio::net::TcpListener::bind(&listen.address)
+            .await
+            .map_err(|e| Error::bad_input(format!("--listen {}: {e}", listen.address)))?;
+        let addr = listener
+            .local_addr()
+            .map_err(|e| internal("the listening socket", e))?;
+        eprintln!("graspkit serve: listening on http://{addr}");
+        if !addr.ip().is_loopback() && options.token.is_none() {
+            eprintln!(
+                "graspkit serve: warning: listening beyond this machine without --token-file; any host that reaches {addr} can query the database"
+            );
+        }
+        init_logs(listen.logs);
+        serve(listener, service, options)
+            .await
+            .map_err(|e| internal("the server failed", e))?;
+        eprintln!("graspkit serve: stopped");
+        Ok(())
+    })
+}
+
+fn init_logs(format: LogFormat) {
+    let builder = tracing_subscriber::fmt()
+        .with_writer(std::io::stderr)
+        .with_target(false)
+        .with_ansi(false);
+    // A second subscriber (tests calling serve twice) is harmless: the first stays.
+    let _ = match format {
+        LogFormat::Text => builder.try_init(),
+        LogFormat::Json => builder.json().try_init(),
+        LogFormat::Off => Ok(()),
+    };
+}
 
 /// Serves on `listener` until SIGINT or SIGTERM, then finishes in-flight requests (up to
 /// 30 s).
