@@ -162,7 +162,7 @@ pub fn best_sampled_grasp(
     let ctx = PlanContext::new(object, g, frame, &ContactChoice::Mixed).ok()?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     // Far enough that the open hand starts clear of the object.
-    let reach: f64 = g.links.len().max(1) as f64 * options.module.length;
+    let reach: f64 = g.links().len().max(1) as f64 * options.module.length;
     let start = object.bounding_radius + reach + 0.05;
     let open = g.open_posture();
     let mut best: Option<Grasp> = None;
@@ -179,7 +179,7 @@ pub fn best_sampled_grasp(
             Rotation::from_rotation_arc(Vec3::Z, dir) * Rotation::from_axis_angle(Vec3::Z, roll);
         let X_OG = Pose::from_parts(object.bounding_center - dir * start, rotation);
         let mut q0: Vec<f64> = g
-            .joints
+            .joints()
             .iter()
             .zip(&open)
             .map(|(j, &o)| o + closing * (j.upper - j.lower) * j.closing_velocity.signum())

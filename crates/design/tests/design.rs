@@ -112,7 +112,7 @@ fn every_enumerated_configuration_builds_a_gripper() {
             };
             let g = modular(&desc).unwrap_or_else(|e| panic!("{c:?}: {e}"));
             let moving = g
-                .joints
+                .joints()
                 .iter()
                 .filter(|j| j.kind == graspkit_gripper::JointKind::Revolute)
                 .count();

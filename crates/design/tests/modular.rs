@@ -23,10 +23,10 @@ fn every_base_type_builds_with_one_joint_per_module() {
         for fingers in [vec![1], vec![2, 3], vec![1, 1, 1, 1]] {
             let g = modular(&desc(base, &fingers)).unwrap();
             let modules: usize = fingers.iter().sum();
-            assert_eq!(g.joints.len(), modules);
-            assert_eq!(g.links.len(), modules + 1);
+            assert_eq!(g.joints().len(), modules);
+            assert_eq!(g.links().len(), modules + 1);
             assert_eq!(g.actuated_joints().count(), modules);
-            assert_eq!(g.eigengrasps.basis.len(), 2);
+            assert_eq!(g.eigengrasps().basis.len(), 2);
             // Straight fingers: each tip is (modules × 80 mm) above the base plate.
             let X_EL = kinematics::link_poses(&g, &vec![0.0; modules]);
             for (f, &n) in fingers.iter().enumerate() {
@@ -65,7 +65,7 @@ fn opposable_two_by_two_grasps_a_box() {
         Vec3::new(0.0, 0.0, -0.035),
         Rotation::from_axis_angle(Vec3::X, PI),
     );
-    let q0 = vec![0.0; g.joints.len()];
+    let q0 = vec![0.0; g.joints().len()];
     assert!(collision::colliding_links(&g, &X_OG, &q0, &object).is_empty());
     let frame = ObjectFrame {
         center: Vec3::ZERO,
@@ -81,7 +81,7 @@ fn opposable_two_by_two_grasps_a_box() {
     let links: std::collections::BTreeSet<&str> = r
         .contacts
         .iter()
-        .map(|c| g.links[c.link].name.as_str())
+        .map(|c| g.links()[c.link].name.as_str())
         .collect();
     // Both base modules stop on the box sides; the tips curl under it until they touch the
     // box or meet each other (self-collision stops them: no crossing).
@@ -100,7 +100,7 @@ fn a_twisted_assembly_alternates_pitch_and_yaw_joints() {
         ..desc(BaseType::Linear, &[3])
     };
     let g = modular(&twisted).unwrap();
-    assert!(g.name.ends_with("-t90"), "{}", g.name);
+    assert!(g.name().ends_with("-t90"), "{}", g.name());
     // Bending only the middle module moves the tip sideways (along x of the base), not
     // toward -y as a parallel assembly does.
     let straight = kinematics::link_poses(&g, &[0.0; 3]);

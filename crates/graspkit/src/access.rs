@@ -78,14 +78,14 @@ impl ServicePolicy {
         for path in urdfs {
             let r = GripperRef::named(&path.display().to_string());
             let g = resolve_gripper(&r)?;
-            if BUILTIN_NAMES.contains(&g.name.as_str()) {
+            if BUILTIN_NAMES.contains(&g.name()) {
                 return Err(Error::bad_input(format!(
                     "{}: the gripper is named '{}', like a built-in one; rename its robot",
                     path.display(),
-                    g.name
+                    g.name()
                 )));
             }
-            grippers.insert(g.name.clone(), g);
+            grippers.insert(g.name().to_string(), g);
         }
         Ok(ServicePolicy {
             mesh_dir,
@@ -279,7 +279,7 @@ mod tests {
     #[test]
     fn grippers_are_built_ins_or_configured_never_paths() {
         let p = ServicePolicy::default();
-        assert_eq!(p.gripper("robotiq-2f85").unwrap().name, "robotiq-2f85");
+        assert_eq!(p.gripper("robotiq-2f85").unwrap().name(), "robotiq-2f85");
         for name in ["/etc/passwd.urdf", "/no/such.urdf", "../x.urdf", "nope"] {
             let Err(e) = p.gripper(name) else {
                 panic!("{name} was accepted");

@@ -44,10 +44,10 @@ impl GraspPoseFile {
         let mut q = g.open_posture();
         for (joint, value) in &self.joints {
             let j = g.joint_index(joint).ok_or_else(|| {
-                let known: Vec<_> = g.joints.iter().map(|j| j.name.as_str()).collect();
+                let known: Vec<_> = g.joints().iter().map(|j| j.name.as_str()).collect();
                 Error::bad_input(format!(
                     "{name}: joints.{joint}: no such joint in {} (joints: {})",
-                    g.name,
+                    g.name(),
                     known.join(", ")
                 ))
             })?;
@@ -186,7 +186,7 @@ pub fn evaluate_pose(req: &EvalRequest) -> Result<EvalReport> {
         let scene = graspkit_scene::GraspScene::new(&mesh, &g, &X_OG, &r.q, &r.contacts);
         write_file(path, &scene_bytes(path, &scene)?)?;
     }
-    let link = |l: usize| g.links[l].name.clone();
+    let link = |l: usize| g.links()[l].name.clone();
     Ok(EvalReport {
         contacts: r
             .contacts
@@ -203,7 +203,7 @@ pub fn evaluate_pose(req: &EvalRequest) -> Result<EvalReport> {
             force_closure: r.quality.force_closure,
         },
         joints: g
-            .joints
+            .joints()
             .iter()
             .zip(&r.q)
             .map(|(j, v)| (j.name.clone(), *v))

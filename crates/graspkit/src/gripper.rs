@@ -87,11 +87,11 @@ pub struct GripperSummary {
 impl GripperSummary {
     pub fn of(g: &Gripper) -> GripperSummary {
         GripperSummary {
-            name: g.name.clone(),
-            links: g.links.len(),
-            joints: g.joints.len(),
+            name: g.name().to_string(),
+            links: g.links().len(),
+            joints: g.joints().len(),
             actuated: g.actuated_joints().count(),
-            eigengrasps: g.eigengrasps.basis.len(),
+            eigengrasps: g.eigengrasps().basis.len(),
         }
     }
 }
@@ -172,10 +172,10 @@ pub struct ContactSetDescription {
 impl GripperDescription {
     pub fn of(g: &Gripper) -> GripperDescription {
         GripperDescription {
-            name: g.name.clone(),
-            X_EG: g.X_EG.into(),
+            name: g.name().to_string(),
+            X_EG: g.X_EG().into(),
             links: g
-                .links
+                .links()
                 .iter()
                 .map(|l| LinkDescription {
                     name: l.name.clone(),
@@ -183,18 +183,18 @@ impl GripperDescription {
                 })
                 .collect(),
             joints: g
-                .joints
+                .joints()
                 .iter()
                 .map(|j| JointDescription {
                     name: j.name.clone(),
                     kind: j.kind.as_str(),
-                    parent: g.links[j.parent].name.clone(),
-                    child: g.links[j.child].name.clone(),
+                    parent: g.links()[j.parent].name.clone(),
+                    child: g.links()[j.child].name.clone(),
                     axis: j.axis.into(),
                     lower: j.lower,
                     upper: j.upper,
                     mimic: j.mimic.map(|m| MimicDescription {
-                        joint: g.joints[m.joint].name.clone(),
+                        joint: g.joints()[m.joint].name.clone(),
                         multiplier: m.multiplier,
                         offset: m.offset,
                     }),
@@ -207,12 +207,12 @@ impl GripperDescription {
                 })
                 .collect(),
             eigengrasps: EigengraspDescription {
-                mean: g.eigengrasps.mean.clone(),
-                basis: g.eigengrasps.basis.clone(),
-                bounds: g.eigengrasps.bounds.clone(),
+                mean: g.eigengrasps().mean.clone(),
+                basis: g.eigengrasps().basis.clone(),
+                bounds: g.eigengrasps().bounds.clone(),
             },
             contact_sets: g
-                .contact_sets
+                .contact_sets()
                 .iter()
                 .map(|s| ContactSetDescription {
                     name: s.name.clone(),

@@ -67,7 +67,7 @@ fn contact_choice(req: &PlanRequest, g: &Gripper) -> ContactChoice {
     match req.planner.contacts.as_deref() {
         Some("mixed") => ContactChoice::Mixed,
         Some(name) => ContactChoice::Set(name.to_string()),
-        None => match g.contact_sets.first() {
+        None => match g.contact_sets().first() {
             Some(s) => ContactChoice::Set(s.name.clone()),
             None => ContactChoice::Mixed,
         },
@@ -99,7 +99,7 @@ pub fn plan(req: &PlanRequest, progress: &(dyn Fn(&Progress) + Sync)) -> Result<
     if ctx.contacts.is_empty() && kind.uses_energy() {
         return Err(Error::bad_input(format!(
             "{} has no virtual contacts, which the {kind:?} planner's energy needs",
-            g.name
+            g.name()
         )));
     }
     let planner = kind.build(&req.planner);
@@ -150,7 +150,7 @@ pub fn plan(req: &PlanRequest, progress: &(dyn Fn(&Progress) + Sync)) -> Result<
         summary: PlanSummary {
             planner: planner.name(),
             object: name,
-            gripper: g.name.clone(),
+            gripper: g.name().to_string(),
             seconds: report.elapsed.as_secs_f64(),
             restarts: report.restarts,
             stop: report.stop.as_str(),

@@ -309,7 +309,7 @@ impl PlanRequest {
         if kind.needs_jaw() && !jaw {
             return Err(Error::bad_input(format!(
                 "--planner antipodal needs a parallel jaw; {} is not one (use sa or normal)",
-                g.name
+                g.name()
             )));
         }
         Ok((r, g))

@@ -50,8 +50,8 @@ impl PlannerName {
     /// The planner a gripper gets when the request names none: the one its metadata names
     /// (the sidecar's `planner`), else antipodal for a parallel jaw, else SA.
     pub fn default_for(g: &Gripper) -> Result<PlannerName> {
-        match &g.planner {
-            Some(name) => PlannerName::parse(name).map_err(|e| e.context(&g.name)),
+        match &g.planner() {
+            Some(name) => PlannerName::parse(name).map_err(|e| e.context(g.name())),
             None if g.max_jaw_opening().is_some() => Ok(PlannerName::Antipodal),
             None => Ok(PlannerName::Sa),
         }
@@ -119,14 +119,13 @@ mod tests {
         assert_eq!(pick("velvet"), PlannerName::Normal);
         assert_eq!(pick("barrett"), PlannerName::Sa);
         // The same hand under another name keeps its planner.
-        let mut renamed = builtin("velvet").unwrap();
-        renamed.name = "my-velvet".into();
+        let renamed = builtin("velvet").unwrap().with_name("my-velvet");
         assert_eq!(
             PlannerName::default_for(&renamed).unwrap(),
             PlannerName::Normal
         );
-        renamed.planner = Some("warp-drive".into());
-        let e = PlannerName::default_for(&renamed).unwrap_err();
+        let unknown = renamed.with_planner("warp-drive");
+        let e = PlannerName::default_for(&unknown).unwrap_err();
         assert!(
             e.to_string()
                 .starts_with("my-velvet: unknown planner 'warp-drive'"),

@@ -224,13 +224,13 @@ fn check_joint_names(path: &Path, file: &GraspFile, g: &Gripper) -> Result<()> {
         if let Some(name) = r
             .joints
             .keys()
-            .find(|n| !g.joints.iter().any(|j| &j.name == *n))
+            .find(|n| !g.joints().iter().any(|j| &j.name == *n))
         {
-            let known: Vec<&str> = g.joints.iter().map(|j| j.name.as_str()).collect();
+            let known: Vec<&str> = g.joints().iter().map(|j| j.name.as_str()).collect();
             return Err(Error::bad_input(format!(
                 "{}: grasps[{i}].joints.{name}: no such joint in {} (joints: {})",
                 path.display(),
-                g.name,
+                g.name(),
                 known.join(", ")
             )));
         }
@@ -271,12 +271,12 @@ pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
     let g = resolve_gripper(&req.gripper)?;
     let file = GraspFile::read(&req.grasps)?;
     let mut warnings = Vec::new();
-    if file.gripper.name != g.name {
+    if file.gripper.name != g.name() {
         warnings.push(format!(
             "{}: the grasps are for '{}', simulating '{}'",
             req.grasps.display(),
             file.gripper.name,
-            g.name
+            g.name()
         ));
     } else {
         check_joint_names(&req.grasps, &file, &g)?;
@@ -315,7 +315,7 @@ pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
         let file = TrajectoryFile {
             format: TRAJECTORY_FORMAT,
             object: object_name.clone(),
-            gripper: g.name.clone(),
+            gripper: g.name().to_string(),
             grasp_id: Some(req.record_id),
             verdict: Some(run.failure.map_or("held", |f| f.as_str())),
             trajectory: run.trajectory,
@@ -325,7 +325,7 @@ pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
     }
     Ok(LiftReport {
         object: object_name,
-        gripper: g.name.clone(),
+        gripper: g.name().to_string(),
         mass: object.mass,
         hull_vertices: object.hull_vertices,
         collision_parts: object.parts,
@@ -437,7 +437,7 @@ pub fn pull_in(req: &PullInRequest) -> Result<PullInReport> {
         let file = TrajectoryFile {
             format: TRAJECTORY_FORMAT,
             object: req.target.object.display().to_string(),
-            gripper: g.name.clone(),
+            gripper: g.name().to_string(),
             grasp_id: None,
             verdict: None,
             trajectory: r.trajectory.clone(),

@@ -133,21 +133,22 @@ pub struct Eigengrasps {
 
 /// A gripper: links (index 0 is the root, whose frame is the mount frame E), joints in
 /// an order where every parent comes before its child, the grasp frame `X_EG`, and grasp
-/// metadata.
+/// metadata. Built only through [`Gripper::new`] and its `with_*` methods, which check
+/// the description, and read through its accessors: a `Gripper` is always valid.
 #[derive(Clone)]
 pub struct Gripper {
-    pub name: String,
-    pub links: Vec<Link>,
-    pub joints: Vec<Joint>,
+    pub(crate) name: String,
+    pub(crate) links: Vec<Link>,
+    pub(crate) joints: Vec<Joint>,
     /// Grasp frame G in the mount frame E (CONVENTIONS.md: +z approach, +y closing).
-    pub X_EG: Pose,
-    pub eigengrasps: Eigengrasps,
-    pub contact_sets: Vec<ContactSet>,
+    pub(crate) X_EG: Pose,
+    pub(crate) eigengrasps: Eigengrasps,
+    pub(crate) contact_sets: Vec<ContactSet>,
     /// Driven surfaces (belts) on links; set with [`Gripper::with_active_surfaces`].
-    pub active_surfaces: Vec<ActiveSurface>,
+    pub(crate) active_surfaces: Vec<ActiveSurface>,
     /// The grasp planner that suits this hand (`sa`, `normal`, `antipodal`), from the
     /// sidecar's `planner`; None: the application picks by the hand's kinematics.
-    pub planner: Option<String>,
+    pub(crate) planner: Option<String>,
     /// `parent_joint[l]`: the joint whose child is link l (None for the root).
     parent_joint: Vec<Option<usize>>,
 }
@@ -188,6 +189,51 @@ impl Gripper {
             planner: None,
             parent_joint,
         })
+    }
+
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// Links; index 0 is the root, whose frame is the mount frame E.
+    pub fn links(&self) -> &[Link] {
+        &self.links
+    }
+
+    /// Joints, every parent before its child.
+    pub fn joints(&self) -> &[Joint] {
+        &self.joints
+    }
+
+    /// The grasp frame G in the mount frame E (CONVENTIONS.md: +z approach, +y closing).
+    pub fn X_EG(&self) -> Pose {
+        self.X_EG
+    }
+
+    pub fn eigengrasps(&self) -> &Eigengrasps {
+        &self.eigengrasps
+    }
+
+    /// Named virtual contact sets; the first is the default.
+    pub fn contact_sets(&self) -> &[ContactSet] {
+        &self.contact_sets
+    }
+
+    /// Driven surfaces (belts) on links.
+    pub fn active_surfaces(&self) -> &[ActiveSurface] {
+        &self.active_surfaces
+    }
+
+    /// The grasp planner that suits this hand, from the sidecar (None: the application
+    /// picks by the hand's kinematics).
+    pub fn planner(&self) -> Option<&str> {
+        self.planner.as_deref()
+    }
+
+    /// The same gripper under another name.
+    pub fn with_name(mut self, name: &str) -> Gripper {
+        self.name = name.to_string();
+        self
     }
 
     /// Adds active surfaces, checking that their links exist and their frames are sound.

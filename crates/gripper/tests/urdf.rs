@@ -8,13 +8,13 @@ use graspkit_spatial::Vec3;
 #[test]
 fn panda_hand_loads_from_its_urdf_with_its_coupled_fingers() {
     let g = builtin::builtin("panda-hand").unwrap();
-    assert_eq!(g.links.len(), 4); // hand, two fingers, grasp target
+    assert_eq!(g.links().len(), 4); // hand, two fingers, grasp target
     let j2 = g.joint_index("panda_finger_joint2").unwrap();
     assert_eq!(
-        g.joints[j2].mimic.unwrap().joint,
+        g.joints()[j2].mimic.unwrap().joint,
         g.joint_index("panda_finger_joint1").unwrap()
     );
-    assert_eq!((g.joints[j2].lower, g.joints[j2].upper), (0.0, 0.04));
+    assert_eq!((g.joints()[j2].lower, g.joints()[j2].upper), (0.0, 0.04));
 }
 
 const SIDECAR: &str = "name: test\ngrasp_frame:\n  position: {x: 0, y: 0, z: 0.1}\n  orientation: {x: 0, y: 0, z: 0, w: 1}\nclosing: {j1: -1.0}\n";
@@ -52,29 +52,29 @@ fn sidecar_belts_load() {
         "{SIDECAR}active_surfaces:\n  belt: {{link: a, center: {{x: 0, y: 0, z: 0.02}}, normal: {{x: 0, y: -1, z: 0}}, drive: {{x: 0, y: 0, z: -1}}, length: 0.05, width: 0.02}}\n"
     );
     let g = load(&urdf(J1, "<link name=\"a\"/>"), &side).unwrap();
-    assert_eq!(g.active_surfaces.len(), 1);
-    assert_eq!(g.active_surfaces[0].link, g.link_index("a").unwrap());
+    assert_eq!(g.active_surfaces().len(), 1);
+    assert_eq!(g.active_surfaces()[0].link, g.link_index("a").unwrap());
 }
 
 #[test]
 fn a_minimal_urdf_loads() {
     let g = load(&urdf(J1, "<link name=\"a\"><collision><geometry><box size=\"0.02 0.01 0.04\"/></geometry></collision></link>"), SIDECAR).unwrap();
-    assert_eq!(g.joints[0].closing_velocity, -1.0);
-    assert_eq!(g.joints[0].effort, Some(1.0));
-    assert_eq!(g.joints[0].spring, None);
+    assert_eq!(g.joints()[0].closing_velocity, -1.0);
+    assert_eq!(g.joints()[0].effort, Some(1.0));
+    assert_eq!(g.joints()[0].spring, None);
     let sprung = load(
         &urdf(J1, "<link name=\"a\"/>"),
         &format!("{SIDECAR}springs: {{j1: {{stiffness: 20.5, rest: 0.01}}}}\n"),
     )
     .unwrap();
     assert_eq!(
-        sprung.joints[0].spring,
+        sprung.joints()[0].spring,
         Some(JointSpring {
             stiffness: 20.5,
             rest: 0.01
         })
     );
-    assert!((g.X_EG.translation.z - 0.1).abs() < 1e-15);
+    assert!((g.X_EG().translation.z - 0.1).abs() < 1e-15);
 }
 
 #[test]
@@ -211,7 +211,7 @@ fn chain(n: usize) -> String {
 fn long_chains_load_and_a_thousand_links_are_refused() {
     let side = SIDECAR.replace("j1: -1.0", "j0: 1.0");
     let g = load(&chain(200), &side).unwrap();
-    assert_eq!(g.links.len(), 201);
+    assert_eq!(g.links().len(), 201);
     let poses = kinematics::link_poses(&g, &vec![0.0; 200]);
     assert!((poses[200].translation.z - 2.0).abs() < 1e-9);
     let e = load(&chain(1000), &side).err().unwrap().to_string();
@@ -239,7 +239,7 @@ fn files_on_disk_resolve_relative_and_package_paths() {
         std::fs::write(dir.join("g.urdf"), urdf(J1, &link(uri))).unwrap();
         std::fs::write(dir.join("g.yaml"), SIDECAR).unwrap();
         let g = load_gripper_files(&dir.join("g.urdf"), &dir.join("g.yaml"), &[]).unwrap();
-        assert_eq!(g.links[1].collision.len(), 1, "{uri}");
+        assert_eq!(g.links()[1].collision.len(), 1, "{uri}");
     }
     let e = load_gripper_files(&dir.join("nope.urdf"), &dir.join("g.yaml"), &[])
         .err()
@@ -263,12 +263,12 @@ fn the_file_s_order_of_sets_links_and_joints_is_kept() {
     );
     let links = "<link name=\"a\"/><link name=\"c\"/><link name=\"b\"/>";
     let g = load(&urdf(&joints, links), &side).unwrap();
-    let sets: Vec<&str> = g.contact_sets.iter().map(|s| s.name.as_str()).collect();
+    let sets: Vec<&str> = g.contact_sets().iter().map(|s| s.name.as_str()).collect();
     assert_eq!(sets, ["zeta", "alpha"]);
     // Joints are then sorted parent-first by the model (the root's joints first), in the
     // file's order within a level.
-    let names: Vec<&str> = g.joints.iter().map(|j| j.name.as_str()).collect();
+    let names: Vec<&str> = g.joints().iter().map(|j| j.name.as_str()).collect();
     assert_eq!(names, ["j1", "j2", "j3"]);
-    let links: Vec<&str> = g.links.iter().map(|l| l.name.as_str()).collect();
+    let links: Vec<&str> = g.links().iter().map(|l| l.name.as_str()).collect();
     assert_eq!(links, ["base", "a", "c", "b"]);
 }

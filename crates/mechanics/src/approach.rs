@@ -36,7 +36,7 @@ pub fn approach(
     let v = X_OG.rotation * Vec3::Z;
     let poses = link_poses_in_object(gripper, X_OG, q);
     let mut best: Option<(f64, usize)> = None;
-    for (l, link) in gripper.links.iter().enumerate() {
+    for (l, link) in gripper.links().iter().enumerate() {
         for c in &link.collision {
             let limit = best.map_or(max_distance, |(b, _)| b);
             let X_OS = poses[l] * c.X_LS;

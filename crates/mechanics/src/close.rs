@@ -68,13 +68,13 @@ pub fn close(gripper: &Gripper, X_OG: &Pose, q0: &[f64], object: &MeshQuery) -> 
     };
     let actuated: Vec<usize> = gripper.actuated_joints().collect();
     for a in actuated {
-        let c_a = gripper.joints[a].closing_velocity;
+        let c_a = gripper.joints()[a].closing_velocity;
         if c_a == 0.0 {
             continue;
         }
         // The group: the joint and its mimics, each with its rate.
         let group: Vec<(usize, f64)> = gripper
-            .joints
+            .joints()
             .iter()
             .enumerate()
             .filter_map(|(j, joint)| match joint.mimic {
@@ -101,7 +101,7 @@ pub fn close(gripper: &Gripper, X_OG: &Pose, q0: &[f64], object: &MeshQuery) -> 
             .filter(|&(j, c)| {
                 j != a
                     && c != 0.0
-                    && gripper.joints[j].keeps_closing
+                    && gripper.joints()[j].keeps_closing
                     && !moves_any(j, c, &stop.stopped)
             })
             .collect();
@@ -149,7 +149,7 @@ fn close_group(
         .iter()
         .filter(|(_, c)| *c != 0.0)
         .map(|&(j, c)| {
-            let joint = &gripper.joints[j];
+            let joint = &gripper.joints()[j];
             let room = if c > 0.0 {
                 joint.upper - q[j]
             } else {
@@ -172,7 +172,7 @@ fn close_group(
     };
     let translating = group
         .iter()
-        .all(|&(j, _)| gripper.joints[j].kind == JointKind::Prismatic);
+        .all(|&(j, _)| gripper.joints()[j].kind == JointKind::Prismatic);
     let hit = if translating {
         translation_time_of_impact(gripper, X_OG, &start, group, &moving, s_max, object).map(
             |(s, links)| {
@@ -213,14 +213,14 @@ fn close_group(
 
 /// Links moved by any joint of the group (the group joints' children and their descendants).
 fn moving_links(gripper: &Gripper, group: &[(usize, f64)]) -> Vec<usize> {
-    (0..gripper.links.len())
+    (0..gripper.links().len())
         .filter(|&l| {
             let mut cur = l;
             while let Some(j) = gripper.parent_joint(cur) {
                 if group.iter().any(|&(g, _)| g == j) {
                     return true;
                 }
-                cur = gripper.joints[j].parent;
+                cur = gripper.joints()[j].parent;
             }
             false
         })
@@ -245,14 +245,14 @@ fn translation_time_of_impact(
         let mut v = Vec3::ZERO;
         let mut cur = l;
         while let Some(j) = gripper.parent_joint(cur) {
-            let joint = &gripper.joints[j];
+            let joint = &gripper.joints()[j];
             if let Some(&(_, c)) = group.iter().find(|&&(g, _)| g == j) {
                 let X_OJ = poses[joint.parent] * joint.X_PJ;
                 v += X_OJ.rotation * joint.axis * c;
             }
             cur = joint.parent;
         }
-        for col in &gripper.links[l].collision {
+        for col in &gripper.links()[l].collision {
             let X_OS = poses[l] * col.X_LS;
             // Later shapes only matter if they touch no later than the best so far.
             let limit = best.as_ref().map_or(s_max, |(b, _)| (b + 1e-9).min(s_max));
@@ -291,7 +291,7 @@ fn stepped_time_of_impact(
         o != l && !adjacent(gripper, l, o) && !links_overlap(gripper, l, &start[l], o, &start[o])
     };
     let blocked_by_hand = |poses: &[Pose], l: usize| {
-        (0..gripper.links.len())
+        (0..gripper.links().len())
             .any(|o| checked(l, o) && links_overlap(gripper, l, &poses[l], o, &poses[o]))
     };
     let hits = |s: f64| -> Vec<usize> {
@@ -337,14 +337,14 @@ const CENTRING_ROUNDS: usize = 4;
 
 /// Links moved by joint `j` (its child and everything below it).
 fn moved_by(gripper: &Gripper, j: usize) -> Vec<usize> {
-    (0..gripper.links.len())
+    (0..gripper.links().len())
         .filter(|&l| {
             let mut link = l;
             while let Some(pj) = gripper.parent_joint(link) {
                 if pj == j {
                     return true;
                 }
-                link = gripper.joints[pj].parent;
+                link = gripper.joints()[pj].parent;
             }
             false
         })
@@ -363,8 +363,8 @@ pub fn close_centred(
     q0: &[f64],
     object: &MeshQuery,
 ) -> (Pose, Closing) {
-    let jaws: Vec<usize> = (0..gripper.joints.len())
-        .filter(|&j| gripper.joints[j].kind == JointKind::Prismatic)
+    let jaws: Vec<usize> = (0..gripper.joints().len())
+        .filter(|&j| gripper.joints()[j].kind == JointKind::Prismatic)
         .collect();
     let mut pose = *X_OG;
     let mut closing = close(gripper, &pose, q0, object);
@@ -389,7 +389,7 @@ pub fn close_centred(
         let q = &closing.q;
         let mut ahead = q.clone();
         for a in gripper.actuated_joints() {
-            ahead[a] += 1e-4 * gripper.joints[a].closing_velocity.signum();
+            ahead[a] += 1e-4 * gripper.joints()[a].closing_velocity.signum();
         }
         gripper.apply_mimic(&mut ahead);
         let travel = (ahead[k] - q[k]).abs();
@@ -398,13 +398,13 @@ pub fn close_centred(
         }
         let before = link_poses_in_object(gripper, &pose, q);
         let after = link_poses_in_object(gripper, &pose, &ahead);
-        let child = gripper.joints[k].child;
+        let child = gripper.joints()[k].child;
         let v = (after[child].translation - before[child].translation) / travel;
         if v.length() < 0.5 {
             break;
         }
         let v = v.normalize();
-        let joint = &gripper.joints[k];
+        let joint = &gripper.joints()[k];
         let remaining = if ahead[k] < q[k] {
             q[k] - joint.lower
         } else {
@@ -412,7 +412,7 @@ pub fn close_centred(
         };
         let gap = links[free]
             .iter()
-            .flat_map(|&l| gripper.links[l].collision.iter().map(move |c| (l, c)))
+            .flat_map(|&l| gripper.links()[l].collision.iter().map(move |c| (l, c)))
             .filter_map(|(l, c)| cast_shape(c, &(before[l] * c.X_LS), v, remaining, object))
             .map(|(t, _)| t)
             .fold(f64::INFINITY, f64::min);

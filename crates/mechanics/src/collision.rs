@@ -19,7 +19,7 @@ pub fn colliding_links(
     object: &MeshQuery,
 ) -> Vec<usize> {
     let poses = link_poses_in_object(gripper, X_OG, q);
-    (0..gripper.links.len())
+    (0..gripper.links().len())
         .filter(|&l| link_collides(gripper, l, &poses[l], object))
         .collect()
 }
@@ -28,13 +28,13 @@ pub fn colliding_links(
 /// the first one: the planners' inner-loop test).
 pub fn in_collision(gripper: &Gripper, X_OG: &Pose, q: &[f64], object: &MeshQuery) -> bool {
     let poses = link_poses_in_object(gripper, X_OG, q);
-    (0..gripper.links.len()).any(|l| link_collides(gripper, l, &poses[l], object))
+    (0..gripper.links().len()).any(|l| link_collides(gripper, l, &poses[l], object))
 }
 
 /// Whether link `l` at `X_OL` overlaps the object.
 pub fn link_collides(gripper: &Gripper, l: usize, X_OL: &Pose, object: &MeshQuery) -> bool {
     let object_aabb = object.shape().local_aabb();
-    gripper.links[l].collision.iter().any(|c| {
+    gripper.links()[l].collision.iter().any(|c| {
         let X_OS = *X_OL * c.X_LS;
         let aabb = c.shape.compute_aabb(&X_OS);
         if !aabb.intersects(&object_aabb) {
@@ -68,7 +68,7 @@ pub fn link_collides(gripper: &Gripper, l: usize, X_OL: &Pose, object: &MeshQuer
 pub fn min_distance(gripper: &Gripper, X_OG: &Pose, q: &[f64], object: &MeshQuery) -> f64 {
     let poses = link_poses_in_object(gripper, X_OG, q);
     let mut best = f64::INFINITY;
-    for (l, link) in gripper.links.iter().enumerate() {
+    for (l, link) in gripper.links().iter().enumerate() {
         if link_collides(gripper, l, &poses[l], object) {
             return 0.0;
         }
@@ -91,8 +91,8 @@ pub fn adjacent(gripper: &Gripper, a: usize, b: usize) -> bool {
     let solid_parent = |l: usize| {
         let mut cur = l;
         while let Some(j) = gripper.parent_joint(cur) {
-            cur = gripper.joints[j].parent;
-            if !gripper.links[cur].collision.is_empty() {
+            cur = gripper.joints()[j].parent;
+            if !gripper.links()[cur].collision.is_empty() {
                 return Some(cur);
             }
         }
@@ -103,10 +103,10 @@ pub fn adjacent(gripper: &Gripper, a: usize, b: usize) -> bool {
 
 /// Whether links `a` at `X_Oa` and `b` at `X_Ob` overlap (convex shape pairs, parry).
 pub fn links_overlap(gripper: &Gripper, a: usize, X_Oa: &Pose, b: usize, X_Ob: &Pose) -> bool {
-    gripper.links[a].collision.iter().any(|ca| {
+    gripper.links()[a].collision.iter().any(|ca| {
         let X_OA = *X_Oa * ca.X_LS;
         let aabb_a = ca.shape.compute_aabb(&X_OA);
-        gripper.links[b].collision.iter().any(|cb| {
+        gripper.links()[b].collision.iter().any(|cb| {
             let X_OB = *X_Ob * cb.X_LS;
             aabb_a.intersects(&cb.shape.compute_aabb(&X_OB))
                 && query::intersection_test(&X_OA, ca.shape.as_ref(), &X_OB, cb.shape.as_ref())
@@ -118,7 +118,7 @@ pub fn links_overlap(gripper: &Gripper, a: usize, X_Oa: &Pose, b: usize, X_Ob: &
 /// Pairs of non-adjacent links of the gripper that overlap each other at joint values `q`.
 pub fn self_collisions(gripper: &Gripper, q: &[f64]) -> Vec<(usize, usize)> {
     let poses = graspkit_gripper::kinematics::link_poses(gripper, q);
-    let n = gripper.links.len();
+    let n = gripper.links().len();
     let mut pairs = Vec::new();
     for a in 0..n {
         for b in a + 1..n {
@@ -139,7 +139,7 @@ pub fn links_hitting_obstacles(
     obstacles: &[MeshQuery],
 ) -> Vec<usize> {
     let poses = link_poses_in_object(gripper, X_OG, q);
-    (0..gripper.links.len())
+    (0..gripper.links().len())
         .filter(|&l| {
             obstacles
                 .iter()

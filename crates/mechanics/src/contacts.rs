@@ -96,7 +96,7 @@ fn touch_points(
         .iter()
         .filter(|&&l| !known.iter().any(|k| k.link == l))
     {
-        for col in &gripper.links[l].collision {
+        for col in &gripper.links()[l].collision {
             let X_OS = poses[l] * col.X_LS;
             if let Ok(Some(c)) = query::contact(
                 &X_OS,
@@ -154,7 +154,7 @@ fn box_extents(
     // face, clipped to it (an object's edge or a cylinder's side along a pad).
     let mut candidates = Vec::new();
     for &l in links {
-        for col in &gripper.links[l].collision {
+        for col in &gripper.links()[l].collision {
             let Some(cuboid) = col.shape.as_cuboid() else {
                 continue;
             };
@@ -239,7 +239,7 @@ fn virtual_contacts(
     options: &ContactOptions,
 ) -> Vec<(GraspContact, bool)> {
     let mut candidates = Vec::new();
-    for set in &gripper.contact_sets {
+    for set in gripper.contact_sets() {
         for vc in set.contacts.iter().filter(|vc| links.contains(&vc.link)) {
             let X_OL = poses[vc.link];
             let p = X_OL * vc.p_L;
@@ -365,7 +365,7 @@ fn edge_normal(
     const ON: f64 = 1e-6;
     let object_normals = object.face_normals_at(p_O, ON);
     let mut best: Option<(f64, Vec3)> = None;
-    for col in &gripper.links[l].collision {
+    for col in &gripper.links()[l].collision {
         let Some(cuboid) = col.shape.as_cuboid() else {
             continue;
         };
@@ -396,7 +396,7 @@ fn edge_normal(
 /// its edges or corners), if any.
 fn link_face_normal(gripper: &Gripper, l: usize, X_OL: &Pose, p_O: Vec3) -> Option<Vec3> {
     const ON: f64 = 1e-6;
-    for col in &gripper.links[l].collision {
+    for col in &gripper.links()[l].collision {
         let Some(cuboid) = col.shape.as_cuboid() else {
             continue;
         };

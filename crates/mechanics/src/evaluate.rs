@@ -192,9 +192,9 @@ fn links_with_shape(
     hit: impl Fn(&graspkit_gripper::model::Collision, &Pose) -> bool,
 ) -> Vec<usize> {
     let poses = link_poses_in_object(gripper, X_OG, q);
-    (0..gripper.links.len())
+    (0..gripper.links().len())
         .filter(|&l| {
-            gripper.links[l]
+            gripper.links()[l]
                 .collision
                 .iter()
                 .any(|c| hit(c, &(poses[l] * c.X_LS)))

@@ -29,7 +29,7 @@ fn closing_on_a_sphere_from_above_is_force_closure() {
     let fingers: std::collections::HashSet<&str> = result
         .contacts
         .iter()
-        .map(|c| &g.links[c.link].name[..2])
+        .map(|c| &g.links()[c.link].name[..2])
         .collect();
     assert_eq!(
         fingers.len(),
@@ -63,7 +63,7 @@ fn closing_on_a_sphere_from_above_is_force_closure() {
         let links: std::collections::HashSet<&str> = result
             .contacts
             .iter()
-            .map(|c| g.links[c.link].name.as_str())
+            .map(|c| g.links()[c.link].name.as_str())
             .filter(|n| n.starts_with(f))
             .collect();
         assert_eq!(links.len(), 2, "{f} wraps: {links:?}");
@@ -167,7 +167,7 @@ fn a_thin_plate_in_the_fingertip_sweep_is_not_tunnelled() {
         if !c
             .touching
             .iter()
-            .any(|&l| g.links[l].name.starts_with("f3"))
+            .any(|&l| g.links()[l].name.starts_with("f3"))
         {
             tunnelled += 1;
         }

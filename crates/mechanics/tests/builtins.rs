@@ -11,8 +11,8 @@ use std::f64::consts::PI;
 fn every_builtin_is_consistent() {
     for name in builtin::NAMES {
         let g = builtin::builtin(name).unwrap_or_else(|| panic!("{name}"));
-        let q = g.posture(&vec![0.0; g.eigengrasps.basis.len()]);
-        for (v, j) in q.iter().zip(&g.joints) {
+        let q = g.posture(&vec![0.0; g.eigengrasps().basis.len()]);
+        for (v, j) in q.iter().zip(g.joints()) {
             assert!(
                 *v >= j.lower - 1e-12 && *v <= j.upper + 1e-12,
                 "{name}: {} = {v}",
@@ -25,11 +25,11 @@ fn every_builtin_is_consistent() {
         );
         assert!(
             g.actuated_joints()
-                .any(|j| g.joints[j].closing_velocity != 0.0),
+                .any(|j| g.joints()[j].closing_velocity != 0.0),
             "{name} closes"
         );
-        assert!(!g.contact_sets.is_empty(), "{name} has virtual contacts");
-        let x = g.X_EG.rotation * Vec3::Z;
+        assert!(!g.contact_sets().is_empty(), "{name} has virtual contacts");
+        let x = g.X_EG().rotation * Vec3::Z;
         assert!((x.length() - 1.0).abs() < 1e-12);
     }
     assert!(builtin::builtin("nope").is_none());
@@ -38,11 +38,11 @@ fn every_builtin_is_consistent() {
 #[test]
 fn belts_are_on_the_velvet_and_bop_fingers() {
     let velvet = builtin::builtin("velvet").unwrap();
-    assert_eq!(velvet.active_surfaces.len(), 4);
+    assert_eq!(velvet.active_surfaces().len(), 4);
     let bop = builtin::builtin("bop").unwrap();
-    assert_eq!(bop.active_surfaces.len(), 4);
-    for a in &bop.active_surfaces {
-        assert!(bop.links[a.link].name.ends_with("finger"));
+    assert_eq!(bop.active_surfaces().len(), 4);
+    for a in bop.active_surfaces() {
+        assert!(bop.links()[a.link].name.ends_with("finger"));
         assert!(a.n_L.dot(a.drive_L).abs() < 1e-12);
     }
     // Bad belts are refused.
@@ -124,7 +124,7 @@ fn frog_wraps_a_sphere_with_all_five_fingers() {
     let fingers: std::collections::BTreeSet<&str> = res
         .contacts
         .iter()
-        .map(|c| &g.links[c.link].name[..2])
+        .map(|c| &g.links()[c.link].name[..2])
         .collect();
     assert_eq!(fingers.len(), 5, "{:?}", res.contacts);
     assert!(res.quality.force_closure, "{:?}", res.quality);

@@ -238,11 +238,11 @@ fn joints_given_child_first_are_sorted_parent_first() {
         vec![],
     )
     .unwrap();
-    assert_eq!(g.joints[0].name, "j1");
-    assert_eq!(g.eigengrasps.mean, vec![0.25, 0.0]);
-    assert_eq!(g.eigengrasps.basis, vec![vec![1.0, 0.0]]);
+    assert_eq!(g.joints()[0].name, "j1");
+    assert_eq!(g.eigengrasps().mean, vec![0.25, 0.0]);
+    assert_eq!(g.eigengrasps().basis, vec![vec![1.0, 0.0]]);
     assert_eq!(g.posture(&[0.5])[0], 0.75);
-    assert_eq!(g.joints[1].mimic.unwrap().joint, 0);
+    assert_eq!(g.joints()[1].mimic.unwrap().joint, 0);
     let mut q = vec![0.3, 0.0];
     g.apply_mimic(&mut q);
     assert_eq!(q[1], 0.6);

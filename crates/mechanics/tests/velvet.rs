@@ -38,7 +38,7 @@ fn close_at_depth(depth: f64) -> (BTreeSet<String>, GraspEvaluation, Gripper) {
     let links = r
         .contacts
         .iter()
-        .map(|c| g.links[c.link].name.clone())
+        .map(|c| g.links()[c.link].name.clone())
         .collect();
     (links, r, g)
 }

@@ -216,7 +216,7 @@ fn velvet_table(threads: usize) {
                     .contacts
                     .iter()
                     .map(|c| {
-                        let name = &velvet.links[c.link].name;
+                        let name = &velvet.links()[c.link].name;
                         name.replace("left_", "").replace("right_", "")
                     })
                     .collect();

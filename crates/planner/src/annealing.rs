@@ -155,7 +155,7 @@ struct Search<'a> {
 
 impl Search<'_> {
     fn new<'a>(ctx: &'a PlanContext<'a>) -> Search<'a> {
-        let eg = &ctx.gripper.eigengrasps;
+        let eg = &ctx.gripper.eigengrasps();
         let mut vars: Vec<Variable> = eg
             .bounds
             .iter()

@@ -58,7 +58,7 @@ impl<'a> PlanContext<'a> {
     ) -> Result<PlanContext<'a>, String> {
         let contacts: Vec<VirtualContact> = match choice {
             ContactChoice::Mixed => gripper
-                .contact_sets
+                .contact_sets()
                 .iter()
                 .flat_map(|s| s.contacts.iter().copied())
                 .collect(),
@@ -66,13 +66,13 @@ impl<'a> PlanContext<'a> {
                 .contact_set(name)
                 .ok_or_else(|| {
                     let known: Vec<&str> = gripper
-                        .contact_sets
+                        .contact_sets()
                         .iter()
                         .map(|s| s.name.as_str())
                         .collect();
                     format!(
                         "{} has no contact set '{name}' (it has: {})",
-                        gripper.name,
+                        gripper.name(),
                         known.join(", ")
                     )
                 })?
@@ -94,7 +94,7 @@ impl PlanContext<'_> {
     pub fn open_contacts_in_G(&self) -> Vec<graspkit_spatial::Vec3> {
         let q = self.gripper.open_posture();
         let poses = graspkit_gripper::kinematics::link_poses(self.gripper, &q);
-        let X_GE = self.gripper.X_EG.inverse();
+        let X_GE = self.gripper.X_EG().inverse();
         self.contacts
             .iter()
             .map(|c| X_GE * poses[c.link] * c.p_L)

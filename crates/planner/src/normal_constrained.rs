@@ -236,7 +236,7 @@ impl Planner for NormalConstrained {
         let R0 = Rotation::from_mat3(&Mat3::from_cols(x0, z.cross(x0), z));
         let d0 = Self::contact_height(ctx);
         let dd = o.delta_offset * ctx.object.bounding_radius;
-        let eg = &ctx.gripper.eigengrasps;
+        let eg = &ctx.gripper.eigengrasps();
         let mut lo = vec![d0 - dd, 0.0, -o.delta_pitch];
         let mut hi = vec![d0 + dd, 0.0, o.delta_pitch];
         lo.extend(eg.bounds.iter().map(|&(l, _)| l));
@@ -274,7 +274,7 @@ impl Planner for NormalConstrained {
             start.extend(eg.basis.iter().zip(&eg.bounds).map(|(e, &(l, h))| {
                 let closing: f64 = e
                     .iter()
-                    .zip(&ctx.gripper.joints)
+                    .zip(ctx.gripper.joints())
                     .map(|(w, j)| w * j.closing_velocity)
                     .sum();
                 if closing > 0.0 { l } else { h }

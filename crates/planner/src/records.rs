@@ -29,7 +29,7 @@ pub fn grasp_file(
             center_of_mass: object.center_of_mass.into(),
         },
         gripper: GripperInfo {
-            name: gripper.name.clone(),
+            name: gripper.name().to_string(),
         },
         quality_model: Some(QualityModelRecord::from(&frame.model)),
         grasps: grasps
@@ -48,7 +48,7 @@ fn record(id: u64, gripper: &Gripper, g: &Grasp) -> GraspRecord {
             orientation: QuatXyzw::from(g.X_OG.rotation),
         },
         joints: gripper
-            .joints
+            .joints()
             .iter()
             .zip(&g.q)
             .filter(|(j, _)| j.kind != graspkit_gripper::JointKind::Fixed)
@@ -67,7 +67,7 @@ fn record(id: u64, gripper: &Gripper, g: &Grasp) -> GraspRecord {
             .contacts
             .iter()
             .map(|c| ContactRecord {
-                link: gripper.links[c.link].name.clone(),
+                link: gripper.links()[c.link].name.clone(),
                 point: c.point.into(),
                 normal: c.normal.into(),
             })

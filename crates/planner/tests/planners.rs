@@ -184,7 +184,7 @@ fn velvet_pinch_and_envelope_grasp_with_different_links() {
         report
             .grasps
             .iter()
-            .flat_map(|gr| gr.contacts.iter().map(|c| g.links[c.link].name.clone()))
+            .flat_map(|gr| gr.contacts.iter().map(|c| g.links()[c.link].name.clone()))
             .collect::<BTreeSet<String>>()
     };
     let pinch = families("pinch");

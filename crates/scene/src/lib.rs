@@ -47,7 +47,7 @@ fn shape_triangles(shape: &dyn Shape) -> Option<(Vec<Vec3>, Vec<[u32; 3]>)> {
 
 /// The collision geometry of link `l` in its own frame L (metres), as one part.
 pub fn link_part(gripper: &Gripper, l: usize) -> ScenePart {
-    let link = &gripper.links[l];
+    let link = &gripper.links()[l];
     let mut part = ScenePart {
         name: link.name.clone(),
         vertices: Vec::new(),

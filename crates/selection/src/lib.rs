@@ -122,12 +122,12 @@ fn pose_of(r: &GraspRecord) -> Pose {
 impl Selector {
     /// `X_BG` → the arm tip target `X_BT` = `X_BG` · `X_EG`⁻¹ · `X_TE`⁻¹.
     pub fn tip_target(&self, X_BG: &Pose) -> Pose {
-        *X_BG * self.gripper.X_EG.inverse() * self.X_TE.inverse()
+        *X_BG * self.gripper.X_EG().inverse() * self.X_TE.inverse()
     }
 
     /// The grasp frame at the current joints: `X_BT(q) · X_TE · X_EG`.
     pub fn current_grasp_frame(&self) -> Pose {
-        self.arm.fk(&self.current) * self.X_TE * self.gripper.X_EG
+        self.arm.fk(&self.current) * self.X_TE * self.gripper.X_EG()
     }
 
     /// Ranks the request's grasps and checks them in order.
@@ -268,7 +268,7 @@ impl Selector {
                     .collect();
                 let links: Vec<&str> = hits
                     .iter()
-                    .map(|&l| self.gripper.links[l].name.as_str())
+                    .map(|&l| self.gripper.links()[l].name.as_str())
                     .collect();
                 return Some(Verdict::Rejected {
                     filter: Filter::Collision { pregrasp_offset }.name(),
@@ -287,7 +287,7 @@ impl Selector {
     /// open).
     fn joints_of(&self, g: &GraspRecord) -> Vec<f64> {
         let mut q = self.gripper.open_posture();
-        for (j, v) in self.gripper.joints.iter().zip(q.iter_mut()) {
+        for (j, v) in self.gripper.joints().iter().zip(q.iter_mut()) {
             if let Some(x) = g.joints.get(&j.name) {
                 *v = *x;
             }

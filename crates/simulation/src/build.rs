@@ -22,10 +22,10 @@ pub(crate) fn physics_world(gripper: &Gripper, settings: &SimSettings) -> Physic
     // instead of 1.001 of m (g + a) / (2 μ).
     world.integration_parameters.friction_model = FrictionModel::Simplified;
     world.integration_parameters.length_unit = settings.length_unit;
-    let chained = gripper.joints.iter().any(|j| {
+    let chained = gripper.joints().iter().any(|j| {
         j.kind != JointKind::Fixed
             && gripper
-                .joints
+                .joints()
                 .iter()
                 .any(|p| p.child == j.parent && p.kind != JointKind::Fixed)
     });
@@ -92,13 +92,13 @@ pub(crate) fn add_links(
     Vec<(ColliderHandle, RigidBodyHandle, Vec3)>,
 ) {
     let poses = link_poses(gripper, q0);
-    let mut is_child = vec![false; gripper.links.len()];
-    for j in &gripper.joints {
+    let mut is_child = vec![false; gripper.links().len()];
+    for j in gripper.joints() {
         is_child[j.child] = true;
     }
-    let mut links = Vec::with_capacity(gripper.links.len());
+    let mut links = Vec::with_capacity(gripper.links().len());
     let mut belts = Vec::new();
-    for (l, link) in gripper.links.iter().enumerate() {
+    for (l, link) in gripper.links().iter().enumerate() {
         let builder = if is_child[l] {
             RigidBodyBuilder::dynamic()
         } else {
@@ -110,7 +110,7 @@ pub(crate) fn add_links(
             builder = builder.additional_mass(0.01);
         }
         let h = world.bodies.insert(builder.build());
-        let belt = gripper.active_surfaces.iter().find(|a| a.link == l);
+        let belt = gripper.active_surfaces().iter().find(|a| a.link == l);
         for c in &link.collision {
             let collider = ColliderBuilder::new(c.shape.clone())
                 .position(c.X_LS)
@@ -151,8 +151,8 @@ pub(crate) fn add_joints(
     drives: &[JointDrive],
     settings: &SimSettings,
 ) -> Vec<JointHandle> {
-    let mut joints = Vec::with_capacity(gripper.joints.len());
-    for (j, joint) in gripper.joints.iter().enumerate() {
+    let mut joints = Vec::with_capacity(gripper.joints().len());
+    for (j, joint) in gripper.joints().iter().enumerate() {
         let align = Pose::from_rotation(Rotation::from_rotation_arc(
             Vec3::X,
             joint.axis.normalize_or(Vec3::X),

@@ -141,7 +141,7 @@ pub const DEFAULT_TORQUE: f64 = 2.0;
 /// with a spring act as that spring; others hold.
 pub fn closing_drives(gripper: &Gripper, jaw_force: f64) -> Vec<JointDrive> {
     let fastest = gripper
-        .joints
+        .joints()
         .iter()
         .map(|j| j.closing_velocity.abs())
         .fold(0.0, f64::max)
@@ -155,11 +155,11 @@ pub fn closing_drives(gripper: &Gripper, jaw_force: f64) -> Vec<JointDrive> {
         _ => j.effort.filter(|&e| e > 0.0).unwrap_or(DEFAULT_TORQUE),
     };
     gripper
-        .joints
+        .joints()
         .iter()
         .map(|j| {
             if let Some(m) = j.mimic {
-                let master = &gripper.joints[m.joint];
+                let master = &gripper.joints()[m.joint];
                 // A copy of the master (the other jaw or finger of a symmetric hand) is
                 // driven like it, independently.
                 if !j.keeps_closing && j.kind == master.kind {
@@ -206,7 +206,7 @@ pub fn closing_drives(gripper: &Gripper, jaw_force: f64) -> Vec<JointDrive> {
 pub fn start_penetration(gripper: &Gripper, object: &SimObject, X_OG: &Pose, q: &[f64]) -> f64 {
     let poses = graspkit_gripper::kinematics::link_poses_in_object(gripper, X_OG, q);
     let mut depth: f64 = 0.0;
-    for (l, link) in gripper.links.iter().enumerate() {
+    for (l, link) in gripper.links().iter().enumerate() {
         for c in &link.collision {
             let X_OS = poses[l] * c.X_LS;
             if let Ok(Some(contact)) = parry3d_f64::query::contact(
@@ -278,7 +278,7 @@ fn protocol_time(o: &LiftOptions) -> f64 {
 
 pub(crate) fn link_names(g: &Gripper, c: &[(usize, f64)]) -> Vec<(String, f64)> {
     c.iter()
-        .map(|&(l, f)| (g.links[l].name.clone(), f))
+        .map(|&(l, f)| (g.links()[l].name.clone(), f))
         .collect()
 }
 
@@ -307,7 +307,7 @@ impl Run {
             record_every,
             trajectory: record_every.map(|every| Trajectory {
                 dt: dt * every.max(1) as f64,
-                links: gripper.links.iter().map(|l| l.name.clone()).collect(),
+                links: gripper.links().iter().map(|l| l.name.clone()).collect(),
                 frames: Vec::new(),
             }),
             X_WE0,

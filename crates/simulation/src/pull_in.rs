@@ -124,10 +124,10 @@ pub fn pull_in(
     q0: &[f64],
     options: &PullInOptions,
 ) -> Result<PullInOutcome, SimError> {
-    if gripper.active_surfaces.is_empty() {
+    if gripper.active_surfaces().is_empty() {
         return Err(SimError::Input(format!(
             "{} has no belts (active surfaces) to pull in with",
-            gripper.name
+            gripper.name()
         )));
     }
     let depth = start_penetration(gripper, object, X_OG, q0);

@@ -34,7 +34,7 @@ impl Trajectory {
     ) -> Vec<u8> {
         use graspkit_scene::{Animation, GraspScene, link_part, object_part};
         let mut parts = vec![object_part(object)];
-        parts.extend((0..gripper.links.len()).map(|l| link_part(gripper, l)));
+        parts.extend((0..gripper.links().len()).map(|l| link_part(gripper, l)));
         let pose = |p: &PoseJson| {
             graspkit_spatial::Pose::from_parts(
                 p.position.into(),

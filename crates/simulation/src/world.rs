@@ -177,7 +177,7 @@ impl GraspWorld {
     ) -> GraspWorld {
         let mut world = physics_world(gripper, settings);
         let (object_body, object_collider) = add_object(&mut world, object, settings);
-        let X_OE = *X_OG * gripper.X_EG.inverse();
+        let X_OE = *X_OG * gripper.X_EG().inverse();
         let (links, belts) = add_links(&mut world, gripper, &X_OE, q0, settings);
         let joints = add_joints(&mut world, gripper, &links, q0, drives, settings);
         GraspWorld {
@@ -189,15 +189,19 @@ impl GraspWorld {
             drives: drives.to_vec(),
             X_GE: X_OG.inverse() * X_OE,
             q0: q0.to_vec(),
-            kinds: gripper.joints.iter().map(|j| j.kind).collect(),
+            kinds: gripper.joints().iter().map(|j| j.kind).collect(),
             frames: gripper
-                .joints
+                .joints()
                 .iter()
                 .map(|j| (j.parent, j.child, j.X_PJ, j.axis.normalize_or(Vec3::X)))
                 .collect(),
-            limits: gripper.joints.iter().map(|j| (j.lower, j.upper)).collect(),
+            limits: gripper
+                .joints()
+                .iter()
+                .map(|j| (j.lower, j.upper))
+                .collect(),
             springs: gripper
-                .joints
+                .joints()
                 .iter()
                 .map(|j| j.spring.map(|s| (s.rest, s.stiffness)))
                 .collect(),
@@ -246,7 +250,7 @@ impl GraspWorld {
 
     /// The present value of every joint, in the gripper's joint order.
     pub fn joint_values(&self, gripper: &Gripper) -> Vec<f64> {
-        (0..gripper.joints.len())
+        (0..gripper.joints().len())
             .map(|j| self.joint_value(j))
             .collect()
     }

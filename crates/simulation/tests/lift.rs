@@ -118,7 +118,7 @@ fn a_light_box_survives_the_full_protocol_and_the_run_repeats_exactly() {
     // Close, settle 0.25, lift 1, shake 2, hold 0.5.
     assert!(r.simulated > 3.75 && r.simulated < 5.0, "{}", r.simulated);
     let tr = r.trajectory.as_ref().unwrap();
-    assert_eq!(tr.links.len(), g.links.len());
+    assert_eq!(tr.links.len(), g.links().len());
     assert!(tr.frames.len() > 40);
     // At the end the object is about 10 cm higher than it started.
     let last = tr.frames.last().unwrap();
@@ -143,7 +143,7 @@ fn a_recorded_run_plays_back_as_an_animated_gltf() {
     assert_eq!(anims.len(), 1);
     // Translation and rotation for the object and every link with geometry.
     let channels: Vec<_> = anims[0].channels().collect();
-    assert_eq!(channels.len(), 2 * (1 + g.links.len()));
+    assert_eq!(channels.len(), 2 * (1 + g.links().len()));
     let input = channels[0].sampler().input();
     assert_eq!(input.count(), tr.frames.len());
     // The object's node starts where the recording does.

@@ -11,13 +11,13 @@ use graspkit_spatial::{Mat3, Quat, Vec3};
 fn held_at(height: f64) -> Pose {
     let r = Mat3::from_cols(Vec3::Z, Vec3::X, Vec3::Y);
     let X_OE = Pose::from_parts(Vec3::new(0.0, -height, 0.0), Quat::from_mat3(&r));
-    X_OE * builtin("velvet").unwrap().X_EG
+    X_OE * builtin("velvet").unwrap().X_EG()
 }
 
 fn check(mesh: graspkit_geometry::Mesh, height: f64, what: &str) {
     let g = builtin("velvet").unwrap();
     let o = SimObject::new(&mesh, Some(0.1), 1000.0, 200).unwrap();
-    let q0 = vec![0.0; g.joints.len()];
+    let q0 = vec![0.0; g.joints().len()];
     let r = pull_in(&g, &o, &held_at(height), &q0, &PullInOptions::default()).unwrap();
     let names = |c: &[(String, f64)]| c.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
     let before = names(&r.contacts_before);
