@@ -10,7 +10,7 @@ use std::path::Path;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 mod xml;
-pub use xml::{MAX_XML_DEPTH, check_xml_depth};
+pub use xml::{MAX_XML_DEPTH, XmlDepthError, check_xml_depth};
 
 /// The read limit when nothing sets one: larger than any scanned object or hand model
 /// we know of (a 128 MiB binary STL is 2.7 M triangles), small enough that parsing the

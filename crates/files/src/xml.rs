@@ -5,10 +5,19 @@
 /// mesh`); 64 leaves room for any extension without risking the parser's stack.
 pub const MAX_XML_DEPTH: usize = 64;
 
-/// Fails with "elements nested more than N deep (line L, column C)" when `text` nests
-/// elements deeper than `max_depth`. Malformed XML passes: the real parser reports it
-/// with its own, better message.
-pub fn check_xml_depth(text: &str, max_depth: usize) -> Result<(), String> {
+/// An XML document nests elements deeper than the guard allows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("elements nested more than {max_depth} deep (line {line}, column {column})")]
+pub struct XmlDepthError {
+    pub max_depth: usize,
+    /// Where the first too-deep element starts, 1-based.
+    pub line: usize,
+    pub column: usize,
+}
+
+/// Fails when `text` nests elements deeper than `max_depth`, naming where. Malformed XML
+/// passes: the real parser reports it with its own, better message.
+pub fn check_xml_depth(text: &str, max_depth: usize) -> Result<(), XmlDepthError> {
     use xmlparser::{ElementEnd, Token};
     let mut depth = 0usize;
     for token in xmlparser::Tokenizer::from(text) {
@@ -21,9 +30,11 @@ pub fn check_xml_depth(text: &str, max_depth: usize) -> Result<(), String> {
                 if depth > max_depth {
                     let pos = span.start();
                     let (line, column) = line_column(text, pos);
-                    return Err(format!(
-                        "elements nested more than {max_depth} deep (line {line}, column {column})"
-                    ));
+                    return Err(XmlDepthError {
+                        max_depth,
+                        line,
+                        column,
+                    });
                 }
             }
             Token::ElementEnd {
@@ -64,8 +75,20 @@ mod tests {
             Ok(())
         );
         let e = check_xml_depth(&nested(20_000), MAX_XML_DEPTH).unwrap_err();
-        assert!(e.contains("more than 64 deep"), "{e}");
-        assert!(e.contains("line 1, column"), "{e}");
+        // The 65th element is the 64th <a>: after the 16-character <robot> and 63 <a>.
+        let at = 16 + 63 * 3 + 1;
+        assert_eq!(
+            e,
+            XmlDepthError {
+                max_depth: 64,
+                line: 1,
+                column: at
+            }
+        );
+        assert_eq!(
+            e.to_string(),
+            format!("elements nested more than 64 deep (line 1, column {at})")
+        );
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! Grasp synthesis as a use case (`graspkit plan`): the request, the planner and budget a
 //! gripper gets by default, the optional lift-test validation, and the report.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, ErrorKind, Result};
 use crate::object::{object_name, object_properties, prepare_object};
 use crate::simulate::{LiftSummary, lift_outcomes};
 use graspkit_database::ObjectProperties;
@@ -95,7 +95,8 @@ pub fn plan(req: &PlanRequest, progress: &(dyn Fn(&Progress) + Sync)) -> Result<
     if let Some(t) = req.quality.torque_scale {
         frame.model.torque_scale = t;
     }
-    let ctx = PlanContext::new(&object, &g, frame, &choice).map_err(Error::bad_input)?;
+    let ctx = PlanContext::new(&object, &g, frame, &choice)
+        .map_err(|e| Error::from_source(ErrorKind::BadInput, e))?;
     if ctx.contacts.is_empty() && kind.uses_energy() {
         return Err(Error::bad_input(format!(
             "{} has no virtual contacts, which the {kind:?} planner's energy needs",

@@ -1,6 +1,6 @@
 //! The planners by name: which one a gripper gets by default, with what budget.
 
-use crate::error::{Error, Result};
+use crate::error::{Error, ErrorKind, Result};
 use crate::plan_request::PlannerSpec;
 use graspkit_gripper::Gripper;
 use graspkit_planner::Planner;
@@ -102,7 +102,12 @@ impl PlannerName {
             PlannerName::Normal => ("normal", spec.normal.check()),
             PlannerName::Antipodal => ("antipodal", spec.antipodal.check()),
         };
-        checked.map_err(|e| Error::bad_input(format!("planner.{section}.{e}")))
+        checked.map_err(|e| {
+            Error::from_source(
+                ErrorKind::BadInput,
+                e.in_section(&format!("planner.{section}")),
+            )
+        })
     }
 }
 

@@ -68,7 +68,7 @@ impl AnnealingOptions {
     pub const MAX_STEPS: u64 = 10_000_000;
 
     /// `Err` naming the first option out of its range.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), crate::PlannerError> {
         use crate::bounds::{count, positive, within};
         count("steps", self.steps, 1, Self::MAX_STEPS)?;
         count("schedule_span", self.schedule_span, 1, Self::MAX_STEPS)?;

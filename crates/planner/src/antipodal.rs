@@ -31,7 +31,7 @@ pub struct AntipodalOptions {
 
 impl AntipodalOptions {
     /// `Err` naming the first option out of its range.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), crate::PlannerError> {
         use crate::bounds::{count, within};
         count(
             "samples_per_restart",

@@ -1,6 +1,16 @@
 //! Range checks for planner options read from files or flags: each names the option and
 //! the range it must lie in, so a launch file's mistake is reported, not run.
 
+use crate::error::PlannerError;
+
+fn out_of_range(name: &str, range: String, value: String) -> PlannerError {
+    PlannerError::OutOfRange {
+        option: name.to_string(),
+        range,
+        value,
+    }
+}
+
 /// A number for a message: plain, or in exponent form when very large or small (1e308
 /// written out is 309 digits).
 fn show(v: f64) -> String {
@@ -12,36 +22,40 @@ fn show(v: f64) -> String {
 }
 
 /// `Ok` when `value` is finite and within `lo..=hi`.
-pub(crate) fn within(name: &str, value: f64, lo: f64, hi: f64) -> Result<(), String> {
+pub(crate) fn within(name: &str, value: f64, lo: f64, hi: f64) -> Result<(), PlannerError> {
     if value.is_finite() && (lo..=hi).contains(&value) {
         Ok(())
     } else {
-        Err(format!(
-            "{name} must be between {lo} and {hi} (got {value})"
+        Err(out_of_range(
+            name,
+            format!("between {lo} and {hi}"),
+            value.to_string(),
         ))
     }
 }
 
 /// `Ok` when `value` is finite and strictly positive, at most `hi`.
-pub(crate) fn positive(name: &str, value: f64, hi: f64) -> Result<(), String> {
+pub(crate) fn positive(name: &str, value: f64, hi: f64) -> Result<(), PlannerError> {
     if value.is_finite() && value > 0.0 && value <= hi {
         Ok(())
     } else {
-        Err(format!(
-            "{name} must be > 0 and at most {} (got {})",
-            show(hi),
-            show(value)
+        Err(out_of_range(
+            name,
+            format!("> 0 and at most {}", show(hi)),
+            show(value),
         ))
     }
 }
 
 /// `Ok` when the count `value` is within `lo..=hi`.
-pub(crate) fn count(name: &str, value: u64, lo: u64, hi: u64) -> Result<(), String> {
+pub(crate) fn count(name: &str, value: u64, lo: u64, hi: u64) -> Result<(), PlannerError> {
     if (lo..=hi).contains(&value) {
         Ok(())
     } else {
-        Err(format!(
-            "{name} must be between {lo} and {hi} (got {value})"
+        Err(out_of_range(
+            name,
+            format!("between {lo} and {hi}"),
+            value.to_string(),
         ))
     }
 }
@@ -54,12 +68,12 @@ mod tests {
     fn messages_name_the_option_and_its_range() {
         assert!(within("a", 0.5, 0.0, 1.0).is_ok());
         assert_eq!(
-            within("a", f64::NAN, 0.0, 1.0).unwrap_err(),
+            within("a", f64::NAN, 0.0, 1.0).unwrap_err().to_string(),
             "a must be between 0 and 1 (got NaN)"
         );
         assert!(positive("t0", 0.0, 1e12).is_err());
         assert_eq!(
-            positive("t0", 1e300, 1e12).unwrap_err(),
+            positive("t0", 1e300, 1e12).unwrap_err().to_string(),
             "t0 must be > 0 and at most 1e12 (got 1e300)"
         );
         assert!(count("steps", 0, 1, 10).is_err());

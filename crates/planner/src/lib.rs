@@ -17,6 +17,7 @@ mod bounds;
 pub mod candidate;
 pub mod driver;
 pub mod energy;
+pub mod error;
 pub mod normal_constrained;
 pub mod object;
 pub mod records;
@@ -24,6 +25,7 @@ pub mod relevance;
 
 pub use candidate::Grasp;
 pub use driver::{Budget, PlanReport, Progress, SATURATION_WINDOW, StopReason, plan};
+pub use error::PlannerError;
 pub use object::PlanObject;
 pub use relevance::RelevanceOptions;
 
@@ -55,7 +57,7 @@ impl<'a> PlanContext<'a> {
         gripper: &'a Gripper,
         frame: ObjectFrame,
         choice: &ContactChoice,
-    ) -> Result<PlanContext<'a>, String> {
+    ) -> Result<PlanContext<'a>, PlannerError> {
         let contacts: Vec<VirtualContact> = match choice {
             ContactChoice::Mixed => gripper
                 .contact_sets()
@@ -64,17 +66,14 @@ impl<'a> PlanContext<'a> {
                 .collect(),
             ContactChoice::Set(name) => gripper
                 .contact_set(name)
-                .ok_or_else(|| {
-                    let known: Vec<&str> = gripper
+                .ok_or_else(|| PlannerError::UnknownContactSet {
+                    gripper: gripper.name().to_string(),
+                    set: name.clone(),
+                    known: gripper
                         .contact_sets()
                         .iter()
-                        .map(|s| s.name.as_str())
-                        .collect();
-                    format!(
-                        "{} has no contact set '{name}' (it has: {})",
-                        gripper.name(),
-                        known.join(", ")
-                    )
+                        .map(|s| s.name.clone())
+                        .collect(),
                 })?
                 .contacts
                 .clone(),

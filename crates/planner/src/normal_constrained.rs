@@ -41,7 +41,7 @@ pub struct NormalOptions {
 
 impl NormalOptions {
     /// `Err` naming the first option out of its range.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), crate::PlannerError> {
         use crate::bounds::{count, positive, within};
         count("rolls", self.rolls as u64, 1, 360)?;
         within("delta_roll", self.delta_roll, 0.0, PI)?;

@@ -228,9 +228,17 @@ fn an_unknown_contact_set_is_named() {
     )
     .err()
     .unwrap();
-    assert!(
-        e.contains("thumb") && e.contains("pinch") && e.contains("envelope"),
-        "{e}"
+    assert_eq!(
+        e,
+        PlannerError::UnknownContactSet {
+            gripper: "velvet".into(),
+            set: "thumb".into(),
+            known: vec!["pinch".into(), "envelope".into()],
+        }
+    );
+    assert_eq!(
+        e.to_string(),
+        "velvet has no contact set 'thumb' (it has: pinch, envelope)"
     );
 }
 

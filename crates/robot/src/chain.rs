@@ -92,7 +92,8 @@ impl SerialChain {
             source_name: name.to_string(),
             message: m,
         };
-        graspkit_files::check_xml_depth(urdf, graspkit_files::MAX_XML_DEPTH).map_err(err)?;
+        graspkit_files::check_xml_depth(urdf, graspkit_files::MAX_XML_DEPTH)
+            .map_err(|e| err(e.to_string()))?;
         let robot = urdf_rs::read_from_string(urdf).map_err(|e| err(e.to_string()))?;
         let by_child: HashMap<&str, &urdf_rs::Joint> = robot
             .joints

@@ -177,7 +177,7 @@ pub fn gripper_from_urdf(
     meshes: &MeshSource<'_>,
 ) -> Result<Gripper, GripperError> {
     graspkit_files::check_xml_depth(urdf_text, graspkit_files::MAX_XML_DEPTH)
-        .map_err(|e| GripperError::new(urdf_name, "URDF", e))?;
+        .map_err(|e| GripperError::new(urdf_name, "URDF", e.to_string()))?;
     let robot = urdf_rs::read_from_string(urdf_text)
         .map_err(|e| GripperError::new(urdf_name, "URDF", e.to_string()))?;
     let side = parse_sidecar(sidecar_name, sidecar_text)?;
