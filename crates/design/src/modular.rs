@@ -85,6 +85,27 @@ impl ModularDescription {
 /// Base plate thickness, metres.
 const BASE_THICKNESS: f64 = 0.02;
 
+/// Half extents of one finger's base plate module, in the finger's frame (x across the
+/// finger, -y the way it bends): as wide as the fingers' pitch, reaching from the finger's
+/// back face one module length past its inner face, so that a finger can press an object
+/// onto its plate (the paper mounts "each finger on its own base plate module" and shows
+/// a single finger wrapping a bottle against it, Fig. 4; the plate's size is not given:
+/// this one is an assumption).
+fn plate_half(m: &ModuleSpec) -> Vec3 {
+    Vec3::new(
+        0.75 * m.width,
+        0.5 * (m.width + m.length),
+        0.5 * BASE_THICKNESS,
+    )
+}
+
+/// The plate module's box pose in the base frame for a finger at `p` turned by `yaw`.
+fn plate_pose(m: &ModuleSpec, p: Vec3, yaw: f64) -> Pose {
+    let r = Rotation::from_axis_angle(Vec3::Z, yaw);
+    let in_finger = Vec3::new(0.0, -0.5 * m.length, -0.5 * BASE_THICKNESS);
+    Pose::from_parts(p + r * in_finger, r)
+}
+
 /// Generates the gripper: a base plate sized to the layout, each finger a chain of modules
 /// (module joints flex about the finger's local x toward its local -y, all closing at the
 /// same rate), two eigengrasps (all joints together; a curl weighted toward the tip), and
@@ -95,21 +116,31 @@ pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
     check(desc, &name)?;
     let m = desc.module;
     let placements = placements(desc);
-    let (lo, hi) = placements.iter().fold(
-        (Vec3::splat(f64::INFINITY), Vec3::splat(f64::NEG_INFINITY)),
-        |(lo, hi), (p, _)| (lo.min(*p), hi.max(*p)),
-    );
-    let half = 0.5 * (hi - lo) + Vec3::splat(0.5 * m.width);
-    let center = 0.5 * (lo + hi);
+    let plates: Vec<Pose> = placements
+        .iter()
+        .map(|&(p, yaw)| plate_pose(&m, p, yaw))
+        .collect();
+    let half = plate_half(&m);
     let base = Link {
         name: "base".into(),
-        collision: vec![Collision::cuboid(
-            Pose::from_translation(Vec3::new(center.x, center.y, -0.5 * BASE_THICKNESS)),
-            Vec3::new(half.x, half.y, 0.5 * BASE_THICKNESS),
-        )],
+        collision: plates.iter().map(|&X| Collision::cuboid(X, half)).collect(),
     };
+    // G above the middle of the palm the plates make, one module length up.
+    let mut center = plates.iter().fold(Vec3::ZERO, |s, X| s + X.translation) / plates.len() as f64;
+    center.z = 0.0;
     let mut links = vec![base];
-    let (joints, contacts, curl) = fingers(desc, &placements, &mut links);
+    let (joints, mut contacts, curl) = fingers(desc, &placements, &mut links);
+    // The plates' top faces take part in the energy as the module faces do.
+    for X in &plates {
+        for s in [-0.5, 0.5] {
+            let top = Vec3::new(0.0, s * half.y, half.z);
+            contacts.push(VirtualContact {
+                link: 0,
+                p_L: *X * top,
+                n_L: Vec3::Z,
+            });
+        }
+    }
     let dof = joints.len();
     let eigengrasps = Eigengrasps {
         mean: vec![0.0; dof],

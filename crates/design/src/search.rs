@@ -12,8 +12,9 @@
 use crate::bounds::{modules_per_finger, modules_per_finger_max, modules_per_finger_min};
 use crate::enumerate::{Configuration, configurations_among};
 use crate::modular::{BaseType, ModularDescription, ModuleSpec, modular};
+use graspkit_geometry::SurfaceSampler;
 use graspkit_gripper::Gripper;
-use graspkit_mechanics::approach::approach;
+use graspkit_mechanics::approach::{TOUCHING_CLEARANCE, approach_to};
 use graspkit_planner::annealing::{Annealing, AnnealingOptions};
 use graspkit_planner::{ContactChoice, Grasp, PlanContext, PlanObject, Planner};
 use graspkit_spatial::Vec3;
@@ -150,6 +151,10 @@ pub fn gripper_of(
     })
 }
 
+/// Edges sharper than this (radians) keep their facets' normals when approach rays are
+/// drawn: 30°, so a box stays a box and a 12-sided cylinder is smooth.
+const SMOOTHING_CREASE: f64 = std::f64::consts::FRAC_PI_6;
+
 /// The best of `poses` seeded approach-and-close grasps of `g` on `object` (the paper's
 /// planner), or None when none closes on it without collision.
 pub fn best_sampled_grasp(
@@ -166,18 +171,20 @@ pub fn best_sampled_grasp(
     let start = object.bounding_radius + reach + 0.05;
     let open = g.open_posture();
     let mut best: Option<Grasp> = None;
+    // Rays along the smooth surface's normal: a faceted sphere's facet normals miss its
+    // centre by up to half a facet angle, which costs a power grasp most of its epsilon.
+    let surface = SurfaceSampler::smooth(&object.mesh, SMOOTHING_CREASE);
     for pose in 0..options.poses {
-        // Approach direction uniform on the sphere, a random roll about it, and a pre-shape
-        // between fully open and half closed.
-        let z: f64 = 2.0 * rng.random::<f64>() - 1.0;
-        let phi: f64 = rng.random::<f64>() * std::f64::consts::TAU;
-        let s = (1.0 - z * z).max(0.0).sqrt();
-        let dir = Vec3::new(s * phi.cos(), s * phi.sin(), z);
+        // OpenRAVE's grasp planner (the paper's) approaches along rays into the surface:
+        // a point drawn by area, the palm normal along its inward normal, a random roll
+        // about it, and a pre-shape between fully open and half closed.
+        let s = surface.sample(&mut rng);
+        let dir = -s.smooth_normal;
         let roll: f64 = rng.random::<f64>() * std::f64::consts::TAU;
         let closing: f64 = rng.random::<f64>() * 0.5;
         let rotation =
             Rotation::from_rotation_arc(Vec3::Z, dir) * Rotation::from_axis_angle(Vec3::Z, roll);
-        let X_OG = Pose::from_parts(object.bounding_center - dir * start, rotation);
+        let X_OG = Pose::from_parts(s.point - dir * start, rotation);
         let mut q0: Vec<f64> = g
             .joints()
             .iter()
@@ -186,7 +193,14 @@ pub fn best_sampled_grasp(
             .collect();
         g.clamp(&mut q0);
         g.apply_mimic(&mut q0);
-        let a = approach(g, &X_OG, &q0, &object.query, 2.0 * start);
+        let a = approach_to(
+            g,
+            &X_OG,
+            &q0,
+            &object.query,
+            2.0 * start,
+            TOUCHING_CLEARANCE,
+        );
         if a.touching.is_none() {
             continue;
         }

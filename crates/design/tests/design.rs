@@ -356,3 +356,55 @@ fn a_budget_too_small_ends_with_the_best_found() {
     let best = r.best().unwrap();
     assert!(r.trials.iter().all(|t| t.epsilon <= best.epsilon));
 }
+
+/// The modular-grasping paper's ketchup bottle: a cylinder 60 mm across and 200 mm tall.
+fn ketchup() -> graspkit_planner::PlanObject {
+    graspkit_planner::PlanObject::new(
+        "ketchup",
+        graspkit_geometry::shapes::cylinder(0.03, 0.2, 64),
+    )
+}
+
+/// Regression (issue 18): the base plate took no part in a grasp (the plate was the
+/// finger's footprint, and a link no joint moves was never a contact), so every single
+/// finger scored Q = 0 and the ketchup run went on to m = 5. The paper's Table I stops at
+/// m = 3 with one finger of three modules wrapping the bottle against the plate.
+#[test]
+fn one_finger_wraps_the_ketchup_bottle_against_its_base_plate_as_in_table_1() {
+    // Table I's single fingers: {1} 0.0011, {2} 0.0028, {3} 0.127. Before the plates took
+    // part in the grasp, every single finger scored 0.
+    let objects = [ketchup()];
+    let options = DesignOptions {
+        max_modules_per_finger: Some(3),
+        max_modules: 3,
+        poses: 200,
+        bases: vec![BaseType::Linear],
+        q_desired: 1.0,
+        ..DesignOptions::default()
+    };
+    let r = design(&objects, &options);
+    let single = |n: usize| {
+        r.trials
+            .iter()
+            .find(|t| t.configuration.fingers == [n])
+            .unwrap()
+    };
+    let q: Vec<f64> = (1..=3).map(|n| single(n).epsilon).collect();
+    // Each module added wraps more of the bottle (one module rarely reaches force closure
+    // at all: the paper's 0.0011), and three close it against the plate.
+    assert!(q[0] < q[1] && q[1] < q[2] && q[1] > 0.0, "{q:?}");
+    assert!(q[2] > 0.05, "{q:?}");
+    let grasp = single(3).grasps[0].as_ref().unwrap();
+    assert!(
+        grasp.contacts.iter().any(|c| c.link == 0),
+        "the plate (link 0) holds the bottle: {:?}",
+        grasp.contacts
+    );
+    // Two fingers of one module each already reach force closure, as in the paper.
+    let pair = r
+        .trials
+        .iter()
+        .find(|t| t.configuration.fingers == [1, 1])
+        .unwrap();
+    assert!(pair.epsilon > 0.0, "{}", pair.epsilon);
+}

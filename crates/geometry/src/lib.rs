@@ -25,6 +25,7 @@
 
 pub mod box_query;
 pub mod error;
+pub mod household;
 pub mod io;
 pub mod mass;
 pub mod mesh;

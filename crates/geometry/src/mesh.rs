@@ -124,6 +124,57 @@ impl Mesh {
         acc.into_iter().map(|n| n.normalize_or_zero()).collect()
     }
 
+    /// Normals at each triangle's three corners for smooth shading of a faceted surface:
+    /// at a corner, the angle-weighted mean normal (Thürmer and Wüthrich's weighting, which
+    /// does not depend on how the faces around the vertex are split) of the triangles around its vertex whose
+    /// normals are within `crease` radians of this triangle's, so a tessellated sphere or
+    /// cylinder side gets the normal of the smooth surface it approximates while a box's
+    /// edges stay sharp (a face's own normal always counts). Unit vectors, frame O; zero
+    /// for a degenerate triangle.
+    pub fn corner_normals(&self, crease: f64) -> Vec<[Vec3; 3]> {
+        let unit = self.face_normals();
+        // Triangles around each vertex, in compressed rows: start[v]..start[v + 1].
+        let mut start = vec![0usize; self.vertices.len() + 1];
+        for tri in &self.triangles {
+            for &i in tri {
+                start[i as usize + 1] += 1;
+            }
+        }
+        for v in 0..self.vertices.len() {
+            start[v + 1] += start[v];
+        }
+        let mut fill = start.clone();
+        let mut around = vec![0usize; start[self.vertices.len()]];
+        for (t, tri) in self.triangles.iter().enumerate() {
+            for &i in tri {
+                around[fill[i as usize]] = t;
+                fill[i as usize] += 1;
+            }
+        }
+        let cos_crease = crease.cos();
+        (0..self.triangles.len())
+            .map(|t| {
+                self.triangles[t].map(|i| {
+                    let ring = &around[start[i as usize]..start[i as usize + 1]];
+                    ring.iter()
+                        .filter(|&&u| unit[u].dot(unit[t]) >= cos_crease)
+                        .fold(Vec3::ZERO, |n, &u| n + unit[u] * self.corner_angle(u, i))
+                        .normalize_or_zero()
+                })
+            })
+            .collect()
+    }
+
+    /// The interior angle (radians) of triangle `t` at its vertex `v`.
+    fn corner_angle(&self, t: usize, v: u32) -> f64 {
+        let tri = self.triangles[t];
+        let k = tri.iter().position(|&i| i == v).unwrap_or(0);
+        let p = self.vertices[tri[k] as usize];
+        let a = self.vertices[tri[(k + 1) % 3] as usize] - p;
+        let b = self.vertices[tri[(k + 2) % 3] as usize] - p;
+        a.angle_between(b)
+    }
+
     /// Axis-aligned bounding box of the vertices, `(min, max)` in O, metres.
     pub fn bounding_box(&self) -> (Vec3, Vec3) {
         self.vertices.iter().fold(

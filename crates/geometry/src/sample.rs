@@ -10,8 +10,12 @@ use rand_chacha::ChaCha8Rng;
 pub struct SurfaceSample {
     /// `p_OS` in O, metres.
     pub point: Vec3,
-    /// Outward unit normal in O.
+    /// Outward unit normal of the triangle, in O.
     pub normal: Vec3,
+    /// Outward unit normal of the smooth surface the mesh approximates, interpolated from
+    /// [`Mesh::corner_normals`] (a sampler made with [`SurfaceSampler::smooth`]); the
+    /// triangle's normal otherwise.
+    pub smooth_normal: Vec3,
     pub triangle: usize,
 }
 
@@ -21,6 +25,7 @@ pub struct SurfaceSampler<'a> {
     mesh: &'a Mesh,
     cumulative: Vec<f64>,
     total: f64,
+    corner_normals: Option<Vec<[Vec3; 3]>>,
 }
 
 impl<'a> SurfaceSampler<'a> {
@@ -35,6 +40,16 @@ impl<'a> SurfaceSampler<'a> {
             mesh,
             cumulative,
             total,
+            corner_normals: None,
+        }
+    }
+
+    /// A sampler whose samples also carry smooth normals, with edges sharper than `crease`
+    /// radians kept sharp ([`Mesh::corner_normals`]).
+    pub fn smooth(mesh: &'a Mesh, crease: f64) -> SurfaceSampler<'a> {
+        SurfaceSampler {
+            corner_normals: Some(mesh.corner_normals(crease)),
+            ..SurfaceSampler::new(mesh)
         }
     }
 
@@ -55,10 +70,25 @@ impl<'a> SurfaceSampler<'a> {
         let [a, b, c] = self.mesh.corners(t);
         let (r1, r2): (f64, f64) = (rng.random(), rng.random());
         let s = r1.sqrt();
-        let point = a * (1.0 - s) + b * (s * (1.0 - r2)) + c * (s * r2);
+        let weights = [1.0 - s, s * (1.0 - r2), s * r2];
+        let point = a * weights[0] + b * weights[1] + c * weights[2];
+        let normal = self.mesh.scaled_normal(t).normalize_or_zero();
+        let smooth_normal = match &self.corner_normals {
+            Some(corners) => {
+                let n = (0..3).fold(Vec3::ZERO, |n, k| n + corners[t][k] * weights[k]);
+                // Opposed corner normals can cancel (a sheet folded flat): keep the face's.
+                if n.length() > 1e-6 {
+                    n.normalize()
+                } else {
+                    normal
+                }
+            }
+            None => normal,
+        };
         SurfaceSample {
             point,
-            normal: self.mesh.scaled_normal(t).normalize_or_zero(),
+            normal,
+            smooth_normal,
             triangle: t,
         }
     }

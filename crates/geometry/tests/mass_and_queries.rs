@@ -244,6 +244,51 @@ fn sampling_is_seeded_on_the_surface_and_area_weighted() {
     assert!((sides - 0.16 / 0.18).abs() < 0.03, "{sides}");
 }
 
+/// How far the line through `s.point` along `n` passes from the origin, metres.
+fn miss(point: Vec3, n: Vec3) -> f64 {
+    point.cross(n).length()
+}
+
+#[test]
+fn smooth_normals_follow_the_surface_a_mesh_approximates_and_keep_sharp_edges() {
+    use rand::SeedableRng;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+    // A ball of 48 × 24 facets (7.5° apart): the lines along facet normals miss its
+    // centre by up to a centimetre, along the interpolated ones by a fraction of a mm.
+    let ball = shapes::sphere(0.15, 48, 24);
+    let sampler = SurfaceSampler::smooth(&ball, PI / 6.0);
+    let (mut flat, mut smooth) = (0.0f64, 0.0f64);
+    let (mut flat_sum, mut smooth_sum) = (0.0, 0.0);
+    for _ in 0..2000 {
+        let s = sampler.sample(&mut rng);
+        assert!((s.smooth_normal.length() - 1.0).abs() < 1e-12);
+        assert!(s.smooth_normal.dot(s.normal) > 0.99);
+        flat = flat.max(miss(s.point, s.normal));
+        smooth = smooth.max(miss(s.point, s.smooth_normal));
+        flat_sum += miss(s.point, s.normal);
+        smooth_sum += miss(s.point, s.smooth_normal);
+    }
+    // Measured: facets at most 13.6 mm off (6.8 mm on average), smooth 0.40 mm (0.20).
+    assert!(flat > 0.01 && flat_sum / 2000.0 > 0.005, "{flat}");
+    assert!(smooth < 0.0006 && smooth_sum / 2000.0 < 0.0003, "{smooth}");
+    // A box's 90° edges are sharper than the 30° crease: every normal stays its face's.
+    let cube = shapes::cuboid(Vec3::new(0.1, 0.2, 0.3));
+    let faces = cube.face_normals();
+    for (t, corners) in cube.corner_normals(PI / 6.0).iter().enumerate() {
+        for n in corners {
+            assert!(n.distance(faces[t]) < 1e-12, "{t}: {n:?} vs {:?}", faces[t]);
+        }
+    }
+    // The plain sampler leaves the smooth normal at the face's, on the same points.
+    let plain = SurfaceSampler::new(&ball).sample(&mut rand_chacha::ChaCha8Rng::seed_from_u64(4));
+    let smoothed = sampler.sample(&mut rand_chacha::ChaCha8Rng::seed_from_u64(4));
+    assert_eq!(plain.smooth_normal, plain.normal);
+    assert_eq!(
+        (plain.point, plain.normal),
+        (smoothed.point, smoothed.normal)
+    );
+}
+
 #[test]
 fn every_shape_is_closed_and_round_trips_through_stl_and_obj() {
     let dir = std::env::temp_dir().join(format!("graspkit-shapes-{}", std::process::id()));
@@ -274,6 +319,47 @@ fn every_shape_is_closed_and_round_trips_through_stl_and_obj() {
         }
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_papers_household_objects_are_closed_solids_of_their_stated_size() {
+    use graspkit_geometry::household::Household;
+    // (largest extent, smallest extent) in metres, from each variant's documentation.
+    let sizes = [
+        (0.2, 0.06),
+        (0.146, 0.0078),
+        (0.22, 0.03),
+        (0.14, 0.08),
+        (0.095, 0.08),
+        (0.12, 0.072),
+        (0.3, 0.03),
+    ];
+    for (h, (big, small)) in Household::ALL.into_iter().zip(sizes) {
+        let mesh = h.mesh();
+        assert_eq!(Household::from_name(h.name()), Some(h));
+        let r = validate(&mesh);
+        assert!(
+            r.watertight && r.orientation_consistent && r.degenerate_triangles == 0,
+            "{}: {r:?}",
+            h.name()
+        );
+        assert!(
+            mass::closed_mesh_integrals(&mesh).0 > 0.0,
+            "{} faces outward",
+            h.name()
+        );
+        let (lo, hi) = mesh.bounding_box();
+        let e = hi - lo;
+        assert!(lo.z.abs() < 1e-12, "{} rests on z = 0", h.name());
+        assert!((0.5 * (lo.x + hi.x)).abs() < 1e-3 && (0.5 * (lo.y + hi.y)).abs() < 1e-3);
+        assert!((e.max_element() - big).abs() < 1e-3, "{}: {e:?}", h.name());
+        assert!(
+            (e.min_element() - small).abs() < 1e-3,
+            "{}: {e:?}",
+            h.name()
+        );
+    }
+    assert_eq!(Household::from_name("teapot"), None);
 }
 
 #[test]

@@ -297,6 +297,19 @@ impl Gripper {
         self.parent_joint[link]
     }
 
+    /// Whether no joint moves link `link` relative to the mount: the root and its fixed
+    /// children (the palm, a base plate).
+    pub fn is_fixed_to_root(&self, link: usize) -> bool {
+        let mut l = link;
+        while let Some(j) = self.parent_joint.get(l).copied().flatten() {
+            if self.joints[j].kind != JointKind::Fixed {
+                return false;
+            }
+            l = self.joints[j].parent;
+        }
+        true
+    }
+
     /// Overwrites mimic joints from their masters.
     pub fn apply_mimic(&self, q: &mut [f64]) {
         for (j, joint) in self.joints.iter().enumerate() {

@@ -24,6 +24,11 @@ pub struct Approach {
 /// contact counts as colliding, which would block the closing that follows.
 pub const APPROACH_CLEARANCE: f64 = 5e-4;
 
+/// Clearance of an approach that ends touching: inside the contact tolerance (0.1 mm), so
+/// the link that hit — a palm, a base plate — is one of the grasp's contacts, as in the
+/// modular-grasping paper's approach "until it hits the target object".
+pub const TOUCHING_CLEARANCE: f64 = 5e-5;
+
 /// Moves the gripper at `X_OG` with joints `q` along +z of G by up to `max_distance`
 /// (metres), stopping [`APPROACH_CLEARANCE`] short of the first contact with the object.
 pub fn approach(
@@ -32,6 +37,18 @@ pub fn approach(
     q: &[f64],
     object: &MeshQuery,
     max_distance: f64,
+) -> Approach {
+    approach_to(gripper, X_OG, q, object, max_distance, APPROACH_CLEARANCE)
+}
+
+/// [`approach`] stopping `clearance` (metres) short of the first contact.
+pub fn approach_to(
+    gripper: &Gripper,
+    X_OG: &Pose,
+    q: &[f64],
+    object: &MeshQuery,
+    max_distance: f64,
+    clearance: f64,
 ) -> Approach {
     let v = X_OG.rotation * Vec3::Z;
     let poses = link_poses_in_object(gripper, X_OG, q);
@@ -48,7 +65,7 @@ pub fn approach(
             }
         }
     }
-    let distance = best.map_or(max_distance, |(t, _)| (t - APPROACH_CLEARANCE).max(0.0));
+    let distance = best.map_or(max_distance, |(t, _)| (t - clearance).max(0.0));
     let mut moved = *X_OG;
     moved.translation += v * distance;
     Approach {

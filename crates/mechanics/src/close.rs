@@ -117,6 +117,10 @@ pub fn close(gripper: &Gripper, X_OG: &Pose, q0: &[f64], object: &MeshQuery) -> 
             }
         }
     }
+    // The palm and other links no joint moves touch where the approach left them: they
+    // hold the object as a finger does (the modular-grasping paper's single finger wraps
+    // its object against the base plate).
+    touching.extend(fixed_links_touching(gripper, X_OG, &q, object));
     touching.sort_unstable();
     touching.dedup();
     Closing {
@@ -125,6 +129,33 @@ pub fn close(gripper: &Gripper, X_OG: &Pose, q0: &[f64], object: &MeshQuery) -> 
         touches,
         blocked_at_start: vec![],
     }
+}
+
+/// Links fixed to the root within the contact tolerance of the object (0.1 mm, as
+/// [`crate::contacts::ContactOptions`]' `touch_tolerance`).
+fn fixed_links_touching(
+    gripper: &Gripper,
+    X_OG: &Pose,
+    q: &[f64],
+    object: &MeshQuery,
+) -> Vec<usize> {
+    let tolerance = crate::contacts::ContactOptions::default().touch_tolerance;
+    let fixed: Vec<usize> = (0..gripper.links().len())
+        .filter(|&l| gripper.is_fixed_to_root(l) && !gripper.links()[l].collision.is_empty())
+        .collect();
+    if fixed.is_empty() {
+        return fixed;
+    }
+    let poses = link_poses_in_object(gripper, X_OG, q);
+    fixed
+        .into_iter()
+        .filter(|&l| {
+            gripper.links()[l].collision.iter().any(|c| {
+                let X_OS = poses[l] * c.X_LS;
+                crate::collision::shape_touches(c, &X_OS, object, tolerance)
+            })
+        })
+        .collect()
 }
 
 /// Why a group stopped short of its limits.

@@ -83,6 +83,35 @@ pub fn min_distance(gripper: &Gripper, X_OG: &Pose, q: &[f64], object: &MeshQuer
     best
 }
 
+/// Whether collision shape `c` at `X_OS` is within `tolerance` (metres) of the object's
+/// surface or overlaps it. A box is grown by the tolerance and tested against the surface
+/// triangles the BVH leaves it (the fast path every cuboid link takes); other shapes use
+/// parry's contact query with the tolerance as its prediction distance, which prunes the
+/// BVH by it, where an exact distance would visit every nearby triangle.
+pub fn shape_touches(
+    c: &graspkit_gripper::model::Collision,
+    X_OS: &Pose,
+    object: &MeshQuery,
+    tolerance: f64,
+) -> bool {
+    match c.shape.as_cuboid() {
+        Some(b) => object.box_touches_surface(&OrientedBox {
+            X_OB: *X_OS,
+            half: b.half_extents + graspkit_spatial::Vec3::splat(tolerance),
+        }),
+        None => query::contact(
+            X_OS,
+            c.shape.as_ref(),
+            &Pose::IDENTITY,
+            object.shape(),
+            tolerance,
+        )
+        .ok()
+        .flatten()
+        .is_some(),
+    }
+}
+
 /// Whether two links are joined by a joint, directly or through links without collision
 /// geometry (a spread knuckle between palm and finger): such pairs touch by design and are
 /// not checked against each other.

@@ -79,14 +79,24 @@ fn antipodal_grasps_on_a_box_span_two_opposite_faces() {
             (width - 0.05).abs() < 5e-4 || (width - 0.06).abs() < 5e-4,
             "width {width}"
         );
-        // Both fingers touch; the open gripper at the grasp pose is free.
-        let links: BTreeSet<usize> = gr.contacts.iter().map(|c| c.link).collect();
-        assert_eq!(links.len(), 2, "{links:?}");
+        // Both fingers touch (and the palm, where a sample left it within the contact
+        // tolerance of the box); the open gripper at the grasp pose is free.
+        let palm = |l: usize| g.is_fixed_to_root(l);
+        let fingers: BTreeSet<usize> = gr
+            .contacts
+            .iter()
+            .map(|c| c.link)
+            .filter(|&l| !palm(l))
+            .collect();
+        assert_eq!(fingers.len(), 2, "{fingers:?}");
         assert!(!in_collision(&g, &gr.X_OG, &gr.pregrasp_q, &object.query));
-        // Closing axis y of G along a box axis: the contact normals are ±y of G.
+        // Closing axis y of G along a box axis: the fingers' contact normals are ±y of G,
+        // the palm's +z.
         let y = gr.X_OG.rotation * Vec3::Y;
+        let z = gr.X_OG.rotation * Vec3::Z;
         for c in &gr.contacts {
-            assert!(c.normal.dot(y).abs() > 1.0 - 1e-6, "{c:?}");
+            let axis = if palm(c.link) { z } else { y };
+            assert!(c.normal.dot(axis).abs() > 1.0 - 1e-6, "{c:?}");
         }
         assert!(gr.epsilon > 0.0 && gr.volume.is_some_and(|v| v > 0.0));
     }
