@@ -23,6 +23,11 @@ pub enum PlannerKind {
   graspkit design --object ball.stl
   graspkit design --object ball.stl --object box.stl --q-desired 0.12 --out gripper/
   graspkit design --object ball.stl --planner sa --twists 0,90 --bases circular,opposable
+  graspkit design --object ketchup --max-modules-per-finger 3
+
+The paper's objects are built in by name: ketchup (its Table I; the paper's own table is
+printed below ours), phone, book, flask, cup, glass, aircraft (Table II); `mesh make NAME`
+writes one as a file.
 
 Modules are the Y1 (80 mm, 50 × 50 mm, 1.5 N·m servo, 60 g) unless --module names a YAML
 file. The search adds modules one at a time and tries every finger partition and base
@@ -32,7 +37,7 @@ stdout lists every configuration tried: iteration (total modules m), step, finge
 twist, Q (epsilon, the worst object's) and time. The result is the same with any
 --threads for the same --seed. No design found is not an error (exit 0).")]
 pub struct DesignArgs {
-    /// Target object meshes (the gripper must grasp each).
+    /// Target object meshes, or built-in objects by name (the gripper must grasp each).
     #[arg(long, required = true)]
     pub object: Vec<PathBuf>,
     /// Q_desired: the Ferrari–Canny epsilon a grasp must reach.

@@ -4,7 +4,7 @@ use crate::error::usage;
 use crate::error::{CliResult, emit, print_json, warn_all};
 use crate::values::{positive, rings, segments};
 use clap::{Args, Subcommand, ValueEnum};
-use graspkit::mesh::{BottleSize, DEFAULT_DENSITY, Part};
+use graspkit::mesh::{BottleSize, DEFAULT_DENSITY, Household, Part};
 use graspkit::mesh::{MeshInfoRequest, ShapeSpec, make_mesh, mesh_info};
 use std::path::PathBuf;
 
@@ -15,7 +15,7 @@ pub enum MeshCommand {
         after_help = "Examples:\n  graspkit mesh info mug.obj\n  graspkit mesh info part.stl --scale 0.001 --json\n  graspkit mesh info scan.ply --density 700"
     )]
     Info(InfoArgs),
-    /// Write a parametric object (box, sphere, cylinder, capsule, bottle, cup, or a test part) as STL or OBJ.
+    /// Write a parametric object (box, sphere, cylinder, capsule, bottle, cup, a test part, or one of the design paper's objects) as STL or OBJ.
     #[command(
         after_help = "Examples:\n  graspkit mesh make bottle -o bottle.stl\n  graspkit mesh make box --size 0.05,0.08,0.12 -o box.obj\n  graspkit mesh make cylinder --radius 0.033 --height 0.12 --segments 128 -o can.stl\n  graspkit mesh make capsule --radius 0.02 --length 0.06 -o capsule.stl\n  graspkit mesh make l-bracket -o bracket.stl"
     )]
@@ -49,9 +49,12 @@ pub enum Shape {
     Cup,
     /// Fixed sizes; docs/synthesis-table.md.
     Part(Part),
+    /// One of the modular-grasping paper's objects, fixed sizes (its cup is `cup` with
+    /// the defaults).
+    Household(Household),
 }
 
-const SHAPES: [Shape; 12] = [
+const SHAPES: [Shape; 18] = [
     Shape::Box,
     Shape::Sphere,
     Shape::Cylinder,
@@ -64,6 +67,12 @@ const SHAPES: [Shape; 12] = [
     Shape::Part(Part::ALL[3]),
     Shape::Part(Part::ALL[4]),
     Shape::Part(Part::ALL[5]),
+    Shape::Household(Household::Ketchup),
+    Shape::Household(Household::Phone),
+    Shape::Household(Household::Book),
+    Shape::Household(Household::Flask),
+    Shape::Household(Household::Glass),
+    Shape::Household(Household::Aircraft),
 ];
 
 impl ValueEnum for Shape {
@@ -83,6 +92,10 @@ impl ValueEnum for Shape {
                 "a mug without its handle: --radius, --height, --wall",
             ),
             Shape::Part(p) => (p.name(), "a test part of the synthesis table (fixed size)"),
+            Shape::Household(h) => (
+                h.name(),
+                "an object of the modular-grasping paper (fixed size; also a built-in --object)",
+            ),
         };
         Some(clap::builder::PossibleValue::new(name).help(help))
     }
@@ -205,5 +218,6 @@ fn shape(a: &MakeArgs) -> ShapeSpec {
             segments,
         },
         Shape::Part(part) => ShapeSpec::Part { part },
+        Shape::Household(object) => ShapeSpec::Household { object },
     }
 }

@@ -169,6 +169,60 @@ fn design_trials_do_not_depend_on_threads_and_bad_input_is_refused() {
 }
 
 #[test]
+fn the_papers_ketchup_bottle_is_built_in_and_its_table_is_printed_beside_ours() {
+    let run = |extra: &[&str]| {
+        let mut args = vec!["design", "--max-modules", "1", "--poses", "4"];
+        args.extend_from_slice(extra);
+        let out = graspkit(&args);
+        assert!(out.status.success(), "{}", stderr(&out));
+        out
+    };
+    let text = String::from_utf8_lossy(&run(&["--object", "ketchup", "-q"]).stdout).into_owned();
+    assert!(text.contains("The paper's Table I"), "{text}");
+    assert!(text.contains("0.1270") && text.contains("[1, 1]"), "{text}");
+    assert!(text.contains("mass and torque assumed"), "{text}");
+    let json = |extra: &[&str]| -> serde_json::Value {
+        serde_json::from_slice(&run(extra).stdout).unwrap()
+    };
+    let v = json(&["--object", "ketchup", "--json"]);
+    let paper = v["paper_table"].as_array().unwrap();
+    assert_eq!(paper.len(), 6);
+    assert_eq!(paper[5]["fingers"], serde_json::json!([3]));
+    assert_eq!(v["module"]["assumed"], true);
+    assert_eq!(v["module"]["mass"], 0.06);
+    // Another object, or the bottle among others, is not the paper's experiment.
+    let v = json(&["--object", "phone", "--json"]);
+    assert!(v["paper_table"].is_null(), "{v}");
+    let v = json(&["--object", "ketchup", "--object", "book", "--json"]);
+    assert!(v["paper_table"].is_null(), "{v}");
+    // A module file's values are not assumptions.
+    let module = tmp("ketchup-module.yaml");
+    std::fs::write(
+        &module,
+        "length: 0.08\nwidth: 0.05\ntorque_limit: 2.0\nmass: 0.07\nrange: 1.5\n",
+    )
+    .unwrap();
+    let v = json(&[
+        "--object",
+        "ketchup",
+        "--module",
+        module.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(v["module"]["assumed"], false);
+    // The built-in objects are written as files too; an unknown bare name is a bad file.
+    let file = tmp("aircraft.stl");
+    let out = graspkit(&["mesh", "make", "aircraft", "-o", file.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let out = graspkit(&["mesh", "info", file.to_str().unwrap(), "--json"]);
+    let info: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(info["watertight"], true, "{info}");
+    let out = graspkit(&["design", "--object", "teapot"]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(stderr(&out).contains("teapot"), "{}", stderr(&out));
+}
+
+#[test]
 fn simulate_lift_gives_a_verdict_per_grasp_and_records_a_trajectory() {
     let ball = make_mesh(tmp("sim_ball.stl"), "sphere", &["--radius", "0.035"]);
     let b = ball.to_str().unwrap();

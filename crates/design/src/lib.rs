@@ -9,6 +9,7 @@
 pub mod bounds;
 pub mod enumerate;
 pub mod modular;
+pub mod paper;
 pub mod search;
 
 pub use bounds::{modules_per_finger, modules_per_finger_max, modules_per_finger_min};

@@ -26,7 +26,8 @@ pub enum Household {
     /// A 250 ml Erlenmeyer flask: 80 mm across the base, a cone to a 34 mm neck at 90 mm,
     /// 140 mm tall (solid: the opening is not modelled).
     Flask,
-    /// A cup without its handle, 80 mm across, 95 mm tall, 4 mm wall, open at the top.
+    /// A cup without its handle, 80 mm across, 100 mm tall, 5 mm wall, open at the top
+    /// (`mesh make cup` with its defaults).
     Cup,
     /// A tumbler glass, 60 mm across the base and 72 mm at the rim, 120 mm tall, 3 mm
     /// wall, open at the top.
@@ -93,7 +94,7 @@ impl Household {
                 ],
                 64,
             ),
-            Household::Cup => shapes::cup(0.04, 0.095, 0.004, 64),
+            Household::Cup => shapes::cup(0.04, 0.1, 0.005, 64),
             Household::Glass => revolve(
                 "glass",
                 &[

@@ -330,7 +330,7 @@ fn the_papers_household_objects_are_closed_solids_of_their_stated_size() {
         (0.146, 0.0078),
         (0.22, 0.03),
         (0.14, 0.08),
-        (0.095, 0.08),
+        (0.1, 0.08),
         (0.12, 0.072),
         (0.3, 0.03),
     ];

@@ -3,9 +3,10 @@
 
 use crate::error::{Error, Result, read_text, write_file};
 use crate::gripper::write_gripper;
-use crate::mesh::positive;
+use crate::mesh::{Household, positive};
 use crate::object::{object_name, prepare_object};
 use graspkit_design::modular::{BaseType, ModuleSpec};
+use graspkit_design::paper::{PaperTrial, TABLE_I};
 use graspkit_design::{DesignOptions, DesignPlanner, DesignProgress, Trial, gripper_of};
 use graspkit_grasp_file::Syntax;
 use serde::{Deserialize, Serialize};
@@ -156,6 +157,24 @@ impl TrialRow {
     }
 }
 
+/// The module the search built from, and whether its mass and torque (which set M_max by
+/// Eq. 2) are the Y1 module's assumed values rather than a module file's.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ModuleUsed {
+    /// `Y1`, or `file` for a module file.
+    pub name: &'static str,
+    /// Metres.
+    pub length: f64,
+    /// Metres.
+    pub width: f64,
+    /// Kilograms.
+    pub mass: f64,
+    /// N·m.
+    pub torque_limit: f64,
+    /// True for the built-in Y1: the paper gives its size, not its mass or servo torque.
+    pub assumed: bool,
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct ModuleBounds {
     pub min: usize,
@@ -171,7 +190,11 @@ pub struct DesignReport {
     /// The highest-quality configuration tried.
     pub best: Option<TrialRow>,
     pub modules_per_finger: ModuleBounds,
+    pub module: ModuleUsed,
     pub planner: &'static str,
+    /// The paper's own Table I, when the request is its experiment: the built-in ketchup
+    /// bottle alone.
+    pub paper_table: Option<&'static [PaperTrial]>,
     /// Every configuration tried, in the paper's order.
     pub trials: Vec<TrialRow>,
     /// Files written (`out`).
@@ -285,7 +308,21 @@ pub fn design(
             max: r.modules_per_finger_max,
             used: r.modules_per_finger,
         },
+        module: ModuleUsed {
+            name: if req.module.is_some() { "file" } else { "Y1" },
+            length: options.module.length,
+            width: options.module.width,
+            mass: options.module.mass,
+            torque_limit: options.module.torque_limit,
+            assumed: req.module.is_none(),
+        },
         planner: options.planner.as_str(),
+        paper_table: match req.objects.as_slice() {
+            [one] if crate::mesh::builtin_object(one) == Some(Household::Ketchup) => {
+                Some(&TABLE_I[..])
+            }
+            _ => None,
+        },
         trials: r.trials.iter().map(TrialRow::of).collect(),
         written: written.iter().map(|p| p.display().to_string()).collect(),
         seconds,

@@ -2,6 +2,7 @@
 //! `graspkit mesh info`, and the parametric shapes of `graspkit mesh make`.
 
 use crate::error::{Error, Result};
+pub use graspkit_geometry::household::Household;
 pub use graspkit_geometry::mass::DEFAULT_DENSITY;
 pub use graspkit_geometry::parts::Part;
 pub use graspkit_geometry::shapes::BottleSize;
@@ -37,10 +38,24 @@ fn extent(what: &str, value: f64) -> Result<f64> {
     Ok(value)
 }
 
-/// Loads a mesh file (STL, OBJ, PLY) in metres and multiplies its coordinates by `scale`.
+/// The built-in object `path` names: one of the modular-grasping paper's objects
+/// ([`Household`]: `ketchup`, `phone`, …), given as a bare name with no extension where no
+/// file of that name exists (a file always wins).
+pub fn builtin_object(path: &Path) -> Option<Household> {
+    if path.extension().is_some() || path.components().count() != 1 || path.exists() {
+        return None;
+    }
+    Household::from_name(path.to_str()?)
+}
+
+/// Loads a mesh file (STL, OBJ, PLY) in metres, or a built-in object by name
+/// ([`builtin_object`]), and multiplies its coordinates by `scale`.
 pub fn load_mesh(path: &Path, scale: f64) -> Result<Mesh> {
     positive("scale", scale)?;
-    let mesh = graspkit_geometry::load_mesh(path)?;
+    let mesh = match builtin_object(path) {
+        Some(h) => h.mesh(),
+        None => graspkit_geometry::load_mesh(path)?,
+    };
     Ok(if scale != 1.0 {
         mesh.scaled(scale)
     } else {
@@ -207,6 +222,8 @@ pub enum ShapeSpec {
     Part {
         part: graspkit_geometry::parts::Part,
     },
+    /// One of the modular-grasping paper's objects (fixed dimensions).
+    Household { object: Household },
     /// A mug without its handle.
     Cup {
         radius: f64,
@@ -227,7 +244,7 @@ pub struct MadeMesh {
 /// Builds the shape; errors name the parameter.
 pub fn shape_mesh(spec: &ShapeSpec) -> Result<Mesh> {
     let (segments, rings) = match *spec {
-        ShapeSpec::Box { .. } | ShapeSpec::Part { .. } => (3, 1),
+        ShapeSpec::Box { .. } | ShapeSpec::Part { .. } | ShapeSpec::Household { .. } => (3, 1),
         ShapeSpec::Sphere {
             segments, rings, ..
         }
@@ -252,6 +269,7 @@ pub fn shape_mesh(spec: &ShapeSpec) -> Result<Mesh> {
     let rings = rings.max(1);
     Ok(match *spec {
         ShapeSpec::Part { part } => part.mesh(),
+        ShapeSpec::Household { object } => object.mesh(),
         ShapeSpec::Box { size } => {
             for (axis, v) in ["x", "y", "z"].iter().zip(size) {
                 extent(&format!("size ({axis})"), v)?;

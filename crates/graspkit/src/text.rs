@@ -295,6 +295,41 @@ impl DesignReport {
                 t.seconds
             ));
         }
+        let m = &self.module;
+        s.push_str(&format!(
+            "M_max {} by Eq. 2 for the {} module: {:.0} mm long, {:.0} g, servo {} N·m{}\n",
+            self.modules_per_finger.max,
+            m.name,
+            m.length * 1e3,
+            m.mass * 1e3,
+            m.torque_limit,
+            if m.assumed {
+                " (mass and torque assumed: the paper gives neither)"
+            } else {
+                ""
+            }
+        ));
+        if let Some(paper) = self.paper_table {
+            s.push_str(
+                "\nThe paper's Table I for its ketchup bottle (M = 3; OpenRAVE, Intel i5 2.5 GHz):\n",
+            );
+            s.push_str(&format!(
+                "{:>9} {:>4} {:>3}  {:<20} {:<23} {:>7} {:>8}\n",
+                "iteration", "step", "m", "fingers {x_j}", "base", "Q", "time s"
+            ));
+            for t in paper {
+                s.push_str(&format!(
+                    "{:>9} {:>4} {:>3}  {:<20} {:<23} {:>7.4} {:>8.0}\n",
+                    t.iteration,
+                    t.step,
+                    t.modules,
+                    format!("{:?}", t.fingers),
+                    t.base,
+                    t.epsilon,
+                    t.seconds
+                ));
+            }
+        }
         s
     }
 
