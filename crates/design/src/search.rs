@@ -13,6 +13,7 @@ use crate::bounds::{modules_per_finger, modules_per_finger_max, modules_per_fing
 use crate::enumerate::{Configuration, configurations_among};
 use crate::modular::{BaseType, ModularDescription, ModuleSpec, modular};
 use graspkit_geometry::SurfaceSampler;
+use graspkit_geometry::enclosing::minimum_enclosing_sphere;
 use graspkit_gripper::Gripper;
 use graspkit_mechanics::approach::{TOUCHING_CLEARANCE, approach_to};
 use graspkit_planner::annealing::{Annealing, AnnealingOptions};
@@ -308,9 +309,11 @@ fn search(
     options: &DesignOptions,
     progress: &(dyn Fn(DesignProgress) + Sync),
 ) -> DesignResult {
+    // Eq. 1's R: the exact minimum enclosing sphere (Welzl), not the planner's few-percent
+    // bounding sphere, so that M_min is the paper's.
     let radius = objects
         .iter()
-        .map(|o| o.bounding_radius)
+        .map(|o| minimum_enclosing_sphere(&o.mesh).radius)
         .fold(0.0, f64::max);
     let m_min = modules_per_finger_min(radius, options.module.length);
     let m_max = modules_per_finger_max(&options.module);

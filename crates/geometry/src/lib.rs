@@ -24,6 +24,7 @@
 //! ```
 
 pub mod box_query;
+pub mod enclosing;
 pub mod error;
 pub mod household;
 pub mod io;
