@@ -90,7 +90,7 @@ pub fn serve(a: ServeArgs) -> CliResult {
         .as_deref()
         .map(Token::from_file)
         .transpose()
-        .map_err(Error::bad_input)?;
+        .map_err(|e| Error::bad_input(format!("--token-file {e}")))?;
     let limits = RequestLimits {
         max_top: a.max_top,
         max_scene_objects: a.max_scene_objects,

@@ -51,24 +51,39 @@ impl std::fmt::Debug for Token {
     }
 }
 
+/// Why a token was refused.
+#[derive(Debug, thiserror::Error)]
+pub enum TokenError {
+    #[error("a token must be at least {MIN_TOKEN_BYTES} characters without spaces")]
+    Weak,
+    /// The token file could not be read (the cause names the file).
+    #[error(transparent)]
+    Unreadable(graspkit::Error),
+    #[error("{}: {source}", path.display())]
+    InFile {
+        path: std::path::PathBuf,
+        source: Box<TokenError>,
+    },
+}
+
 impl Token {
     /// The token in `text` (surrounding white space removed), at least
     /// [`MIN_TOKEN_BYTES`] long.
-    pub fn new(text: &str) -> Result<Token, String> {
+    pub fn new(text: &str) -> Result<Token, TokenError> {
         let t = text.trim();
         if t.len() < MIN_TOKEN_BYTES || t.chars().any(char::is_whitespace) {
-            return Err(format!(
-                "a token must be at least {MIN_TOKEN_BYTES} characters without spaces"
-            ));
+            return Err(TokenError::Weak);
         }
         Ok(Token(t.as_bytes().to_vec()))
     }
 
     /// Reads the token from `path` (the first line); the error names the file.
-    pub fn from_file(path: &Path) -> Result<Token, String> {
-        let text = graspkit::error::read_text(path).map_err(|e| format!("--token-file {e}"))?;
-        Token::new(text.lines().next().unwrap_or(""))
-            .map_err(|e| format!("--token-file {}: {e}", path.display()))
+    pub fn from_file(path: &Path) -> Result<Token, TokenError> {
+        let text = graspkit::error::read_text(path).map_err(TokenError::Unreadable)?;
+        Token::new(text.lines().next().unwrap_or("")).map_err(|e| TokenError::InFile {
+            path: path.to_path_buf(),
+            source: Box::new(e),
+        })
     }
 
     /// Whether an `Authorization` header value carries this token. The comparison takes

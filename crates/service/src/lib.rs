@@ -11,7 +11,7 @@
 
 mod guard;
 mod server;
-pub use guard::{MIN_TOKEN_BYTES, ServeOptions, Token};
+pub use guard::{MIN_TOKEN_BYTES, ServeOptions, Token, TokenError};
 pub use server::{Listen, LogFormat, run, serve};
 
 use axum::extract::rejection::JsonRejection;
