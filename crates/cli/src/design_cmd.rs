@@ -61,12 +61,12 @@ pub struct DesignArgs {
     /// Steps per SA run (--planner sa).
     #[arg(long, default_value_t = 1500, value_parser = at_least_one_u64)]
     pub sa_steps: u64,
-    /// Base layouts to try, comma-separated.
+    /// Base layouts to try, comma-separated (thumb: one finger facing the rest, the paper's one-opposable-finger base).
     #[arg(
         long,
         value_parser = named(&BaseName::ALL),
         value_delimiter = ',',
-        default_value = "linear,circular,opposable"
+        default_value = "linear,circular,opposable,thumb"
     )]
     pub bases: Vec<BaseName>,
     /// Assembly orientations to try, degrees, comma-separated: every second module of a

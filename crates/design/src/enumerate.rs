@@ -24,14 +24,21 @@ impl Configuration {
 }
 
 /// The base layouts that apply to `fingers` fingers. One finger has nothing to oppose;
-/// with two, circular and one-opposing-one coincide, so only circular is tried.
+/// with two, circular and one-opposing-one coincide, so only circular is tried; from
+/// three, two facing rows and one thumb facing the rest (the paper's Fig. 3).
 pub fn bases(fingers: usize) -> &'static [BaseType] {
     match fingers {
         0 => &[],
         1 => &[BaseType::Linear],
         2 => &[BaseType::Linear, BaseType::Circular],
-        _ => &[BaseType::Linear, BaseType::Circular, BaseType::Opposable],
+        _ => &BaseType::ALL,
     }
+}
+
+/// Whether `base` lays out `fingers` as another base of the list already does: with three
+/// equal fingers a thumb facing two is the two facing rows.
+fn duplicate(base: BaseType, fingers: &[usize]) -> bool {
+    base == BaseType::Thumb && fingers.len() == 3 && fingers[0] == fingers[2]
 }
 
 /// The unordered partitions of `m` into exactly `f` parts, each in 1..=`max_part`, as
@@ -65,12 +72,7 @@ pub fn partitions(m: usize, f: usize, max_part: usize) -> Vec<Vec<usize>> {
 /// Every configuration with exactly `m` modules and at most `max_per_finger` per finger,
 /// in search order (fewer fingers first), on every base layout, all modules parallel.
 pub fn configurations(m: usize, max_per_finger: usize) -> impl Iterator<Item = Configuration> {
-    configurations_among(
-        m,
-        max_per_finger,
-        &[BaseType::Linear, BaseType::Circular, BaseType::Opposable],
-        &[0.0],
-    )
+    configurations_among(m, max_per_finger, &BaseType::ALL, &[0.0])
 }
 
 /// As [`configurations`], restricted to the base layouts `allowed` and trying each
@@ -100,7 +102,10 @@ pub fn configurations_among(
                 let turnable = p.iter().any(|&x| x > 1);
                 let n_twists = if turnable { twists.len() } else { 1 };
                 let mut out = Vec::new();
-                for &base in bases(f).iter().filter(|b| allowed.contains(b)) {
+                for &base in bases(f)
+                    .iter()
+                    .filter(|&&b| allowed.contains(&b) && !duplicate(b, &p))
+                {
                     for &twist in &twists[..n_twists] {
                         out.push(Configuration {
                             fingers: p.clone(),

@@ -45,14 +45,28 @@ pub enum BaseType {
     Circular,
     /// Two facing rows (the first half of the fingers at +y, the rest at -y).
     Opposable,
+    /// The paper's one-opposable-finger base: the first (longest) finger alone at -y as a
+    /// thumb, facing the others in a row at +y. For three fingers it differs from
+    /// [`BaseType::Opposable`], which sets the last finger alone, only when the fingers
+    /// differ in length.
+    Thumb,
 }
 
 impl BaseType {
+    /// In the search's order.
+    pub const ALL: [BaseType; 4] = [
+        BaseType::Linear,
+        BaseType::Circular,
+        BaseType::Opposable,
+        BaseType::Thumb,
+    ];
+
     pub fn as_str(self) -> &'static str {
         match self {
             BaseType::Linear => "linear",
             BaseType::Circular => "circular",
             BaseType::Opposable => "opposable",
+            BaseType::Thumb => "thumb",
         }
     }
 }
@@ -245,14 +259,24 @@ fn placements(desc: &ModularDescription) -> Vec<(Vec3, f64)> {
         BaseType::Opposable => {
             let front = k.div_ceil(2);
             let back = k - front;
-            let row = |n: usize, i: usize| (i as f64 - 0.5 * (n as f64 - 1.0)) * pitch;
             let gap = 1.5 * m.length;
             (0..front)
-                .map(|i| (Vec3::new(row(front, i), 0.5 * gap, 0.0), 0.0))
-                .chain((0..back).map(|i| (Vec3::new(row(back, i), -0.5 * gap, 0.0), PI)))
+                .map(|i| (Vec3::new(row(front, i, pitch), 0.5 * gap, 0.0), 0.0))
+                .chain((0..back).map(|i| (Vec3::new(row(back, i, pitch), -0.5 * gap, 0.0), PI)))
+                .collect()
+        }
+        BaseType::Thumb => {
+            let gap = 1.5 * m.length;
+            std::iter::once((Vec3::new(0.0, -0.5 * gap, 0.0), PI))
+                .chain((0..k - 1).map(|i| (Vec3::new(row(k - 1, i, pitch), 0.5 * gap, 0.0), 0.0)))
                 .collect()
         }
     }
+}
+
+/// The x of finger `i` of `n` in a row centred on the origin, `pitch` apart.
+fn row(n: usize, i: usize, pitch: f64) -> f64 {
+    (i as f64 - 0.5 * (n as f64 - 1.0)) * pitch
 }
 
 /// The fingers' module links (appended to `links`), their joints, the inner-face virtual

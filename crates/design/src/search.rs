@@ -79,7 +79,7 @@ impl Default for DesignOptions {
             edges: 8,
             seed: 1,
             planner: DesignPlanner::Sampled,
-            bases: vec![BaseType::Linear, BaseType::Circular, BaseType::Opposable],
+            bases: BaseType::ALL.to_vec(),
             twists: vec![0.0],
         }
     }

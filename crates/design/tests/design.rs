@@ -46,9 +46,11 @@ fn the_first_configurations_follow_the_paper() {
         (vec![2, 1, 1], Linear),
         (vec![2, 1, 1], Circular),
         (vec![2, 1, 1], Opposable),
+        (vec![2, 1, 1], Thumb),
         (vec![1, 1, 1, 1], Linear),
         (vec![1, 1, 1, 1], Circular),
         (vec![1, 1, 1, 1], Opposable),
+        (vec![1, 1, 1, 1], Thumb),
     ];
     assert_eq!(got, want);
 }
@@ -217,13 +219,7 @@ fn restricting_bases_and_adding_twists() {
     assert_eq!(got, want);
     // The default enumeration is the all-bases, parallel-assembly one.
     let default: Vec<Configuration> = configurations(5, 3).collect();
-    let among: Vec<Configuration> = configurations_among(
-        5,
-        3,
-        &[BaseType::Linear, BaseType::Circular, BaseType::Opposable],
-        &[0.0],
-    )
-    .collect();
+    let among: Vec<Configuration> = configurations_among(5, 3, &BaseType::ALL, &[0.0]).collect();
     assert_eq!(default, among);
 }
 
@@ -298,8 +294,8 @@ fn a_twisted_assembly_is_a_free_parameter_of_the_search() {
         .iter()
         .filter(|t| t.configuration.twist != 0.0)
         .count();
-    // [2], [2, 1] ×2 bases, [2, 2] ×2, [2, 1, 1] ×3: 8 twisted configurations.
-    assert_eq!(twisted, 8);
+    // [2], [2, 1] ×2 bases, [2, 2] ×2, [2, 1, 1] ×4: 9 twisted configurations.
+    assert_eq!(twisted, 9);
     assert!(
         r.trials
             .iter()
@@ -335,10 +331,14 @@ fn base_layouts_per_finger_count() {
     use graspkit_design::enumerate::bases;
     assert_eq!(bases(1), &[BaseType::Linear]);
     assert_eq!(bases(2), &[BaseType::Linear, BaseType::Circular]);
-    assert_eq!(
-        bases(5),
-        &[BaseType::Linear, BaseType::Circular, BaseType::Opposable]
-    );
+    let all = [
+        BaseType::Linear,
+        BaseType::Circular,
+        BaseType::Opposable,
+        BaseType::Thumb,
+    ];
+    assert_eq!(bases(3), &all);
+    assert_eq!(bases(5), &all);
 }
 
 #[test]

@@ -19,7 +19,7 @@ fn desc(base: BaseType, fingers: &[usize]) -> ModularDescription {
 
 #[test]
 fn every_base_type_builds_with_one_joint_per_module() {
-    for base in [BaseType::Linear, BaseType::Circular, BaseType::Opposable] {
+    for base in BaseType::ALL {
         for fingers in [vec![1], vec![2, 3], vec![1, 1, 1, 1]] {
             let g = modular(&desc(base, &fingers)).unwrap();
             let modules: usize = fingers.iter().sum();
@@ -50,6 +50,34 @@ fn circular_fingers_bend_toward_the_centre() {
         let r1 = tip(&bent).truncate().length();
         assert!(r1 < r0, "finger {l}: {r1} !< {r0}");
     }
+}
+
+#[test]
+fn a_thumb_faces_the_other_fingers() {
+    // [2, 1, 1]: the two-module finger alone at -y, bending toward +y; the others in a row
+    // at +y bending toward -y (two facing rows would set the last finger alone instead).
+    let g = modular(&desc(BaseType::Thumb, &[2, 1, 1])).unwrap();
+    let straight = kinematics::link_poses(&g, &[0.0; 4]);
+    let bent = kinematics::link_poses(&g, &[0.5; 4]);
+    let base_y = |f: usize| {
+        let l = g.link_index(&format!("f{f}_m0")).unwrap();
+        straight[l].translation.y
+    };
+    assert!(base_y(0) < 0.0 && base_y(1) > 0.0 && base_y(2) > 0.0);
+    assert!(
+        base_y(0).abs() > 0.05,
+        "the rows are a module and a half apart"
+    );
+    for f in 0..3 {
+        let l = g.link_index(&format!("f{f}_m0")).unwrap();
+        let tip = |poses: &[Pose]| (poses[l] * Vec3::new(0.0, 0.0, 0.08)).y;
+        // Each tip moves toward the other side.
+        assert!(tip(&bent).abs() < tip(&straight).abs(), "finger {f}");
+        assert_eq!(tip(&bent).signum(), base_y(f).signum());
+    }
+    let rows = modular(&desc(BaseType::Opposable, &[2, 1, 1])).unwrap();
+    let l = rows.link_index("f2_m0").unwrap();
+    assert!(kinematics::link_poses(&rows, &[0.0; 4])[l].translation.y < 0.0);
 }
 
 #[test]

@@ -48,7 +48,7 @@ impl DesignRequest {
             poses: 50,
             max_modules: 12,
             planner: DesignPlannerSpec::Sampled,
-            bases: vec![BaseName::Linear, BaseName::Circular, BaseName::Opposable],
+            bases: BaseName::ALL.to_vec(),
             twists: vec![0.0],
             mu: 0.5,
             seed: 1,
@@ -74,11 +74,19 @@ pub enum DesignPlannerSpec {
 pub enum BaseName {
     Linear,
     Circular,
+    /// Two facing rows.
     Opposable,
+    /// One finger (the longest) facing the rest: the paper's one-opposable-finger base.
+    Thumb,
 }
 
 impl BaseName {
-    pub const ALL: [BaseName; 3] = [BaseName::Linear, BaseName::Circular, BaseName::Opposable];
+    pub const ALL: [BaseName; 4] = [
+        BaseName::Linear,
+        BaseName::Circular,
+        BaseName::Opposable,
+        BaseName::Thumb,
+    ];
 }
 
 /// A module description file (SI units).
@@ -236,6 +244,7 @@ fn options(req: &DesignRequest) -> Result<DesignOptions> {
             BaseName::Linear => BaseType::Linear,
             BaseName::Circular => BaseType::Circular,
             BaseName::Opposable => BaseType::Opposable,
+            BaseName::Thumb => BaseType::Thumb,
         };
         if !bases.contains(&b) {
             bases.push(b);
