@@ -25,8 +25,9 @@ pub struct ModuleSpec {
 }
 
 impl ModuleSpec {
-    /// The paper's "Y1" module: 80 mm long, 50 × 50 mm, an RC servo (about 1.5 N·m stall
-    /// torque), 60 g, ±90°.
+    /// The paper's "Y1" module: 80 mm long, 50 × 50 mm (the paper's figures), an RC servo
+    /// of 1.5 N·m stall torque, 60 g and ±90° (assumptions: the paper gives neither the
+    /// mass nor the torque, and `graspkit design` says so under its table).
     pub const Y1: ModuleSpec = ModuleSpec {
         length: 0.08,
         width: 0.05,
@@ -120,11 +121,11 @@ fn plate_pose(m: &ModuleSpec, p: Vec3, yaw: f64) -> Pose {
     Pose::from_parts(p + r * in_finger, r)
 }
 
-/// Generates the gripper: a base plate sized to the layout, each finger a chain of modules
-/// (module joints flex about the finger's local x toward its local -y, all closing at the
-/// same rate), two eigengrasps (all joints together; a curl weighted toward the tip), and
-/// a `modules` contact set on every module's inner face. G sits on the base's axis, one
-/// module length above the plate.
+/// Generates the gripper: a base plate module under each finger (together the root link),
+/// each finger a chain of modules (module joints flex about the finger's local x toward
+/// its local -y, all closing at the same rate), two eigengrasps (all joints together; a
+/// curl weighted toward the tip), and a `modules` contact set on every module's inner face
+/// and the plates' top faces. G sits above the plates' centroid, one module length up.
 pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
     let name = gripper_name(desc);
     check(desc, &name)?;
