@@ -195,6 +195,8 @@ fn the_papers_ketchup_bottle_is_built_in_and_its_table_is_printed_beside_ours() 
     assert!(v["paper_table"].is_null(), "{v}");
     let v = json(&["--object", "ketchup", "--object", "book", "--json"]);
     assert!(v["paper_table"].is_null(), "{v}");
+    let v = json(&["--object", "ketchup", "--scale", "2", "--json"]);
+    assert!(v["paper_table"].is_null(), "a bottle twice the size: {v}");
     // A module file's values are not assumptions.
     let module = tmp("ketchup-module.yaml");
     std::fs::write(

@@ -201,7 +201,7 @@ pub struct DesignReport {
     pub module: ModuleUsed,
     pub planner: &'static str,
     /// The paper's own Table I, when the request is its experiment: the built-in ketchup
-    /// bottle alone.
+    /// bottle alone, unscaled.
     pub paper_table: Option<&'static [PaperTrial]>,
     /// Every configuration tried, in the paper's order.
     pub trials: Vec<TrialRow>,
@@ -327,7 +327,10 @@ pub fn design(
         },
         planner: options.planner.as_str(),
         paper_table: match req.objects.as_slice() {
-            [one] if crate::mesh::builtin_object(one) == Some(Household::Ketchup) => {
+            [one]
+                if req.scale == 1.0
+                    && crate::mesh::builtin_object(one) == Some(Household::Ketchup) =>
+            {
                 Some(&TABLE_I[..])
             }
             _ => None,

@@ -295,8 +295,17 @@ impl DesignReport {
                 t.seconds
             ));
         }
+        s.push_str(&self.module_line());
+        if let Some(paper) = self.paper_table {
+            s.push_str(&paper_table_text(paper));
+        }
+        s
+    }
+
+    /// Eq. 2's M_max and the module it came from, saying which figures are assumed.
+    fn module_line(&self) -> String {
         let m = &self.module;
-        s.push_str(&format!(
+        format!(
             "M_max {} by Eq. 2 for the {} module: {:.0} mm long, {:.0} g, servo {} N·m{}\n",
             self.modules_per_finger.max,
             m.name,
@@ -308,29 +317,7 @@ impl DesignReport {
             } else {
                 ""
             }
-        ));
-        if let Some(paper) = self.paper_table {
-            s.push_str(
-                "\nThe paper's Table I for its ketchup bottle (M = 3; OpenRAVE, Intel i5 2.5 GHz):\n",
-            );
-            s.push_str(&format!(
-                "{:>9} {:>4} {:>3}  {:<20} {:<23} {:>7} {:>8}\n",
-                "iteration", "step", "m", "fingers {x_j}", "base", "Q", "time s"
-            ));
-            for t in paper {
-                s.push_str(&format!(
-                    "{:>9} {:>4} {:>3}  {:<20} {:<23} {:>7.4} {:>8.0}\n",
-                    t.iteration,
-                    t.step,
-                    t.modules,
-                    format!("{:?}", t.fingers),
-                    t.base,
-                    t.epsilon,
-                    t.seconds
-                ));
-            }
-        }
-        s
+        )
     }
 
     /// What was found (or the closest the search came), in a sentence.
@@ -368,4 +355,28 @@ impl DesignReport {
             }
         }
     }
+}
+
+/// The paper's Table I in the columns of ours (it has no twist column).
+fn paper_table_text(paper: &[graspkit_design::paper::PaperTrial]) -> String {
+    let mut s = String::from(
+        "\nThe paper's Table I for its ketchup bottle (M = 3; OpenRAVE, Intel i5 2.5 GHz):\n",
+    );
+    s.push_str(&format!(
+        "{:>9} {:>4} {:>3}  {:<20} {:<23} {:>7} {:>8}\n",
+        "iteration", "step", "m", "fingers {x_j}", "base", "Q", "time s"
+    ));
+    for t in paper {
+        s.push_str(&format!(
+            "{:>9} {:>4} {:>3}  {:<20} {:<23} {:>7.4} {:>8.0}\n",
+            t.iteration,
+            t.step,
+            t.modules,
+            format!("{:?}", t.fingers),
+            t.base,
+            t.epsilon,
+            t.seconds
+        ));
+    }
+    s
 }

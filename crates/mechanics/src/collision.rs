@@ -84,7 +84,8 @@ pub fn min_distance(gripper: &Gripper, X_OG: &Pose, q: &[f64], object: &MeshQuer
 }
 
 /// Whether collision shape `c` at `X_OS` is within `tolerance` (metres) of the object's
-/// surface or overlaps it. A box is grown by the tolerance and tested against the surface
+/// surface or overlaps it (for a box, within the tolerance along each of its axes, so up
+/// to √3 times it off a corner). A box is grown by the tolerance and tested against the surface
 /// triangles the BVH leaves it (the fast path every cuboid link takes); other shapes use
 /// parry's contact query with the tolerance as its prediction distance, which prunes the
 /// BVH by it, where an exact distance would visit every nearby triangle.
