@@ -35,6 +35,23 @@ fn lift_sphere_16k(b: divan::Bencher) {
     });
 }
 
+/// The same without the patch-torsion contact hook (its cost's baseline).
+#[divan::bench(sample_count = 10)]
+fn lift_sphere_16k_no_patch_torsion(b: divan::Bencher) {
+    let g = builtin("robotiq-2f85").unwrap();
+    let m = shapes::sphere(0.035, 128, 64);
+    let o = SimObject::new(&m, Some(0.2), 1000.0, object::DEFAULT_HULL_DIRECTIONS).unwrap();
+    let q = g.open_posture();
+    let options = LiftOptions {
+        settings: SimSettings {
+            patch_torsion: false,
+            ..SimSettings::default()
+        },
+        ..LiftOptions::default()
+    };
+    b.bench_local(|| lift_test(&g, &o, &from_above(), &q, &options));
+}
+
 #[divan::bench(sample_count = 10)]
 fn lift_box(b: divan::Bencher) {
     let g = builtin("robotiq-2f85").unwrap();

@@ -54,7 +54,16 @@ fn main() {
             0.25,
         ),
     ];
-    let options = LiftOptions::default();
+    // `--no-patch-torsion`: rapier's own twist friction, for an A/B of the correction.
+    let patch_torsion = !std::env::args().any(|a| a == "--no-patch-torsion");
+    let options = LiftOptions {
+        settings: SimSettings {
+            patch_torsion,
+            contact_recycling: std::env::args().any(|a| a == "--recycling"),
+            ..SimSettings::default()
+        },
+        ..LiftOptions::default()
+    };
     for (name, mesh, mass) in objects {
         let po = PlanObject::new(name, mesh.clone());
         let (report, set) = grasp_set(&g, &po);

@@ -7,6 +7,8 @@
 //! - [`lift`]: the lift test (close, gravity on, lift, shake, hold) and its verdict;
 //! - [`pull_in`]: belts pull a fingertip grasp into an enveloping one (Velvet Fingers
 //!   §III-A), with the pull-out force before and after;
+//! - [`patch`]: the torsional friction of a contact patch, which rapier's contact points
+//!   over-estimate;
 //! - [`record`]: trajectories for a viewer.
 //!
 //! Frames: W is the object's mesh frame O at the start, gravity along −z of W; grasp poses
@@ -14,8 +16,10 @@
 
 mod build;
 mod drive;
+mod hooks;
 pub mod lift;
 pub mod object;
+pub mod patch;
 pub mod pull_in;
 pub mod record;
 pub mod world;

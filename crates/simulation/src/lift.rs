@@ -443,6 +443,7 @@ pub fn lift_test(
 
     // Gravity on; the object's pose in the hand now is the reference for slip.
     run.world.set_gravity(true);
+    run.world.set_patch_torsion(options.settings.patch_torsion);
     run.world
         .set_contact_recycling(options.settings.contact_recycling);
     let X_HO_ref = held_in_hand(&run.world);

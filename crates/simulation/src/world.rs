@@ -8,6 +8,7 @@
 use crate::build::{add_joints, add_links, add_object, physics_world};
 use crate::drive::{FOLLOW_DAMPING, FOLLOW_STIFFNESS, joint_axis};
 pub use crate::drive::{JointDrive, Wrap};
+use crate::hooks::ContactHooks;
 use crate::object::SimObject;
 use graspkit_gripper::{Gripper, JointKind};
 use graspkit_spatial::Pose;
@@ -53,6 +54,11 @@ pub struct SimSettings {
     /// they keep joint limits exactly, but a two-jaw lift held at 0.76 of the friction
     /// limit m (g + a) / (2 μ) (impulse joints: 1.05), i.e. they over-grip.
     pub multibody: bool,
+    /// Once gravity is on, hand–object contacts resist spin about their normal with the
+    /// patch's mean lever arm instead of its corners' ([`crate::patch`]): without it, two
+    /// pads held a box gripped 5–9 cm from its centre of mass at 0.55 of the squeeze the
+    /// limit surface needs (`tests/quasi_static.rs`).
+    pub patch_torsion: bool,
 }
 
 impl Default for SimSettings {
@@ -69,6 +75,7 @@ impl Default for SimSettings {
             joint_hz: 1.0e6,
             contact_recycling: false,
             multibody: false,
+            patch_torsion: true,
         }
     }
 }
@@ -123,45 +130,6 @@ pub struct GraspWorld {
     belts: Vec<(ColliderHandle, RigidBodyHandle, Vec3)>,
     /// Belt surface speed, m/s (0: belts stopped).
     pub belt_speed: f64,
-}
-
-/// Drives the belts: every solver contact on a belt collider gets the belt's surface
-/// velocity as its target tangential velocity (rapier's conveyor-belt mechanism).
-struct BeltHooks<'a> {
-    belts: &'a [(ColliderHandle, RigidBodyHandle, Vec3)],
-    speed: f64,
-}
-
-impl PhysicsHooks for BeltHooks<'_> {
-    fn modify_solver_contacts(&self, context: &mut ContactModificationContext) {
-        let found = self.belts.iter().find_map(|&(c, b, d)| {
-            if c == context.collider1 {
-                Some((b, d, 1.0))
-            } else if c == context.collider2 {
-                Some((b, d, -1.0))
-            } else {
-                None
-            }
-        });
-        let Some((body, drive_L, side)) = found else {
-            return;
-        };
-        let Some(b) = context.bodies.get(body) else {
-            return;
-        };
-        let drive_W = b.position().rotation * drive_L;
-        let Some(rigid) = context.rigid_mut() else {
-            return;
-        };
-        let n = *rigid.normal;
-        // The belt's surface moves along its drive; tangent_velocity is the target of the
-        // second body's surface velocity relative to the first's, so it takes the belt's
-        // velocity with the sign of the belt's side.
-        let v = (drive_W - n * drive_W.dot(n)) * (self.speed * side);
-        for c in rigid.solver_contacts.iter_mut() {
-            c.tangent_velocity = v;
-        }
-    }
 }
 
 impl GraspWorld {
@@ -263,6 +231,19 @@ impl GraspWorld {
     /// Switches rapier's contact recycling.
     pub fn set_contact_recycling(&mut self, on: bool) {
         self.world.integration_parameters.contact_recycling = on;
+    }
+
+    /// Switches the patch-torsion correction of the hand–object contacts (see
+    /// [`crate::patch`]) on or off. Off while closing: rapier skips contact recycling for
+    /// pairs with a hook, and closing's contact forces are read with recycling on.
+    pub fn set_patch_torsion(&mut self, on: bool) {
+        if let Some(c) = self.world.colliders.get_mut(self.object_collider) {
+            c.set_active_hooks(if on {
+                ActiveHooks::MODIFY_SOLVER_CONTACTS
+            } else {
+                ActiveHooks::empty()
+            });
+        }
     }
 
     /// Turns gravity on or off.
@@ -380,15 +361,12 @@ impl GraspWorld {
                 }
             }
         }
-        if self.belt_speed != 0.0 && !self.belts.is_empty() {
-            let hooks = BeltHooks {
-                belts: &self.belts,
-                speed: self.belt_speed,
-            };
-            self.world.step_with_events(&hooks, &());
-        } else {
-            self.world.step();
-        }
+        let hooks = ContactHooks {
+            object: self.object_collider,
+            belts: &self.belts,
+            belt_speed: self.belt_speed,
+        };
+        self.world.step_with_events(&hooks, &());
     }
 
     /// Applies `force` (N, in W) at the object's centre of mass for the next steps.
