@@ -119,8 +119,9 @@ pub struct PlanArgs {
     #[arg(long)]
     pub quiet: bool,
     /// Write only grasps that pass the physics lift test (`graspkit simulate lift`: close,
-    /// lift 10 cm, shake, hold): twice --grasps are planned and tested, the best --grasps
-    /// survivors written; the failures are counted by reason on stderr.
+    /// lift 10 cm, shake, hold): twice --grasps are planned and tested, twice as many again
+    /// while fewer than --grasps held (up to 16 × --grasps, or until the planner's budget
+    /// ends), the best --grasps survivors written; the failures are counted by reason.
     #[arg(long)]
     pub validate: bool,
     /// Lift test: squeeze per jaw of a parallel-jaw gripper, newtons [default: 40]; implies

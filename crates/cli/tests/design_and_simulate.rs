@@ -336,7 +336,7 @@ fn plan_validate_keeps_lift_survivors() {
     assert!(out.status.success(), "{}", stderr(&out));
     // Twice --grasps are planned and tested; --grasps of the survivors are written.
     assert!(
-        stderr(&out).contains("lift test: 10 of 10 held"),
+        stderr(&out).contains("lift test: 10 of 10 held") && stderr(&out).contains("in 1 round)"),
         "{}",
         stderr(&out)
     );
@@ -361,13 +361,18 @@ fn plan_validate_keeps_lift_survivors() {
         "--quiet",
     ]);
     assert!(out.status.success(), "{}", stderr(&out));
-    assert!(
-        stderr(&out).contains("lift test: 0 of 10 held"),
-        "{}",
-        stderr(&out)
-    );
+    // Too few survive, so it plans twice as many again, up to 16 × --grasps: 80 tested.
+    let err = stderr(&out);
+    assert!(err.contains(" of 80 held") && err.contains("80 planned in 4 rounds"), "{err}");
+    // Friction cannot carry the ball: the few that hold carry it on the hand from below
+    // (the approach, +z of G, points up in O).
     let file = graspkit_grasp_file::GraspFile::read(&out_path).unwrap();
-    assert!(file.grasps.is_empty());
+    assert!(file.grasps.len() < 5, "{err}");
+    for g in &file.grasps {
+        let X_OG = graspkit_spatial::Pose::try_from(g.pose).unwrap();
+        let up = (X_OG.rotation * graspkit_spatial::Vec3::Z).z;
+        assert!(up > 0.5, "grasp {} approaches along {up} of +z", g.id);
+    }
 }
 
 #[test]

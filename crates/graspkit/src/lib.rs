@@ -49,6 +49,7 @@ pub mod quality;
 pub mod select;
 pub mod simulate;
 pub mod text;
+pub mod validate;
 
 pub use error::{Error, ErrorKind, Result};
 pub use graspkit_files::{max_bytes as max_file_bytes, set_max_bytes as set_max_file_bytes};

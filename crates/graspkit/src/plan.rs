@@ -4,6 +4,7 @@
 use crate::error::{Error, ErrorKind, Result};
 use crate::object::{object_name, object_properties, prepare_object};
 use crate::simulate::{LiftSummary, lift_outcomes};
+use crate::validate::plan_validated;
 use graspkit_database::ObjectProperties;
 use graspkit_grasp_file::GraspFile;
 use graspkit_gripper::Gripper;
@@ -104,42 +105,55 @@ pub fn plan(req: &PlanRequest, progress: &(dyn Fn(&Progress) + Sync)) -> Result<
         )));
     }
     let planner = kind.build(&req.planner);
-    let b = &req.budget;
-    let budget = Budget {
-        restarts: b
-            .max_restarts
-            .expect("an effective request has a restart cap"),
-        // When validating, plan twice as many so that up to `grasps` survive the lift test.
-        grasps: Some(if req.validate.is_some() {
-            b.grasps.saturating_mul(2)
-        } else {
-            b.grasps
-        }),
-        time_limit: b.time_limit.map(Duration::from_secs_f64),
-        keep_without_force_closure: b.keep_all,
-        min_epsilon: req.quality.min_epsilon,
-    };
     let relevance = RelevanceOptions {
         distance: req.relevance.distance,
         angle: req.relevance.angle_degrees.to_radians(),
         half_turn_symmetric: req.relevance.half_turn_symmetric.unwrap_or(false),
     };
-    let report = graspkit_planner::plan(
-        planner.as_ref(),
-        &ctx,
-        &budget,
-        req.planner.seed,
-        &relevance,
-        progress,
-    );
-    let mut grasps = report.grasps.clone();
-    let mut validation = None;
-    if let Some(v) = &req.validate {
-        let (kept, summary) = validate_grasps(&req, v, &object, &g, grasps)?;
-        grasps = kept;
-        grasps.truncate(b.grasps);
-        validation = Some(summary);
-    }
+    let run = |grasps: usize, time_limit: Option<Duration>| {
+        let budget = Budget {
+            restarts: req
+                .budget
+                .max_restarts
+                .expect("an effective request has a restart cap"),
+            grasps: Some(grasps),
+            time_limit,
+            keep_without_force_closure: req.budget.keep_all,
+            min_epsilon: req.quality.min_epsilon,
+        };
+        graspkit_planner::plan(
+            planner.as_ref(),
+            &ctx,
+            &budget,
+            req.planner.seed,
+            &relevance,
+            progress,
+        )
+    };
+    let started = std::time::Instant::now();
+    let time_limit = req.budget.time_limit.map(Duration::from_secs_f64);
+    let (report, grasps, validation) = match &req.validate {
+        None => {
+            let report = run(req.budget.grasps, time_limit);
+            let grasps = report.grasps.clone();
+            (report, grasps, None)
+        }
+        Some(v) => {
+            let sim = SimObject::new(
+                &object.mesh,
+                req.object.mass,
+                1000.0,
+                graspkit_simulation::object::DEFAULT_HULL_DIRECTIONS,
+            )
+            .map_err(|e| Error::from(e).context(req.object.mesh.display()))?;
+            let lift = |starts: &[(graspkit_spatial::Pose, Vec<f64>)]| {
+                lift_outcomes(&g, &sim, starts, v.force, v.mu).0
+            };
+            let (report, grasps, summary) =
+                plan_validated(&run, &lift, &g, req.budget.grasps, time_limit, sim.mass);
+            (report, grasps, Some(summary))
+        }
+    };
     let mesh_name = path.display().to_string();
     let scale = req.object.scale;
     let file = records::grasp_file(&object, &mesh_name, scale, &g, &frame, &grasps);
@@ -152,7 +166,7 @@ pub fn plan(req: &PlanRequest, progress: &(dyn Fn(&Progress) + Sync)) -> Result<
             planner: planner.name(),
             object: name,
             gripper: g.name().to_string(),
-            seconds: report.elapsed.as_secs_f64(),
+            seconds: started.elapsed().as_secs_f64(),
             restarts: report.restarts,
             stop: report.stop.as_str(),
             candidates: report.candidates,
@@ -169,32 +183,6 @@ pub fn plan(req: &PlanRequest, progress: &(dyn Fn(&Progress) + Sync)) -> Result<
         validation,
         no_grasp,
     })
-}
-
-/// The grasps that pass the lift test, in their order, and how the test went.
-fn validate_grasps(
-    req: &PlanRequest,
-    v: &ValidateOptions,
-    object: &PlanObject,
-    g: &Gripper,
-    grasps: Vec<graspkit_planner::Grasp>,
-) -> Result<(Vec<graspkit_planner::Grasp>, LiftSummary)> {
-    let sim = SimObject::new(
-        &object.mesh,
-        req.object.mass,
-        1000.0,
-        graspkit_simulation::object::DEFAULT_HULL_DIRECTIONS,
-    )
-    .map_err(|e| Error::from(e).context(req.object.mesh.display()))?;
-    let starts: Vec<_> = grasps.iter().map(|x| (x.X_OG, g.open_posture())).collect();
-    let (outcomes, summary) = lift_outcomes(g, &sim, &starts, v.force, v.mu);
-    let kept = grasps
-        .into_iter()
-        .zip(&outcomes)
-        .filter(|(_, o)| o.success)
-        .map(|(x, _)| x)
-        .collect();
-    Ok((kept, summary))
 }
 
 /// A best guess at why nothing was found, for the user.

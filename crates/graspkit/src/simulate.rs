@@ -106,6 +106,10 @@ pub struct LiftSummary {
     pub seconds: f64,
     /// Failures by verdict.
     pub failures: BTreeMap<&'static str, usize>,
+    /// Rounds of planning (`plan --validate` plans more while too few grasps hold).
+    pub rounds: usize,
+    /// Grasps the last round planned.
+    pub planned: usize,
 }
 
 /// Lift-tests `starts` (`X_OG` and the open posture) with `force` per jaw and friction
@@ -130,6 +134,8 @@ pub fn lift_outcomes(
         mass: object.mass,
         seconds: t.elapsed().as_secs_f64(),
         failures,
+        rounds: 1,
+        planned: outcomes.len(),
     };
     (outcomes, summary)
 }

@@ -192,8 +192,14 @@ impl Display for LiftSummary {
     fn fmt(&self, f: &mut Formatter) -> fmt::Result {
         write!(
             f,
-            "lift test: {} of {} held ({:.2} kg, {:.2} s)",
-            self.held, self.tested, self.mass, self.seconds
+            "lift test: {} of {} held ({:.2} kg, {:.2} s; {} planned in {} round{})",
+            self.held,
+            self.tested,
+            self.mass,
+            self.seconds,
+            self.planned,
+            self.rounds,
+            if self.rounds == 1 { "" } else { "s" }
         )?;
         let why: Vec<String> = self
             .failures
