@@ -25,9 +25,10 @@ pub struct SimObjectArgs {
     /// Multiply the object's coordinates by S first.
     #[arg(long, default_value_t = 1.0, value_parser = positive)]
     pub scale: f64,
-    /// The object's collision shape: its convex hull, or a V-HACD convex decomposition
-    /// (for concave objects such as mugs; cached under ~/.cache/graspkit/vhacd).
-    #[arg(long, value_parser = named(&CollisionKind::ALL), default_value = "hull")]
+    /// The object's collision shape: its convex hull, a V-HACD convex decomposition (cached
+    /// under ~/.cache/graspkit/vhacd), or auto: the hull, and the decomposition for the
+    /// grasps whose open hand reaches into a concavity the hull fills (a mug's inside).
+    #[arg(long, value_parser = named(&CollisionKind::ALL), default_value = "auto")]
     pub collision: CollisionKind,
     /// Grasp-metadata sidecar of a URDF gripper (default: the URDF path with .yaml).
     #[arg(long)]
@@ -104,9 +105,11 @@ pub struct PullInArgs {
 Each grasp starts with the open hand at its X_OG (gravity along -z of the object's mesh
 frame, the object at rest). Parallel jaws squeeze with --force newtons each, other joints
 with their effort limits. Verdicts: held (slip < 20 mm relative to the fingers),
-penetrates at start (the open hand overlaps the object's hull by > 1 mm), closed on
-nothing, slipped, dropped. Collision uses the object's convex hull simplified to 400
-support points (concave parts are filled). The verdicts are the same with any --threads.")]
+penetrates at start (the open hand overlaps the object's collision shape by > 1 mm),
+closed on nothing, slipped, dropped. Collision uses the object's convex hull simplified to
+400 support points, and with --collision auto its V-HACD decomposition for the grasps
+whose open hand overlaps the hull (the JSON's collision_parts says which). The verdicts
+are the same with any --threads.")]
 pub struct LiftArgs {
     #[command(flatten)]
     pub target: SimObjectArgs,

@@ -363,7 +363,10 @@ fn plan_validate_keeps_lift_survivors() {
     assert!(out.status.success(), "{}", stderr(&out));
     // Too few survive, so it plans twice as many again, up to 16 × --grasps: 80 tested.
     let err = stderr(&out);
-    assert!(err.contains(" of 80 held") && err.contains("80 planned in 4 rounds"), "{err}");
+    assert!(
+        err.contains(" of 80 held") && err.contains("80 planned in 4 rounds"),
+        "{err}"
+    );
     // Friction cannot carry the ball: the few that hold carry it on the hand from below
     // (the approach, +z of G, points up in O).
     let file = graspkit_grasp_file::GraspFile::read(&out_path).unwrap();
@@ -470,4 +473,72 @@ fn pull_in_reports_forces_and_refuses_bad_input() {
             .all(|x| x["failure"] != "penetrates at start"),
         "{v}"
     );
+}
+
+/// Verdicts of `simulate lift --json` on `object` with `flags`: (failure or "held",
+/// collision parts) per grasp.
+fn lift_verdicts(object: &str, grasps: &str, flags: &[&str]) -> Vec<(String, u64)> {
+    let mut args = vec![
+        "simulate",
+        "lift",
+        "--object",
+        object,
+        "--gripper",
+        "robotiq-2f85",
+        "--grasps",
+        grasps,
+        "--json",
+    ];
+    args.extend_from_slice(flags);
+    let out = graspkit(&args);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    v["grasps"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| {
+            let verdict = x["failure"].as_str().unwrap_or("held").to_string();
+            (verdict, x["collision_parts"].as_u64().unwrap())
+        })
+        .collect()
+}
+
+#[test]
+fn planned_grasps_into_a_concavity_start_clear_of_the_collision_shape() {
+    // The planner checks the open hand against the mesh, so it reaches into the cup; its
+    // hull fills the cup, so there those grasps start inside the hull (issue 14).
+    let cup = make_mesh(tmp("auto_cup.stl"), "cup", &[]);
+    let c = cup.to_str().unwrap();
+    let grasps = tmp("auto_cup.yaml");
+    let g = grasps.to_str().unwrap();
+    let out = graspkit(&[
+        "plan",
+        "--object",
+        c,
+        "--gripper",
+        "robotiq-2f85",
+        "--grasps",
+        "20",
+        "--out",
+        g,
+        "--quiet",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let hull = lift_verdicts(c, g, &["--collision", "hull"]);
+    let inside = hull
+        .iter()
+        .filter(|(v, _)| v == "penetrates at start")
+        .count();
+    assert!(inside > 0, "{hull:?}");
+    // auto (the default) takes the decomposition for exactly those.
+    let auto = lift_verdicts(c, g, &[]);
+    assert!(auto.iter().all(|(v, _)| v != "penetrates at start"), "{auto:?}");
+    for ((h, _), (a, parts)) in hull.iter().zip(&auto) {
+        if h == "penetrates at start" {
+            assert!(*parts > 1, "{auto:?}");
+        } else {
+            assert_eq!((h, *parts), (a, 1), "{hull:?} vs {auto:?}");
+        }
+    }
 }

@@ -3,7 +3,7 @@
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::object::{object_name, object_properties, prepare_object};
-use crate::simulate::{LiftSummary, lift_outcomes};
+use crate::simulate::{LiftSummary, add_fallback, lift_outcomes};
 use crate::validate::plan_validated;
 use graspkit_database::ObjectProperties;
 use graspkit_grasp_file::GraspFile;
@@ -146,11 +146,18 @@ pub fn plan(req: &PlanRequest, progress: &(dyn Fn(&Progress) + Sync)) -> Result<
                 graspkit_simulation::object::DEFAULT_HULL_DIRECTIONS,
             )
             .map_err(|e| Error::from(e).context(req.object.mesh.display()))?;
+            let mass = sim.mass;
+            // The hull, with the decomposition for grasps reaching into a concavity
+            // (`--collision auto`), added once some grasp needs it.
+            let sim = std::cell::RefCell::new(sim);
             let lift = |starts: &[(graspkit_spatial::Pose, Vec<f64>)]| {
-                lift_outcomes(&g, &sim, starts, v.force, v.mu).0
+                let mut sim = sim.borrow_mut();
+                add_fallback(&mut sim, &object.mesh, req.object.mass, 1000.0, &g, starts)
+                    .map_err(|e| Error::from(e).context(req.object.mesh.display()))?;
+                Ok(lift_outcomes(&g, &sim, starts, v.force, v.mu).0)
             };
             let (report, grasps, summary) =
-                plan_validated(&run, &lift, &g, req.budget.grasps, time_limit, sim.mass);
+                plan_validated(&run, &lift, &g, req.budget.grasps, time_limit, mass)?;
             (report, grasps, Some(summary))
         }
     };

@@ -9,6 +9,7 @@ use crate::mesh::load_mesh;
 use graspkit_geometry::Mesh;
 use graspkit_grasp_file::GraspFile;
 use graspkit_gripper::Gripper;
+use graspkit_simulation::lift::start_penetration;
 use graspkit_simulation::object::{CollisionModel, DEFAULT_HULL_DIRECTIONS};
 use graspkit_simulation::record::Trajectory;
 use graspkit_simulation::{Failure, LiftOptions, LiftOutcome, SimObject, SimSettings};
@@ -30,7 +31,7 @@ pub struct SimObjectSpec {
     pub mass: Option<f64>,
     /// kg/m³.
     pub density: f64,
-    /// `hull` or `decomposition` (V-HACD, cached).
+    /// `auto`, `hull` or `decomposition` (V-HACD, cached).
     pub collision: CollisionKind,
 }
 
@@ -43,7 +44,7 @@ impl SimObjectSpec {
             mu: 0.8,
             mass: None,
             density: 1000.0,
-            collision: CollisionKind::Hull,
+            collision: CollisionKind::Auto,
         }
     }
 }
@@ -52,6 +53,10 @@ impl SimObjectSpec {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CollisionKind {
+    /// The hull, and for the grasps whose open hand overlaps it (reaching into a
+    /// concavity the hull fills, as the planner, checking the mesh, allows) the
+    /// decomposition, computed only when some grasp needs it.
+    Auto,
     /// The convex hull simplified to 400 support points.
     Hull,
     /// A V-HACD convex decomposition (concave objects), cached under the user's cache
@@ -60,7 +65,11 @@ pub enum CollisionKind {
 }
 
 impl CollisionKind {
-    pub const ALL: [CollisionKind; 2] = [CollisionKind::Hull, CollisionKind::Decomposition];
+    pub const ALL: [CollisionKind; 3] = [
+        CollisionKind::Auto,
+        CollisionKind::Hull,
+        CollisionKind::Decomposition,
+    ];
 }
 
 /// The decomposition cache folder.
@@ -81,7 +90,7 @@ pub fn sim_object(spec: &SimObjectSpec) -> Result<(Mesh, SimObject)> {
     }
     let mesh = load_mesh(&spec.object, spec.scale)?;
     let model = match spec.collision {
-        CollisionKind::Hull => CollisionModel::Hull,
+        CollisionKind::Auto | CollisionKind::Hull => CollisionModel::Hull,
         CollisionKind::Decomposition => CollisionModel::Decomposition,
     };
     let object = SimObject::with_collision(
@@ -94,6 +103,38 @@ pub fn sim_object(spec: &SimObjectSpec) -> Result<(Mesh, SimObject)> {
     )
     .map_err(|e| Error::from(e).context(spec.object.display()))?;
     Ok((mesh, object))
+}
+
+/// For [`CollisionKind::Auto`]: when the open hand of any of `starts` overlaps `object`'s
+/// hull by more than the lift test allows, gives it the mesh's decomposition (V-HACD,
+/// cached; mass properties from `mass` or `density` as the hull's) as its fallback.
+pub(crate) fn add_fallback(
+    object: &mut SimObject,
+    mesh: &Mesh,
+    mass: Option<f64>,
+    density: f64,
+    g: &Gripper,
+    starts: &[(Pose, Vec<f64>)],
+) -> std::result::Result<(), graspkit_simulation::SimError> {
+    if object.fallback.is_some() || object.parts > 1 {
+        return Ok(());
+    }
+    let max = LiftOptions::default().max_start_penetration;
+    let overlapping = starts
+        .iter()
+        .any(|(X_OG, q)| start_penetration(g, object, X_OG, q) > max);
+    if overlapping {
+        let finer = SimObject::with_collision(
+            mesh,
+            mass,
+            density,
+            DEFAULT_HULL_DIRECTIONS,
+            CollisionModel::Decomposition,
+            cache_dir().as_deref(),
+        )?;
+        object.fallback = Some(std::sync::Arc::new(finer));
+    }
+    Ok(())
 }
 
 /// How a batch of lift tests went.
@@ -182,6 +223,9 @@ pub struct LiftVerdict {
     pub squeeze: f64,
     pub simulated_seconds: f64,
     pub wall_seconds: f64,
+    /// Convex parts of the collision shape simulated: 1 for the hull, more for the
+    /// decomposition (`--collision auto` takes it where the open hand overlaps the hull).
+    pub collision_parts: usize,
 }
 
 /// `graspkit simulate lift --json`.
@@ -216,6 +260,7 @@ fn verdict(id: u64, o: &LiftOutcome) -> LiftVerdict {
         squeeze: o.contacts_closed.iter().map(|(_, f)| f).sum::<f64>(),
         simulated_seconds: o.simulated,
         wall_seconds: o.wall,
+        collision_parts: o.collision_parts,
     }
 }
 
@@ -273,7 +318,7 @@ pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
     }
     check_record(req.record.as_deref())?;
     let object_name = req.target.object.display().to_string();
-    let (mesh, object) = sim_object(&req.target)?;
+    let (mesh, mut object) = sim_object(&req.target)?;
     let g = resolve_gripper(&req.gripper)?;
     let file = GraspFile::read(&req.grasps)?;
     let mut warnings = Vec::new();
@@ -297,6 +342,11 @@ pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
             ))
         })?;
         starts.push((X_OG, g.open_posture()));
+    }
+    if req.target.collision == CollisionKind::Auto {
+        let t = &req.target;
+        add_fallback(&mut object, &mesh, t.mass, t.density, &g, &starts)
+            .map_err(|e| Error::from(e).context(t.object.display()))?;
     }
     let (outcomes, summary) = lift_outcomes(&g, &object, &starts, req.force, req.target.mu);
     let mut recorded = None;

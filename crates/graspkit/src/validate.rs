@@ -1,6 +1,7 @@
 //! `plan --validate`: plan, lift-test what was planned, and plan more until enough grasps
 //! survive or the planner's budget ends.
 
+use crate::error::Result;
 use crate::simulate::LiftSummary;
 use graspkit_gripper::Gripper;
 use graspkit_planner::{Grasp, PlanReport, StopReason};
@@ -15,7 +16,7 @@ use std::time::{Duration, Instant};
 pub const MAX_OVERSAMPLING: usize = 16;
 
 /// Lift tests of grasps started as `(X_OG, open posture)`, one outcome each.
-pub(crate) type LiftTests<'a> = dyn Fn(&[(Pose, Vec<f64>)]) -> Vec<LiftOutcome> + 'a;
+pub(crate) type LiftTests<'a> = dyn Fn(&[(Pose, Vec<f64>)]) -> Result<Vec<LiftOutcome>> + 'a;
 
 /// A grasp's identity across rounds: its pose's bits (the planner is deterministic, so a
 /// grasp found again is the same pose exactly).
@@ -29,7 +30,7 @@ fn key(X_OG: &Pose) -> [u64; 7] {
 /// and the planner stopped only because it had as many as asked, asks for twice as many
 /// again (up to [`MAX_OVERSAMPLING`] × `wanted`, within `time_limit` over all rounds).
 /// Returns the last plan's report, its grasps that held (best first, at most `wanted`),
-/// and the lift tests' summary over every grasp tested.
+/// and the lift tests' summary over every grasp tested; a lift-test error ends it.
 pub(crate) fn plan_validated(
     run: &dyn Fn(usize, Option<Duration>) -> PlanReport,
     lift: &LiftTests<'_>,
@@ -37,7 +38,7 @@ pub(crate) fn plan_validated(
     wanted: usize,
     time_limit: Option<Duration>,
     mass: f64,
-) -> (PlanReport, Vec<Grasp>, LiftSummary) {
+) -> Result<(PlanReport, Vec<Grasp>, LiftSummary)> {
     let start = Instant::now();
     let mut verdicts: HashMap<[u64; 7], Option<&'static str>> = HashMap::new();
     let mut failures: BTreeMap<&'static str, usize> = BTreeMap::new();
@@ -54,7 +55,7 @@ pub(crate) fn plan_validated(
             .map(|x| (x.X_OG, g.open_posture()))
             .collect();
         let t = Instant::now();
-        let outcomes = lift(&untested);
+        let outcomes = lift(&untested)?;
         lift_seconds += t.elapsed().as_secs_f64();
         for ((X_OG, _), o) in untested.iter().zip(&outcomes) {
             let failure = o.failure.map(|f| f.as_str());
@@ -84,7 +85,7 @@ pub(crate) fn plan_validated(
                 rounds,
                 planned: report.grasps.len(),
             };
-            return (report, held, summary);
+            return Ok((report, held, summary));
         }
         target = target.saturating_mul(2);
     }
@@ -141,7 +142,7 @@ mod tests {
         let lift = |starts: &[(Pose, Vec<f64>)]| {
             log.borrow_mut()
                 .push(starts.iter().map(|(X, _)| index(X)).collect::<Vec<_>>());
-            starts
+            Ok(starts
                 .iter()
                 .map(|(X, _)| {
                     let held = index(X).is_multiple_of(every);
@@ -155,12 +156,13 @@ mod tests {
                         simulated: 0.0,
                         wall: 0.0,
                         trajectory: None,
+                        collision_parts: 1,
                     }
                 })
-                .collect()
+                .collect())
         };
         let run = |n: usize, _: Option<Duration>| fake_plan(n, available);
-        let (_, kept, summary) = plan_validated(&run, &lift, &g, wanted, None, 1.0);
+        let (_, kept, summary) = plan_validated(&run, &lift, &g, wanted, None, 1.0).unwrap();
         let kept = kept.iter().map(|x| index(&x.X_OG)).collect();
         (kept, summary, log.into_inner())
     }

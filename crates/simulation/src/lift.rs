@@ -124,6 +124,9 @@ pub struct LiftOutcome {
     /// Wall-clock seconds.
     pub wall: f64,
     pub trajectory: Option<Trajectory>,
+    /// Convex parts of the collision shape simulated (1: the hull; more: the object's
+    /// [`SimObject::fallback`], taken because the open hand overlapped the hull).
+    pub collision_parts: usize,
 }
 
 /// Closing speed of driven prismatic joints (m/s) and revolute joints (rad/s).
@@ -221,6 +224,33 @@ pub fn start_penetration(gripper: &Gripper, object: &SimObject, X_OG: &Pose, q: 
         }
     }
     depth
+}
+
+/// The collision shape to simulate from the open hand at `X_OG`: `object`'s own when the
+/// hand overlaps it by at most `max_depth`, else its fallback if that one is clear; Err
+/// with the smallest overlap otherwise.
+pub fn clear_start<'a>(
+    gripper: &Gripper,
+    object: &'a SimObject,
+    X_OG: &Pose,
+    q: &[f64],
+    max_depth: f64,
+) -> Result<&'a SimObject, f64> {
+    let depth = start_penetration(gripper, object, X_OG, q);
+    if depth <= max_depth {
+        return Ok(object);
+    }
+    match &object.fallback {
+        Some(finer) => {
+            let d = start_penetration(gripper, finer, X_OG, q);
+            if d <= max_depth {
+                Ok(finer)
+            } else {
+                Err(d.min(depth))
+            }
+        }
+        None => Err(depth),
+    }
 }
 
 fn smoothstep(x: f64) -> f64 {
@@ -419,13 +449,17 @@ pub fn lift_test(
         simulated: 0.0,
         wall: 0.0,
         trajectory: None,
+        collision_parts: object.parts,
     };
-    let depth = start_penetration(gripper, object, X_OG, q0);
-    if depth > options.max_start_penetration {
-        outcome.failure = Some(Failure::PenetratesAtStart { depth });
-        outcome.wall = wall.elapsed().as_secs_f64();
-        return outcome;
-    }
+    let object = match clear_start(gripper, object, X_OG, q0, options.max_start_penetration) {
+        Ok(o) => o,
+        Err(depth) => {
+            outcome.failure = Some(Failure::PenetratesAtStart { depth });
+            outcome.wall = wall.elapsed().as_secs_f64();
+            return outcome;
+        }
+    };
+    outcome.collision_parts = object.parts;
     let drives = closing_drives(gripper, options.jaw_force);
     let w = GraspWorld::new(gripper, object, X_OG, q0, &drives, &options.settings);
     let mut run = Run::new(w, gripper, options.record_every);

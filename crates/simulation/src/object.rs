@@ -41,6 +41,10 @@ pub struct SimObject {
     pub center_of_mass: Vec3,
     /// Inertia about the centre of mass, axes of O, kg·m².
     pub inertia: graspkit_spatial::Mat3,
+    /// A finer collision shape (a convex decomposition, same mass properties) for the
+    /// grasps whose open hand overlaps this one: the hull fills concavities (a mug's
+    /// inside, a bottle's shoulder) that the planner, checking the mesh, reaches into.
+    pub fallback: Option<std::sync::Arc<SimObject>>,
 }
 
 /// Heaviest object simulated, kg.
@@ -151,6 +155,7 @@ impl SimObject {
             mass: mp.mass * scale,
             center_of_mass: mp.center_of_mass,
             inertia: mp.inertia * scale,
+            fallback: None,
         })
     }
 }
