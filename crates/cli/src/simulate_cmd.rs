@@ -108,8 +108,9 @@ with their effort limits. Verdicts: held (slip < 20 mm relative to the fingers),
 penetrates at start (the open hand overlaps the object's collision shape by > 1 mm),
 closed on nothing, slipped, dropped. Collision uses the object's convex hull simplified to
 400 support points, and with --collision auto its V-HACD decomposition for the grasps
-whose open hand overlaps the hull (the JSON's collision_parts says which). The verdicts
-are the same with any --threads.")]
+whose open hand overlaps the hull (the JSON's collision_parts says which). 'push mm'
+(closing_shift) is how far the object moved while the jaws closed. The verdicts are the
+same with any --threads.")]
 pub struct LiftArgs {
     #[command(flatten)]
     pub target: SimObjectArgs,

@@ -533,7 +533,10 @@ fn planned_grasps_into_a_concavity_start_clear_of_the_collision_shape() {
     assert!(inside > 0, "{hull:?}");
     // auto (the default) takes the decomposition for exactly those.
     let auto = lift_verdicts(c, g, &[]);
-    assert!(auto.iter().all(|(v, _)| v != "penetrates at start"), "{auto:?}");
+    assert!(
+        auto.iter().all(|(v, _)| v != "penetrates at start"),
+        "{auto:?}"
+    );
     for ((h, _), (a, parts)) in hull.iter().zip(&auto) {
         if h == "penetrates at start" {
             assert!(*parts > 1, "{auto:?}");

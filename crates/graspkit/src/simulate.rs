@@ -223,6 +223,8 @@ pub struct LiftVerdict {
     pub squeeze: f64,
     pub simulated_seconds: f64,
     pub wall_seconds: f64,
+    /// How far the object moved while the jaws closed (gravity off), metres.
+    pub closing_shift: f64,
     /// Convex parts of the collision shape simulated: 1 for the hull, more for the
     /// decomposition (`--collision auto` takes it where the open hand overlaps the hull).
     pub collision_parts: usize,
@@ -260,6 +262,7 @@ fn verdict(id: u64, o: &LiftOutcome) -> LiftVerdict {
         squeeze: o.contacts_closed.iter().map(|(_, f)| f).sum::<f64>(),
         simulated_seconds: o.simulated,
         wall_seconds: o.wall,
+        closing_shift: o.closing_shift,
         collision_parts: o.collision_parts,
     }
 }

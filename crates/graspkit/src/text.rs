@@ -217,8 +217,8 @@ impl Display for LiftReport {
     fn fmt(&self, f: &mut Formatter) -> fmt::Result {
         writeln!(
             f,
-            "{:>6}  {:<20} {:>8}  contact links",
-            "grasp", "verdict", "slip mm"
+            "{:>6}  {:<20} {:>8} {:>8}  contact links",
+            "grasp", "verdict", "slip mm", "push mm"
         )?;
         for g in &self.grasps {
             let verdict = match (g.failure, g.penetration) {
@@ -229,9 +229,10 @@ impl Display for LiftReport {
             let links = g.contact_links.join(", ");
             writeln!(
                 f,
-                "{:>6}  {verdict:<20} {:>8.1}  {links}",
+                "{:>6}  {verdict:<20} {:>8.1} {:>8.1}  {links}",
                 g.id,
-                g.slip * 1e3
+                g.slip * 1e3,
+                g.closing_shift * 1e3
             )?;
         }
         Ok(())

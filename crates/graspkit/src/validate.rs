@@ -156,6 +156,7 @@ mod tests {
                         simulated: 0.0,
                         wall: 0.0,
                         trajectory: None,
+                        closing_shift: 0.0,
                         collision_parts: 1,
                     }
                 })

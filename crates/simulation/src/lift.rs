@@ -124,6 +124,10 @@ pub struct LiftOutcome {
     /// Wall-clock seconds.
     pub wall: f64,
     pub trajectory: Option<Trajectory>,
+    /// How far the object's origin moved while the hand closed and squeezed (gravity
+    /// off, the object free: the jaws close independently, so this is the push of the
+    /// first jaw to arrive before the other), metres.
+    pub closing_shift: f64,
     /// Convex parts of the collision shape simulated (1: the hull; more: the object's
     /// [`SimObject::fallback`], taken because the open hand overlapped the hull).
     pub collision_parts: usize,
@@ -449,6 +453,7 @@ pub fn lift_test(
         simulated: 0.0,
         wall: 0.0,
         trajectory: None,
+        closing_shift: 0.0,
         collision_parts: object.parts,
     };
     let object = match clear_start(gripper, object, X_OG, q0, options.max_start_penetration) {
@@ -464,6 +469,7 @@ pub fn lift_test(
     let w = GraspWorld::new(gripper, object, X_OG, q0, &drives, &options.settings);
     let mut run = Run::new(w, gripper, options.record_every);
     run.close(gripper, options.close_time, 0.1);
+    outcome.closing_shift = run.world.object_pose().translation.length();
     outcome.q_closed = run.world.joint_values(gripper);
     let closed = run.squeeze_contacts().to_vec();
     outcome.contacts_closed = link_names(gripper, &closed);
