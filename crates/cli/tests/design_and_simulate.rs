@@ -367,14 +367,20 @@ fn plan_validate_keeps_lift_survivors() {
         err.contains(" of 80 held") && err.contains("80 planned in 4 rounds"),
         "{err}"
     );
-    // Friction cannot carry the ball: the few that hold carry it on the hand from below
-    // (the approach, +z of G, points up in O).
+    // Friction cannot carry the ball: the few that hold carry it on the hand from below,
+    // on the palm (the approach, +z of G, points up in O) or on the lower jaw (the
+    // closing axis, y of G, near vertical).
     let file = graspkit_grasp_file::GraspFile::read(&out_path).unwrap();
-    assert!(file.grasps.len() < 5, "{err}");
+    assert!(file.grasps.len() <= 5, "{err}");
     for g in &file.grasps {
         let X_OG = graspkit_spatial::Pose::try_from(g.pose).unwrap();
         let up = (X_OG.rotation * graspkit_spatial::Vec3::Z).z;
-        assert!(up > 0.5, "grasp {} approaches along {up} of +z", g.id);
+        let across = (X_OG.rotation * graspkit_spatial::Vec3::Y).z.abs();
+        assert!(
+            up > 0.5 || across > 0.7,
+            "grasp {}: approach {up}, closing axis {across} of +z",
+            g.id
+        );
     }
 }
 

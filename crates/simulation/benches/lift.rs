@@ -52,6 +52,26 @@ fn lift_sphere_16k_no_patch_torsion(b: divan::Bencher) {
     b.bench_local(|| lift_test(&g, &o, &from_above(), &q, &options));
 }
 
+/// The same with the settings before 2026-12-17 (1/240 s, 8 substeps, no back-drive
+/// damping): the baseline of the finer step's cost.
+#[divan::bench(sample_count = 10)]
+fn lift_sphere_16k_240hz(b: divan::Bencher) {
+    let g = builtin("robotiq-2f85").unwrap();
+    let m = shapes::sphere(0.035, 128, 64);
+    let o = SimObject::new(&m, Some(0.2), 1000.0, object::DEFAULT_HULL_DIRECTIONS).unwrap();
+    let q = g.open_posture();
+    let options = LiftOptions {
+        settings: SimSettings {
+            dt: 1.0 / 240.0,
+            solver_iterations: 8,
+            jaw_damping: 0.0,
+            ..SimSettings::default()
+        },
+        ..LiftOptions::default()
+    };
+    b.bench_local(|| lift_test(&g, &o, &from_above(), &q, &options));
+}
+
 #[divan::bench(sample_count = 10)]
 fn lift_box(b: divan::Bencher) {
     let g = builtin("robotiq-2f85").unwrap();

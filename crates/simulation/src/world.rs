@@ -18,13 +18,19 @@ use rapier3d_f64::prelude::*;
 /// Engine settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SimSettings {
-    /// Time step, seconds.
+    /// Time step, seconds: 1/960 s with 4 substeps (the solver work of 1/240 s with 16).
+    /// At 1/240 s with 8 substeps, with the jaws' back-drive damping, a 50 g box between
+    /// 40 N jaws jittered at 2.4 mm/s and a 12 mm plate was held by 25 of 58 planned
+    /// grasps (58 now, as in MuJoCo); without the damping the plate fell out of 56 and a
+    /// 35 g lemon out of 32 of 40. It costs 3.8 times the time per lift test
+    /// (docs/benchmarks.md).
     pub dt: f64,
     /// Friction coefficient of every contact between hand and object.
     pub mu: f64,
     /// Density of the gripper's links, kg/m³ (an assumption: URDFs here carry no inertia).
     pub link_density: f64,
-    /// rapier's substeps per step.
+    /// rapier's substeps per step (4 at 1/960 s; 2 let a 50 g box between 40 N jaws
+    /// creep 1.9 mm in 5 s).
     pub solver_iterations: usize,
     /// PGS iterations per substep: with one (rapier's default) a held object crept down
     /// the jaws by centimetres over a lift at four times the friction it needed (measured
@@ -59,15 +65,19 @@ pub struct SimSettings {
     /// pads held a box gripped 5–9 cm from its centre of mass at 0.55 of the squeeze the
     /// limit surface needs (`tests/quasi_static.rs`).
     pub patch_torsion: bool,
+    /// Once squeezing, each driven joint without a spring resists motion with up to this
+    /// fraction of its effort (a gear train is not freely back-drivable); see
+    /// [`GraspWorld::squeeze`].
+    pub jaw_damping: f64,
 }
 
 impl Default for SimSettings {
     fn default() -> Self {
         SimSettings {
-            dt: 1.0 / 240.0,
+            dt: 1.0 / 960.0,
             mu: 0.8,
             link_density: 1500.0,
-            solver_iterations: 8,
+            solver_iterations: 4,
             pgs_iterations: 4,
             chain_pgs_iterations: 16,
             length_unit: 0.1,
@@ -76,6 +86,7 @@ impl Default for SimSettings {
             contact_recycling: false,
             multibody: false,
             patch_torsion: true,
+            jaw_damping: 0.1,
         }
     }
 }
@@ -124,6 +135,8 @@ pub struct GraspWorld {
     limits: Vec<(f64, f64)>,
     /// Joint springs (rest, stiffness): they act on driven joints too once squeezing.
     springs: Vec<Option<(f64, f64)>>,
+    /// Back-drive resistance of squeezing drives, as a fraction of their effort.
+    jaw_damping: f64,
     /// Signed efforts applied per joint while squeezing (after [`GraspWorld::squeeze`]).
     efforts: Vec<(usize, f64)>,
     /// Colliders of links carrying a belt, with the belt's drive direction in the link frame.
@@ -174,6 +187,7 @@ impl GraspWorld {
                 .map(|j| j.spring.map(|s| (s.rest, s.stiffness)))
                 .collect(),
             efforts: Vec::new(),
+            jaw_damping: settings.jaw_damping,
             belts,
             belt_speed: 0.0,
         }
@@ -283,8 +297,13 @@ impl GraspWorld {
                     joint.set_motor_max_force(axis, f64::MAX);
                 }
                 None => {
-                    joint.set_motor_velocity(axis, 0.0, 0.0);
-                    joint.set_motor_max_force(axis, 0.0);
+                    // The drive resists being back-driven (with up to `jaw_damping` of its
+                    // effort): without it the jaws and the object between them, pushed by
+                    // balanced efforts, kept the common velocity closing left them and
+                    // drifted along the closing axis into an end stop (a 12 mm plate
+                    // bounced out between the two stops; 2 of 58 grasps held, 58 with it).
+                    joint.set_motor_velocity(axis, 0.0, 1.0);
+                    joint.set_motor_max_force(axis, self.jaw_damping * effort.abs());
                 }
             }
             self.efforts.push((j, effort));

@@ -183,7 +183,8 @@ fn hold_still(mass: f64, force: f64, hold: f64) -> (f64, f64, f64) {
 #[test]
 fn a_light_object_under_a_hard_squeeze_neither_jitters_nor_gains_energy() {
     // 50 g between two 40 N jaws (80 times its weight) held still for 5 s. Measured: a
-    // 37 µm drift, 8 µm/s at most, no energy gain.
+    // 0.17 mm drift with the jaws, 0.09 mm/s at most, no energy gain (1.9 mm at 1/240 s
+    // with the jaws' damper, 0.77 mm at 1/960 s without it).
     let (drift, speed, gain) = hold_still(0.05, 40.0, 5.0);
     eprintln!("drift {drift:e} m, speed {speed:e} m/s, energy gain {gain:e} J");
     assert!(drift < 5e-4, "the object crept {drift} m in the hand");
