@@ -67,7 +67,8 @@ pub struct PlanArgs {
     /// SA steps per restart [default: 4000; GraspIt! uses 70000].
     #[arg(long, value_parser = at_least_one_u64)]
     pub steps: Option<u64>,
-    /// Stop after this many seconds of wall time (makes the output machine-dependent).
+    /// Stop planning after this many seconds of wall time (makes the output
+    /// machine-dependent); with --validate the grasps planned by then are still tested.
     #[arg(long, value_name = "SECS", value_parser = positive)]
     pub time_limit: Option<f64>,
     /// [default: 1]

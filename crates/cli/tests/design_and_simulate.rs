@@ -10,6 +10,29 @@ fn tmp(name: &str) -> PathBuf {
     tmp_in("simulate", name)
 }
 
+/// `graspkit <command> --object OBJECT --gripper robotiq-2f85 --grasps GRASPS <extra>`.
+fn with_jaw(command: &[&str], object: &str, grasps: &str, extra: &[&str]) -> std::process::Output {
+    let mut args = command.to_vec();
+    args.extend_from_slice(&[
+        "--object",
+        object,
+        "--gripper",
+        "robotiq-2f85",
+        "--grasps",
+        grasps,
+    ]);
+    args.extend_from_slice(extra);
+    graspkit(&args)
+}
+
+/// `graspkit plan` of `grasps` grasps of `object` with the robotiq-2f85 into `out`, quiet,
+/// with `extra` flags.
+fn plan_jaw(object: &str, grasps: &str, out: &str, extra: &[&str]) -> std::process::Output {
+    let mut flags = vec!["--out", out, "--quiet"];
+    flags.extend_from_slice(extra);
+    with_jaw(&["plan"], object, grasps, &flags)
+}
+
 #[test]
 fn design_finds_a_modular_gripper_for_a_ball_and_exports_it() {
     let ball = design_ball();
@@ -230,17 +253,7 @@ fn simulate_lift_gives_a_verdict_per_grasp_and_records_a_trajectory() {
     let b = ball.to_str().unwrap();
     let grasps = tmp("sim_ball_grasps.yaml");
     let gf = grasps.to_str().unwrap();
-    let out = graspkit(&[
-        "plan",
-        "--object",
-        b,
-        "--gripper",
-        "robotiq-2f85",
-        "--grasps",
-        "6",
-        "--out",
-        gf,
-    ]);
+    let out = plan_jaw(b, "6", gf, &[]);
     assert!(out.status.success(), "{}", stderr(&out));
     let rec = tmp("sim_ball_lift.json");
     let args = [
@@ -318,21 +331,7 @@ fn plan_validate_keeps_lift_survivors() {
     let b = ball.to_str().unwrap();
     let out_path = tmp("validate_ball.yaml");
     let o = out_path.to_str().unwrap();
-    let out = graspkit(&[
-        "plan",
-        "--object",
-        b,
-        "--gripper",
-        "robotiq-2f85",
-        "--grasps",
-        "5",
-        "--validate",
-        "--mass",
-        "0.2",
-        "--out",
-        o,
-        "--quiet",
-    ]);
+    let out = plan_jaw(b, "5", o, &["--validate", "--mass", "0.2"]);
     assert!(out.status.success(), "{}", stderr(&out));
     // Twice --grasps are planned and tested; --grasps of the survivors are written.
     assert!(
@@ -343,23 +342,8 @@ fn plan_validate_keeps_lift_survivors() {
     let file = graspkit_grasp_file::GraspFile::read(&out_path).unwrap();
     assert_eq!(file.grasps.len(), 5);
     // A 5 kg ball (49 N) in jaws squeezing 10 N each: μ 0.8 gives at most 16 N of friction.
-    let out = graspkit(&[
-        "plan",
-        "--object",
-        b,
-        "--gripper",
-        "robotiq-2f85",
-        "--grasps",
-        "5",
-        "--validate",
-        "--mass",
-        "5",
-        "--validate-force",
-        "10",
-        "--out",
-        o,
-        "--quiet",
-    ]);
+    let flags = ["--validate", "--mass", "5", "--validate-force", "10"];
+    let out = plan_jaw(b, "5", o, &flags);
     assert!(out.status.success(), "{}", stderr(&out));
     // Too few survive, so it plans twice as many again, up to 16 × --grasps: 80 tested.
     let err = stderr(&out);
@@ -439,22 +423,7 @@ fn pull_in_reports_forces_and_refuses_bad_input() {
     let m = mug.to_str().unwrap();
     let grasps = tmp("sim_mug.yaml");
     let g = grasps.to_str().unwrap();
-    assert!(
-        graspkit(&[
-            "plan",
-            "--object",
-            m,
-            "--gripper",
-            "robotiq-2f85",
-            "--grasps",
-            "4",
-            "--out",
-            g,
-            "--quiet"
-        ])
-        .status
-        .success()
-    );
+    assert!(plan_jaw(m, "4", g, &[]).status.success());
     let out = graspkit(&[
         "simulate",
         "lift",
@@ -484,19 +453,9 @@ fn pull_in_reports_forces_and_refuses_bad_input() {
 /// Verdicts of `simulate lift --json` on `object` with `flags`: (failure or "held",
 /// collision parts) per grasp.
 fn lift_verdicts(object: &str, grasps: &str, flags: &[&str]) -> Vec<(String, u64)> {
-    let mut args = vec![
-        "simulate",
-        "lift",
-        "--object",
-        object,
-        "--gripper",
-        "robotiq-2f85",
-        "--grasps",
-        grasps,
-        "--json",
-    ];
-    args.extend_from_slice(flags);
-    let out = graspkit(&args);
+    let mut extra = vec!["--json"];
+    extra.extend_from_slice(flags);
+    let out = with_jaw(&["simulate", "lift"], object, grasps, &extra);
     assert!(out.status.success(), "{}", stderr(&out));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     v["grasps"]
@@ -518,18 +477,7 @@ fn planned_grasps_into_a_concavity_start_clear_of_the_collision_shape() {
     let c = cup.to_str().unwrap();
     let grasps = tmp("auto_cup.yaml");
     let g = grasps.to_str().unwrap();
-    let out = graspkit(&[
-        "plan",
-        "--object",
-        c,
-        "--gripper",
-        "robotiq-2f85",
-        "--grasps",
-        "20",
-        "--out",
-        g,
-        "--quiet",
-    ]);
+    let out = plan_jaw(c, "20", g, &[]);
     assert!(out.status.success(), "{}", stderr(&out));
     let hull = lift_verdicts(c, g, &["--collision", "hull"]);
     let inside = hull

@@ -21,55 +21,48 @@ fn from_above() -> Pose {
     )
 }
 
-#[divan::bench(sample_count = 10)]
-fn lift_sphere_16k(b: divan::Bencher) {
+/// Lift tests of the robotiq-2f85 holding the 16,128-triangle sphere with `settings`.
+fn bench_sphere(b: divan::Bencher, settings: SimSettings) {
     let g = builtin("robotiq-2f85").unwrap();
     let m = shapes::sphere(0.035, 128, 64);
     assert_eq!(m.triangles().len(), 16_128);
     let o = SimObject::new(&m, Some(0.2), 1000.0, object::DEFAULT_HULL_DIRECTIONS).unwrap();
     let q = g.open_posture();
-    b.bench_local(|| {
-        let r = lift_test(&g, &o, &from_above(), &q, &LiftOptions::default());
-        assert!(r.success, "{r:?}");
-        r
-    });
+    let options = LiftOptions {
+        settings,
+        ..LiftOptions::default()
+    };
+    let r = lift_test(&g, &o, &from_above(), &q, &options);
+    assert!(r.success, "{r:?}");
+    b.bench_local(|| lift_test(&g, &o, &from_above(), &q, &options));
+}
+
+#[divan::bench(sample_count = 10)]
+fn lift_sphere_16k(b: divan::Bencher) {
+    bench_sphere(b, SimSettings::default());
 }
 
 /// The same without the patch-torsion contact hook (its cost's baseline).
 #[divan::bench(sample_count = 10)]
 fn lift_sphere_16k_no_patch_torsion(b: divan::Bencher) {
-    let g = builtin("robotiq-2f85").unwrap();
-    let m = shapes::sphere(0.035, 128, 64);
-    let o = SimObject::new(&m, Some(0.2), 1000.0, object::DEFAULT_HULL_DIRECTIONS).unwrap();
-    let q = g.open_posture();
-    let options = LiftOptions {
-        settings: SimSettings {
-            patch_torsion: false,
-            ..SimSettings::default()
-        },
-        ..LiftOptions::default()
+    let settings = SimSettings {
+        patch_torsion: false,
+        ..SimSettings::default()
     };
-    b.bench_local(|| lift_test(&g, &o, &from_above(), &q, &options));
+    bench_sphere(b, settings);
 }
 
 /// The same with the settings before 2026-12-17 (1/240 s, 8 substeps, no back-drive
 /// damping): the baseline of the finer step's cost.
 #[divan::bench(sample_count = 10)]
 fn lift_sphere_16k_240hz(b: divan::Bencher) {
-    let g = builtin("robotiq-2f85").unwrap();
-    let m = shapes::sphere(0.035, 128, 64);
-    let o = SimObject::new(&m, Some(0.2), 1000.0, object::DEFAULT_HULL_DIRECTIONS).unwrap();
-    let q = g.open_posture();
-    let options = LiftOptions {
-        settings: SimSettings {
-            dt: 1.0 / 240.0,
-            solver_iterations: 8,
-            jaw_damping: 0.0,
-            ..SimSettings::default()
-        },
-        ..LiftOptions::default()
+    let settings = SimSettings {
+        dt: 1.0 / 240.0,
+        solver_iterations: 8,
+        jaw_damping: 0.0,
+        ..SimSettings::default()
     };
-    b.bench_local(|| lift_test(&g, &o, &from_above(), &q, &options));
+    bench_sphere(b, settings);
 }
 
 #[divan::bench(sample_count = 10)]

@@ -88,7 +88,7 @@ impl SimObject {
             && !(m.is_finite() && m > 0.0 && m <= MAX_MASS)
         {
             return Err(SimError::Input(format!(
-                "mass must be a positive number of kilograms up to {MAX_MASS:e}, got {m}"
+                "mass must be a positive number of kilograms up to {MAX_MASS:e}, got {m:e}"
             )));
         }
         if !(density.is_finite() && density > 0.0) {
