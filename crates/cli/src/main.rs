@@ -6,6 +6,7 @@ mod db_cmd;
 mod design_cmd;
 mod error;
 mod gripper_cmd;
+mod inhand_cmd;
 mod mesh_cmd;
 mod plan_cmd;
 mod progress;
@@ -64,6 +65,9 @@ enum Command {
     /// Physics validation of grasps (rapier3d): close, lift, shake, hold.
     #[command(subcommand)]
     Simulate(simulate_cmd::SimulateCommand),
+    /// In-hand manipulation with belt fingers (BOP): primitives in simulation.
+    #[command(subcommand)]
+    Inhand(inhand_cmd::InhandCommand),
 }
 
 impl Command {
@@ -89,6 +93,7 @@ impl Command {
             Command::Serve(args) => serve_cmd::serve(args),
             Command::Design(args) => design_cmd::run(args),
             Command::Simulate(cmd) => simulate_cmd::run(cmd),
+            Command::Inhand(cmd) => inhand_cmd::run(cmd),
         }
     }
 }

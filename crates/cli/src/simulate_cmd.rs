@@ -36,7 +36,7 @@ pub struct SimObjectArgs {
 }
 
 impl SimObjectArgs {
-    fn spec(&self) -> SimObjectSpec {
+    pub(crate) fn spec(&self) -> SimObjectSpec {
         SimObjectSpec {
             object: self.object.clone(),
             scale: self.scale,
@@ -47,7 +47,7 @@ impl SimObjectArgs {
         }
     }
 
-    fn gripper(&self, name: &str) -> GripperRef {
+    pub(crate) fn gripper(&self, name: &str) -> GripperRef {
         GripperRef {
             name: name.to_string(),
             sidecar: self.sidecar.clone(),

@@ -40,6 +40,7 @@ pub mod error;
 pub mod grasp;
 mod grasp_cache;
 pub mod gripper;
+pub mod inhand;
 pub mod mesh;
 pub mod object;
 pub mod plan;

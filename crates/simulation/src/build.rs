@@ -1,6 +1,7 @@
 //! Building the rapier world of a grasp: integration settings, the object body, the
 //! links as bodies with their colliders (belts marked for the contact hook), the joints.
 
+use crate::belts::{Belt, belt_of_collider, belts_of};
 use crate::drive::{JointDrive, joint_axis, set_drive};
 use crate::object::SimObject;
 use crate::world::{HAND, JointHandle, OBJECT, SimSettings};
@@ -78,26 +79,21 @@ pub(crate) fn add_object(
 }
 
 /// The links as bodies at `X_OE` and joints `q0` (the root kinematic, the others
-/// dynamic), their colliders, and the belts' colliders with their drive direction in the
-/// link frame.
-#[allow(clippy::type_complexity)]
+/// dynamic), their colliders, and the gripper's belts with the colliders carrying each.
 pub(crate) fn add_links(
     world: &mut PhysicsWorld,
     gripper: &Gripper,
     X_OE: &Pose,
     q0: &[f64],
     settings: &SimSettings,
-) -> (
-    Vec<RigidBodyHandle>,
-    Vec<(ColliderHandle, RigidBodyHandle, Vec3)>,
-) {
+) -> (Vec<RigidBodyHandle>, Vec<Belt>) {
     let poses = link_poses(gripper, q0);
     let mut is_child = vec![false; gripper.links().len()];
     for j in gripper.joints() {
         is_child[j.child] = true;
     }
     let mut links = Vec::with_capacity(gripper.links().len());
-    let mut belts = Vec::new();
+    let mut carried = Vec::new();
     for (l, link) in gripper.links().iter().enumerate() {
         let builder = if is_child[l] {
             RigidBodyBuilder::dynamic()
@@ -110,9 +106,13 @@ pub(crate) fn add_links(
             builder = builder.additional_mass(0.01);
         }
         let h = world.bodies.insert(builder.build());
-        let belt = gripper.active_surfaces().iter().find(|a| a.link == l);
         for c in &link.collision {
-            let collider = ColliderBuilder::new(c.shape.clone())
+            let belt = belt_of_collider(gripper, l, c.X_LS.translation);
+            let shape = match belt {
+                Some(_) => belt_shape(&c.shape),
+                None => c.shape.clone(),
+            };
+            let collider = ColliderBuilder::new(shape)
                 .position(c.X_LS)
                 .density(settings.link_density)
                 .friction(settings.mu)
@@ -132,13 +132,39 @@ pub(crate) fn add_links(
             let ch = world
                 .colliders
                 .insert_with_parent(collider, h, &mut world.bodies);
-            if let Some(a) = belt {
-                belts.push((ch, h, a.drive_L.normalize_or(Vec3::ZERO)));
+            if let Some(b) = belt {
+                carried.push((b, ch));
             }
         }
         links.push(h);
     }
+    let mut belts = belts_of(gripper, &links);
+    for (b, ch) in carried {
+        belts[b].colliders.push(ch);
+    }
     (links, belts)
+}
+
+/// Round of a belt's edges, metres: belts run over pulleys and bend around their edges.
+pub(crate) const BELT_EDGE_RADIUS: f64 = 0.002;
+
+/// A belt strip's collision shape: a box keeps its size but gets edges rounded by
+/// [`BELT_EDGE_RADIUS`]. Why: against a sharp box edge rapier reports the face's normal,
+/// so a sphere pressed into the gap between two belts had no force centring it and came
+/// to rest on one belt (15 N on one, 0 on the other), which then drove it alone.
+fn belt_shape(shape: &SharedShape) -> SharedShape {
+    match shape.as_cuboid() {
+        Some(c) => {
+            let r = BELT_EDGE_RADIUS.min(c.half_extents.min_element() * 0.5);
+            SharedShape::round_cuboid(
+                c.half_extents.x - r,
+                c.half_extents.y - r,
+                c.half_extents.z - r,
+                r,
+            )
+        }
+        None => shape.clone(),
+    }
 }
 
 /// The joints at the URDF frames, with limits and drives; multibody joints where the

@@ -1,6 +1,7 @@
 //! The contact hook of a grasp world: belts drive their contacts' surface velocity, and
 //! hand–object contacts get the torsional friction of their patch ([`crate::patch`]).
 
+use crate::belts::Belt;
 use crate::patch::{P2, spin_scale};
 use graspkit_spatial::Vec3;
 use rapier3d_f64::prelude::*;
@@ -9,10 +10,8 @@ pub(crate) struct ContactHooks<'a> {
     /// The object's collider: its contacts with the hand get the patch correction when the
     /// collider's hooks are on ([`crate::GraspWorld::set_patch_torsion`]).
     pub object: ColliderHandle,
-    /// Colliders carrying a belt, their body, and the belt's drive direction in the link.
-    pub belts: &'a [(ColliderHandle, RigidBodyHandle, Vec3)],
-    /// Belt surface speed, m/s.
-    pub belt_speed: f64,
+    /// The belts, with the colliders carrying each and their speeds.
+    pub belts: &'a [Belt],
 }
 
 impl PhysicsHooks for ContactHooks<'_> {
@@ -41,24 +40,24 @@ impl ContactHooks<'_> {
     /// The target tangential velocity of a belt contact (rapier's conveyor-belt
     /// mechanism), None when neither collider is a running belt.
     fn belt_velocity(&self, context: &mut ContactModificationContext) -> Option<Vec3> {
-        if self.belt_speed == 0.0 {
-            return None;
-        }
-        let (body, drive_L, side) = self.belts.iter().find_map(|&(c, b, d)| {
-            if c == context.collider1 {
-                Some((b, d, 1.0))
-            } else if c == context.collider2 {
-                Some((b, d, -1.0))
+        let (belt, side) = self.belts.iter().find_map(|b| {
+            if b.colliders.contains(&context.collider1) {
+                Some((b, 1.0))
+            } else if b.colliders.contains(&context.collider2) {
+                Some((b, -1.0))
             } else {
                 None
             }
         })?;
-        let drive_W = context.bodies.get(body)?.position().rotation * drive_L;
+        if belt.speed == 0.0 {
+            return None;
+        }
+        let drive_W = belt.drive_W(context.bodies.get(belt.body)?.position());
         let n = *context.rigid_mut()?.normal;
         // The belt's surface moves along its drive; tangent_velocity is the target of the
         // second body's surface velocity relative to the first's, so it takes the belt's
         // velocity with the sign of the belt's side.
-        Some((drive_W - n * drive_W.dot(n)) * (self.belt_speed * side))
+        Some((drive_W - n * drive_W.dot(n)) * (belt.speed * side))
     }
 }
 

@@ -14,6 +14,7 @@
 //! Frames: W is the object's mesh frame O at the start, gravity along −z of W; grasp poses
 //! are `X_OG` as everywhere in graspkit. SI units.
 
+pub mod belts;
 mod build;
 mod drive;
 mod hooks;
@@ -24,6 +25,7 @@ pub mod pull_in;
 pub mod record;
 pub mod world;
 
+pub use belts::Belt;
 pub use lift::{Failure, LiftOptions, LiftOutcome, LiftProfile, Shake, lift_test, lift_tests};
 pub use object::SimObject;
 pub use pull_in::{PullInOptions, PullInOutcome, pull_in};

@@ -82,12 +82,12 @@ fn closed_run(
     run.world
         .set_contact_recycling(options.settings.contact_recycling);
     if belts {
-        run.world.belt_speed = options.belt_speed;
+        run.world.set_all_belt_speeds(options.belt_speed);
         let dt = options.settings.dt;
         for _ in 0..(options.duration / dt).ceil() as usize {
             run.advance(gripper, run.X_WE0);
         }
-        run.world.belt_speed = 0.0;
+        run.world.set_all_belt_speeds(0.0);
         // Let the contacts settle with the belts stopped.
         for _ in 0..(0.2 / dt).ceil() as usize {
             run.advance(gripper, run.X_WE0);

@@ -5,6 +5,7 @@
 //! trajectory; every other link is a dynamic body joined to its parent by a rapier joint at
 //! the URDF joint frame, driven by a force-based motor whose force or torque is capped.
 
+use crate::belts::{Belt, belt_contacts, update_belts};
 use crate::build::{add_joints, add_links, add_object, physics_world};
 use crate::drive::{FOLLOW_DAMPING, FOLLOW_STIFFNESS, joint_axis};
 pub use crate::drive::{JointDrive, Wrap};
@@ -69,6 +70,10 @@ pub struct SimSettings {
     /// fraction of its effort (a gear train is not freely back-drivable); see
     /// [`GraspWorld::squeeze`].
     pub jaw_damping: f64,
+    /// Force along its drive at which a belt's motor stalls, N. 40: BOP's gearbox is
+    /// sized so its belts slip before the motor stalls at a 40 N contact force and μ = 1
+    /// (thesis §3.1.2); the motor's own figure is not published (an assumption).
+    pub belt_stall_force: f64,
 }
 
 impl Default for SimSettings {
@@ -87,6 +92,7 @@ impl Default for SimSettings {
             multibody: false,
             patch_torsion: true,
             jaw_damping: 0.1,
+            belt_stall_force: 40.0,
         }
     }
 }
@@ -139,10 +145,10 @@ pub struct GraspWorld {
     jaw_damping: f64,
     /// Signed efforts applied per joint while squeezing (after [`GraspWorld::squeeze`]).
     efforts: Vec<(usize, f64)>,
-    /// Colliders of links carrying a belt, with the belt's drive direction in the link frame.
-    belts: Vec<(ColliderHandle, RigidBodyHandle, Vec3)>,
-    /// Belt surface speed, m/s (0: belts stopped).
-    pub belt_speed: f64,
+    /// The gripper's belts (active surfaces), in its order.
+    belts: Vec<Belt>,
+    /// Force at which a belt's motor stalls, N.
+    belt_stall_force: f64,
 }
 
 impl GraspWorld {
@@ -189,7 +195,7 @@ impl GraspWorld {
             efforts: Vec::new(),
             jaw_damping: settings.jaw_damping,
             belts,
-            belt_speed: 0.0,
+            belt_stall_force: settings.belt_stall_force,
         }
     }
 
@@ -383,9 +389,43 @@ impl GraspWorld {
         let hooks = ContactHooks {
             object: self.object_collider,
             belts: &self.belts,
-            belt_speed: self.belt_speed,
         };
         self.world.step_with_events(&hooks, &());
+        let dt = self.world.integration_parameters.dt;
+        update_belts(
+            &mut self.belts,
+            &self.world,
+            self.object_collider,
+            self.belt_stall_force,
+            dt,
+        );
+    }
+
+    /// The gripper's belts: commands, speeds, loads and travel.
+    pub fn belts(&self) -> &[Belt] {
+        &self.belts
+    }
+
+    /// Commands belt `i` (in the gripper's active-surface order) to run at `speed` m/s
+    /// along its drive direction from the next step on.
+    pub fn set_belt_speed(&mut self, i: usize, speed: f64) {
+        if let Some(b) = self.belts.get_mut(i) {
+            b.command = speed;
+            b.speed = speed;
+        }
+    }
+
+    /// Where each belt touches the object, in W: the mean of its contact points in the
+    /// last step (None where a belt does not touch).
+    pub fn belt_contacts(&self) -> Vec<Option<Vec3>> {
+        belt_contacts(&self.belts, &self.world, self.object_collider)
+    }
+
+    /// Commands every belt to `speed` m/s (the Velvet pull-in).
+    pub fn set_all_belt_speeds(&mut self, speed: f64) {
+        for i in 0..self.belts.len() {
+            self.set_belt_speed(i, speed);
+        }
     }
 
     /// Applies `force` (N, in W) at the object's centre of mass for the next steps.
@@ -394,6 +434,65 @@ impl GraspWorld {
             b.reset_forces(true);
             b.add_force(force, true);
         }
+    }
+
+    /// Makes the object a fixed body (clamped where it is now).
+    pub fn fix_object(&mut self) {
+        if let Some(b) = self.world.bodies.get_mut(self.object) {
+            b.set_body_type(RigidBodyType::Fixed, true);
+        }
+    }
+
+    /// The force (N) and the torque about `p_W` (N·m) the hand's contacts put on the
+    /// object over the last step, in W: each point's normal impulse over the step and each
+    /// manifold's friction impulse of the last substep (applied at its points' centroid).
+    pub fn object_wrench(&self, p_W: Vec3) -> (Vec3, Vec3) {
+        let dt = self.world.integration_parameters.dt;
+        let substep = dt
+            / self
+                .world
+                .integration_parameters
+                .num_solver_iterations
+                .max(1) as f64;
+        let (mut force, mut torque) = (Vec3::ZERO, Vec3::ZERO);
+        for pair in self
+            .world
+            .narrow_phase
+            .contact_pairs_with(self.object_collider)
+        {
+            // Impulses are those on collider1's body; the normal points from 1 to 2.
+            let sign = if pair.collider1 == self.object_collider {
+                1.0
+            } else {
+                -1.0
+            };
+            let Some(X_W1) = self
+                .world
+                .colliders
+                .get(pair.collider1)
+                .map(|c| *c.position())
+            else {
+                continue;
+            };
+            for m in pair.manifolds() {
+                let active: Vec<_> = m.points.iter().filter(|p| p.data.impulse > 0.0).collect();
+                let Some(first) = active.first() else {
+                    continue;
+                };
+                let mut centroid = Vec3::ZERO;
+                for p in &active {
+                    let at = X_W1 * p.local_p1;
+                    let f = -m.data.normal * (p.data.impulse / dt) * sign;
+                    force += f;
+                    torque += (at - p_W).cross(f);
+                    centroid += at / active.len() as f64;
+                }
+                let friction = first.data.warmstart_tangent_world / substep * sign;
+                force += friction;
+                torque += (centroid - p_W).cross(friction);
+            }
+        }
+        (force, torque)
     }
 
     /// The links touching the object now, with the normal force each pushes with (N).

@@ -175,7 +175,7 @@ active_surfaces:
   left_finger_belt0:
     link: left_finger
     center:
-      x: -0.009499999999999998
+      x: -0.011
       "y": -0.004494723920509098
       z: 0.10276444150083575
     normal:
@@ -187,11 +187,11 @@ active_surfaces:
       "y": 0.10452846326765346
       z: -0.9945218953682732
     length: 0.086
-    width: 0.019
+    width: 0.016
   left_finger_belt1:
     link: left_finger
     center:
-      x: 0.009499999999999998
+      x: 0.011
       "y": -0.004494723920509098
       z: 0.10276444150083575
     normal:
@@ -203,11 +203,11 @@ active_surfaces:
       "y": 0.10452846326765346
       z: -0.9945218953682732
     length: 0.086
-    width: 0.019
+    width: 0.016
   right_finger_belt0:
     link: right_finger
     center:
-      x: -0.009499999999999998
+      x: -0.011
       "y": 0.004494723920509098
       z: 0.10276444150083575
     normal:
@@ -219,11 +219,11 @@ active_surfaces:
       "y": -0.10452846326765346
       z: -0.9945218953682732
     length: 0.086
-    width: 0.019
+    width: 0.016
   right_finger_belt1:
     link: right_finger
     center:
-      x: 0.009499999999999998
+      x: 0.011
       "y": 0.004494723920509098
       z: 0.10276444150083575
     normal:
@@ -235,4 +235,4 @@ active_surfaces:
       "y": -0.10452846326765346
       z: -0.9945218953682732
     length: 0.086
-    width: 0.019
+    width: 0.016

@@ -1,0 +1,198 @@
+//! `graspkit inhand`: in-hand manipulation with belt fingers.
+
+use crate::error::{CliResult, print_json};
+use crate::simulate_cmd::SimObjectArgs;
+use crate::values::{named, non_negative, number, positive};
+use clap::{Args, Subcommand};
+use graspkit::GripperRef;
+use graspkit::inhand::{
+    CapabilityRequest, InHandPlanRequest, Primitive, PrimitiveRequest, capability, plan, primitive,
+};
+use std::path::PathBuf;
+
+#[derive(Subcommand)]
+pub enum InhandCommand {
+    /// Run a belt primitive (translate, pitch, roll) on a held object in the simulator.
+    Primitive(PrimitiveArgs),
+    /// Which primitives can move an object at a grasp (force and torques on it clamped).
+    Capability(CapabilityArgs),
+    /// Plan belt primitives from one grasp to another (RRT-Connect, quasi-static model).
+    Plan(PlanArgs),
+}
+
+#[derive(Args)]
+#[command(after_help = "Example:
+  graspkit inhand plan --object ball.stl --from a.json --to b.json --json
+
+--from and --to are grasp pose files (JSON {position, orientation, joints}): X_OG, the
+grasp frame G in the object's frame. The planner (the BOP thesis's bidirectional
+RRT-Connect: antipodal samples, every primitive +-0.25, 1 and 3 steps of 5 mm or 0.2 rad
+from the nearest grasp) steps a quasi-static model: the object's hull between two belt
+planes, turned about the contacts' midpoint, valid while both contacts are on the belts,
+the grasp fits the jaws and the object clears the palm. Grasps in the plan are X_GO (the
+object in G, centred between the jaws); it is solved when its last grasp is within 5 mm
+of the goal (10 cm counts as pi rad).")]
+pub struct PlanArgs {
+    /// Object mesh (.stl, .obj, .ply), metres.
+    #[arg(long)]
+    pub object: PathBuf,
+    #[arg(long, default_value_t = 1.0, value_parser = positive)]
+    pub scale: f64,
+    #[arg(long, default_value = "bop")]
+    pub gripper: String,
+    #[arg(long, value_name = "POSE.json")]
+    pub from: PathBuf,
+    #[arg(long, value_name = "POSE.json")]
+    pub to: PathBuf,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Seconds.
+    #[arg(long, default_value_t = 5.0, value_parser = positive)]
+    pub time_limit: f64,
+    /// Grasp-metadata sidecar of a URDF gripper.
+    #[arg(long)]
+    pub sidecar: Option<PathBuf>,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args)]
+#[command(after_help = "Example:
+  graspkit inhand capability --object bottle.stl --mass 0.3 --mu 0.23 --grasp-force 40
+
+The hand holds the object at --pose (default: G at the mesh's origin and axes), the object
+is clamped there, and each primitive runs both ways: the force along z (translate) or the
+torque about x (pitch) or y (roll) the belts exert, sliding at --mu, is what it can
+deliver. It moves the object when that exceeds the worst case of the weight: m g, or m g d
+with d the centre of mass's distance from the axis through the contacts' midpoint.")]
+pub struct CapabilityArgs {
+    #[command(flatten)]
+    pub target: SimObjectArgs,
+    #[arg(long, default_value = "bop")]
+    pub gripper: String,
+    #[arg(long, value_name = "POSE.json")]
+    pub pose: Option<PathBuf>,
+    /// Twice one finger's contact force, newtons.
+    #[arg(long, default_value_t = 40.0, value_parser = positive)]
+    pub grasp_force: f64,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args)]
+#[command(after_help = "Examples:
+  graspkit mesh make sphere --radius 0.025 -o ball.stl
+  graspkit inhand primitive --object ball.stl --primitive pitch --amount 3.14159
+  graspkit inhand primitive --object ball.stl --primitive translate --amount 0.02 --open-loop --trials 5
+
+The hand (default bop: two belts per finger) closes on the object with --grasp-force
+(twice one finger's contact force, as the BOP thesis defines it) at the grasp --pose
+(default: G at the mesh's origin and axes), gravity along the approach (fingers down).
+Primitives in G (+z approach, +y closing): translate along z (metres; all belts the same
+way), pitch about x (radians; one finger's belts against the other's), roll about y
+(radians; each finger's two belts against each other). Closed loop (default): proportional
+control on the object's pose until the errors are under 1 mm and 0.03 rad or 12 s pass.
+--open-loop: each belt runs the travel the start geometry predicts. Reported per trial:
+the change reached and the error from the expected grasp (10 cm counts as pi rad).")]
+pub struct PrimitiveArgs {
+    #[command(flatten)]
+    pub target: SimObjectArgs,
+    /// A gripper with two belts on each finger: built-in name or a .urdf file.
+    #[arg(long, default_value = "bop")]
+    pub gripper: String,
+    /// The grasp X_OG: a pose file (JSON {position, orientation, joints}).
+    #[arg(long, value_name = "POSE.json")]
+    pub pose: Option<PathBuf>,
+    #[arg(long, value_parser = named(&Primitive::ALL))]
+    pub primitive: Primitive,
+    /// Metres (translate) or radians (pitch, roll), signed.
+    #[arg(long, value_parser = number, allow_hyphen_values = true)]
+    pub amount: f64,
+    /// Run the belts' predicted travel without pose feedback.
+    #[arg(long)]
+    pub open_loop: bool,
+    /// Twice one finger's contact force, newtons.
+    #[arg(long, default_value_t = 20.0, value_parser = positive)]
+    pub grasp_force: f64,
+    #[arg(long, default_value_t = 1)]
+    pub trials: usize,
+    /// Seed of the placement perturbations.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Per-trial placement error: uniform within ± this many millimetres along x and z...
+    #[arg(long, default_value_t = 0.0, value_parser = non_negative)]
+    pub perturb_mm: f64,
+    /// ...and ± this many degrees about a random axis.
+    #[arg(long, default_value_t = 0.0, value_parser = non_negative)]
+    pub perturb_deg: f64,
+    /// No gravity.
+    #[arg(long)]
+    pub no_gravity: bool,
+    /// Print the report as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+pub fn run(cmd: InhandCommand) -> CliResult {
+    match cmd {
+        InhandCommand::Primitive(a) => run_primitive(a),
+        InhandCommand::Capability(a) => run_capability(a),
+        InhandCommand::Plan(a) => run_plan(a),
+    }
+}
+
+fn run_plan(a: PlanArgs) -> CliResult {
+    let r = plan(&InHandPlanRequest {
+        object: a.object,
+        scale: a.scale,
+        gripper: GripperRef {
+            name: a.gripper,
+            sidecar: a.sidecar,
+        },
+        from: a.from,
+        to: a.to,
+        seed: a.seed,
+        time_limit: a.time_limit,
+    })?;
+    if a.json {
+        return print_json(&r);
+    }
+    print!("{}", graspkit::inhand::PlanText(&r));
+    Ok(())
+}
+
+fn run_capability(a: CapabilityArgs) -> CliResult {
+    let r = capability(&CapabilityRequest {
+        target: a.target.spec(),
+        gripper: a.target.gripper(&a.gripper),
+        pose: a.pose,
+        grasp_force: a.grasp_force,
+    })?;
+    if a.json {
+        return print_json(&r);
+    }
+    print!("{r}");
+    Ok(())
+}
+
+fn run_primitive(a: PrimitiveArgs) -> CliResult {
+    let r = primitive(&PrimitiveRequest {
+        target: a.target.spec(),
+        gripper: a.target.gripper(&a.gripper),
+        pose: a.pose,
+        primitive: a.primitive,
+        amount: a.amount,
+        closed_loop: !a.open_loop,
+        grasp_force: a.grasp_force,
+        trials: a.trials,
+        seed: a.seed,
+        perturb_position: a.perturb_mm * 1e-3,
+        perturb_angle: a.perturb_deg.to_radians(),
+        gravity: !a.no_gravity,
+    })?;
+    if a.json {
+        return print_json(&r);
+    }
+    print!("{r}");
+    Ok(())
+}

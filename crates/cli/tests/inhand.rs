@@ -1,0 +1,186 @@
+//! `graspkit inhand`: belt primitives and capability end to end.
+
+mod common;
+use common::*;
+
+fn ball() -> String {
+    let p = make_mesh(
+        tmp_in("inhand", "ball.stl"),
+        "sphere",
+        &["--radius", "0.025"],
+    );
+    p.display().to_string()
+}
+
+#[test]
+fn a_pitch_half_turn_on_a_ball_reaches_its_target_in_closed_loop() {
+    let ball = ball();
+    let out = graspkit(&[
+        "inhand",
+        "primitive",
+        "--object",
+        &ball,
+        "--mass",
+        "0.05",
+        "--mu",
+        "0.5",
+        "--primitive",
+        "pitch",
+        "--amount",
+        "3.14159",
+        "--trials",
+        "2",
+        "--seed",
+        "3",
+        "--perturb-mm",
+        "1",
+        "--perturb-deg",
+        "3",
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let r = json(&out);
+    assert_eq!(r["primitive"], "pitch");
+    assert_eq!(r["mode"], "closed");
+    assert_eq!(r["finished"], 2, "{r}");
+    for t in r["trials"].as_array().unwrap() {
+        let pitch = t["change"]["pitch"].as_f64().unwrap();
+        // The controller stops within 0.03 rad; roll runs free during a pitch (as in the
+        // thesis), so the error from the expected grasp is not bounded here.
+        assert!((pitch - std::f64::consts::PI).abs() < 0.06, "{t}");
+        assert!(t["error"].as_f64().unwrap() > 0.0, "{t}");
+        assert!(t["X_GO_end"]["orientation"]["w"].is_number());
+    }
+    // The same seed gives the same report.
+    let again = graspkit(&[
+        "inhand",
+        "primitive",
+        "--object",
+        &ball,
+        "--mass",
+        "0.05",
+        "--mu",
+        "0.5",
+        "--primitive",
+        "pitch",
+        "--amount",
+        "3.14159",
+        "--trials",
+        "2",
+        "--seed",
+        "3",
+        "--perturb-mm",
+        "1",
+        "--perturb-deg",
+        "3",
+        "--json",
+    ]);
+    assert_eq!(json(&again), r);
+}
+
+#[test]
+fn open_loop_translation_prints_a_table() {
+    let ball = ball();
+    let out = graspkit(&[
+        "inhand",
+        "primitive",
+        "--object",
+        &ball,
+        "--mass",
+        "0.05",
+        "--primitive",
+        "translate",
+        "--amount",
+        "-0.01",
+        "--open-loop",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("translate by -0.01 m, open loop"), "{text}");
+    assert!(text.contains("1 of 1 finished holding"), "{text}");
+}
+
+#[test]
+fn capability_says_what_a_heavy_plate_allows() {
+    let plate = make_box(tmp_in("inhand", "plate.stl"), "0.06,0.00635,0.06");
+    let out = graspkit(&[
+        "inhand",
+        "capability",
+        "--object",
+        &plate.display().to_string(),
+        "--mass",
+        "0.3",
+        "--mu",
+        "0.46",
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let r = json(&out);
+    let p = r["primitives"].as_array().unwrap();
+    assert_eq!(p[0]["primitive"], "translate");
+    assert_eq!(p[0]["feasible"], true);
+    // 18.4 N of sliding friction at μ 0.46 and 40 N.
+    assert!(
+        (p[0]["available"].as_f64().unwrap() - 18.4).abs() < 0.5,
+        "{r}"
+    );
+    assert_eq!(p[1]["primitive"], "pitch");
+    assert_eq!(p[1]["feasible"], false, "{r}");
+}
+
+#[test]
+fn bad_in_hand_requests_are_user_errors() {
+    let ball = ball();
+    let base = [
+        "inhand",
+        "primitive",
+        "--object",
+        ball.as_str(),
+        "--primitive",
+        "roll",
+    ];
+    for (extra, what) in [
+        (vec!["--amount", "1e308"], "amount"),
+        (vec!["--amount", "1", "--gripper", "robotiq-2f85"], "belts"),
+        (vec!["--amount", "1", "--trials", "0"], "trials"),
+        (vec!["--amount", "1", "--perturb-mm", "500"], "perturbation"),
+    ] {
+        let mut args = base.to_vec();
+        args.extend(extra.iter().copied());
+        assert_user_error(&graspkit(&args), what);
+    }
+    let out = graspkit(&["inhand", "capability", "--object", "/dev/zero"]);
+    assert_user_error(&out, "/dev/zero");
+}
+
+fn pose_file(name: &str, q: [f64; 4], z: f64) -> String {
+    let p = tmp_in("inhand", name);
+    let text = format!(
+        "{{\"position\": {{\"x\": 0, \"y\": 0, \"z\": {z}}}, \"orientation\": {{\"x\": {}, \"y\": {}, \"z\": {}, \"w\": {}}}, \"joints\": {{}}}}",
+        q[0], q[1], q[2], q[3]
+    );
+    std::fs::write(&p, text).unwrap();
+    p.display().to_string()
+}
+
+#[test]
+fn a_ball_is_planned_from_one_grasp_to_another() {
+    let ball = ball();
+    let a = pose_file("a.json", [0.0, 0.0, 0.0, 1.0], 0.0);
+    let b = pose_file("b.json", [0.3, 0.2, 0.1, 0.927], 0.0);
+    let out = graspkit(&[
+        "inhand", "plan", "--object", &ball, "--from", &a, "--to", &b, "--json",
+    ]);
+    let r = json(&out);
+    assert_eq!(r["solved"], true, "{r}");
+    assert!(r["error"].as_f64().unwrap() < 0.005);
+    let steps = r["steps"].as_array().unwrap();
+    assert!(!steps.is_empty());
+    assert!(["translate", "pitch", "roll"].contains(&steps[0]["primitive"].as_str().unwrap()));
+    // A grasp 20 cm up the fingers is off the belts: a user error naming the file.
+    let far = pose_file("far.json", [0.0, 0.0, 0.0, 1.0], 0.2);
+    let out = graspkit(&[
+        "inhand", "plan", "--object", &ball, "--from", &far, "--to", &b,
+    ]);
+    assert_user_error(&out, "far.json");
+}

@@ -1,0 +1,392 @@
+//! `graspkit inhand primitive`: run a belt primitive (BOP, thesis chapter 3) on a held
+//! object in the simulator, open or closed loop, over perturbed placements;
+//! `graspkit inhand capability`: which primitives can move an object at a grasp.
+
+use crate::error::{Error, Result};
+use crate::grasp::read_grasp_pose;
+use crate::gripper::{GripperRef, resolve_gripper};
+use crate::simulate::{SimObjectSpec, sim_object};
+use graspkit_gripper::Gripper;
+use graspkit_inhand::control::{ControlSettings, LoopKind};
+pub use graspkit_inhand::limits::PrimitiveCapability;
+pub use graspkit_inhand::{Change, Primitive};
+use graspkit_inhand::{TrialSpec, run_trial};
+use graspkit_simulation::SimSettings;
+use graspkit_spatial::{Pose, PoseJson};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::fmt::{self, Display};
+use std::path::PathBuf;
+
+/// Most trials one request runs.
+pub const MAX_TRIALS: usize = 1000;
+
+/// `graspkit inhand primitive`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PrimitiveRequest {
+    pub target: SimObjectSpec,
+    /// A gripper with belts on both fingers (`bop`).
+    pub gripper: GripperRef,
+    /// The grasp `X_OG` (a pose file); None: G at the mesh frame's origin and axes.
+    pub pose: Option<PathBuf>,
+    pub primitive: Primitive,
+    /// Metres for translate, radians for pitch and roll.
+    pub amount: f64,
+    pub closed_loop: bool,
+    /// Twice one finger's contact force, N (the thesis's definition).
+    pub grasp_force: f64,
+    pub trials: usize,
+    pub seed: u64,
+    /// Placement perturbation per trial: ± metres along x and z of G, ± radians.
+    pub perturb_position: f64,
+    pub perturb_angle: f64,
+    /// Gravity along the approach (fingers down); off: no gravity.
+    pub gravity: bool,
+}
+
+/// One trial's outcome.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PrimitiveTrial {
+    /// Closed loop: every error under its threshold in time; open loop: every belt ran
+    /// its travel.
+    pub finished: bool,
+    /// Seconds the belts ran.
+    pub duration: f64,
+    /// The true change (metres, radians).
+    pub change: Change,
+    /// Distance of the end grasp from the expected one, metres (10 cm ≡ π rad).
+    pub error: f64,
+    /// Both fingers still touch the object.
+    pub held: bool,
+    pub X_GO_start: PoseJson,
+    pub X_GO_end: PoseJson,
+}
+
+/// What the primitive did over the trials.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PrimitiveReport {
+    pub primitive: Primitive,
+    pub mode: LoopKind,
+    pub amount: f64,
+    pub grasp_force: f64,
+    pub trials: Vec<PrimitiveTrial>,
+    /// Trials that finished and still held.
+    pub finished: usize,
+    pub mean_error: f64,
+    pub max_error: f64,
+}
+
+fn check(req: &PrimitiveRequest) -> Result<()> {
+    let limit = if req.primitive == Primitive::Translate {
+        1.0
+    } else {
+        100.0
+    };
+    if !(req.amount.is_finite() && req.amount.abs() <= limit) {
+        return Err(Error::bad_input(format!(
+            "amount must be finite and within ±{limit} {}, got {}",
+            req.primitive.unit_name(),
+            req.amount
+        )));
+    }
+    if !(req.grasp_force.is_finite() && req.grasp_force > 0.0 && req.grasp_force <= 1000.0) {
+        return Err(Error::bad_input(format!(
+            "grasp force must be in (0, 1000] N, got {}",
+            req.grasp_force
+        )));
+    }
+    if req.trials == 0 || req.trials > MAX_TRIALS {
+        return Err(Error::bad_input(format!(
+            "trials must be 1..={MAX_TRIALS}, got {}",
+            req.trials
+        )));
+    }
+    let ok = |v: f64, max: f64| v.is_finite() && (0.0..=max).contains(&v);
+    if !ok(req.perturb_position, 0.05) || !ok(req.perturb_angle, 1.0) {
+        return Err(Error::bad_input(
+            "perturbation must be 0-0.05 m and 0-1 rad",
+        ));
+    }
+    Ok(())
+}
+
+/// The gripper, which must carry belts on at least two fingers.
+fn belted_gripper(r: &GripperRef) -> Result<Gripper> {
+    let g = resolve_gripper(r)?;
+    let links: std::collections::BTreeSet<usize> =
+        g.active_surfaces().iter().map(|a| a.link).collect();
+    if g.active_surfaces().len() < 3 || links.len() < 2 {
+        return Err(Error::bad_input(format!(
+            "{} has {} belts on {} links; primitives need two belts on each of two fingers (e.g. bop)",
+            g.name(),
+            g.active_surfaces().len(),
+            links.len()
+        )));
+    }
+    Ok(g)
+}
+
+/// `X_OG` from a pose file, or G at the mesh frame.
+fn grasp_of(pose: Option<&std::path::Path>, g: &Gripper) -> Result<Pose> {
+    Ok(match pose {
+        Some(p) => read_grasp_pose(p, g)?.0,
+        None => Pose::IDENTITY,
+    })
+}
+
+/// `graspkit inhand primitive`. Trials run in parallel; each has its own world and
+/// placement seed, so the report does not depend on the thread count.
+pub fn primitive(req: &PrimitiveRequest) -> Result<PrimitiveReport> {
+    check(req)?;
+    let g = belted_gripper(&req.gripper)?;
+    let (_, object) = sim_object(&req.target)?;
+    let X_OG = grasp_of(req.pose.as_deref(), &g)?;
+    let mode = if req.closed_loop {
+        LoopKind::Closed
+    } else {
+        LoopKind::Open
+    };
+    let spec = TrialSpec {
+        primitive: req.primitive,
+        amount: req.amount,
+        mode,
+        grasp_force: req.grasp_force,
+        gravity: req.gravity,
+        perturb_position: req.perturb_position,
+        perturb_angle: req.perturb_angle,
+        seed: req.seed,
+    };
+    let settings = SimSettings {
+        mu: req.target.mu,
+        ..SimSettings::default()
+    };
+    let control = ControlSettings::default();
+    let trials: Vec<PrimitiveTrial> = (0..req.trials as u64)
+        .into_par_iter()
+        .map(|k| {
+            let r = run_trial(&g, &object, &X_OG, &spec, k, &control, &settings);
+            PrimitiveTrial {
+                finished: r.finished,
+                duration: r.duration,
+                change: r.change,
+                error: r.error,
+                held: r.held,
+                X_GO_start: (&r.X_GO_start).into(),
+                X_GO_end: (&r.X_GO_end).into(),
+            }
+        })
+        .collect();
+    let n = trials.len() as f64;
+    Ok(PrimitiveReport {
+        primitive: req.primitive,
+        mode,
+        amount: req.amount,
+        grasp_force: req.grasp_force,
+        finished: trials.iter().filter(|t| t.finished && t.held).count(),
+        mean_error: trials.iter().map(|t| t.error).sum::<f64>() / n,
+        max_error: trials.iter().map(|t| t.error).fold(0.0, f64::max),
+        trials,
+    })
+}
+
+impl Display for PrimitiveReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mode = match self.mode {
+            LoopKind::Open => "open loop",
+            LoopKind::Closed => "closed loop",
+        };
+        writeln!(
+            f,
+            "{} by {} {}, {mode}, grasp force {} N",
+            self.primitive.as_str(),
+            self.amount,
+            self.primitive.unit_name(),
+            self.grasp_force
+        )?;
+        writeln!(
+            f,
+            "trial  finished  held  seconds    z mm  pitch rad  roll rad  error mm"
+        )?;
+        for (k, t) in self.trials.iter().enumerate() {
+            writeln!(
+                f,
+                "{k:>5}  {:>8}  {:>4}  {:>7.2}  {:>6.2}  {:>9.3}  {:>8.3}  {:>8.2}",
+                if t.finished { "yes" } else { "no" },
+                if t.held { "yes" } else { "no" },
+                t.duration,
+                t.change.z * 1e3,
+                t.change.pitch,
+                t.change.roll,
+                t.error * 1e3
+            )?;
+        }
+        writeln!(
+            f,
+            "{} of {} finished holding; error mean {:.2} mm, max {:.2} mm (10 cm ≡ π rad)",
+            self.finished,
+            self.trials.len(),
+            self.mean_error * 1e3,
+            self.max_error * 1e3
+        )
+    }
+}
+
+/// `graspkit inhand capability`: which primitives can move this object at this grasp.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CapabilityRequest {
+    pub target: SimObjectSpec,
+    pub gripper: GripperRef,
+    pub pose: Option<PathBuf>,
+    /// Twice one finger's contact force, N.
+    pub grasp_force: f64,
+}
+
+/// The primitives' force and torques at this grasp against the object's weight.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CapabilityReport {
+    /// kg.
+    pub mass: f64,
+    pub mu: f64,
+    pub grasp_force: f64,
+    pub primitives: Vec<PrimitiveCapability>,
+}
+
+/// `graspkit inhand capability`.
+pub fn capability(req: &CapabilityRequest) -> Result<CapabilityReport> {
+    if !(req.grasp_force.is_finite() && req.grasp_force > 0.0 && req.grasp_force <= 1000.0) {
+        return Err(Error::bad_input(format!(
+            "grasp force must be in (0, 1000] N, got {}",
+            req.grasp_force
+        )));
+    }
+    let g = belted_gripper(&req.gripper)?;
+    let (_, object) = sim_object(&req.target)?;
+    let X_OG = grasp_of(req.pose.as_deref(), &g)?;
+    let settings = SimSettings {
+        mu: req.target.mu,
+        ..SimSettings::default()
+    };
+    Ok(CapabilityReport {
+        mass: object.mass,
+        mu: req.target.mu,
+        grasp_force: req.grasp_force,
+        primitives: graspkit_inhand::limits::capability(
+            &g,
+            &object,
+            &X_OG,
+            req.grasp_force,
+            &settings,
+        ),
+    })
+}
+
+impl Display for CapabilityReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        writeln!(
+            f,
+            "{:.3} kg, mu {}, grasp force {} N (clamped readings at this grasp)",
+            self.mass, self.mu, self.grasp_force
+        )?;
+        writeln!(
+            f,
+            "primitive  available  required  unit  lever mm  moves it"
+        )?;
+        for c in &self.primitives {
+            let unit = if c.primitive == Primitive::Translate {
+                "N"
+            } else {
+                "N·m"
+            };
+            writeln!(
+                f,
+                "{:<9}  {:>9.4}  {:>8.4}  {unit:<4}  {:>8.2}  {}",
+                c.primitive.as_str(),
+                c.available,
+                c.required,
+                c.lever * 1e3,
+                if c.feasible { "yes" } else { "no" }
+            )?;
+        }
+        Ok(())
+    }
+}
+
+/// `graspkit inhand plan`: a grasp-to-grasp plan of belt primitives.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InHandPlanRequest {
+    /// The object mesh and its scale.
+    pub object: PathBuf,
+    pub scale: f64,
+    pub gripper: GripperRef,
+    /// Grasp pose files `X_OG` of the start and the goal.
+    pub from: PathBuf,
+    pub to: PathBuf,
+    pub seed: u64,
+    /// Wall-clock budget, seconds.
+    pub time_limit: f64,
+}
+
+/// `graspkit inhand plan`. The plan's grasps are `X_GO` (the object in the hand frame G,
+/// centred between the jaws).
+pub fn plan(req: &InHandPlanRequest) -> Result<graspkit_inhand::plan::InHandPlan> {
+    if !(req.time_limit.is_finite() && req.time_limit > 0.0 && req.time_limit <= 3600.0) {
+        return Err(Error::bad_input(format!(
+            "time limit must be in (0, 3600] seconds, got {}",
+            req.time_limit
+        )));
+    }
+    let g = belted_gripper(&req.gripper)?;
+    let mesh = crate::mesh::load_mesh(&req.object, req.scale)?;
+    let settings = graspkit_inhand::plan::PlanSettings {
+        time_limit: Some(std::time::Duration::from_secs_f64(req.time_limit)),
+        ..Default::default()
+    };
+    let mut space =
+        graspkit_inhand::plan::InHandSpace::new(&mesh, &g, settings).ok_or_else(|| {
+            Error::bad_input(format!(
+                "{}: no convex hull to plan with",
+                req.object.display()
+            ))
+        })?;
+    let start = read_grasp_pose(&req.from, &g)?.0.inverse();
+    let goal = read_grasp_pose(&req.to, &g)?.0.inverse();
+    graspkit_inhand::plan::plan(&mut space, &start, &goal, req.seed).map_err(|which| {
+        let file = if which == "start" { &req.from } else { &req.to };
+        Error::bad_input(format!(
+            "{}: not a grasp the belts can hold (both contacts on the belts, within the jaws' opening, clear of the palm)",
+            file.display()
+        ))
+    })
+}
+
+/// The text form of an in-hand plan.
+pub struct PlanText<'a>(pub &'a graspkit_inhand::plan::InHandPlan);
+
+impl Display for PlanText<'_> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let p = self.0;
+        writeln!(
+            f,
+            "{} in {:.3} s ({} samples, {} nodes): {} steps, {:.1} mm from the goal (10 cm ≡ π rad)",
+            if p.solved { "solved" } else { "not solved" },
+            p.seconds,
+            p.iterations,
+            p.nodes,
+            p.steps.len(),
+            p.error * 1e3
+        )?;
+        for (k, s) in p.steps.iter().enumerate() {
+            writeln!(
+                f,
+                "{k:>4}  {:<9} {:>+8.4} {}",
+                s.primitive.as_str(),
+                s.amount,
+                s.primitive.unit_name()
+            )?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,62 @@
+//! Grasp-to-grasp planning on random pairs (issue 15's planning figure):
+//! `cargo run --release -p graspkit-inhand --example plan_pairs [PAIRS]`.
+use graspkit_geometry::shapes;
+use graspkit_gripper::builtin::builtin;
+use graspkit_inhand::plan::{InHandSpace, PlanSettings, plan};
+use graspkit_spatial::Vec3;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+fn main() {
+    let pairs: u64 = std::env::args()
+        .nth(1)
+        .map_or(100, |s| s.parse().expect("PAIRS"));
+    let g = builtin("bop").expect("bop");
+    let objects = [
+        ("cube 50 mm", shapes::cuboid(Vec3::splat(0.05))),
+        ("cylinder 50 x 50 mm", shapes::cylinder(0.025, 0.05, 48)),
+        ("sphere 50 mm", shapes::sphere(0.025, 48, 24)),
+        (
+            "bottle",
+            shapes::bottle(shapes::BottleSize::default(), 48, 8),
+        ),
+    ];
+    println!(
+        "| object | pairs | trees met | solved | median s | p90 s | median steps | median error mm |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    for (name, mesh) in objects {
+        let mut space = InHandSpace::new(&mesh, &g, PlanSettings::default()).expect("space");
+        let (mut times, mut steps, mut errors, mut solved, mut met) =
+            (Vec::new(), Vec::new(), Vec::new(), 0, 0);
+        for k in 0..pairs {
+            let mut rng = ChaCha8Rng::seed_from_u64(1000 + k);
+            let draw = |rng: &mut ChaCha8Rng| (0..10_000).find_map(|_| space.sample_grasp(rng));
+            let (Some(a), Some(b)) = (draw(&mut rng), draw(&mut rng)) else {
+                println!("| {name} | no valid grasp in 10,000 samples |");
+                break;
+            };
+            let p = plan(&mut space, &a, &b, k).expect("valid");
+            times.push(p.seconds);
+            met += usize::from(p.connected);
+            if p.solved {
+                solved += 1;
+                steps.push(p.steps.len() as f64);
+                errors.push(p.error * 1e3);
+            }
+        }
+        let med = |v: &mut Vec<f64>, q: f64| {
+            v.sort_by(f64::total_cmp);
+            v.get(((v.len() as f64 - 1.0) * q).round() as usize)
+                .copied()
+                .unwrap_or(f64::NAN)
+        };
+        println!(
+            "| {name} | {pairs} | {met} | {solved} | {:.3} | {:.3} | {:.0} | {:.1} |",
+            med(&mut times, 0.5),
+            med(&mut times, 0.9),
+            med(&mut steps, 0.5),
+            med(&mut errors, 0.5)
+        );
+    }
+}
