@@ -6,7 +6,8 @@ use crate::values::{named, non_negative, number, positive};
 use clap::{Args, Subcommand};
 use graspkit::GripperRef;
 use graspkit::inhand::{
-    CapabilityRequest, InHandPlanRequest, Primitive, PrimitiveRequest, capability, plan, primitive,
+    CapabilityRequest, ExecuteOptions, InHandPlanRequest, Primitive, PrimitiveRequest, capability,
+    plan, primitive,
 };
 use std::path::PathBuf;
 
@@ -52,6 +53,19 @@ pub struct PlanArgs {
     /// Grasp-metadata sidecar of a URDF gripper.
     #[arg(long)]
     pub sidecar: Option<PathBuf>,
+    /// Run the plan in physics with the closed-loop controllers (gravity along the
+    /// approach) and report how far each step lands from the plan.
+    #[arg(long)]
+    pub execute: bool,
+    /// For --execute: object mass, kg (default: from its volume at 1000 kg/m³).
+    #[arg(long, value_parser = positive)]
+    pub mass: Option<f64>,
+    /// For --execute: friction between belts and object.
+    #[arg(long, default_value_t = 0.5, value_parser = non_negative)]
+    pub mu: f64,
+    /// For --execute: twice one finger's contact force, newtons.
+    #[arg(long, default_value_t = 20.0, value_parser = positive)]
+    pub grasp_force: f64,
     #[arg(long)]
     pub json: bool,
 }
@@ -153,11 +167,16 @@ fn run_plan(a: PlanArgs) -> CliResult {
         to: a.to,
         seed: a.seed,
         time_limit: a.time_limit,
+        execute: a.execute.then_some(ExecuteOptions {
+            mass: a.mass,
+            mu: a.mu,
+            grasp_force: a.grasp_force,
+        }),
     })?;
     if a.json {
         return print_json(&r);
     }
-    print!("{}", graspkit::inhand::PlanText(&r));
+    print!("{r}");
     Ok(())
 }
 

@@ -171,12 +171,38 @@ fn a_ball_is_planned_from_one_grasp_to_another() {
     let out = graspkit(&[
         "inhand", "plan", "--object", &ball, "--from", &a, "--to", &b, "--json",
     ]);
-    let r = json(&out);
+    let all = json(&out);
+    let r = &all["plan"];
     assert_eq!(r["solved"], true, "{r}");
     assert!(r["error"].as_f64().unwrap() < 0.005);
+    assert!(all["execution"].is_null());
     let steps = r["steps"].as_array().unwrap();
     assert!(!steps.is_empty());
     assert!(["translate", "pitch", "roll"].contains(&steps[0]["primitive"].as_str().unwrap()));
+    // --execute runs the same plan in physics and says how far each step lands.
+    let out = graspkit(&[
+        "inhand",
+        "plan",
+        "--object",
+        &ball,
+        "--from",
+        &a,
+        "--to",
+        &b,
+        "--execute",
+        "--mass",
+        "0.02",
+        "--json",
+    ]);
+    let e = json(&out);
+    assert_eq!(
+        e["plan"]["steps"], r["steps"],
+        "the same seed plans the same"
+    );
+    let run = &e["execution"];
+    assert_eq!(run["steps"].as_array().unwrap().len(), steps.len());
+    assert_eq!(run["held"], true, "{run}");
+    assert!(run["error"].as_f64().unwrap().is_finite());
     // A grasp 20 cm up the fingers is off the belts: a user error naming the file.
     let far = pose_file("far.json", [0.0, 0.0, 0.0, 1.0], 0.2);
     let out = graspkit(&[

@@ -90,12 +90,7 @@ fn check(req: &PrimitiveRequest) -> Result<()> {
             req.amount
         )));
     }
-    if !(req.grasp_force.is_finite() && req.grasp_force > 0.0 && req.grasp_force <= 1000.0) {
-        return Err(Error::bad_input(format!(
-            "grasp force must be in (0, 1000] N, got {}",
-            req.grasp_force
-        )));
-    }
+    check_grasp_force(req.grasp_force)?;
     if req.trials == 0 || req.trials > MAX_TRIALS {
         return Err(Error::bad_input(format!(
             "trials must be 1..={MAX_TRIALS}, got {}",
@@ -255,12 +250,7 @@ pub struct CapabilityReport {
 
 /// `graspkit inhand capability`.
 pub fn capability(req: &CapabilityRequest) -> Result<CapabilityReport> {
-    if !(req.grasp_force.is_finite() && req.grasp_force > 0.0 && req.grasp_force <= 1000.0) {
-        return Err(Error::bad_input(format!(
-            "grasp force must be in (0, 1000] N, got {}",
-            req.grasp_force
-        )));
-    }
+    check_grasp_force(req.grasp_force)?;
     let g = belted_gripper(&req.gripper)?;
     let (_, object) = sim_object(&req.target)?;
     let X_OG = grasp_of(req.pose.as_deref(), &g)?;
@@ -327,11 +317,31 @@ pub struct InHandPlanRequest {
     pub seed: u64,
     /// Wall-clock budget, seconds.
     pub time_limit: f64,
+    /// Run the plan in physics too.
+    pub execute: Option<ExecuteOptions>,
+}
+
+/// How a plan runs in physics.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExecuteOptions {
+    /// kg (None: from the mesh's volume at 1000 kg/m³).
+    pub mass: Option<f64>,
+    pub mu: f64,
+    /// Twice one finger's contact force, N.
+    pub grasp_force: f64,
+}
+
+/// The plan, and its run in physics when asked.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct InHandPlanReport {
+    pub plan: graspkit_inhand::plan::InHandPlan,
+    pub execution: Option<graspkit_inhand::execute::Execution>,
 }
 
 /// `graspkit inhand plan`. The plan's grasps are `X_GO` (the object in the hand frame G,
 /// centred between the jaws).
-pub fn plan(req: &InHandPlanRequest) -> Result<graspkit_inhand::plan::InHandPlan> {
+pub fn plan(req: &InHandPlanRequest) -> Result<InHandPlanReport> {
     if !(req.time_limit.is_finite() && req.time_limit > 0.0 && req.time_limit <= 3600.0) {
         return Err(Error::bad_input(format!(
             "time limit must be in (0, 3600] seconds, got {}",
@@ -353,21 +363,54 @@ pub fn plan(req: &InHandPlanRequest) -> Result<graspkit_inhand::plan::InHandPlan
         })?;
     let start = read_grasp_pose(&req.from, &g)?.0.inverse();
     let goal = read_grasp_pose(&req.to, &g)?.0.inverse();
-    graspkit_inhand::plan::plan(&mut space, &start, &goal, req.seed).map_err(|which| {
+    let plan = graspkit_inhand::plan::plan(&mut space, &start, &goal, req.seed).map_err(|which| {
         let file = if which == "start" { &req.from } else { &req.to };
         Error::bad_input(format!(
             "{}: not a grasp the belts can hold (both contacts on the belts, within the jaws' opening, clear of the palm)",
             file.display()
         ))
-    })
+    })?;
+    let execution = match req.execute {
+        Some(e) if plan.solved => {
+            check_grasp_force(e.grasp_force)?;
+            let target = SimObjectSpec {
+                mass: e.mass,
+                mu: e.mu,
+                scale: req.scale,
+                ..SimObjectSpec::new(&req.object)
+            };
+            let (_, body) = sim_object(&target)?;
+            let settings = SimSettings {
+                mu: e.mu,
+                ..SimSettings::default()
+            };
+            Some(graspkit_inhand::execute::execute(
+                &g,
+                &body,
+                &space.object,
+                &plan,
+                e.grasp_force / 2.0,
+                &settings,
+            ))
+        }
+        _ => None,
+    };
+    Ok(InHandPlanReport { plan, execution })
 }
 
-/// The text form of an in-hand plan.
-pub struct PlanText<'a>(pub &'a graspkit_inhand::plan::InHandPlan);
+fn check_grasp_force(f: f64) -> Result<()> {
+    if f.is_finite() && f > 0.0 && f <= 1000.0 {
+        Ok(())
+    } else {
+        Err(Error::bad_input(format!(
+            "grasp force must be in (0, 1000] N, got {f}"
+        )))
+    }
+}
 
-impl Display for PlanText<'_> {
+impl Display for InHandPlanReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let p = self.0;
+        let p = &self.plan;
         writeln!(
             f,
             "{} in {:.3} s ({} samples, {} nodes): {} steps, {:.1} mm from the goal (10 cm ≡ π rad)",
@@ -378,13 +421,27 @@ impl Display for PlanText<'_> {
             p.steps.len(),
             p.error * 1e3
         )?;
+        let runs = self.execution.as_ref().map(|e| &e.steps);
         for (k, s) in p.steps.iter().enumerate() {
-            writeln!(
+            write!(
                 f,
-                "{k:>4}  {:<9} {:>+8.4} {}",
+                "{k:>4}  {:<9} {:>+8.4} {:<3}",
                 s.primitive.as_str(),
                 s.amount,
                 s.primitive.unit_name()
+            )?;
+            match runs.and_then(|r| r.get(k)) {
+                Some(r) => writeln!(f, "  in physics {:.1} mm off the plan", r.error * 1e3)?,
+                None => writeln!(f)?,
+            }
+        }
+        if let Some(e) = &self.execution {
+            writeln!(
+                f,
+                "in physics: {:.1} mm from the goal after {:.1} s, {}",
+                e.error * 1e3,
+                e.seconds,
+                if e.held { "still held" } else { "dropped" }
             )?;
         }
         Ok(())

@@ -1,5 +1,6 @@
 //! Grasp-to-grasp planning on random pairs (issue 15's planning figure):
-//! `cargo run --release -p graspkit-inhand --example plan_pairs [PAIRS]`.
+//! `cargo run --release -p graspkit-inhand --example plan_pairs [PAIRS [EXECUTE]]`, the
+//! first EXECUTE solved plans per object also run in physics (20 g, μ 0.5, 20 N).
 use graspkit_geometry::shapes;
 use graspkit_gripper::builtin::builtin;
 use graspkit_inhand::plan::{InHandSpace, PlanSettings, plan};
@@ -11,6 +12,14 @@ fn main() {
     let pairs: u64 = std::env::args()
         .nth(1)
         .map_or(100, |s| s.parse().expect("PAIRS"));
+    let execute: usize = std::env::args()
+        .nth(2)
+        .map_or(0, |s| s.parse().expect("EXECUTE"));
+    let settings = graspkit_simulation::SimSettings {
+        mu: 0.5,
+        ..Default::default()
+    };
+    let mut executed: Vec<(String, f64, bool)> = Vec::new();
     let g = builtin("bop").expect("bop");
     let objects = [
         ("cube 50 mm", shapes::cuboid(Vec3::splat(0.05))),
@@ -39,6 +48,19 @@ fn main() {
             let p = plan(&mut space, &a, &b, k).expect("valid");
             times.push(p.seconds);
             met += usize::from(p.connected);
+            if p.solved && executed.iter().filter(|e| e.0 == name).count() < execute {
+                let body = graspkit_simulation::SimObject::new(&mesh, Some(0.02), 1000.0, 400)
+                    .expect("body");
+                let e = graspkit_inhand::execute::execute(
+                    &g,
+                    &body,
+                    &space.object,
+                    &p,
+                    10.0,
+                    &settings,
+                );
+                executed.push((name.to_string(), e.error, e.held));
+            }
             if p.solved {
                 solved += 1;
                 steps.push(p.steps.len() as f64);
@@ -58,5 +80,22 @@ fn main() {
             med(&mut steps, 0.5),
             med(&mut errors, 0.5)
         );
+    }
+    if execute > 0 {
+        println!("\n| object | executed | within 10 mm of the goal | held | errors mm |");
+        println!("|---|---|---|---|---|");
+        let mut names: Vec<&String> = executed.iter().map(|e| &e.0).collect();
+        names.dedup();
+        for n in names {
+            let e: Vec<_> = executed.iter().filter(|e| &e.0 == n).collect();
+            let within = e.iter().filter(|e| e.1 < 0.01).count();
+            let held = e.iter().filter(|e| e.2).count();
+            let errs: Vec<String> = e.iter().map(|e| format!("{:.0}", e.1 * 1e3)).collect();
+            println!(
+                "| {n} | {} | {within} | {held} | {} |",
+                e.len(),
+                errs.join(" ")
+            );
+        }
     }
 }

@@ -24,10 +24,12 @@
 //!   cylinder (§3.3.1).
 //! - [`model`]: the fast quasi-static primitive model (rigid hull between two belt planes).
 //! - [`plan`]: grasp-to-grasp RRT-Connect (Algorithms 1–2) on [`graspkit_rrt`].
+//! - [`execute`]: a plan run step by step in physics with the closed-loop controllers.
 //! - [`metric`]: the planner's distance between two grasps (10 cm ≡ π rad, §3.1.4).
 
 pub mod control;
 pub mod estimate;
+pub mod execute;
 pub mod limits;
 pub mod metric;
 pub mod model;
