@@ -105,7 +105,8 @@ The hand (default bop: two belts per finger) closes on the object with --grasp-f
 Primitives in G (+z approach, +y closing): translate along z (metres; all belts the same
 way), pitch about x (radians; one finger's belts against the other's), roll about y
 (radians; each finger's two belts against each other). Closed loop (default): proportional
-control on the object's pose until the errors are under 1 mm and 0.03 rad or 12 s pass.
+control on the object's pose until the errors are under 1 mm and 0.03 rad or a timeout
+(1 s plus three times the time at full belt speed, at most 12 s).
 --open-loop: each belt runs the travel the start geometry predicts. Reported per trial:
 the change reached and the error from the expected grasp (10 cm counts as pi rad).")]
 pub struct PrimitiveArgs {

@@ -34,7 +34,8 @@ pub struct ControlSettings {
     pub threshold_angle: f64,
     /// Control period, seconds (the thesis's motion capture: ~100 Hz).
     pub period: f64,
-    /// Longest run, seconds.
+    /// Longest run, seconds (closed loop also stops at 1 s plus three times the run's
+    /// time at full belt speed).
     pub timeout: f64,
     /// Seconds with the belts stopped after the run before the end pose is read.
     pub settle: f64,
@@ -350,7 +351,21 @@ impl Ctx<'_> {
         let c = self.control;
         let mut estimate = Estimator::new(sensor.read(&self.grasp()));
         let t0 = self.run.t;
-        while self.run.t - t0 < c.timeout {
+        // The timeout: the settings' bound, or 1 s plus three times the primitive's time
+        // at full belt speed when that is shorter (a 0.2 rad step gives up in seconds,
+        // not after 12).
+        let unit = belt_speeds(
+            &belt_geometry(&self.run.world, self.gripper, &self.X_GC),
+            self.primitive.unit(),
+        );
+        let top = unit.iter().fold(0.0f64, |m, s| m.max(s.abs()));
+        let nominal = if top > 0.0 {
+            self.target.abs() * top / c.max_belt_speed
+        } else {
+            c.timeout
+        };
+        let timeout = c.timeout.min(1.0 + 3.0 * nominal);
+        while self.run.t - t0 < timeout {
             let change = estimate.update(&sensor.read(&self.grasp()));
             let e = errors(self.primitive, self.target, &change);
             let done = e.vz.abs() < c.threshold_z

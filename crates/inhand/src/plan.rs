@@ -264,6 +264,7 @@ pub fn plan(
                 }));
             }
         }
+        steps = merged(space, start, steps);
         error = steps
             .last()
             .map_or(error, |last| grasp_distance(&last.X_GO, &goal));
@@ -279,6 +280,56 @@ pub fn plan(
         nodes: found.nodes,
         seconds: began.elapsed().as_secs_f64(),
     })
+}
+
+/// `steps` from `start` with each run of one primitive merged into one step (and a run
+/// that cancels out dropped) where the merged step lands within a tenth of the
+/// tolerance of where the run did (the turning axis moves with the contacts, so a long
+/// turn is not exactly two short ones): a roll +0.2 then −0.2 is no step, and every step
+/// costs a controller's settling in physics. The unmerged steps when the merged ones end
+/// farther than half the tolerance from where they did.
+fn merged(space: &InHandSpace, start: Pose, steps: Vec<PlanStep>) -> Vec<PlanStep> {
+    let check = space.settings.check_every;
+    let near = 0.1 * space.settings.tolerance;
+    let original = steps.clone();
+    let mut out: Vec<PlanStep> = Vec::new();
+    for s in steps {
+        if let Some(last) = out.last()
+            && last.primitive == s.primitive
+        {
+            let before = out.len().checked_sub(2).map_or(start, |i| out[i].X_GO);
+            let amount = last.amount + s.amount;
+            if amount.abs() < 1e-12 && grasp_distance(&before, &s.X_GO) < near {
+                out.pop();
+                continue;
+            }
+            if let Some(X) = space.object.apply(&before, s.primitive, amount, check)
+                && grasp_distance(&X, &s.X_GO) < near
+            {
+                let last = out.last_mut().expect("a last step");
+                last.amount = amount;
+                last.X_GO = X;
+                continue;
+            }
+        }
+        out.push(s);
+    }
+    // Replayed from the start so every grasp is exactly what its step reaches.
+    let mut at = start;
+    for s in &mut out {
+        match space.object.apply(&at, s.primitive, s.amount, check) {
+            Some(X) => {
+                s.X_GO = X;
+                at = X;
+            }
+            None => return original,
+        }
+    }
+    let end = original.last().map_or(start, |s| s.X_GO);
+    if grasp_distance(&at, &end) > 0.5 * space.settings.tolerance {
+        return original;
+    }
+    out
 }
 
 /// The primitive steps through `path`, replayed in the model from its start so that the
@@ -345,4 +396,42 @@ fn actions(
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use graspkit_geometry::shapes;
+    use graspkit_gripper::builtin::builtin;
+
+    #[test]
+    fn runs_of_one_primitive_merge_and_cancelling_runs_vanish() {
+        let g = builtin("bop").unwrap();
+        let space =
+            InHandSpace::new(&shapes::sphere(0.025, 48, 24), &g, PlanSettings::default()).unwrap();
+        let start = space.object.settle(&Pose::IDENTITY).unwrap();
+        let mut at = start;
+        let mut steps = Vec::new();
+        for (primitive, amount) in [
+            (Primitive::Roll, 0.2),
+            (Primitive::Roll, -0.2),
+            (Primitive::Pitch, 0.2),
+            (Primitive::Pitch, 0.6),
+            (Primitive::Translate, 0.005),
+        ] {
+            at = space.object.apply(&at, primitive, amount, 0.002).unwrap();
+            steps.push(PlanStep {
+                primitive,
+                amount,
+                X_GO: at,
+            });
+        }
+        let m = merged(&space, start, steps);
+        let kinds: Vec<_> = m.iter().map(|s| (s.primitive, s.amount)).collect();
+        assert_eq!(kinds.len(), 2, "{kinds:?}");
+        assert_eq!(kinds[0].0, Primitive::Pitch);
+        assert!((kinds[0].1 - 0.8).abs() < 1e-12);
+        assert_eq!(kinds[1], (Primitive::Translate, 0.005));
+        assert!(grasp_distance(&m[1].X_GO, &at) < 0.5 * PlanSettings::default().tolerance);
+    }
 }

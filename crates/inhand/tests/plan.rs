@@ -66,7 +66,11 @@ fn most_sphere_grasp_pairs_are_planned_and_the_steps_replay_to_the_goal() {
                 .object
                 .apply(&at, s.primitive, s.amount, 0.002)
                 .unwrap();
-            assert!(grasp_distance(&at, &s.X_GO) < 1e-9);
+            // Bit for bit (a distance would add acos's rounding, ~1e-9 m).
+            assert_eq!(
+                (at.translation, at.rotation),
+                (s.X_GO.translation, s.X_GO.rotation)
+            );
         }
         assert!(grasp_distance(&at, &p.goal) < tol);
         if k == 0 {
