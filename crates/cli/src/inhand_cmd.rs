@@ -118,6 +118,7 @@ pub struct PrimitiveArgs {
     /// The grasp X_OG: a pose file (JSON {position, orientation, joints}).
     #[arg(long, value_name = "POSE.json")]
     pub pose: Option<PathBuf>,
+    /// Which primitive: translate along z, pitch about x, roll about y (of G).
     #[arg(long, value_parser = named(&Primitive::ALL))]
     pub primitive: Primitive,
     /// Metres (translate) or radians (pitch, roll), signed.
@@ -129,6 +130,7 @@ pub struct PrimitiveArgs {
     /// Twice one finger's contact force, newtons.
     #[arg(long, default_value_t = 20.0, value_parser = positive)]
     pub grasp_force: f64,
+    /// Runs, each from its own seeded placement (see --perturb-mm, --perturb-deg).
     #[arg(long, default_value_t = 1)]
     pub trials: usize,
     /// Seed of the placement perturbations.

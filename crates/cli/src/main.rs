@@ -65,7 +65,7 @@ enum Command {
     /// Physics validation of grasps (rapier3d): close, lift, shake, hold.
     #[command(subcommand)]
     Simulate(simulate_cmd::SimulateCommand),
-    /// In-hand manipulation with belt fingers (BOP): primitives in simulation.
+    /// In-hand manipulation with belt fingers (BOP): primitives, capability, planning.
     #[command(subcommand)]
     Inhand(inhand_cmd::InhandCommand),
 }
