@@ -145,6 +145,10 @@ pub struct PrimitiveArgs {
     /// No gravity.
     #[arg(long)]
     pub no_gravity: bool,
+    /// Write trial 0's run (object and link poses over time as JSON, or an animated .glb
+    /// to play in a viewer).
+    #[arg(long, value_name = "out.json|out.glb")]
+    pub record: Option<PathBuf>,
     /// Print the report as JSON.
     #[arg(long)]
     pub json: bool,
@@ -211,6 +215,7 @@ fn run_primitive(a: PrimitiveArgs) -> CliResult {
         perturb_position: a.perturb_mm * 1e-3,
         perturb_angle: a.perturb_deg.to_radians(),
         gravity: !a.no_gravity,
+        record: a.record,
     })?;
     if a.json {
         return print_json(&r);

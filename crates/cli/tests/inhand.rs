@@ -79,8 +79,9 @@ fn a_pitch_half_turn_on_a_ball_reaches_its_target_in_closed_loop() {
 }
 
 #[test]
-fn open_loop_translation_prints_a_table() {
+fn open_loop_translation_prints_a_table_and_records_its_run() {
     let ball = ball();
+    let record = tmp_in("inhand", "translate.json");
     let out = graspkit(&[
         "inhand",
         "primitive",
@@ -93,11 +94,23 @@ fn open_loop_translation_prints_a_table() {
         "--amount",
         "-0.01",
         "--open-loop",
+        "--record",
+        record.to_str().unwrap(),
     ]);
     assert!(out.status.success(), "{}", stderr(&out));
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("translate by -0.01 m, open loop"), "{text}");
     assert!(text.contains("1 of 1 finished holding"), "{text}");
+    let run: serde_json::Value = serde_json::from_slice(&std::fs::read(&record).unwrap()).unwrap();
+    assert_eq!(run["format"], "graspkit.trajectory/1");
+    assert_eq!(run["gripper"], "bop");
+    let frames = run["trajectory"]["frames"].as_array().unwrap();
+    assert!(frames.len() > 100, "{} frames", frames.len());
+    // The object ends about 10 mm nearer the palm than it started (the hand points down
+    // the object's −z here, G's +z).
+    let z = |f: &serde_json::Value| f["object"]["position"]["z"].as_f64().unwrap();
+    let moved = z(frames.last().unwrap()) - z(&frames[0]);
+    assert!((moved.abs() - 0.01).abs() < 3e-3, "moved {moved}");
 }
 
 #[test]

@@ -5,7 +5,7 @@
 use crate::error::{Error, Result};
 use crate::grasp::read_grasp_pose;
 use crate::gripper::{GripperRef, resolve_gripper};
-use crate::simulate::{SimObjectSpec, sim_object};
+use crate::simulate::{SimObjectSpec, TRAJECTORY_FORMAT, TrajectoryFile, check_record, sim_object};
 use graspkit_gripper::Gripper;
 use graspkit_inhand::control::{ControlSettings, LoopKind};
 pub use graspkit_inhand::limits::PrimitiveCapability;
@@ -43,6 +43,9 @@ pub struct PrimitiveRequest {
     pub perturb_angle: f64,
     /// Gravity along the approach (fingers down); off: no gravity.
     pub gravity: bool,
+    /// Write trial 0's run (closing, settling, the primitive): JSON poses over time, or an
+    /// animated `.glb`.
+    pub record: Option<PathBuf>,
 }
 
 /// One trial's outcome.
@@ -134,8 +137,9 @@ fn grasp_of(pose: Option<&std::path::Path>, g: &Gripper) -> Result<Pose> {
 /// placement seed, so the report does not depend on the thread count.
 pub fn primitive(req: &PrimitiveRequest) -> Result<PrimitiveReport> {
     check(req)?;
+    check_record(req.record.as_deref())?;
     let g = belted_gripper(&req.gripper)?;
-    let (_, object) = sim_object(&req.target)?;
+    let (mesh, object) = sim_object(&req.target)?;
     let X_OG = grasp_of(req.pose.as_deref(), &g)?;
     let mode = if req.closed_loop {
         LoopKind::Closed
@@ -151,25 +155,41 @@ pub fn primitive(req: &PrimitiveRequest) -> Result<PrimitiveReport> {
         perturb_position: req.perturb_position,
         perturb_angle: req.perturb_angle,
         seed: req.seed,
+        control: ControlSettings::default(),
     };
     let settings = SimSettings {
         mu: req.target.mu,
         ..SimSettings::default()
     };
-    let control = ControlSettings::default();
-    let trials: Vec<PrimitiveTrial> = (0..req.trials as u64)
+    let record_every = req.record.as_ref().map(|_| 4);
+    let runs: Vec<_> = (0..req.trials as u64)
         .into_par_iter()
         .map(|k| {
-            let r = run_trial(&g, &object, &X_OG, &spec, k, &control, &settings);
-            PrimitiveTrial {
-                finished: r.finished,
-                duration: r.duration,
-                change: r.change,
-                error: r.error,
-                held: r.held,
-                X_GO_start: (&r.X_GO_start).into(),
-                X_GO_end: (&r.X_GO_end).into(),
-            }
+            let every = if k == 0 { record_every } else { None };
+            run_trial(&g, &object, &X_OG, &spec, k, &settings, every)
+        })
+        .collect();
+    if let (Some(path), Some((_, trajectory))) = (&req.record, runs.first()) {
+        let file = TrajectoryFile {
+            format: TRAJECTORY_FORMAT,
+            object: req.target.object.display().to_string(),
+            gripper: g.name().to_string(),
+            grasp_id: None,
+            verdict: None,
+            trajectory: trajectory.clone(),
+        };
+        file.write(path, &g, &mesh)?;
+    }
+    let trials: Vec<PrimitiveTrial> = runs
+        .into_iter()
+        .map(|(r, _)| PrimitiveTrial {
+            finished: r.finished,
+            duration: r.duration,
+            change: r.change,
+            error: r.error,
+            held: r.held,
+            X_GO_start: (&r.X_GO_start).into(),
+            X_GO_end: (&r.X_GO_end).into(),
         })
         .collect();
     let n = trials.len() as f64;

@@ -293,7 +293,7 @@ fn check_joint_names(path: &Path, file: &GraspFile, g: &Gripper) -> Result<()> {
 }
 
 /// Refuses a record path that is neither `.json` nor `.glb`.
-fn check_record(record: Option<&Path>) -> Result<()> {
+pub(crate) fn check_record(record: Option<&Path>) -> Result<()> {
     if let Some(p) = record
         && !(is_glb(p)
             || p.extension()

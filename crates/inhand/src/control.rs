@@ -112,10 +112,24 @@ pub fn hold(
     gravity: bool,
     settings: &SimSettings,
 ) -> Run {
+    hold_recorded(gripper, object, X_OG, jaw_force, gravity, settings, None)
+}
+
+/// [`hold`], recording every `record_every`-th step from the start (the run's
+/// `trajectory`).
+pub fn hold_recorded(
+    gripper: &Gripper,
+    object: &SimObject,
+    X_OG: &Pose,
+    jaw_force: f64,
+    gravity: bool,
+    settings: &SimSettings,
+    record_every: Option<usize>,
+) -> Run {
     let drives = closing_drives(gripper, jaw_force);
     let q0 = gripper.open_posture();
     let w = GraspWorld::new(gripper, object, X_OG, &q0, &drives, settings);
-    let mut run = Run::new(w, gripper, None);
+    let mut run = Run::new(w, gripper, record_every);
     run.close(gripper, 1.5, 0.1);
     run.world.set_patch_torsion(settings.patch_torsion);
     run.world.set_contact_recycling(settings.contact_recycling);

@@ -1,10 +1,11 @@
 //! Repeated primitive runs from perturbed placements: the thesis's accuracy experiment
 //! (§3.3.2, Fig. 3-9: five trials per object and primitive, open and closed loop).
 
-use crate::control::{ControlSettings, LoopKind, PrimitiveRun, hold, run_primitive};
+use crate::control::{ControlSettings, LoopKind, PrimitiveRun, hold_recorded, run_primitive};
 use crate::estimate::PoseSensor;
 use crate::primitive::Primitive;
 use graspkit_gripper::Gripper;
+use graspkit_simulation::record::Trajectory;
 use graspkit_simulation::{SimObject, SimSettings};
 use graspkit_spatial::{Pose, Rotation, Vec3};
 use rand::{Rng, SeedableRng};
@@ -27,6 +28,8 @@ pub struct TrialSpec {
     /// … and a rotation of uniform angle within ± this about a random axis, radians.
     pub perturb_angle: f64,
     pub seed: u64,
+    /// How the primitive runs.
+    pub control: ControlSettings,
 }
 
 /// `X_OG` with trial `trial`'s placement error: the same `seed` and `trial` give the same
@@ -43,32 +46,35 @@ pub fn perturbed_grasp(X_OG: &Pose, spec: &TrialSpec, trial: u64) -> Pose {
     *X_OG * Pose::from_parts(dp, Rotation::from_axis_angle(axis, angle))
 }
 
-/// Trial `trial`: hold the object at its perturbed grasp and run the primitive.
+/// Trial `trial`: hold the object at its perturbed grasp and run the primitive; with
+/// `record_every`, the run recorded every that many steps.
 pub fn run_trial(
     gripper: &Gripper,
     object: &SimObject,
     X_OG: &Pose,
     spec: &TrialSpec,
     trial: u64,
-    control: &ControlSettings,
     settings: &SimSettings,
-) -> PrimitiveRun {
+    record_every: Option<usize>,
+) -> (PrimitiveRun, Option<Trajectory>) {
     let X = perturbed_grasp(X_OG, spec, trial);
-    let mut run = hold(
+    let mut run = hold_recorded(
         gripper,
         object,
         &X,
         spec.grasp_force / 2.0,
         spec.gravity,
         settings,
+        record_every,
     );
-    run_primitive(
+    let r = run_primitive(
         &mut run,
         gripper,
         spec.primitive,
         spec.amount,
         spec.mode,
-        control,
+        &spec.control,
         &mut PoseSensor::exact(),
-    )
+    );
+    (r, run.trajectory)
 }
