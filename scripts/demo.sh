@@ -4,7 +4,7 @@
 # examples/plan.yaml) on an L-bracket, and store a box's
 # grasps in a database and select one for a Panda arm on a table; design a modular
 # gripper for the ball; lift-test grasps of the bottle in physics and pull a can into the
-# Velvet hand with its belts.
+# Velvet hand with its belts; turn the ball in the BOP belt gripper.
 # Writes into ./demo-output (or $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -36,3 +36,5 @@ $gk simulate lift --object "$out/bottle.stl" --gripper robotiq-2f85 --grasps "$o
     --mass 0.3 --record "$out/bottle_lift0.glb"
 $gk mesh make cylinder --radius 0.02 --height 0.08 -o "$out/can.stl"
 $gk simulate pull-in --object "$out/can.stl" --gripper velvet --pose examples/velvet_pinch_pose.json --mass 0.1
+# In hand: the BOP's belts turn the 35 mm ball half a turn about x of the grasp frame.
+$gk inhand primitive --object "$out/ball.stl" --mass 0.05 --mu 0.5 --primitive pitch --amount 3.14159 --record "$out/ball_pitch.glb"
