@@ -1,6 +1,6 @@
 //! `graspkit design`: the modular gripper design search.
 
-use crate::error::{CliResult, print_json, warn_all};
+use crate::error::{CliResult, emit, print_json, warn_all};
 use crate::progress::bar;
 use crate::values::{
     at_least_one, at_least_one_u64, named, non_negative, number, positive, threads,
@@ -143,7 +143,7 @@ pub fn run(a: DesignArgs) -> CliResult {
     if a.json {
         return print_json(&r);
     }
-    print!("{}", r.table());
+    emit(&r.table())?;
     eprintln!("{}", r.conclusion());
     Ok(())
 }

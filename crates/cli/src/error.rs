@@ -55,6 +55,16 @@ pub fn print_json<T: Serialize>(value: &T) -> CliResult {
     emit(&s)
 }
 
+/// Prints a report: as pretty JSON with `json`, else its text form; a closed pipe ends
+/// the output quietly (see [`emit`]).
+pub fn print_report<T: Serialize + std::fmt::Display>(json: bool, report: &T) -> CliResult {
+    if json {
+        print_json(report)
+    } else {
+        emit(&report.to_string())
+    }
+}
+
 /// Writes results to stdout. A closed pipe (`graspkit … | head`) ends the output quietly
 /// instead of panicking as `println!` would.
 pub fn emit(text: &str) -> CliResult {

@@ -1,6 +1,6 @@
 //! `graspkit inhand`: in-hand manipulation with belt fingers.
 
-use crate::error::{CliResult, print_json};
+use crate::error::{CliResult, print_report};
 use crate::simulate_cmd::SimObjectArgs;
 use crate::values::{named, non_negative, number, positive};
 use clap::{Args, Subcommand};
@@ -180,11 +180,7 @@ fn run_plan(a: PlanArgs) -> CliResult {
             grasp_force: a.grasp_force,
         }),
     })?;
-    if a.json {
-        return print_json(&r);
-    }
-    print!("{r}");
-    Ok(())
+    print_report(a.json, &r)
 }
 
 fn run_capability(a: CapabilityArgs) -> CliResult {
@@ -194,11 +190,7 @@ fn run_capability(a: CapabilityArgs) -> CliResult {
         pose: a.pose,
         grasp_force: a.grasp_force,
     })?;
-    if a.json {
-        return print_json(&r);
-    }
-    print!("{r}");
-    Ok(())
+    print_report(a.json, &r)
 }
 
 fn run_primitive(a: PrimitiveArgs) -> CliResult {
@@ -217,9 +209,5 @@ fn run_primitive(a: PrimitiveArgs) -> CliResult {
         gravity: !a.no_gravity,
         record: a.record,
     })?;
-    if a.json {
-        return print_json(&r);
-    }
-    print!("{r}");
-    Ok(())
+    print_report(a.json, &r)
 }

@@ -1,6 +1,6 @@
 //! `graspkit simulate lift|pull-in`: physics validation of grasps.
 
-use crate::error::{CliResult, print_json, warn_all};
+use crate::error::{CliResult, emit, print_json, print_report, warn_all};
 use crate::values::{named, non_negative, number, positive, threads};
 use clap::{Args, Subcommand};
 use graspkit::GripperRef;
@@ -157,11 +157,7 @@ fn run_pull_in(a: PullInArgs) -> CliResult {
     if let Some(p) = &r.recorded {
         eprintln!("wrote {}", p.display());
     }
-    if a.json {
-        return print_json(&r);
-    }
-    print!("{r}");
-    Ok(())
+    print_report(a.json, &r)
 }
 
 fn run_lift(a: LiftArgs) -> CliResult {
@@ -180,7 +176,7 @@ fn run_lift(a: LiftArgs) -> CliResult {
     if a.json {
         return print_json(&r);
     }
-    print!("{r}");
+    emit(&r.to_string())?;
     eprintln!(
         "{} of {} grasps held ({}, {:.2} kg, hull of {} vertices); {:.2} s",
         r.held,

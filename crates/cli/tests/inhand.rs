@@ -15,7 +15,7 @@ fn ball() -> String {
 #[test]
 fn a_pitch_half_turn_on_a_ball_reaches_its_target_in_closed_loop() {
     let ball = ball();
-    let out = graspkit(&[
+    let args = [
         "inhand",
         "primitive",
         "--object",
@@ -37,7 +37,8 @@ fn a_pitch_half_turn_on_a_ball_reaches_its_target_in_closed_loop() {
         "--perturb-deg",
         "3",
         "--json",
-    ]);
+    ];
+    let out = graspkit(&args);
     assert!(out.status.success(), "{}", stderr(&out));
     let r = json(&out);
     assert_eq!(r["primitive"], "pitch");
@@ -52,29 +53,7 @@ fn a_pitch_half_turn_on_a_ball_reaches_its_target_in_closed_loop() {
         assert!(t["X_GO_end"]["orientation"]["w"].is_number());
     }
     // The same seed gives the same report.
-    let again = graspkit(&[
-        "inhand",
-        "primitive",
-        "--object",
-        &ball,
-        "--mass",
-        "0.05",
-        "--mu",
-        "0.5",
-        "--primitive",
-        "pitch",
-        "--amount",
-        "3.14159",
-        "--trials",
-        "2",
-        "--seed",
-        "3",
-        "--perturb-mm",
-        "1",
-        "--perturb-deg",
-        "3",
-        "--json",
-    ]);
+    let again = graspkit(&args);
     assert_eq!(json(&again), r);
 }
 

@@ -5,7 +5,7 @@
 use crate::error::{Error, Result};
 use crate::grasp::read_grasp_pose;
 use crate::gripper::{GripperRef, resolve_gripper};
-use crate::simulate::{SimObjectSpec, TRAJECTORY_FORMAT, TrajectoryFile, check_record, sim_object};
+use crate::simulate::{SimObjectSpec, TrajectoryFile, check_record, sim_object};
 use graspkit_gripper::Gripper;
 use graspkit_inhand::control::{ControlSettings, LoopKind};
 pub use graspkit_inhand::limits::PrimitiveCapability;
@@ -88,7 +88,7 @@ fn check(req: &PrimitiveRequest) -> Result<()> {
     };
     if !(req.amount.is_finite() && req.amount.abs() <= limit) {
         return Err(Error::bad_input(format!(
-            "amount must be finite and within ±{limit} {}, got {}",
+            "amount must be finite and within ±{limit} {}, got {:e}",
             req.primitive.unit_name(),
             req.amount
         )));
@@ -170,15 +170,7 @@ pub fn primitive(req: &PrimitiveRequest) -> Result<PrimitiveReport> {
         })
         .collect();
     if let (Some(path), Some((_, trajectory))) = (&req.record, runs.first()) {
-        let file = TrajectoryFile {
-            format: TRAJECTORY_FORMAT,
-            object: req.target.object.display().to_string(),
-            gripper: g.name().to_string(),
-            grasp_id: None,
-            verdict: None,
-            trajectory: trajectory.clone(),
-        };
-        file.write(path, &g, &mesh)?;
+        TrajectoryFile::run(&req.target, &g, trajectory.clone()).write(path, &g, &mesh)?;
     }
     let trials: Vec<PrimitiveTrial> = runs
         .into_iter()
@@ -364,7 +356,7 @@ pub struct InHandPlanReport {
 pub fn plan(req: &InHandPlanRequest) -> Result<InHandPlanReport> {
     if !(req.time_limit.is_finite() && req.time_limit > 0.0 && req.time_limit <= 3600.0) {
         return Err(Error::bad_input(format!(
-            "time limit must be in (0, 3600] seconds, got {}",
+            "time limit must be in (0, 3600] seconds, got {:e}",
             req.time_limit
         )));
     }
@@ -423,7 +415,7 @@ fn check_grasp_force(f: f64) -> Result<()> {
         Ok(())
     } else {
         Err(Error::bad_input(format!(
-            "grasp force must be in (0, 1000] N, got {f}"
+            "grasp force must be in (0, 1000] N, got {f:e}"
         )))
     }
 }

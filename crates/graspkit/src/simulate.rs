@@ -418,6 +418,22 @@ pub struct TrajectoryFile {
 }
 
 impl TrajectoryFile {
+    /// A run of `gripper` on `target` with no grasp id or verdict (pull-in, in-hand).
+    pub fn run(
+        target: &SimObjectSpec,
+        gripper: &Gripper,
+        trajectory: Option<Trajectory>,
+    ) -> TrajectoryFile {
+        TrajectoryFile {
+            format: TRAJECTORY_FORMAT,
+            object: target.object.display().to_string(),
+            gripper: gripper.name().to_string(),
+            grasp_id: None,
+            verdict: None,
+            trajectory,
+        }
+    }
+
     /// Writes the run atomically: an animated binary glTF for `.glb` (the gripper's links
     /// and the object's mesh moving), else this JSON.
     pub fn write(&self, path: &Path, gripper: &Gripper, mesh: &Mesh) -> Result<()> {
@@ -493,15 +509,7 @@ pub fn pull_in(req: &PullInRequest) -> Result<PullInReport> {
     let r = graspkit_simulation::pull_in(&g, &object, &X_OG, &q0, &options)
         .map_err(|e| Error::from(e).context(req.pose.display()))?;
     if let Some(path) = &req.record {
-        let file = TrajectoryFile {
-            format: TRAJECTORY_FORMAT,
-            object: req.target.object.display().to_string(),
-            gripper: g.name().to_string(),
-            grasp_id: None,
-            verdict: None,
-            trajectory: r.trajectory.clone(),
-        };
-        file.write(path, &g, &mesh)?;
+        TrajectoryFile::run(&req.target, &g, r.trajectory.clone()).write(path, &g, &mesh)?;
     }
     let links = |c: &[(String, f64)]| c.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
     Ok(PullInReport {

@@ -38,11 +38,6 @@ impl Belt {
     pub fn drive_W(&self, X_WL: &Pose) -> Vec3 {
         X_WL.rotation * self.drive_L
     }
-
-    /// How many of the link's colliders carry this belt (0: the belt drives nothing).
-    pub fn colliders_len(&self) -> usize {
-        self.colliders.len()
-    }
 }
 
 /// The gripper's active surfaces as belts on their link bodies (no colliders yet).
