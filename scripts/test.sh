@@ -9,3 +9,4 @@ else
   cargo test --workspace --all-targets --no-fail-fast
 fi
 cargo test --workspace --doc --quiet
+bash scripts/python-test.sh

@@ -4,11 +4,12 @@
 use crate::error::{Error, Result, read_text, write_file};
 use crate::gripper::{GripperRef, resolve_gripper};
 use crate::mesh::{load_mesh, positive};
+use crate::object::{object_name, prepare_object};
 use crate::quality::check_friction;
-use graspkit_geometry::{MeshQuery, mass, validate};
+use graspkit_geometry::{MeshQuery, validate};
 use graspkit_gripper::Gripper;
-use graspkit_mechanics::{ObjectFrame, evaluate_grasp};
-use graspkit_quality::QualityModel;
+use graspkit_mechanics::{GraspEvaluation, evaluate_grasp};
+use graspkit_planner::PlanObject;
 use graspkit_spatial::{Pose, PoseJson, QuatXyzw, Xyz};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -41,26 +42,33 @@ impl GraspPoseFile {
             orientation: self.orientation,
         })
         .map_err(|e| Error::bad_input(format!("{name}: {e}")))?;
-        let mut q = g.open_posture();
-        for (joint, value) in &self.joints {
-            let j = g.joint_index(joint).ok_or_else(|| {
-                let known: Vec<_> = g.joints().iter().map(|j| j.name.as_str()).collect();
-                Error::bad_input(format!(
-                    "{name}: joints.{joint}: no such joint in {} (joints: {})",
-                    g.name(),
-                    known.join(", ")
-                ))
-            })?;
-            if !value.is_finite() {
-                return Err(Error::bad_input(format!(
-                    "{name}: joints.{joint}: value must be finite"
-                )));
-            }
-            q[j] = *value;
-        }
-        g.clamp(&mut q);
-        Ok((X_OG, q))
+        Ok((X_OG, joint_values(name, g, &self.joints)?))
     }
+}
+
+/// The full joint vector of `g` from values by joint name (radians or metres): unnamed
+/// joints open, all clamped to their limits; `name` prefixes errors (an unknown joint
+/// lists the known ones).
+pub fn joint_values(name: &str, g: &Gripper, joints: &BTreeMap<String, f64>) -> Result<Vec<f64>> {
+    let mut q = g.open_posture();
+    for (joint, value) in joints {
+        let j = g.joint_index(joint).ok_or_else(|| {
+            let known: Vec<_> = g.joints().iter().map(|j| j.name.as_str()).collect();
+            Error::bad_input(format!(
+                "{name}: joints.{joint}: no such joint in {} (joints: {})",
+                g.name(),
+                known.join(", ")
+            ))
+        })?;
+        if !value.is_finite() {
+            return Err(Error::bad_input(format!(
+                "{name}: joints.{joint}: value must be finite"
+            )));
+        }
+        q[j] = *value;
+    }
+    g.clamp(&mut q);
+    Ok(q)
 }
 
 /// Reads a grasp pose file for `g`.
@@ -151,16 +159,7 @@ pub fn evaluate_pose(req: &EvalRequest) -> Result<EvalReport> {
     positive("scale", req.scale)?;
     check_friction(req.mu, req.edges)?;
     let (X_OG, q) = read_grasp_pose(&req.pose, &g)?;
-    let mesh = load_mesh(&req.object, req.scale)?;
-    let report = validate(&mesh);
-    let mut warnings = report.warnings.clone();
-    let mp = mass::mass_properties(&mesh, &report, mass::DEFAULT_DENSITY, &mut warnings);
-    let rho = mass::max_distance(&mesh, mp.center_of_mass);
-    let object = MeshQuery::new(&mesh, &report);
-    let frame = ObjectFrame {
-        center: mp.center_of_mass,
-        model: QualityModel::with_rho(req.mu, req.edges, rho),
-    };
+    let object = prepare_object(&req.object, req.scale, &object_name(&req.object))?;
     if let Some(d) = req.approach
         && !(d.is_finite() && d >= 0.0)
     {
@@ -170,12 +169,13 @@ pub fn evaluate_pose(req: &EvalRequest) -> Result<EvalReport> {
     }
     let (X_OG, approached) = match req.approach {
         Some(d) => {
-            let ap = graspkit_mechanics::approach::approach(&g, &X_OG, &q, &object, d);
+            let ap = graspkit_mechanics::approach::approach(&g, &X_OG, &q, &object.query, d);
             (ap.X_OG, Some(ap.distance))
         }
         None => (X_OG, None),
     };
-    let r = evaluate_grasp(&g, &object, &frame, &X_OG, &q, req.close);
+    let frame = object.frame(req.mu, req.edges);
+    let r = evaluate_grasp(&g, &object.query, &frame, &X_OG, &q, req.close);
     let mut obstacles = Vec::new();
     for path in &req.obstacles {
         let m = load_mesh(path, req.scale)?;
@@ -183,11 +183,48 @@ pub fn evaluate_pose(req: &EvalRequest) -> Result<EvalReport> {
     }
     let hits = graspkit_mechanics::collision::links_hitting_obstacles(&g, &X_OG, &r.q, &obstacles);
     if let Some(path) = &req.export {
-        let scene = graspkit_scene::GraspScene::new(&mesh, &g, &X_OG, &r.q, &r.contacts);
+        let scene = graspkit_scene::GraspScene::new(&object.mesh, &g, &X_OG, &r.q, &r.contacts);
         write_file(path, &scene_bytes(path, &scene)?)?;
     }
-    let link = |l: usize| g.links()[l].name.clone();
     Ok(EvalReport {
+        obstacle_collision: hits.iter().map(|&l| g.links()[l].name.clone()).collect(),
+        approach_distance: approached,
+        warnings: object.warnings.clone(),
+        exported: req.export.clone(),
+        obstacles_checked: !req.obstacles.is_empty(),
+        ..eval_report(&g, &r, &X_OG)
+    })
+}
+
+/// The hand `g` at `X_OG` (joints `q`, closed first when `close`) on a prepared object,
+/// scored with friction `mu` and `edges` cone edges: what `grasp eval` reports without an
+/// approach, obstacles or a scene file. For callers that evaluate many poses on one
+/// object (the Python bindings); checks the friction model and the joint count.
+pub fn evaluate_prepared(
+    object: &PlanObject,
+    g: &Gripper,
+    X_OG: &Pose,
+    q: &[f64],
+    close: bool,
+    (mu, edges): (f64, usize),
+) -> Result<EvalReport> {
+    check_friction(mu, edges)?;
+    if q.len() != g.joints().len() || q.iter().any(|v| !v.is_finite()) {
+        return Err(Error::bad_input(format!(
+            "{} takes {} finite joint values, got {}",
+            g.name(),
+            g.joints().len(),
+            q.len()
+        )));
+    }
+    let r = evaluate_grasp(g, &object.query, &object.frame(mu, edges), X_OG, q, close);
+    Ok(eval_report(g, &r, X_OG))
+}
+
+/// The report of an evaluation, without approach, obstacles or warnings.
+fn eval_report(g: &Gripper, r: &GraspEvaluation, X_OG: &Pose) -> EvalReport {
+    let link = |l: usize| g.links()[l].name.clone();
+    EvalReport {
         contacts: r
             .contacts
             .iter()
@@ -214,11 +251,11 @@ pub fn evaluate_pose(req: &EvalRequest) -> Result<EvalReport> {
             .iter()
             .map(|&(a, b)| [link(a), link(b)])
             .collect(),
-        obstacle_collision: hits.iter().map(|&l| link(l)).collect(),
-        pose: X_OG.into(),
-        approach_distance: approached,
-        warnings,
-        exported: req.export.clone(),
-        obstacles_checked: !req.obstacles.is_empty(),
-    })
+        obstacle_collision: Vec::new(),
+        pose: (*X_OG).into(),
+        approach_distance: None,
+        warnings: Vec::new(),
+        exported: None,
+        obstacles_checked: false,
+    }
 }

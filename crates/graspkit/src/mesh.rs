@@ -142,17 +142,29 @@ pub(crate) fn rows(m: &graspkit_spatial::Mat3) -> [[f64; 3]; 3] {
 
 /// `graspkit mesh info`.
 pub fn mesh_info(req: &MeshInfoRequest) -> Result<MeshInfo> {
-    let density = positive("density", req.density)?;
+    positive("density", req.density)?;
     let mesh = load_mesh(&req.file, req.scale)?;
-    let report = validate(&mesh);
+    mesh_info_of(
+        &mesh,
+        &req.file.display().to_string(),
+        req.scale,
+        req.density,
+    )
+}
+
+/// What `mesh info` reports of a mesh already loaded (at `scale`, recorded only),
+/// named `file` in the report, at `density` kg/m³.
+pub fn mesh_info_of(mesh: &Mesh, file: &str, scale: f64, density: f64) -> Result<MeshInfo> {
+    let density = positive("density", density)?;
+    let report = validate(mesh);
     let mut warnings = report.warnings.clone();
-    let mp = mass::mass_properties(&mesh, &report, density, &mut warnings);
-    let rho = mass::max_distance(&mesh, mp.center_of_mass);
-    let (sphere_center, sphere_radius) = mass::bounding_sphere(&mesh);
-    let pca = mass::principal_axes(&mesh);
+    let mp = mass::mass_properties(mesh, &report, density, &mut warnings);
+    let rho = mass::max_distance(mesh, mp.center_of_mass);
+    let (sphere_center, sphere_radius) = mass::bounding_sphere(mesh);
+    let pca = mass::principal_axes(mesh);
     Ok(MeshInfo {
-        file: req.file.display().to_string(),
-        scale: req.scale,
+        file: file.to_string(),
+        scale,
         vertices: report.vertices,
         triangles: report.triangles,
         degenerate_triangles: report.degenerate_triangles,
@@ -338,4 +350,22 @@ pub fn make_mesh(spec: &ShapeSpec, file: &Path) -> Result<MadeMesh> {
         vertices: mesh.vertices().len(),
         triangles: mesh.triangles().len(),
     })
+}
+
+/// A mesh from vertex positions (metres, in O) and triangles (vertex indices,
+/// counter-clockwise seen from outside), checked and welded as a file's mesh is; `name`
+/// names it in errors and reports. Vertices beyond [`graspkit_spatial::MAX_COORDINATE`]
+/// are refused (1e308 passes a finiteness check but overflows the first mass integral).
+pub fn mesh_from_arrays(name: &str, vertices: Vec<Vec3>, triangles: Vec<[u32; 3]>) -> Result<Mesh> {
+    use graspkit_spatial::MAX_COORDINATE;
+    if let Some(i) = vertices
+        .iter()
+        .position(|v| v.is_finite() && v.abs().max_element() > MAX_COORDINATE)
+    {
+        return Err(Error::bad_input(format!(
+            "{name}: vertex {i} lies more than {MAX_COORDINATE} m from the origin ({:?})",
+            vertices[i].to_array()
+        )));
+    }
+    Ok(Mesh::new(name, vertices, triangles)?)
 }

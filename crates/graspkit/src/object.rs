@@ -6,7 +6,7 @@ use crate::mesh::{load_mesh, rows};
 use graspkit_database::ObjectProperties;
 use graspkit_geometry::mass::MassProperties;
 use graspkit_grasp_file::GraspFile;
-use graspkit_planner::PlanObject;
+pub use graspkit_planner::PlanObject;
 use std::path::Path;
 
 /// The object's name in grasp files and the database: the file's stem (`bottle.stl` →

@@ -79,14 +79,49 @@ fn contact_choice(req: &PlanRequest, g: &Gripper) -> ContactChoice {
 /// current rayon pool; `progress` sees every batch.
 pub fn plan(req: &PlanRequest, progress: &(dyn Fn(&Progress) + Sync)) -> Result<PlanOutcome> {
     let (req, g) = req.effective()?;
+    let path = &req.object.mesh;
+    let object = prepare_object(path, req.object.scale, &object_name(path))?;
+    plan_effective(&req, &g, &object, progress, &|| false)
+}
+
+/// Plans grasps on an object already loaded and prepared (at `req.object.scale`; the
+/// request's `object.mesh` is only recorded in the grasp file), as [`plan`] does: the same
+/// request and object give the same grasps. For callers holding meshes in memory (the
+/// Python bindings).
+pub fn plan_prepared(
+    req: &PlanRequest,
+    object: &PlanObject,
+    progress: &(dyn Fn(&Progress) + Sync),
+) -> Result<PlanOutcome> {
+    plan_prepared_until(req, object, progress, &|| false)
+}
+
+/// [`plan_prepared`] that stops after the running batch of restarts once `interrupted`
+/// says so (the summary's `stop` is then "interrupted"; the grasps found so far are kept).
+pub fn plan_prepared_until(
+    req: &PlanRequest,
+    object: &PlanObject,
+    progress: &(dyn Fn(&Progress) + Sync),
+    interrupted: &(dyn Fn() -> bool + Sync),
+) -> Result<PlanOutcome> {
+    let (req, g) = req.effective()?;
+    plan_effective(&req, &g, object, progress, interrupted)
+}
+
+fn plan_effective(
+    req: &PlanRequest,
+    g: &Gripper,
+    object: &PlanObject,
+    progress: &(dyn Fn(&Progress) + Sync),
+    interrupted: &(dyn Fn() -> bool + Sync),
+) -> Result<PlanOutcome> {
     let kind = req
         .planner
         .name
         .expect("an effective request names its planner");
-    let choice = contact_choice(&req, &g);
+    let choice = contact_choice(req, g);
     let path = &req.object.mesh;
-    let name = object_name(path);
-    let object = prepare_object(path, req.object.scale, &name)?;
+    let name = object.name.clone();
     let warnings = object
         .warnings
         .iter()
@@ -96,7 +131,7 @@ pub fn plan(req: &PlanRequest, progress: &(dyn Fn(&Progress) + Sync)) -> Result<
     if let Some(t) = req.quality.torque_scale {
         frame.model.torque_scale = t;
     }
-    let ctx = PlanContext::new(&object, &g, frame, &choice)
+    let ctx = PlanContext::new(object, g, frame, &choice)
         .map_err(|e| Error::from_source(ErrorKind::BadInput, e))?;
     if ctx.contacts.is_empty() && kind.uses_energy() {
         return Err(Error::bad_input(format!(
@@ -121,13 +156,14 @@ pub fn plan(req: &PlanRequest, progress: &(dyn Fn(&Progress) + Sync)) -> Result<
             keep_without_force_closure: req.budget.keep_all,
             min_epsilon: req.quality.min_epsilon,
         };
-        graspkit_planner::plan(
+        graspkit_planner::plan_until(
             planner.as_ref(),
             &ctx,
             &budget,
             req.planner.seed,
             &relevance,
             progress,
+            interrupted,
         )
     };
     let started = std::time::Instant::now();
@@ -152,22 +188,22 @@ pub fn plan(req: &PlanRequest, progress: &(dyn Fn(&Progress) + Sync)) -> Result<
             let sim = std::cell::RefCell::new(sim);
             let lift = |starts: &[(graspkit_spatial::Pose, Vec<f64>)]| {
                 let mut sim = sim.borrow_mut();
-                add_fallback(&mut sim, &object.mesh, req.object.mass, 1000.0, &g, starts)
+                add_fallback(&mut sim, &object.mesh, req.object.mass, 1000.0, g, starts)
                     .map_err(|e| Error::from(e).context(req.object.mesh.display()))?;
-                Ok(lift_outcomes(&g, &sim, starts, v.force, v.mu).0)
+                Ok(lift_outcomes(g, &sim, starts, v.force, v.mu).0)
             };
             let (report, grasps, summary) =
-                plan_validated(&run, &lift, &g, req.budget.grasps, time_limit, mass)?;
+                plan_validated(&run, &lift, g, req.budget.grasps, time_limit, mass)?;
             (report, grasps, Some(summary))
         }
     };
     let mesh_name = path.display().to_string();
     let scale = req.object.scale;
-    let file = records::grasp_file(&object, &mesh_name, scale, &g, &frame, &grasps);
+    let file = records::grasp_file(object, &mesh_name, scale, g, &frame, &grasps);
     let no_grasp = report
         .grasps
         .is_empty()
-        .then(|| no_grasp_reason(&object, &g, &report, &req.quality));
+        .then(|| no_grasp_reason(object, g, &report, &req.quality));
     Ok(PlanOutcome {
         summary: PlanSummary {
             planner: planner.name(),

@@ -158,3 +158,22 @@ pub fn quality_of_file(
         serde_json::from_str(&text).map_err(|e| Error::bad_input(format!("{name}: {e}")))?;
     contacts_quality(&name, &file, mu, edges)
 }
+
+/// Scores many grasps at once, in parallel on the caller's rayon pool (results in input
+/// order, the same whatever the thread count); `mu` and `edges` override each grasp's.
+/// The first bad grasp fails the batch, named `grasps[i]`.
+pub fn contacts_quality_batch(
+    grasps: &[ContactsFile],
+    mu: Option<f64>,
+    edges: Option<usize>,
+) -> Result<Vec<QualityReport>> {
+    use rayon::prelude::*;
+    // Collected in full first so the error reported is the lowest index's, not the
+    // first a worker happened to meet.
+    let all: Vec<Result<QualityReport>> = grasps
+        .par_iter()
+        .enumerate()
+        .map(|(i, f)| contacts_quality(&format!("grasps[{i}]"), f, mu, edges))
+        .collect();
+    all.into_iter().collect()
+}

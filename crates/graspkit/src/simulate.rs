@@ -89,20 +89,32 @@ pub fn sim_object(spec: &SimObjectSpec) -> Result<(Mesh, SimObject)> {
         )));
     }
     let mesh = load_mesh(&spec.object, spec.scale)?;
+    let object = sim_body(spec, &mesh)?;
+    Ok((mesh, object))
+}
+
+/// The simulation body of `mesh` (already at `spec.scale`) as `spec` asks; `spec.object`
+/// names it in errors.
+pub fn sim_body(spec: &SimObjectSpec, mesh: &Mesh) -> Result<SimObject> {
+    if !(spec.mu.is_finite() && spec.mu >= 0.0) {
+        return Err(Error::bad_input(format!(
+            "mu must be a finite number >= 0, got {}",
+            spec.mu
+        )));
+    }
     let model = match spec.collision {
         CollisionKind::Auto | CollisionKind::Hull => CollisionModel::Hull,
         CollisionKind::Decomposition => CollisionModel::Decomposition,
     };
-    let object = SimObject::with_collision(
-        &mesh,
+    SimObject::with_collision(
+        mesh,
         spec.mass,
         spec.density,
         DEFAULT_HULL_DIRECTIONS,
         model,
         cache_dir().as_deref(),
     )
-    .map_err(|e| Error::from(e).context(spec.object.display()))?;
-    Ok((mesh, object))
+    .map_err(|e| Error::from(e).context(spec.object.display()))
 }
 
 /// For [`CollisionKind::Auto`]: when the open hand of any of `starts` overlaps `object`'s
@@ -313,17 +325,41 @@ fn is_glb(p: &Path) -> bool {
 
 /// `graspkit simulate lift`.
 pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
+    check_lift(req)?;
+    let (mesh, object) = sim_object(&req.target)?;
+    let g = resolve_gripper(&req.gripper)?;
+    let file = GraspFile::read(&req.grasps)?;
+    lift_run(req, &g, &mesh, object, &file)
+}
+
+/// [`lift`] on a mesh already loaded (at `req.target.scale`) and a grasp file in memory;
+/// `req.target.object` and `req.grasps` only name them in the report and errors. The same
+/// mesh and grasps give the same verdicts as [`lift`] (the Python bindings' entry).
+pub fn lift_grasps(req: &LiftRequest, mesh: &Mesh, file: &GraspFile) -> Result<LiftReport> {
+    check_lift(req)?;
+    let object = sim_body(&req.target, mesh)?;
+    let g = resolve_gripper(&req.gripper)?;
+    lift_run(req, &g, mesh, object, file)
+}
+
+fn check_lift(req: &LiftRequest) -> Result<()> {
     if !(req.force.is_finite() && req.force > 0.0 && req.force <= MAX_FORCE) {
         return Err(Error::bad_input(format!(
             "force must be a positive number of newtons up to {MAX_FORCE:e}, got {}",
             req.force
         )));
     }
-    check_record(req.record.as_deref())?;
+    check_record(req.record.as_deref())
+}
+
+fn lift_run(
+    req: &LiftRequest,
+    g: &Gripper,
+    mesh: &Mesh,
+    mut object: SimObject,
+    file: &GraspFile,
+) -> Result<LiftReport> {
     let object_name = req.target.object.display().to_string();
-    let (mesh, mut object) = sim_object(&req.target)?;
-    let g = resolve_gripper(&req.gripper)?;
-    let file = GraspFile::read(&req.grasps)?;
     let mut warnings = Vec::new();
     if file.gripper.name != g.name() {
         warnings.push(format!(
@@ -333,7 +369,7 @@ pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
             g.name()
         ));
     } else {
-        check_joint_names(&req.grasps, &file, &g)?;
+        check_joint_names(&req.grasps, file, g)?;
     }
     let mut starts = Vec::with_capacity(file.grasps.len());
     for r in &file.grasps {
@@ -348,10 +384,10 @@ pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
     }
     if req.target.collision == CollisionKind::Auto {
         let t = &req.target;
-        add_fallback(&mut object, &mesh, t.mass, t.density, &g, &starts)
+        add_fallback(&mut object, mesh, t.mass, t.density, g, &starts)
             .map_err(|e| Error::from(e).context(t.object.display()))?;
     }
-    let (outcomes, summary) = lift_outcomes(&g, &object, &starts, req.force, req.target.mu);
+    let (outcomes, summary) = lift_outcomes(g, &object, &starts, req.force, req.target.mu);
     let mut recorded = None;
     if let Some(path) = &req.record {
         let Some(k) = file.grasps.iter().position(|r| r.id == req.record_id) else {
@@ -362,7 +398,7 @@ pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
             )));
         };
         let run = graspkit_simulation::lift_test(
-            &g,
+            g,
             &object,
             &starts[k].0,
             &starts[k].1,
@@ -379,7 +415,7 @@ pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
             verdict: Some(run.failure.map_or("held", |f| f.as_str())),
             trajectory: run.trajectory,
         };
-        file.write(path, &g, &mesh)?;
+        file.write(path, g, mesh)?;
         recorded = Some(path.clone());
     }
     Ok(LiftReport {

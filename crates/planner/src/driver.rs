@@ -55,6 +55,8 @@ pub enum StopReason {
     Exhausted,
     /// [`SATURATION_WINDOW`] restarts in a row added no distinct grasp.
     Saturated,
+    /// The caller asked to stop ([`plan_until`]: Ctrl-C in Python).
+    Interrupted,
 }
 
 impl StopReason {
@@ -67,6 +69,7 @@ impl StopReason {
             StopReason::Saturated => {
                 "the object's grasp set is exhausted: no new distinct grasp in the last 128 restarts"
             }
+            StopReason::Interrupted => "interrupted",
         }
     }
 }
@@ -110,6 +113,21 @@ pub fn plan(
     seed: u64,
     relevance: &RelevanceOptions,
     progress: &(dyn Fn(&Progress) + Sync),
+) -> PlanReport {
+    plan_until(planner, ctx, budget, seed, relevance, progress, &|| false)
+}
+
+/// [`plan`] that also stops after the batch of restarts that is running once
+/// `interrupted` says so (checked after every batch, with the progress); the report then
+/// says [`StopReason::Interrupted`] and holds the grasps of the batches finished.
+pub fn plan_until(
+    planner: &dyn Planner,
+    ctx: &PlanContext,
+    budget: &Budget,
+    seed: u64,
+    relevance: &RelevanceOptions,
+    progress: &(dyn Fn(&Progress) + Sync),
+    interrupted: &(dyn Fn() -> bool + Sync),
 ) -> PlanReport {
     let start = Instant::now();
     let limit = planner
@@ -170,6 +188,10 @@ pub fn plan(
         });
         if budget.grasps.is_some_and(|n| kept.len() >= n) {
             stop = StopReason::EnoughGrasps;
+            break;
+        }
+        if interrupted() {
+            stop = StopReason::Interrupted;
             break;
         }
         if cut || (done < limit && past_deadline()) {

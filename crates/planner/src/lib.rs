@@ -24,7 +24,7 @@ pub mod records;
 pub mod relevance;
 
 pub use candidate::Grasp;
-pub use driver::{Budget, PlanReport, Progress, SATURATION_WINDOW, StopReason, plan};
+pub use driver::{Budget, PlanReport, Progress, SATURATION_WINDOW, StopReason, plan, plan_until};
 pub use error::PlannerError;
 pub use object::PlanObject;
 pub use relevance::RelevanceOptions;

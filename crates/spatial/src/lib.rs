@@ -17,7 +17,9 @@
 //! of frame G measured in O. All lengths are metres, angles radians.
 
 mod joint;
+mod matrix;
 pub use joint::JointKind;
+pub use matrix::{ROTATION_TOLERANCE, pose_from_matrix, pose_to_matrix};
 
 pub use glam::{DMat3 as Mat3, DQuat as Quat, DVec3 as Vec3, EulerRot};
 pub use glamx::{DPose3 as Pose, DRot3 as Rotation};
@@ -42,6 +44,13 @@ pub enum SpatialError {
     NotUnitQuaternion {
         norm: f64,
     },
+    /// A 4×4 matrix with a non-finite entry.
+    NonFiniteMatrix,
+    /// A 4×4 matrix whose rotation block is not a rotation (or whose last row is not
+    /// `0 0 0 1`) by `deviation`, the largest error of `RᵀR = I`, `det R = 1`.
+    NotRigid {
+        deviation: f64,
+    },
 }
 
 impl SpatialError {
@@ -49,6 +58,7 @@ impl SpatialError {
     pub fn field(&self) -> &'static str {
         match self {
             SpatialError::NonFinitePosition | SpatialError::FarPosition { .. } => "position",
+            SpatialError::NonFiniteMatrix | SpatialError::NotRigid { .. } => "matrix",
             _ => "orientation",
         }
     }
@@ -64,6 +74,11 @@ impl SpatialError {
             SpatialError::NotUnitQuaternion { norm } => {
                 format!("quaternion norm is {norm:.6}, expected a unit quaternion (norm 1)")
             }
+            SpatialError::NonFiniteMatrix => "has a non-finite entry".into(),
+            SpatialError::NotRigid { deviation } => format!(
+                "is not a rigid transform [R p; 0 0 0 1] (R orthonormal with det 1 to {:e}; off by {deviation:.3e})",
+                crate::ROTATION_TOLERANCE
+            ),
         }
     }
 }

@@ -1,0 +1,106 @@
+//! graspkit for Python: the `graspkit._graspkit` extension module under the `graspkit`
+//! package (python/graspkit). Each function converts its Python arguments (numpy arrays,
+//! 4×4 poses, paths), calls the `graspkit` crate's use case — the same the CLI and the
+//! HTTP service call — with the GIL released, and returns its report. No logic of its own.
+
+mod convert;
+mod db;
+mod design;
+mod errors;
+mod grasps;
+mod gripper;
+mod mesh;
+mod quality;
+mod usecases;
+
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::path::PathBuf;
+use usecases::PlanArgs;
+
+/// Plans grasps; see `usecases::run_plan` (and the stub's docstring) for the arguments.
+#[pyfunction]
+#[pyo3(signature = (object, gripper, *, planner = None, grasps = None, seed = None,
+    max_restarts = None, time_limit = None, mu = None, edges = None, min_epsilon = None,
+    contacts = None, keep_all = false, validate = false, config = None, settings = None,
+    threads = None, progress = None))]
+#[allow(clippy::too_many_arguments)] // Python keyword arguments, each a launch-file key.
+fn plan(
+    py: Python<'_>,
+    object: &mesh::PyMesh,
+    gripper: &Bound<'_, PyAny>,
+    planner: Option<String>,
+    grasps: Option<usize>,
+    seed: Option<u64>,
+    max_restarts: Option<u64>,
+    time_limit: Option<f64>,
+    mu: Option<f64>,
+    edges: Option<usize>,
+    min_epsilon: Option<f64>,
+    contacts: Option<String>,
+    keep_all: bool,
+    validate: bool,
+    config: Option<PathBuf>,
+    settings: Option<&Bound<'_, PyDict>>,
+    threads: Option<usize>,
+    progress: Option<Py<PyAny>>,
+) -> PyResult<usecases::PlanResult> {
+    let args = PlanArgs {
+        config,
+        planner,
+        grasps,
+        seed,
+        max_restarts,
+        time_limit,
+        mu,
+        edges,
+        min_epsilon,
+        contacts,
+        keep_all,
+        validate,
+    };
+    usecases::run_plan(py, object, gripper, &args, settings, threads, progress)
+}
+
+/// The lift test; see `usecases::run_lift`.
+#[pyfunction]
+#[pyo3(signature = (object, gripper, grasps, *, force = 40.0, mu = 0.8, mass = None,
+    density = 1000.0, collision = "auto", threads = None))]
+#[allow(clippy::too_many_arguments)] // Python keyword arguments.
+fn simulate_lift(
+    py: Python<'_>,
+    object: &mesh::PyMesh,
+    gripper: &Bound<'_, PyAny>,
+    grasps: &Bound<'_, PyAny>,
+    force: f64,
+    mu: f64,
+    mass: Option<f64>,
+    density: f64,
+    collision: &str,
+    threads: Option<usize>,
+) -> PyResult<convert::Report> {
+    usecases::run_lift(
+        py, object, gripper, grasps, force, mu, mass, density, collision, threads,
+    )
+}
+
+#[pymodule]
+fn _graspkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    errors::register(m)?;
+    m.add_class::<convert::Report>()?;
+    m.add_class::<mesh::PyMesh>()?;
+    m.add_class::<gripper::PyGripper>()?;
+    m.add_class::<grasps::PyGraspFile>()?;
+    m.add_class::<usecases::PlanResult>()?;
+    m.add_class::<quality::QualityBatch>()?;
+    m.add_class::<db::PyGraspDb>()?;
+    m.add_class::<db::Selector>()?;
+    m.add_function(wrap_pyfunction!(quality::quality, m)?)?;
+    m.add_function(wrap_pyfunction!(quality::quality_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(usecases::evaluate, m)?)?;
+    m.add_function(wrap_pyfunction!(plan, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate_lift, m)?)?;
+    m.add_function(wrap_pyfunction!(design::design, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}
