@@ -381,3 +381,44 @@ fn asking_for_more_grasps_than_exist_ends_when_the_set_is_exhausted() {
         (report.restarts, report.grasps.len())
     );
 }
+
+/// An interrupt (Ctrl-C in Python) stops the run after the batch that is running: the
+/// report says so and holds that batch's grasps, which are those of an uninterrupted run
+/// of as many restarts.
+#[test]
+fn an_interrupt_stops_after_the_running_batch() {
+    let (object, g) = setup(shapes::cuboid(Vec3::new(0.06, 0.05, 0.12)), "robotiq-2f85");
+    let ctx = context(&object, &g, "pinch");
+    let wanted = Budget {
+        grasps: Some(100_000),
+        ..budget(10 * driver::BATCH)
+    };
+    let progress_calls = std::sync::atomic::AtomicUsize::new(0);
+    let report = plan_until(
+        &antipodal(),
+        &ctx,
+        &wanted,
+        7,
+        &RelevanceOptions::default(),
+        &|_| {
+            progress_calls.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+        },
+        &|| progress_calls.load(std::sync::atomic::Ordering::SeqCst) >= 1,
+    );
+    assert_eq!(report.stop, StopReason::Interrupted);
+    assert_eq!(report.restarts, driver::BATCH);
+    let same = plan(
+        &antipodal(),
+        &ctx,
+        &Budget {
+            grasps: Some(100_000),
+            ..budget(driver::BATCH)
+        },
+        7,
+        &RelevanceOptions::default(),
+        &|_| {},
+    );
+    assert!(!report.grasps.is_empty());
+    let poses = |r: &PlanReport| r.grasps.iter().map(|g| g.X_OG).collect::<Vec<_>>();
+    assert_eq!(poses(&report), poses(&same));
+}

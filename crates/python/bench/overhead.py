@@ -35,6 +35,14 @@ def spiral_grasps(b: int) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.float
     return 0.05 * d, -d
 
 
+def loop(f: Callable[[], object], calls: int) -> Callable[[], None]:
+    """`f` called `calls` times, its results dropped (a per-call cost, not a list's)."""
+    def run() -> None:
+        for _ in range(calls):
+            f()
+    return run
+
+
 def median_seconds(f: Callable[[], object], repeats: int) -> float:
     times = []
     for _ in range(repeats):
@@ -57,12 +65,12 @@ def main() -> None:
     r = gk.evaluate(ball, hand, X)
     assert len(r.contacts) == 2, r
     calls = 2000
-    per_call = median_seconds(lambda: [gk.evaluate(ball, hand, X) for _ in range(calls)], 5) / calls
+    per_call = median_seconds(loop(lambda: gk.evaluate(ball, hand, X), calls), 5) / calls
     print(f"evaluate (robotiq closing on the ball, 2 contacts): median {per_call * 1e6:.1f} us per call")
     far = X.copy()
     far[2, 3] = 0.5
     assert gk.evaluate(ball, hand, far).contacts == []
-    missed = median_seconds(lambda: [gk.evaluate(ball, hand, far) for _ in range(calls)], 5) / calls
+    missed = median_seconds(loop(lambda: gk.evaluate(ball, hand, far), 20 * calls), 5) / (20 * calls)
     print(f"evaluate (0.5 m above the ball, closing on nothing): median {missed * 1e6:.2f} us per call")
 
     plan = lambda: gk.plan(ball, hand, grasps=100_000, max_restarts=1536, seed=4, threads=1)
