@@ -281,11 +281,25 @@ fn an_import_killed_half_way_leaves_the_database_as_it_was() {
             big == 0 || big == n,
             "partial import after {delay_ms} ms: {big} grasps"
         );
+        drop(d);
+        // Each database holds up to 100,000 grasps (~15 MB): left behind they filled the
+        // disk over many runs.
+        remove_db(&db);
     }
+    std::fs::remove_file(&file).unwrap();
     assert!(
         killed >= 3,
         "only {killed} imports were killed before finishing"
     );
+}
+
+/// Removes a SQLite database and its journal files.
+fn remove_db(db: &std::path::Path) {
+    for suffix in ["", "-journal", "-wal", "-shm"] {
+        let mut p = db.as_os_str().to_owned();
+        p.push(suffix);
+        let _ = std::fs::remove_file(p);
+    }
 }
 
 #[test]

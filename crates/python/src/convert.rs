@@ -217,6 +217,14 @@ pub fn report_opt<T: Serialize>(
     value.map(|v| Report::of(py, kind, v)).transpose()
 }
 
+/// Runs the serial call `f` without the GIL (other Python threads run meanwhile).
+pub fn released<T: Send>(
+    py: Python<'_>,
+    f: impl FnOnce() -> graspkit::Result<T> + Send,
+) -> PyResult<T> {
+    py.detach(f).py_err()
+}
+
 /// Runs `f` without the GIL on a rayon pool of `threads` workers (None: the global pool,
 /// one per core). Results do not depend on the count.
 pub fn detached<T: Send>(

@@ -1,7 +1,7 @@
 //! `graspkit.GraspDb` and `graspkit.Selector`: the SQLite grasp database and selection of
 //! a stored grasp for an object seen at a pose.
 
-use crate::convert::{Report, detached, pose_arg};
+use crate::convert::{Report, pose_arg, released};
 use crate::errors::{IntoPy, input};
 use crate::grasps::{PyGraspFile, grasps_arg};
 use crate::mesh::PyMesh;
@@ -153,7 +153,7 @@ impl Selector {
             top,
         };
         let name = scene.as_ref().map(|p| p.display().to_string());
-        let r = detached(py, Some(1), || {
+        let r = released(py, || {
             let origin = scene
                 .as_deref()
                 .zip(name.as_deref())

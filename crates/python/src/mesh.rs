@@ -1,6 +1,6 @@
 //! `graspkit.Mesh`: an object's triangle mesh, from a file or from arrays.
 
-use crate::convert::{Report, detached, points_arg, points_array};
+use crate::convert::{Report, points_arg, points_array, released};
 use crate::errors::{IntoPy, input};
 use graspkit::Mesh;
 use graspkit::mesh::{ShapeSpec, load_mesh, mesh_from_arrays, mesh_info_of, shape_mesh};
@@ -58,7 +58,7 @@ impl PyMesh {
     #[staticmethod]
     #[pyo3(signature = (path, scale = 1.0))]
     fn load(py: Python<'_>, path: PathBuf, scale: f64) -> PyResult<PyMesh> {
-        let mesh = detached(py, Some(1), || load_mesh(&path, scale))?;
+        let mesh = released(py, || load_mesh(&path, scale))?;
         let name = object_name(&path);
         Ok(PyMesh::new(mesh, Some(path), scale, name))
     }
@@ -160,9 +160,7 @@ impl PyMesh {
         let file = self.recorded_path().display().to_string();
         let mesh = self.mesh.clone();
         let scale = self.scale;
-        let info = detached(py, Some(1), move || {
-            mesh_info_of(&mesh, &file, scale, density)
-        })?;
+        let info = released(py, move || mesh_info_of(&mesh, &file, scale, density))?;
         Report::of(py, "MeshInfo", &info)
     }
 

@@ -1,6 +1,6 @@
 //! `graspkit.quality` and `graspkit.quality_batch`: Ferrari–Canny epsilon of contacts.
 
-use crate::convert::{Report, detached, points_arg, vector};
+use crate::convert::{Report, detached, points_arg, released, vector};
 use crate::errors::input;
 use graspkit::Xyz;
 use graspkit::quality::{ContactEntry, ContactsFile, contacts_quality, contacts_quality_batch};
@@ -66,9 +66,7 @@ pub fn quality(
         edges: Some(edges),
         contacts: entries(&p, &n),
     };
-    let q = detached(py, Some(1), || {
-        contacts_quality("contacts", &file, None, None)
-    })?;
+    let q = released(py, || contacts_quality("contacts", &file, None, None))?;
     Report::of(py, "QualityReport", &q)
 }
 

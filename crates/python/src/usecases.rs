@@ -1,6 +1,6 @@
 //! The use cases on a mesh: `evaluate`, `plan`, `simulate_lift`.
 
-use crate::convert::{Report, detached, pose_arg, report_opt};
+use crate::convert::{Report, detached, pose_arg, released, report_opt};
 use crate::errors::{IntoPy, input};
 use crate::grasps::{PyGraspFile, grasps_arg};
 use crate::gripper::{PyGripper, gripper_arg};
@@ -57,7 +57,9 @@ pub fn evaluate(
     let X_OG = pose_arg(pose, "pose")?;
     let q = joints_arg(joints, &g)?;
     let prepared = object.prepared();
-    let r = evaluate_prepared(&prepared, &g.gripper, &X_OG, &q, close, (mu, edges)).py_err()?;
+    let r = released(py, || {
+        evaluate_prepared(&prepared, &g.gripper, &X_OG, &q, close, (mu, edges))
+    })?;
     Report::of(py, "EvalReport", &r)
 }
 
