@@ -48,6 +48,28 @@ pub struct PrimitiveRequest {
     pub record: Option<PathBuf>,
 }
 
+impl PrimitiveRequest {
+    /// `graspkit inhand primitive`'s defaults for `object`: the `bop` gripper at the mesh's
+    /// origin and axes, closed loop, 20 N, one trial without perturbation, gravity on.
+    pub fn new(object: impl Into<PathBuf>, primitive: Primitive, amount: f64) -> PrimitiveRequest {
+        PrimitiveRequest {
+            target: SimObjectSpec::new(object),
+            gripper: GripperRef::named("bop"),
+            pose: None,
+            primitive,
+            amount,
+            closed_loop: true,
+            grasp_force: 20.0,
+            trials: 1,
+            seed: 0,
+            perturb_position: 0.0,
+            perturb_angle: 0.0,
+            gravity: true,
+            record: None,
+        }
+    }
+}
+
 /// One trial's outcome.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PrimitiveTrial {
@@ -248,6 +270,19 @@ pub struct CapabilityRequest {
     pub pose: Option<PathBuf>,
     /// Twice one finger's contact force, N.
     pub grasp_force: f64,
+}
+
+impl CapabilityRequest {
+    /// `graspkit inhand capability`'s defaults for `object`: `bop` at the mesh's origin and
+    /// axes, 40 N.
+    pub fn new(object: impl Into<PathBuf>) -> CapabilityRequest {
+        CapabilityRequest {
+            target: SimObjectSpec::new(object),
+            gripper: GripperRef::named("bop"),
+            pose: None,
+            grasp_force: 40.0,
+        }
+    }
 }
 
 /// The primitives' force and torques at this grasp against the object's weight.

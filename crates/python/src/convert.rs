@@ -245,3 +245,43 @@ pub fn detached<T: Send>(
     };
     py.detach(run).py_err()
 }
+
+/// A request: `defaults` (the library's, as the CLI has them) with the fields of
+/// `options` put over them, read back through the request's own deserializer, so an
+/// unknown or mistyped field is refused with its name. Nested sections merge key by key
+/// (`target={"mu": 0.5}` keeps the target's other fields).
+pub fn merged_request<T>(
+    py: Python<'_>,
+    what: &str,
+    defaults: &T,
+    options: Option<&Bound<'_, PyDict>>,
+) -> PyResult<T>
+where
+    T: Serialize + serde::de::DeserializeOwned,
+{
+    let bad = |e: &dyn std::fmt::Display| crate::errors::input(format!("{what}: {e}"));
+    let mut value = serde_json::to_value(defaults).map_err(|e| bad(&e))?;
+    if let Some(o) = options {
+        let given: serde_json::Value = pythonize::depythonize(o.as_any()).map_err(|e| bad(&e))?;
+        merge(&mut value, given);
+    }
+    let _ = py;
+    serde_json::from_value(value).map_err(|e| bad(&e))
+}
+
+/// `over`'s fields put into `base`, objects merged recursively.
+fn merge(base: &mut serde_json::Value, over: serde_json::Value) {
+    match (base, over) {
+        (serde_json::Value::Object(b), serde_json::Value::Object(o)) => {
+            for (k, v) in o {
+                match b.get_mut(&k) {
+                    Some(slot) if slot.is_object() && v.is_object() => merge(slot, v),
+                    _ => {
+                        b.insert(k, v);
+                    }
+                }
+            }
+        }
+        (b, o) => *b = o,
+    }
+}

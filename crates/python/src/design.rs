@@ -1,6 +1,6 @@
 //! `graspkit.design`: the modular gripper design search.
 
-use crate::convert::{Report, detached};
+use crate::convert::{Report, detached, merged_request};
 use crate::errors::input;
 use crate::mesh::PyMesh;
 use graspkit::design::{DesignRequest, design as run_design};
@@ -42,16 +42,7 @@ pub fn design(
         .iter()
         .map(object_path)
         .collect::<PyResult<Vec<_>>>()?;
-    // The library's defaults, then the caller's fields, read back through the request's
-    // own deserializer (an unknown or mistyped field is refused with its name).
-    let defaults = pythonize::pythonize(py, &DesignRequest::new(paths))
-        .map_err(|e| input(format!("design: {e}")))?;
-    let merged = defaults.cast_into::<PyDict>()?;
-    if let Some(o) = options {
-        merged.update(o.as_mapping())?;
-    }
-    let req: DesignRequest =
-        pythonize::depythonize(merged.as_any()).map_err(|e| input(format!("design: {e}")))?;
+    let req = merged_request(py, "design", &DesignRequest::new(paths), options)?;
     let failure: Mutex<Option<PyErr>> = Mutex::new(None);
     let on_progress = |p: graspkit::design::DesignProgress| {
         Python::attach(|py| {

@@ -9,6 +9,7 @@ mod design;
 mod errors;
 mod grasps;
 mod gripper;
+mod inhand;
 mod mesh;
 mod quality;
 mod usecases;
@@ -101,6 +102,8 @@ fn _graspkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(plan, m)?)?;
     m.add_function(wrap_pyfunction!(simulate_lift, m)?)?;
     m.add_function(wrap_pyfunction!(design::design, m)?)?;
+    m.add_function(wrap_pyfunction!(inhand::inhand_primitive, m)?)?;
+    m.add_function(wrap_pyfunction!(inhand::inhand_capability, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

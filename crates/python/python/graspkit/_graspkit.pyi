@@ -289,3 +289,20 @@ def design(
     """Grows a modular gripper until a grasp of every object reaches ``q_desired``
     (``graspkit design``); ``options`` are the request's fields (q_desired, poses,
     max_modules_per_finger, planner, bases, twists, mu, seed, module, scale, out)."""
+
+def inhand_primitive(
+    object: Union[Mesh, PathArg],
+    primitive: str,
+    amount: float,
+    *,
+    threads: Optional[int] = None,
+    **options: Any,
+) -> Report:
+    """A belt primitive on a held object in physics (``graspkit inhand primitive``):
+    ``translate`` along z of G (``amount`` metres), ``pitch`` about x or ``roll`` about y
+    (radians); ``options`` are the request's fields (gripper, pose, closed_loop,
+    grasp_force N, trials, seed, perturb_position m, perturb_angle rad, gravity, record,
+    target={mu, mass, density, collision})."""
+
+def inhand_capability(object: Union[Mesh, PathArg], **options: Any) -> Report:
+    """Which primitives can move the object at a grasp (``graspkit inhand capability``)."""
