@@ -18,7 +18,7 @@ use graspkit_grasp_file::{
     ContactRecord, FORMAT, GraspFile, GraspRecord, GripperInfo, ObjectInfo, PlannerRecord,
     QualityModelRecord, QualityRecord,
 };
-use graspkit_spatial::{PoseJson, QuatXyzw, Xyz};
+use graspkit_spatial::{PoseJson, Xyz};
 use rusqlite::{Connection, OptionalExtension, params};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -270,19 +270,7 @@ impl GraspDb {
                 serde_json::from_str(&joints).map_err(|e| corrupt("joints", e))?;
             let contacts: Vec<ContactRecord> =
                 serde_json::from_str(&contacts).map_err(|e| corrupt("contacts", e))?;
-            let pose = PoseJson {
-                position: Xyz {
-                    x: p[0],
-                    y: p[1],
-                    z: p[2],
-                },
-                orientation: QuatXyzw {
-                    x: q[0],
-                    y: q[1],
-                    z: q[2],
-                    w: q[3],
-                },
-            };
+            let pose = PoseJson::from_arrays(p, q);
             // Checked here, once: readers of stored grasps (selection) trust the pose.
             graspkit_spatial::Pose::try_from(pose).map_err(|e| DbError::Corrupt {
                 path: self.path.clone(),

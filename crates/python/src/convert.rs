@@ -2,7 +2,7 @@
 //! as `(N, 3)` arrays, reports as [`Report`]s.
 
 use crate::errors::{IntoPy, input};
-use graspkit::{Pose, PoseJson, QuatXyzw, Vec3, Xyz};
+use graspkit::{Pose, PoseJson, Vec3};
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
@@ -24,19 +24,7 @@ pub fn pose_arg(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Pose> {
     {
         let p: Vec<f64> = vector(&t.get_item(0)?, 3, &format!("{what} position"))?;
         let q: Vec<f64> = vector(&t.get_item(1)?, 4, &format!("{what} quaternion"))?;
-        let json = PoseJson {
-            position: Xyz {
-                x: p[0],
-                y: p[1],
-                z: p[2],
-            },
-            orientation: QuatXyzw {
-                x: q[0],
-                y: q[1],
-                z: q[2],
-                w: q[3],
-            },
-        };
+        let json = PoseJson::from_arrays([p[0], p[1], p[2]], [q[0], q[1], q[2], q[3]]);
         return Pose::try_from(json).map_err(|e| input(format!("{what}: {e}")));
     }
     let m = matrix4(obj, what)?;

@@ -63,28 +63,6 @@ fn plan(
     usecases::run_plan(py, object, gripper, &args, settings, threads, progress)
 }
 
-/// The lift test; see `usecases::run_lift`.
-#[pyfunction]
-#[pyo3(signature = (object, gripper, grasps, *, force = 40.0, mu = 0.8, mass = None,
-    density = 1000.0, collision = "auto", threads = None))]
-#[allow(clippy::too_many_arguments)] // Python keyword arguments.
-fn simulate_lift(
-    py: Python<'_>,
-    object: &mesh::PyMesh,
-    gripper: &Bound<'_, PyAny>,
-    grasps: &Bound<'_, PyAny>,
-    force: f64,
-    mu: f64,
-    mass: Option<f64>,
-    density: f64,
-    collision: &str,
-    threads: Option<usize>,
-) -> PyResult<convert::Report> {
-    usecases::run_lift(
-        py, object, gripper, grasps, force, mu, mass, density, collision, threads,
-    )
-}
-
 #[pymodule]
 fn _graspkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
@@ -100,7 +78,7 @@ fn _graspkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(quality::quality_batch, m)?)?;
     m.add_function(wrap_pyfunction!(usecases::evaluate, m)?)?;
     m.add_function(wrap_pyfunction!(plan, m)?)?;
-    m.add_function(wrap_pyfunction!(simulate_lift, m)?)?;
+    m.add_function(wrap_pyfunction!(usecases::simulate_lift, m)?)?;
     m.add_function(wrap_pyfunction!(design::design, m)?)?;
     m.add_function(wrap_pyfunction!(inhand::inhand_primitive, m)?)?;
     m.add_function(wrap_pyfunction!(inhand::inhand_capability, m)?)?;

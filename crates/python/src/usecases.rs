@@ -261,8 +261,11 @@ fn plan_result(py: Python<'_>, o: PlanOutcome) -> PyResult<PlanResult> {
 /// rapier3d with friction `mu`; the object weighs `mass` kg (None: its volume at
 /// `density` kg/m³). `grasps` is a `GraspFile` or a path. Returns the verdicts as
 /// `simulate lift --json` prints them.
+#[pyfunction]
+#[pyo3(signature = (object, gripper, grasps, *, force = 40.0, mu = 0.8, mass = None,
+    density = 1000.0, collision = "auto", threads = None))]
 #[allow(clippy::too_many_arguments)] // Python keyword arguments.
-pub fn run_lift(
+pub fn simulate_lift(
     py: Python<'_>,
     object: &PyMesh,
     gripper: &Bound<'_, PyAny>,

@@ -164,6 +164,26 @@ pub struct PoseJson {
     pub orientation: QuatXyzw,
 }
 
+impl PoseJson {
+    /// The file form of a position `[x, y, z]` (metres) and a quaternion `[x, y, z, w]`,
+    /// unchecked (check it with `Pose::try_from`).
+    pub fn from_arrays(p: [f64; 3], q: [f64; 4]) -> PoseJson {
+        PoseJson {
+            position: Xyz {
+                x: p[0],
+                y: p[1],
+                z: p[2],
+            },
+            orientation: QuatXyzw {
+                x: q[0],
+                y: q[1],
+                z: q[2],
+                w: q[3],
+            },
+        }
+    }
+}
+
 /// URDF's `<origin xyz="…" rpy="…"/>` as a pose: fixed-axis roll about x, then pitch
 /// about y, then yaw about z (R = Rz · Ry · Rx); metres and radians. The one reader of URDF
 /// poses, for grippers and arms alike.
