@@ -170,8 +170,8 @@ fn run_plan(a: PlanArgs) -> CliResult {
             name: a.gripper,
             sidecar: a.sidecar,
         },
-        from: a.from,
-        to: a.to,
+        from: a.from.into(),
+        to: a.to.into(),
         seed: a.seed,
         time_limit: a.time_limit,
         execute: a.execute.then_some(ExecuteOptions {
@@ -187,7 +187,7 @@ fn run_capability(a: CapabilityArgs) -> CliResult {
     let r = capability(&CapabilityRequest {
         target: a.target.spec(),
         gripper: a.target.gripper(&a.gripper),
-        pose: a.pose,
+        pose: a.pose.map(Into::into),
         grasp_force: a.grasp_force,
     })?;
     print_report(a.json, &r)
@@ -197,7 +197,7 @@ fn run_primitive(a: PrimitiveArgs) -> CliResult {
     let r = primitive(&PrimitiveRequest {
         target: a.target.spec(),
         gripper: a.target.gripper(&a.gripper),
-        pose: a.pose,
+        pose: a.pose.map(Into::into),
         primitive: a.primitive,
         amount: a.amount,
         closed_loop: !a.open_loop,

@@ -4,7 +4,9 @@ use crate::error::usage;
 use crate::error::{CliResult, emit, print_json, warn_all};
 use crate::values::{positive, rings, segments};
 use clap::{Args, Subcommand, ValueEnum};
-use graspkit::mesh::{BottleSize, DEFAULT_DENSITY, Household, Part};
+use graspkit::mesh::{
+    BottleSize, DEFAULT_DENSITY, DEFAULT_RINGS, DEFAULT_SEGMENTS, Household, Part,
+};
 use graspkit::mesh::{MeshInfoRequest, ShapeSpec, make_mesh, mesh_info};
 use std::path::PathBuf;
 
@@ -123,10 +125,10 @@ pub struct MakeArgs {
     #[arg(long, default_value_t = 0.08, value_parser = positive)]
     pub length: f64,
     /// Vertices around each ring of a round shape.
-    #[arg(long, default_value_t = 64, value_parser = segments)]
+    #[arg(long, default_value_t = DEFAULT_SEGMENTS, value_parser = segments)]
     pub segments: usize,
     /// Rings from pole to pole (sphere), per hemisphere (capsule) or in the shoulder (bottle).
-    #[arg(long, default_value_t = 32, value_parser = rings)]
+    #[arg(long, default_value_t = DEFAULT_RINGS, value_parser = rings)]
     pub rings: usize,
     /// Bottle body radius, metres.
     #[arg(long, default_value_t = BottleSize::default().body_radius, value_parser = positive)]

@@ -149,7 +149,7 @@ fn run_pull_in(a: PullInArgs) -> CliResult {
     let r = pull_in(&PullInRequest {
         target: a.target.spec(),
         gripper: a.target.gripper(&a.gripper),
-        pose: a.pose,
+        pose: a.pose.into(),
         belt_speed: a.belt_speed,
         duration: a.duration,
         record: a.record,

@@ -113,6 +113,8 @@ pub struct DesignResult {
     pub modules_per_finger_max: usize,
     /// M, the modules per finger the search used.
     pub modules_per_finger: usize,
+    /// The caller stopped the search ([`design_until`]) before it found or ran out.
+    pub interrupted: bool,
 }
 
 impl DesignResult {
@@ -301,13 +303,17 @@ pub fn design_with_progress(
     options: &DesignOptions,
     progress: &(dyn Fn(DesignProgress) + Sync),
 ) -> DesignResult {
-    search(objects, options, progress)
+    design_until(objects, options, progress, &|| false)
 }
 
-fn search(
+/// As [`design_with_progress`], asking `stop` before each batch of configurations (a few
+/// per thread): once it says yes, the search returns what it evaluated so far, marked
+/// [`DesignResult::interrupted`] (Ctrl-C in Python).
+pub fn design_until(
     objects: &[PlanObject],
     options: &DesignOptions,
     progress: &(dyn Fn(DesignProgress) + Sync),
+    stop: &(dyn Fn() -> bool + Sync),
 ) -> DesignResult {
     // Eq. 1's R: the exact minimum enclosing sphere (Welzl), not the planner's few-percent
     // bounding sphere, so that M_min is the paper's.
@@ -322,12 +328,13 @@ fn search(
     let evaluated = AtomicUsize::new(0);
     // Best epsilon so far as f64 bits: non-negative floats order like their bits.
     let best_bits = std::sync::atomic::AtomicU64::new(0);
-    let result = |found: Option<Trial>, trials: Vec<Trial>| DesignResult {
+    let result = |found: Option<Trial>, trials: Vec<Trial>, interrupted| DesignResult {
         found,
         trials,
         modules_per_finger_min: m_min,
         modules_per_finger_max: m_max,
         modules_per_finger: per_finger,
+        interrupted,
     };
     for m in 1..=options.max_modules.max(1) {
         let configs: Vec<Configuration> =
@@ -336,6 +343,9 @@ fn search(
         // earlier one succeeds, but none after the chunk does.
         let chunk = 2 * rayon::current_num_threads().max(1);
         for (c0, batch) in configs.chunks(chunk).enumerate() {
+            if stop() {
+                return result(None, trials, true);
+            }
             let scored: Vec<Trial> = batch
                 .par_iter()
                 .enumerate()
@@ -364,10 +374,10 @@ fn search(
                 let ok = t.epsilon >= options.q_desired;
                 trials.push(t.clone());
                 if ok {
-                    return result(Some(t), trials);
+                    return result(Some(t), trials, false);
                 }
             }
         }
     }
-    result(None, trials)
+    result(None, trials, false)
 }

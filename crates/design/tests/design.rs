@@ -408,3 +408,35 @@ fn one_finger_wraps_the_ketchup_bottle_against_its_base_plate_as_in_table_1() {
         .unwrap();
     assert!(pair.epsilon > 0.0, "{}", pair.epsilon);
 }
+
+#[test]
+fn a_stopped_search_returns_what_it_evaluated() {
+    let options = DesignOptions {
+        max_modules_per_finger: Some(2),
+        max_modules: 4,
+        q_desired: 10.0, // unreachable: the full search sees every configuration
+        ..DesignOptions::default()
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let full = pool.install(|| design(&[sphere()], &options));
+    assert!(!full.interrupted);
+    let calls = std::sync::atomic::AtomicUsize::new(0);
+    let progress = |_: DesignProgress| {
+        calls.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    };
+    // Stop once anything has been evaluated: the first batch runs, the one-module
+    // iteration's single configuration ({1} on the linear base).
+    let stop = || calls.load(std::sync::atomic::Ordering::Relaxed) > 0;
+    let r = pool.install(|| design_until(&[sphere()], &options, &progress, &stop));
+    assert!(r.interrupted && r.found.is_none());
+    assert_eq!(r.trials.len(), 1);
+    assert!(full.trials.len() > 10);
+    // The trials it has are the full search's first ones.
+    for (a, b) in r.trials.iter().zip(&full.trials) {
+        assert_eq!(a.configuration, b.configuration);
+        assert_eq!(a.epsilon, b.epsilon);
+    }
+}

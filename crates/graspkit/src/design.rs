@@ -4,7 +4,7 @@
 use crate::error::{Error, Result, read_text, write_file};
 use crate::gripper::write_gripper;
 use crate::mesh::{Household, positive};
-use crate::object::{object_name, prepare_object};
+use crate::object::{PlanObject, object_name, prepare_object};
 pub use graspkit_design::DesignProgress;
 use graspkit_design::modular::{BaseType, ModuleSpec};
 use graspkit_design::paper::{PaperTrial, TABLE_I};
@@ -209,6 +209,9 @@ pub struct DesignReport {
     /// Files written (`out`).
     pub written: Vec<String>,
     pub seconds: f64,
+    /// The caller stopped the search ([`design_until`]); only present when true.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub interrupted: bool,
     #[serde(skip)]
     pub warnings: Vec<String>,
     /// The request's Q_desired and module limit, for the conclusion.
@@ -276,17 +279,48 @@ pub fn design(
     req: &DesignRequest,
     progress: &(dyn Fn(DesignProgress) + Sync),
 ) -> Result<DesignReport> {
+    design_until(req, progress, &|| false)
+}
+
+/// As [`design`], asking `stop` before each batch of configurations; a stopped search
+/// reports what it evaluated, `interrupted`, and writes nothing.
+pub fn design_until(
+    req: &DesignRequest,
+    progress: &(dyn Fn(DesignProgress) + Sync),
+    stop: &(dyn Fn() -> bool + Sync),
+) -> Result<DesignReport> {
+    options(req)?;
+    let objects = (req.objects.iter())
+        .map(|path| prepare_object(path, req.scale, &path.display().to_string()))
+        .collect::<Result<Vec<_>>>()?;
+    design_objects(req, &objects, progress, stop)
+}
+
+/// As [`design_until`] on `objects` prepared by the caller (meshes at `req.scale`), one
+/// per `req.objects`, whose paths name them in the grasp files written and the report.
+pub fn design_objects(
+    req: &DesignRequest,
+    objects: &[PlanObject],
+    progress: &(dyn Fn(DesignProgress) + Sync),
+    stop: &(dyn Fn() -> bool + Sync),
+) -> Result<DesignReport> {
     let options = options(req)?;
-    let mut objects = Vec::new();
-    let mut warnings = Vec::new();
-    for path in &req.objects {
-        let name = path.display().to_string();
-        let o = prepare_object(path, req.scale, &name)?;
-        warnings.extend(o.warnings.iter().map(|w| format!("{name}: {w}")));
-        objects.push(o);
+    if objects.len() != req.objects.len() {
+        return Err(Error::bad_input(format!(
+            "{} objects prepared for {} named",
+            objects.len(),
+            req.objects.len()
+        )));
     }
+    let warnings: Vec<String> = (objects.iter().zip(&req.objects))
+        .flat_map(|(o, p)| {
+            o.warnings
+                .iter()
+                .map(move |w| format!("{}: {w}", p.display()))
+        })
+        .collect();
     let start = std::time::Instant::now();
-    let r = graspkit_design::design_with_progress(&objects, &options, progress);
+    let r = graspkit_design::design_until(objects, &options, progress, stop);
     let seconds = start.elapsed().as_secs_f64();
     let mut written = Vec::new();
     if let (Some(dir), Some(f)) = (&req.out, &r.found) {
@@ -339,6 +373,7 @@ pub fn design(
         trials: r.trials.iter().map(TrialRow::of).collect(),
         written: written.iter().map(|p| p.display().to_string()).collect(),
         seconds,
+        interrupted: r.interrupted,
         warnings,
         q_desired: req.q_desired,
         max_modules: req.max_modules,

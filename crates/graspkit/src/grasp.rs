@@ -46,6 +46,68 @@ impl GraspPoseFile {
     }
 }
 
+/// Where a request's grasp comes from: a [`GraspPoseFile`] on disk (JSON: a string, the
+/// path) or the pose itself (JSON: the file's object, `{position, orientation, joints}`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum GraspPoseSource {
+    File(PathBuf),
+    Given(GraspPoseFile),
+}
+
+impl GraspPoseSource {
+    /// `X_OG` and the full joint vector of `g`, as [`GraspPoseFile::resolve`]; `field` (the
+    /// request's field) names a given pose in errors, a file names itself.
+    pub fn resolve(&self, field: &str, g: &Gripper) -> Result<(Pose, Vec<f64>)> {
+        match self {
+            GraspPoseSource::File(path) => read_grasp_pose(path, g),
+            GraspPoseSource::Given(pose) => pose.resolve(field, g),
+        }
+    }
+
+    /// The file's path, or `field` for a given pose: what an error about the grasp names.
+    pub fn name(&self, field: &str) -> String {
+        match self {
+            GraspPoseSource::File(path) => path.display().to_string(),
+            GraspPoseSource::Given(_) => field.to_string(),
+        }
+    }
+}
+
+impl From<PathBuf> for GraspPoseSource {
+    fn from(path: PathBuf) -> GraspPoseSource {
+        GraspPoseSource::File(path)
+    }
+}
+
+// Written by hand rather than `#[serde(untagged)]`: untagged reports only "did not match any
+// variant", and a mistyped field of a given pose must be named.
+impl<'de> Deserialize<'de> for GraspPoseSource {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct Source;
+        impl<'de> serde::de::Visitor<'de> for Source {
+            type Value = GraspPoseSource;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a grasp pose file's path or {position, orientation, joints}")
+            }
+            fn visit_str<E: serde::de::Error>(
+                self,
+                v: &str,
+            ) -> std::result::Result<Self::Value, E> {
+                Ok(GraspPoseSource::File(PathBuf::from(v)))
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                map: A,
+            ) -> std::result::Result<Self::Value, A::Error> {
+                let d = serde::de::value::MapAccessDeserializer::new(map);
+                GraspPoseFile::deserialize(d).map(GraspPoseSource::Given)
+            }
+        }
+        d.deserialize_any(Source)
+    }
+}
+
 /// The full joint vector of `g` from values by joint name (radians or metres): unnamed
 /// joints open, all clamped to their limits; `name` prefixes errors (an unknown joint
 /// lists the known ones).

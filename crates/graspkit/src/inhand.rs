@@ -3,9 +3,11 @@
 //! `graspkit inhand capability`: which primitives can move an object at a grasp.
 
 use crate::error::{Error, Result};
-use crate::grasp::read_grasp_pose;
+use crate::grasp::GraspPoseSource;
 use crate::gripper::{GripperRef, resolve_gripper};
-use crate::simulate::{SimObjectSpec, TrajectoryFile, check_record, sim_object};
+use crate::mesh::load_mesh;
+use crate::simulate::{SimObjectSpec, TrajectoryFile, check_record, sim_body};
+use graspkit_geometry::Mesh;
 use graspkit_gripper::Gripper;
 use graspkit_inhand::control::{ControlSettings, LoopKind};
 pub use graspkit_inhand::limits::PrimitiveCapability;
@@ -28,8 +30,9 @@ pub struct PrimitiveRequest {
     pub target: SimObjectSpec,
     /// A gripper with belts on both fingers (`bop`).
     pub gripper: GripperRef,
-    /// The grasp `X_OG` (a pose file); None: G at the mesh frame's origin and axes.
-    pub pose: Option<PathBuf>,
+    /// The grasp `X_OG` (a pose file or the pose); None: G at the mesh frame's origin and
+    /// axes.
+    pub pose: Option<GraspPoseSource>,
     pub primitive: Primitive,
     /// Metres for translate, radians for pitch and roll.
     pub amount: f64,
@@ -147,10 +150,10 @@ fn belted_gripper(r: &GripperRef) -> Result<Gripper> {
     Ok(g)
 }
 
-/// `X_OG` from a pose file, or G at the mesh frame.
-fn grasp_of(pose: Option<&std::path::Path>, g: &Gripper) -> Result<Pose> {
+/// `X_OG` from a pose file or the given pose, or G at the mesh frame.
+fn grasp_of(pose: Option<&GraspPoseSource>, g: &Gripper) -> Result<Pose> {
     Ok(match pose {
-        Some(p) => read_grasp_pose(p, g)?.0,
+        Some(p) => p.resolve("pose", g)?.0,
         None => Pose::IDENTITY,
     })
 }
@@ -159,10 +162,17 @@ fn grasp_of(pose: Option<&std::path::Path>, g: &Gripper) -> Result<Pose> {
 /// placement seed, so the report does not depend on the thread count.
 pub fn primitive(req: &PrimitiveRequest) -> Result<PrimitiveReport> {
     check(req)?;
+    primitive_on(req, &load_mesh(&req.target.object, req.target.scale)?)
+}
+
+/// [`primitive`] on `mesh` (already at `req.target.scale`; `req.target.object` only names
+/// it in errors and recordings).
+pub fn primitive_on(req: &PrimitiveRequest, mesh: &Mesh) -> Result<PrimitiveReport> {
+    check(req)?;
     check_record(req.record.as_deref())?;
     let g = belted_gripper(&req.gripper)?;
-    let (mesh, object) = sim_object(&req.target)?;
-    let X_OG = grasp_of(req.pose.as_deref(), &g)?;
+    let object = sim_body(&req.target, mesh)?;
+    let X_OG = grasp_of(req.pose.as_ref(), &g)?;
     let mode = if req.closed_loop {
         LoopKind::Closed
     } else {
@@ -192,7 +202,7 @@ pub fn primitive(req: &PrimitiveRequest) -> Result<PrimitiveReport> {
         })
         .collect();
     if let (Some(path), Some((_, trajectory))) = (&req.record, runs.first()) {
-        TrajectoryFile::run(&req.target, &g, trajectory.clone()).write(path, &g, &mesh)?;
+        TrajectoryFile::run(&req.target, &g, trajectory.clone()).write(path, &g, mesh)?;
     }
     let trials: Vec<PrimitiveTrial> = runs
         .into_iter()
@@ -267,7 +277,8 @@ impl Display for PrimitiveReport {
 pub struct CapabilityRequest {
     pub target: SimObjectSpec,
     pub gripper: GripperRef,
-    pub pose: Option<PathBuf>,
+    /// The grasp `X_OG`; None: G at the mesh frame.
+    pub pose: Option<GraspPoseSource>,
     /// Twice one finger's contact force, N.
     pub grasp_force: f64,
 }
@@ -298,9 +309,15 @@ pub struct CapabilityReport {
 /// `graspkit inhand capability`.
 pub fn capability(req: &CapabilityRequest) -> Result<CapabilityReport> {
     check_grasp_force(req.grasp_force)?;
+    capability_on(req, &load_mesh(&req.target.object, req.target.scale)?)
+}
+
+/// [`capability`] on `mesh` (already at `req.target.scale`).
+pub fn capability_on(req: &CapabilityRequest, mesh: &Mesh) -> Result<CapabilityReport> {
+    check_grasp_force(req.grasp_force)?;
     let g = belted_gripper(&req.gripper)?;
-    let (_, object) = sim_object(&req.target)?;
-    let X_OG = grasp_of(req.pose.as_deref(), &g)?;
+    let object = sim_body(&req.target, mesh)?;
+    let X_OG = grasp_of(req.pose.as_ref(), &g)?;
     let settings = SimSettings {
         mu: req.target.mu,
         ..SimSettings::default()
@@ -358,14 +375,45 @@ pub struct InHandPlanRequest {
     pub object: PathBuf,
     pub scale: f64,
     pub gripper: GripperRef,
-    /// Grasp pose files `X_OG` of the start and the goal.
-    pub from: PathBuf,
-    pub to: PathBuf,
+    /// The start and the goal `X_OG`: grasp pose files or the poses.
+    pub from: GraspPoseSource,
+    pub to: GraspPoseSource,
     pub seed: u64,
     /// Wall-clock budget, seconds.
     pub time_limit: f64,
     /// Run the plan in physics too.
     pub execute: Option<ExecuteOptions>,
+}
+
+impl InHandPlanRequest {
+    /// `graspkit inhand plan`'s defaults: `bop`, seed 0, 5 s, not executed.
+    pub fn new(
+        object: impl Into<PathBuf>,
+        from: GraspPoseSource,
+        to: GraspPoseSource,
+    ) -> InHandPlanRequest {
+        InHandPlanRequest {
+            object: object.into(),
+            scale: 1.0,
+            gripper: GripperRef::named("bop"),
+            from,
+            to,
+            seed: 0,
+            time_limit: 5.0,
+            execute: None,
+        }
+    }
+}
+
+impl Default for ExecuteOptions {
+    /// `graspkit inhand plan --execute`'s defaults: mass from the volume, μ 0.5, 20 N.
+    fn default() -> ExecuteOptions {
+        ExecuteOptions {
+            mass: None,
+            mu: 0.5,
+            grasp_force: 20.0,
+        }
+    }
 }
 
 /// How a plan runs in physics.
@@ -389,32 +437,41 @@ pub struct InHandPlanReport {
 /// `graspkit inhand plan`. The plan's grasps are `X_GO` (the object in the hand frame G,
 /// centred between the jaws).
 pub fn plan(req: &InHandPlanRequest) -> Result<InHandPlanReport> {
-    if !(req.time_limit.is_finite() && req.time_limit > 0.0 && req.time_limit <= 3600.0) {
-        return Err(Error::bad_input(format!(
-            "time limit must be in (0, 3600] seconds, got {:e}",
-            req.time_limit
-        )));
+    check_time_limit(req.time_limit)?;
+    plan_on(req, &load_mesh(&req.object, req.scale)?)
+}
+
+fn check_time_limit(t: f64) -> Result<()> {
+    if t.is_finite() && t > 0.0 && t <= 3600.0 {
+        Ok(())
+    } else {
+        Err(Error::bad_input(format!(
+            "time limit must be in (0, 3600] seconds, got {t:e}"
+        )))
     }
+}
+
+/// [`plan`] on `mesh` (already at `req.scale`; `req.object` names it in errors).
+pub fn plan_on(req: &InHandPlanRequest, mesh: &Mesh) -> Result<InHandPlanReport> {
+    check_time_limit(req.time_limit)?;
     let g = belted_gripper(&req.gripper)?;
-    let mesh = crate::mesh::load_mesh(&req.object, req.scale)?;
     let settings = graspkit_inhand::plan::PlanSettings {
         time_limit: Some(std::time::Duration::from_secs_f64(req.time_limit)),
         ..Default::default()
     };
     let mut space =
-        graspkit_inhand::plan::InHandSpace::new(&mesh, &g, settings).ok_or_else(|| {
+        graspkit_inhand::plan::InHandSpace::new(mesh, &g, settings).ok_or_else(|| {
             Error::bad_input(format!(
                 "{}: no convex hull to plan with",
                 req.object.display()
             ))
         })?;
-    let start = read_grasp_pose(&req.from, &g)?.0.inverse();
-    let goal = read_grasp_pose(&req.to, &g)?.0.inverse();
+    let start = req.from.resolve("from", &g)?.0.inverse();
+    let goal = req.to.resolve("to", &g)?.0.inverse();
     let plan = graspkit_inhand::plan::plan(&mut space, &start, &goal, req.seed).map_err(|which| {
-        let file = if which == "start" { &req.from } else { &req.to };
+        let source = if which == "start" { req.from.name("from") } else { req.to.name("to") };
         Error::bad_input(format!(
-            "{}: not a grasp the belts can hold (both contacts on the belts, within the jaws' opening, clear of the palm)",
-            file.display()
+            "{source}: not a grasp the belts can hold (both contacts on the belts, within the jaws' opening, clear of the palm)"
         ))
     })?;
     let execution = match req.execute {
@@ -426,7 +483,7 @@ pub fn plan(req: &InHandPlanRequest) -> Result<InHandPlanReport> {
                 scale: req.scale,
                 ..SimObjectSpec::new(&req.object)
             };
-            let (_, body) = sim_object(&target)?;
+            let body = sim_body(&target, mesh)?;
             let settings = SimSettings {
                 mu: e.mu,
                 ..SimSettings::default()

@@ -50,6 +50,7 @@ pub mod quality;
 pub mod select;
 pub mod simulate;
 pub mod text;
+pub mod trajectory;
 pub mod validate;
 
 pub use error::{Error, ErrorKind, Result};

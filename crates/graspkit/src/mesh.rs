@@ -200,7 +200,21 @@ pub fn mesh_info_of(mesh: &Mesh, file: &str, scale: f64, density: f64) -> Result
 /// Most vertices around a ring or rings along a shape `make_mesh` builds.
 pub const MAX_SEGMENTS: usize = 100_000;
 
-/// A parametric object, SI units; round shapes have `segments` vertices around each ring.
+/// `graspkit mesh make`'s vertices around each ring of a round shape, when not given.
+pub const DEFAULT_SEGMENTS: usize = 64;
+/// `graspkit mesh make`'s rings (sphere pole to pole, capsule hemisphere, bottle shoulder).
+pub const DEFAULT_RINGS: usize = 32;
+
+fn default_segments() -> usize {
+    DEFAULT_SEGMENTS
+}
+
+fn default_rings() -> usize {
+    DEFAULT_RINGS
+}
+
+/// A parametric object, SI units; round shapes have `segments` vertices around each ring
+/// ([`DEFAULT_SEGMENTS`] and [`DEFAULT_RINGS`] when a file or a call leaves them out).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "shape", rename_all = "snake_case", deny_unknown_fields)]
 pub enum ShapeSpec {
@@ -208,26 +222,33 @@ pub enum ShapeSpec {
     Box { size: [f64; 3] },
     Sphere {
         radius: f64,
+        #[serde(default = "default_segments")]
         segments: usize,
+        #[serde(default = "default_rings")]
         rings: usize,
     },
     /// Along z, centred.
     Cylinder {
         radius: f64,
         height: f64,
+        #[serde(default = "default_segments")]
         segments: usize,
     },
     /// Along z; `length` between the hemisphere centres, `rings` per hemisphere.
     Capsule {
         radius: f64,
         length: f64,
+        #[serde(default = "default_segments")]
         segments: usize,
+        #[serde(default = "default_rings")]
         rings: usize,
     },
     /// `rings` in the shoulder.
     Bottle {
         size: shapes::BottleSize,
+        #[serde(default = "default_segments")]
         segments: usize,
+        #[serde(default = "default_rings")]
         rings: usize,
     },
     /// One of the industrial test parts of the synthesis table (fixed dimensions).
@@ -241,6 +262,7 @@ pub enum ShapeSpec {
         radius: f64,
         height: f64,
         wall: f64,
+        #[serde(default = "default_segments")]
         segments: usize,
     },
 }

@@ -2,16 +2,17 @@
 //! lift`), belt pull-in (`graspkit simulate pull-in`), and the trajectory file
 //! `graspkit.trajectory/1` they record.
 
-use crate::error::{Error, Result, write_file};
-use crate::grasp::read_grasp_pose;
+use crate::error::{Error, Result};
+use crate::grasp::GraspPoseSource;
 use crate::gripper::{GripperRef, resolve_gripper};
 use crate::mesh::load_mesh;
+pub(crate) use crate::trajectory::check_record;
+pub use crate::trajectory::{TRAJECTORY_FORMAT, TrajectoryFile};
 use graspkit_geometry::Mesh;
 use graspkit_grasp_file::GraspFile;
 use graspkit_gripper::Gripper;
 use graspkit_simulation::lift::start_penetration;
 use graspkit_simulation::object::{CollisionModel, DEFAULT_HULL_DIRECTIONS};
-use graspkit_simulation::record::Trajectory;
 use graspkit_simulation::{Failure, LiftOptions, LiftOutcome, SimObject, SimSettings};
 use graspkit_spatial::Pose;
 use serde::{Deserialize, Serialize};
@@ -304,25 +305,6 @@ fn check_joint_names(path: &Path, file: &GraspFile, g: &Gripper) -> Result<()> {
     Ok(())
 }
 
-/// Refuses a record path that is neither `.json` nor `.glb`.
-pub(crate) fn check_record(record: Option<&Path>) -> Result<()> {
-    if let Some(p) = record
-        && !(is_glb(p)
-            || p.extension()
-                .is_some_and(|e| e.eq_ignore_ascii_case("json")))
-    {
-        return Err(Error::bad_input(format!(
-            "--record {}: trajectories are written as .json or .glb",
-            p.display()
-        )));
-    }
-    Ok(())
-}
-
-fn is_glb(p: &Path) -> bool {
-    p.extension().is_some_and(|e| e.eq_ignore_ascii_case("glb"))
-}
-
 /// `graspkit simulate lift`.
 pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
     check_lift(req)?;
@@ -408,11 +390,11 @@ fn lift_run(
             },
         );
         let file = TrajectoryFile {
-            format: TRAJECTORY_FORMAT,
+            format: TRAJECTORY_FORMAT.to_string(),
             object: object_name.clone(),
             gripper: g.name().to_string(),
             grasp_id: Some(req.record_id),
-            verdict: Some(run.failure.map_or("held", |f| f.as_str())),
+            verdict: Some(run.failure.map_or("held", |f| f.as_str()).to_string()),
             trajectory: run.trajectory,
         };
         file.write(path, g, mesh)?;
@@ -437,55 +419,6 @@ fn lift_run(
     })
 }
 
-/// The format tag of recorded runs.
-pub const TRAJECTORY_FORMAT: &str = "graspkit.trajectory/1";
-
-/// A recorded run as written to `.json`: object and link poses over time, in W.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct TrajectoryFile {
-    pub format: &'static str,
-    pub object: String,
-    pub gripper: String,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub grasp_id: Option<u64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub verdict: Option<&'static str>,
-    pub trajectory: Option<Trajectory>,
-}
-
-impl TrajectoryFile {
-    /// A run of `gripper` on `target` with no grasp id or verdict (pull-in, in-hand).
-    pub fn run(
-        target: &SimObjectSpec,
-        gripper: &Gripper,
-        trajectory: Option<Trajectory>,
-    ) -> TrajectoryFile {
-        TrajectoryFile {
-            format: TRAJECTORY_FORMAT,
-            object: target.object.display().to_string(),
-            gripper: gripper.name().to_string(),
-            grasp_id: None,
-            verdict: None,
-            trajectory,
-        }
-    }
-
-    /// Writes the run atomically: an animated binary glTF for `.glb` (the gripper's links
-    /// and the object's mesh moving), else this JSON.
-    pub fn write(&self, path: &Path, gripper: &Gripper, mesh: &Mesh) -> Result<()> {
-        let bytes = if is_glb(path) {
-            self.trajectory
-                .as_ref()
-                .map(|t| t.to_glb(gripper, mesh))
-                .unwrap_or_default()
-        } else {
-            serde_json::to_vec(self)
-                .map_err(|e| Error::from_source(crate::ErrorKind::Internal, e))?
-        };
-        write_file(path, &bytes)
-    }
-}
-
 /// `graspkit simulate pull-in`: belts pull a fingertip grasp into the hand.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -493,13 +426,27 @@ pub struct PullInRequest {
     pub target: SimObjectSpec,
     /// A gripper with belts.
     pub gripper: GripperRef,
-    /// A grasp pose file: `X_OG` and joints.
-    pub pose: PathBuf,
+    /// The grasp: `X_OG` and joints, a grasp pose file or the pose.
+    pub pose: GraspPoseSource,
     /// Belt surface speed, m/s.
     pub belt_speed: f64,
     /// Seconds the belts run.
     pub duration: f64,
     pub record: Option<PathBuf>,
+}
+
+impl PullInRequest {
+    /// `graspkit simulate pull-in`'s defaults: `velvet`, belts at 0.05 m/s for 2 s.
+    pub fn new(object: impl Into<PathBuf>, pose: GraspPoseSource) -> PullInRequest {
+        PullInRequest {
+            target: SimObjectSpec::new(object),
+            gripper: GripperRef::named("velvet"),
+            pose,
+            belt_speed: 0.05,
+            duration: 2.0,
+            record: None,
+        }
+    }
 }
 
 /// What the belts did.
@@ -522,16 +469,27 @@ pub struct PullInReport {
 
 /// `graspkit simulate pull-in`.
 pub fn pull_in(req: &PullInRequest) -> Result<PullInReport> {
+    check_pull_in(req)?;
+    pull_in_on(req, &load_mesh(&req.target.object, req.target.scale)?)
+}
+
+fn check_pull_in(req: &PullInRequest) -> Result<()> {
     let ok = req.belt_speed.is_finite() && req.duration.is_finite() && req.duration > 0.0;
     if !ok {
         return Err(Error::bad_input(
             "duration must be > 0 seconds and the belt speed finite",
         ));
     }
-    check_record(req.record.as_deref())?;
-    let (mesh, object) = sim_object(&req.target)?;
+    check_record(req.record.as_deref())
+}
+
+/// [`pull_in`] on `mesh` (already at `req.target.scale`; `req.target.object` names it in
+/// errors and recordings).
+pub fn pull_in_on(req: &PullInRequest, mesh: &Mesh) -> Result<PullInReport> {
+    check_pull_in(req)?;
+    let object = sim_body(&req.target, mesh)?;
     let g = resolve_gripper(&req.gripper)?;
-    let (X_OG, q0) = read_grasp_pose(&req.pose, &g)?;
+    let (X_OG, q0) = req.pose.resolve("pose", &g)?;
     let options = graspkit_simulation::PullInOptions {
         belt_speed: req.belt_speed,
         duration: req.duration,
@@ -543,9 +501,9 @@ pub fn pull_in(req: &PullInRequest) -> Result<PullInReport> {
         ..Default::default()
     };
     let r = graspkit_simulation::pull_in(&g, &object, &X_OG, &q0, &options)
-        .map_err(|e| Error::from(e).context(req.pose.display()))?;
+        .map_err(|e| Error::from(e).context(req.pose.name("pose")))?;
     if let Some(path) = &req.record {
-        TrajectoryFile::run(&req.target, &g, r.trajectory.clone()).write(path, &g, &mesh)?;
+        TrajectoryFile::run(&req.target, &g, r.trajectory.clone()).write(path, &g, mesh)?;
     }
     let links = |c: &[(String, f64)]| c.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
     Ok(PullInReport {

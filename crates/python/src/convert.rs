@@ -4,7 +4,7 @@
 use crate::errors::{IntoPy, input};
 use graspkit::{Pose, PoseJson, Vec3};
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArray2, PyArray3, PyReadonlyArray1, PyReadonlyArray2, ToPyArray};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use serde::Serialize;
@@ -116,12 +116,15 @@ pub fn points_arg(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<Vec<Vec3>> {
 /// A report: the library's serializable report, read as attributes (`r.epsilon`,
 /// `r.contacts[0]["point"]`) or as a dict (`r.to_dict()`), the JSON the CLI prints with
 /// `--json`. Held as a JSON value and turned into Python objects on first use, so a call
-/// whose report is never read pays only for the JSON value.
+/// whose report is never read pays only for the JSON value. Some reports also offer
+/// numpy arrays of their numbers (`contact_points`); they are not in the dict, and each
+/// read returns a new array.
 #[pyclass(module = "graspkit", frozen, name = "Report")]
 pub struct Report {
     value: serde_json::Value,
     dict: std::sync::OnceLock<Py<PyDict>>,
     kind: &'static str,
+    arrays: Vec<(&'static str, numpy::ndarray::ArrayD<f64>)>,
 }
 
 impl Report {
@@ -140,7 +143,23 @@ impl Report {
             value,
             dict: std::sync::OnceLock::new(),
             kind,
+            arrays: Vec::new(),
         })
+    }
+
+    /// The report with the array attribute `name` (float64, `shape`, row-major `data`).
+    pub fn with_array(mut self, name: &'static str, shape: &[usize], data: Vec<f64>) -> Report {
+        let a = numpy::ndarray::ArrayD::from_shape_vec(shape, data)
+            .expect("the caller's data fills the shape");
+        self.arrays.push((name, a));
+        self
+    }
+
+    /// The dict's keys, then the array attributes.
+    fn fields(&self) -> Vec<String> {
+        let mut k = self.keys();
+        k.extend(self.arrays.iter().map(|(n, _)| n.to_string()));
+        k
     }
 
     fn dict<'py>(&self, py: Python<'py>) -> PyResult<&Bound<'py, PyDict>> {
@@ -161,12 +180,15 @@ impl Report {
 #[pymethods]
 impl Report {
     fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+        if let Some((_, a)) = self.arrays.iter().find(|(n, _)| *n == name) {
+            return Ok(a.to_pyarray(py).into_any());
+        }
         match self.dict(py)?.get_item(name)? {
             Some(v) => Ok(v),
             None => Err(pyo3::exceptions::PyAttributeError::new_err(format!(
                 "{} has no field '{name}' (fields: {})",
                 self.kind,
-                self.keys().join(", ")
+                self.fields().join(", ")
             ))),
         }
     }
@@ -185,8 +207,9 @@ impl Report {
             .unwrap_or_default()
     }
 
+    /// The fields, the array attributes, then the methods.
     fn __dir__(&self) -> Vec<String> {
-        let mut k = self.keys();
+        let mut k = self.fields();
         k.extend(["to_dict".to_string(), "keys".to_string()]);
         k
     }

@@ -12,6 +12,7 @@ mod gripper;
 mod inhand;
 mod mesh;
 mod quality;
+mod trajectory;
 mod usecases;
 
 use pyo3::prelude::*;
@@ -74,6 +75,7 @@ fn _graspkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<quality::QualityBatch>()?;
     m.add_class::<db::PyGraspDb>()?;
     m.add_class::<db::Selector>()?;
+    m.add_class::<trajectory::PyTrajectory>()?;
     m.add_function(wrap_pyfunction!(quality::quality, m)?)?;
     m.add_function(wrap_pyfunction!(quality::quality_batch, m)?)?;
     m.add_function(wrap_pyfunction!(usecases::evaluate, m)?)?;
@@ -82,6 +84,8 @@ fn _graspkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(design::design, m)?)?;
     m.add_function(wrap_pyfunction!(inhand::inhand_primitive, m)?)?;
     m.add_function(wrap_pyfunction!(inhand::inhand_capability, m)?)?;
+    m.add_function(wrap_pyfunction!(inhand::inhand_plan, m)?)?;
+    m.add_function(wrap_pyfunction!(inhand::simulate_pull_in, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -60,7 +60,18 @@ pub fn evaluate(
     let r = released(py, || {
         evaluate_prepared(&prepared, &g.gripper, &X_OG, &q, close, (mu, edges))
     })?;
-    Report::of(py, "EvalReport", &r)
+    let xyz = |p: &graspkit::Xyz| [p.x, p.y, p.z];
+    let points = r.contacts.iter().flat_map(|c| xyz(&c.point)).collect();
+    let normals = r.contacts.iter().flat_map(|c| xyz(&c.normal)).collect();
+    // In the gripper's joint order (the dict is by name and holds every joint).
+    let joint_values = (g.gripper.joints().iter())
+        .map(|j| r.joints.get(&j.name).copied().unwrap_or(f64::NAN))
+        .collect();
+    let k = r.contacts.len();
+    Ok(Report::of(py, "EvalReport", &r)?
+        .with_array("contact_points", &[k, 3], points)
+        .with_array("contact_normals", &[k, 3], normals)
+        .with_array("joint_values", &[g.gripper.joints().len()], joint_values))
 }
 
 /// What a plan produced.
@@ -259,11 +270,12 @@ fn plan_result(py: Python<'_>, o: PlanOutcome) -> PyResult<PlanResult> {
 /// The lift test (`graspkit simulate lift`): each grasp from the open hand at its `X_OG`
 /// closes (parallel jaws with `force` N per jaw), lifts 10 cm, shakes and holds, on
 /// rapier3d with friction `mu`; the object weighs `mass` kg (None: its volume at
-/// `density` kg/m³). `grasps` is a `GraspFile` or a path. Returns the verdicts as
-/// `simulate lift --json` prints them.
+/// `density` kg/m³). `grasps` is a `GraspFile` or a path. `record` (a `.json` or `.glb`
+/// path) writes the run of grasp `record_id` (read it back with `Trajectory.load`).
+/// Returns the verdicts as `simulate lift --json` prints them.
 #[pyfunction]
 #[pyo3(signature = (object, gripper, grasps, *, force = 40.0, mu = 0.8, mass = None,
-    density = 1000.0, collision = "auto", threads = None))]
+    density = 1000.0, collision = "auto", record = None, record_id = 0, threads = None))]
 #[allow(clippy::too_many_arguments)] // Python keyword arguments.
 pub fn simulate_lift(
     py: Python<'_>,
@@ -275,6 +287,8 @@ pub fn simulate_lift(
     mass: Option<f64>,
     density: f64,
     collision: &str,
+    record: Option<PathBuf>,
+    record_id: u64,
     threads: Option<usize>,
 ) -> PyResult<Report> {
     let g = gripper_arg(gripper)?;
@@ -292,8 +306,8 @@ pub fn simulate_lift(
         gripper: g.reference.clone(),
         grasps: grasps_name,
         force,
-        record: None,
-        record_id: 0,
+        record,
+        record_id,
     };
     let mesh = object.mesh.clone();
     let r = detached(py, threads, || lift_grasps(&req, &mesh, &file))?;

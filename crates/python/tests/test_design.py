@@ -20,9 +20,38 @@ def untimed(x):
     return x
 
 
-def test_design_refuses_unknown_options_and_in_memory_meshes(ball):
+def test_design_refuses_unknown_options_and_mixed_scales(ball):
     with pytest.raises(gk.InputError, match="unknown field `q_desire`"):
         gk.design([ball], q_desire=0.2)
-    made = gk.Mesh.make("sphere", radius=0.03, segments=16, rings=8)
-    with pytest.raises(gk.InputError, match="a Mesh made from arrays has no file"):
-        gk.design([made])
+    with pytest.raises(gk.InputError, match="design: a Mesh at scale 2 in a design at scale 1"):
+        gk.design([gk.Mesh.load(ball, 2.0)], scale=1.0)
+    with pytest.raises(gk.InputError, match="objects: expected Meshes, paths"):
+        gk.design([3])
+
+
+def test_an_in_memory_mesh_designs_as_its_file(ball):
+    from_file = gk.Mesh.load(ball)
+    arrays = gk.Mesh.from_arrays(from_file.vertices, from_file.faces, name=ball)
+    options = dict(poses=10, max_modules=4, bases=["linear", "circular"])
+    a = untimed(gk.design([arrays], **options).to_dict())
+    b = untimed(gk.design([from_file], **options).to_dict())
+    assert a == b and a["found"] is not None
+    # A scaled Mesh is a scaled design: the request takes the Mesh's scale.
+    scaled = gk.design([gk.Mesh.load(ball, 1.5)], **options).to_dict()
+    by_path = gk.design([ball], scale=1.5, **options).to_dict()
+    assert untimed(scaled) == untimed(by_path)
+
+
+def test_ctrl_c_stops_a_design_within_a_batch(ball):
+    calls = []
+
+    def interrupt(p):
+        calls.append(p)
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        # Unreachable quality: without the stop it would try every configuration.
+        gk.design([ball], poses=10, max_modules=6, q_desired=10.0, progress=interrupt,
+                  threads=1)
+    # One batch at most (two configurations per thread) ran after the interrupt.
+    assert 1 <= len(calls) <= 2

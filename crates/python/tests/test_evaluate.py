@@ -83,3 +83,31 @@ def test_bad_joints_raise_input_errors(box):
         gk.evaluate(m, "robotiq-2f85", top_grasp(), joints=[0.0, 0.0, 0.0])
     with pytest.raises(gk.InputError, match="must be finite"):
         gk.evaluate(m, "robotiq-2f85", top_grasp(), joints={"left_finger_joint": float("inf")})
+
+
+def test_contacts_and_joints_as_arrays(box):
+    g = gk.Gripper.builtin("robotiq-2f85")
+    r = gk.evaluate(gk.Mesh.load(box), g, top_grasp(), close=True)
+    d = r.to_dict()
+    k = len(d["contacts"])
+    assert k >= 2
+    assert r.contact_points.shape == (k, 3) and r.contact_points.dtype == np.float64
+    assert r.contact_normals.shape == (k, 3)
+    for i, c in enumerate(d["contacts"]):
+        assert r.contact_points[i].tolist() == [c["point"][a] for a in "xyz"]
+        assert r.contact_normals[i].tolist() == [c["normal"][a] for a in "xyz"]
+    assert r.joint_values.tolist() == [d["joints"][n] for n in g.joint_names]
+    # The arrays are not in the dict (it stays the CLI's JSON) but are listed.
+    assert "contact_points" not in d and "contact_points" in dir(r)
+    # Each read is a new array: changing one leaves the report as it was.
+    r.contact_points[0, 0] = 99.0
+    assert r.contact_points[0, 0] == d["contacts"][0]["point"]["x"]
+    # Points on the 50 x 60 x 100 mm box centred on O, unit normals.
+    half = np.array([0.025, 0.03, 0.05])
+    assert np.all(np.abs(r.contact_points) <= half + 1e-4)
+    assert np.allclose(np.linalg.norm(r.contact_normals, axis=1), 1.0)
+
+
+def test_no_contacts_give_empty_arrays(box):
+    r = gk.evaluate(gk.Mesh.load(box), "robotiq-2f85", top_grasp(), close=False)
+    assert r.contact_points.shape == (0, 3) and r.contact_normals.shape == (0, 3)

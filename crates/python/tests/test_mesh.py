@@ -114,7 +114,10 @@ def test_make_builds_what_mesh_make_writes(cli):
     from_file = gk.Mesh.load("can.stl")
     assert made.info().volume == pytest.approx(from_file.info().volume, rel=1e-6)
     assert len(made) == len(from_file)
-    with pytest.raises(gk.InputError, match="missing field `segments`"):
-        gk.Mesh.make("sphere", radius=0.03)
+    # Left out, segments and rings are the CLI's defaults (64, 32).
+    cli.run("mesh", "make", "sphere", "--radius", "0.03", "-o", "ball.stl")
+    assert len(gk.Mesh.make("sphere", radius=0.03)) == len(gk.Mesh.load("ball.stl"))
+    with pytest.raises(gk.InputError, match="missing field `radius`"):
+        gk.Mesh.make("sphere")
     with pytest.raises(gk.InputError, match="radius"):
         gk.Mesh.make("sphere", radius=-1.0, segments=8, rings=4)

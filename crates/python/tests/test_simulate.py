@@ -1,3 +1,4 @@
+import numpy as np
 import pytest
 
 import graspkit as gk
@@ -42,3 +43,23 @@ def test_bad_lift_requests_raise(planned):
         gk.simulate_lift(m, "robotiq-2f85", grasps, mu=float("nan"))
     with pytest.raises(gk.GraspkitError, match="missing.yaml"):
         gk.simulate_lift(m, "robotiq-2f85", "missing.yaml")
+
+
+def test_a_recorded_lift_test_reads_back(cli, planned):
+    box, grasps = planned
+    m = gk.Mesh.load(box)
+    first = gk.GraspFile.read(grasps).ids[0]
+    r = gk.simulate_lift(m, "robotiq-2f85", grasps, record="lift.json", record_id=int(first))
+    cli.run("simulate", "lift", "--object", box, "--gripper", "robotiq-2f85", "--grasps",
+            grasps, "--record", "cli.json", "--record-id", str(first))
+    run = gk.Trajectory.load("lift.json")
+    assert run.grasp_id == first
+    verdict = next(g for g in r.grasps if g["id"] == first)
+    assert run.verdict == (verdict["failure"] or "held")
+    # The same run as the CLI's recording, frame for frame.
+    cli_run = gk.Trajectory.load("cli.json")
+    assert np.array_equal(run.t, cli_run.t) and np.array_equal(run.X_WO, cli_run.X_WO)
+    assert np.array_equal(run.X_WL, cli_run.X_WL)
+    # Held: the object ends about the 10 cm lift higher than it started.
+    if run.verdict == "held":
+        assert run.X_WO[-1, 2, 3] - run.X_WO[0, 2, 3] == pytest.approx(0.1, abs=0.02)

@@ -192,6 +192,38 @@ class GraspDb:
     def selector(self, config: PathArg) -> "Selector":
         """Selection with the configuration select.yaml (robot, tool, heuristics)."""
 
+class Trajectory:
+    """A recorded run read back (``record="run.json"`` of ``inhand_primitive``,
+    ``simulate_pull_in``; ``graspkit simulate lift --record``): poses in the world
+    frame W over time."""
+
+    @staticmethod
+    def load(path: PathArg) -> "Trajectory":
+        """Reads a ``graspkit.trajectory/1`` JSON file; errors name the file and field."""
+    @property
+    def object(self) -> str: ...
+    @property
+    def gripper(self) -> str: ...
+    @property
+    def grasp_id(self) -> Optional[int]:
+        """A lift test's grasp id, else None."""
+    @property
+    def verdict(self) -> Optional[str]:
+        """A lift test's verdict (``held`` or the failure), else None."""
+    @property
+    def links(self) -> list[str]:
+        """Link names, in the order of ``X_WL``'s second axis."""
+    @property
+    def t(self) -> npt.NDArray[np.float64]:
+        """Seconds since the start, (T,)."""
+    @property
+    def X_WO(self) -> npt.NDArray[np.float64]:
+        """The object's pose per frame, (T, 4, 4)."""
+    @property
+    def X_WL(self) -> npt.NDArray[np.float64]:
+        """Every link's pose per frame, (T, L, 4, 4)."""
+    def __len__(self) -> int: ...
+
 class Selector:
     def select(
         self,
@@ -239,7 +271,11 @@ def evaluate(
     mu: float = 0.5,
     edges: int = 8,
 ) -> Report:
-    """The hand at X_OG (closed onto the object when ``close``): contacts, quality."""
+    """The hand at X_OG (closed onto the object when ``close``): contacts (link, point
+    ``p_OC`` m, normal into the object, in O), quality (epsilon, volume, force_closure),
+    joints by name, collisions, as ``graspkit grasp eval --json``. Also as float64
+    arrays: ``contact_points`` and ``contact_normals`` (K, 3) in O, ``joint_values`` (J,)
+    in ``gripper.joint_names`` order (radians or metres)."""
 
 def plan(
     object: Mesh,
@@ -275,9 +311,12 @@ def simulate_lift(
     mass: Optional[float] = None,
     density: float = 1000.0,
     collision: str = "auto",
+    record: Optional[PathArg] = None,
+    record_id: int = 0,
     threads: Optional[int] = None,
 ) -> Report:
-    """Close, lift 10 cm, shake, hold (rapier3d); verdicts per grasp."""
+    """Close, lift 10 cm, shake, hold (rapier3d); verdicts per grasp. ``record`` (.json
+    or .glb) writes the run of grasp ``record_id`` (``Trajectory.load`` reads it)."""
 
 def design(
     objects: Sequence[Union[Mesh, PathArg]],
@@ -288,21 +327,62 @@ def design(
 ) -> Report:
     """Grows a modular gripper until a grasp of every object reaches ``q_desired``
     (``graspkit design``); ``options`` are the request's fields (q_desired, poses,
-    max_modules_per_finger, planner, bases, twists, mu, seed, module, scale, out)."""
+    max_modules_per_finger, planner, bases, twists, mu, seed, module, scale, out).
+    Meshes come at their own scale (the request takes it); paths and built-in names are
+    loaded at ``scale``. ``progress`` sees {modules, evaluated, best} per configuration;
+    an exception in it or Ctrl-C stops the search after the batch under way and is
+    raised."""
 
 def inhand_primitive(
     object: Union[Mesh, PathArg],
     primitive: str,
     amount: float,
     *,
+    pose: Optional[Union[PoseLike, PathArg]] = None,
     threads: Optional[int] = None,
     **options: Any,
 ) -> Report:
     """A belt primitive on a held object in physics (``graspkit inhand primitive``):
     ``translate`` along z of G (``amount`` metres), ``pitch`` about x or ``roll`` about y
-    (radians); ``options`` are the request's fields (gripper, pose, closed_loop,
-    grasp_force N, trials, seed, perturb_position m, perturb_angle rad, gravity, record,
+    (radians), the hand at ``pose`` (``X_OG``, or a grasp pose file; None: G at the mesh
+    frame). ``options`` are the request's fields (gripper, closed_loop, grasp_force N,
+    trials, seed, perturb_position m, perturb_angle rad, gravity, record,
     target={mu, mass, density, collision})."""
 
-def inhand_capability(object: Union[Mesh, PathArg], **options: Any) -> Report:
-    """Which primitives can move the object at a grasp (``graspkit inhand capability``)."""
+def inhand_capability(
+    object: Union[Mesh, PathArg],
+    *,
+    pose: Optional[Union[PoseLike, PathArg]] = None,
+    **options: Any,
+) -> Report:
+    """Which primitives can move the object at the grasp ``pose`` (``X_OG``)
+    (``graspkit inhand capability``): force along z (N) and torques about x and y (N m)
+    the sliding belts deliver against the object's weight; ``grasp_force`` 40 N."""
+
+def inhand_plan(
+    object: Union[Mesh, PathArg],
+    start: Union[PoseLike, PathArg],
+    goal: Union[PoseLike, PathArg],
+    *,
+    execute: Optional[Union[bool, Mapping[str, Any]]] = None,
+    **options: Any,
+) -> Report:
+    """A grasp-to-grasp plan of belt primitives (``graspkit inhand plan``, RRT-Connect
+    over a quasi-static model) from ``start`` to ``goal`` (``X_OG`` each, or grasp pose
+    files). ``options``: gripper ({"name": "bop"}), seed (0), time_limit (5 s).
+    ``execute`` True or {mass kg, mu 0.5, grasp_force 20 N} also runs the plan in
+    physics. The report's ``plan.grasps`` are ``X_GO`` (the object in the hand)."""
+
+def simulate_pull_in(
+    object: Union[Mesh, PathArg],
+    gripper: GripperLike,
+    pose: Union[PoseLike, PathArg],
+    *,
+    joints: Optional[Mapping[str, float]] = None,
+    **options: Any,
+) -> Report:
+    """Belts pull a fingertip grasp into the hand (``graspkit simulate pull-in``, gravity
+    off): ``pose`` is ``X_OG`` (or a grasp pose file) with ``joints`` by name.
+    ``options``: belt_speed (0.05 m/s), duration (2 s), record (.json or .glb path),
+    target={mu 0.8, mass kg, density kg/m^3, collision}. Reports contacts_before/after
+    (links), travel toward the palm (m), pull_out_before/after (N)."""
