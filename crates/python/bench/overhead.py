@@ -2,7 +2,7 @@
 `cargo bench -p graspkit --bench usecases` (same grasps, same object and pose).
 
     maturin develop --release          # in crates/python, inside the virtual environment
-    python crates/python/bench/overhead.py
+    python crates/python/bench/overhead.py [--only quality|evaluate|threads]
 
 Prints medians of repeated runs: quality_batch on 10,000 grasps (compare with
 quality_batch_10000), evaluate per call (compare with evaluate_prepared_ball), and two
@@ -11,6 +11,7 @@ plans in two threads against the same two one after the other (the GIL is releas
 
 from __future__ import annotations
 
+import argparse
 import statistics
 import threading
 import time
@@ -52,14 +53,20 @@ def median_seconds(f: Callable[[], object], repeats: int) -> float:
     return statistics.median(times)
 
 
-def main() -> None:
+def bench_quality() -> None:
     p, n = spiral_grasps(10_000)
     batch = gk.quality_batch(p, n, torque_scale=20.0, mu=0.5, edges=8)
     print(f"quality_batch, 10,000 grasps ({int(batch.force_closure.sum())} in force closure): "
           f"median {median_seconds(lambda: gk.quality_batch(p, n, torque_scale=20.0), 3):.2f} s")
 
+
+def ball_and_hand() -> tuple[gk.Mesh, gk.Gripper]:
     ball = gk.Mesh.make("sphere", name="ball", radius=0.03, segments=32, rings=16)
-    hand = gk.Gripper.builtin("robotiq-2f85")
+    return ball, gk.Gripper.builtin("robotiq-2f85")
+
+
+def bench_evaluate() -> None:
+    ball, hand = ball_and_hand()
     X = np.eye(4)
     X[:3, :3] = np.diag([1.0, -1.0, -1.0])
     r = gk.evaluate(ball, hand, X)
@@ -73,7 +80,12 @@ def main() -> None:
     missed = median_seconds(loop(lambda: gk.evaluate(ball, hand, far), 20 * calls), 5) / (20 * calls)
     print(f"evaluate (0.5 m above the ball, closing on nothing): median {missed * 1e6:.2f} us per call")
 
-    plan = lambda: gk.plan(ball, hand, grasps=100_000, max_restarts=1536, seed=4, threads=1)
+
+def bench_threads() -> None:
+    ball, hand = ball_and_hand()
+    def plan() -> gk.PlanResult:
+        return gk.plan(ball, hand, grasps=100_000, max_restarts=1536, seed=4, threads=1)
+
     one = median_seconds(lambda: (plan(), plan()), 3)
     def two_threads() -> None:
         ts = [threading.Thread(target=plan) for _ in range(2)]
@@ -84,6 +96,18 @@ def main() -> None:
     both = median_seconds(two_threads, 3)
     print(f"two plans (threads=1 each): one after the other {one:.2f} s, "
           f"in two Python threads {both:.2f} s ({one / both:.2f}x)")
+
+
+BENCHES = {"quality": bench_quality, "evaluate": bench_evaluate, "threads": bench_threads}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
+    parser.add_argument("--only", choices=sorted(BENCHES), help="run one of the benchmarks")
+    args = parser.parse_args()
+    for name, bench in BENCHES.items():
+        if args.only in (None, name):
+            bench()
 
 
 if __name__ == "__main__":

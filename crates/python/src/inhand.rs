@@ -119,8 +119,8 @@ pub fn inhand_capability(
 /// quasi-static model) from `start` to `goal` (`X_OG` each: 4×4, `(position,
 /// quaternion_xyzw)` or a pose file). Keyword arguments: `gripper` `{"name": "bop"}`,
 /// `seed` 0, `time_limit` 5 s, `execute` (None, or `{"mass", "mu": 0.5, "grasp_force":
-/// 20}` to run the plan in physics; `True` takes those defaults). The report's grasps
-/// are `X_GO`.
+/// 20}` to run the plan in physics; `True` takes those defaults). The report's poses
+/// (start, goal, each step's) are `X_GO`, the object in the hand frame G.
 #[pyfunction]
 #[pyo3(signature = (object, start, goal, *, execute = None, **options))]
 pub fn inhand_plan(

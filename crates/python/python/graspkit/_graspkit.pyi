@@ -371,7 +371,8 @@ def inhand_plan(
     over a quasi-static model) from ``start`` to ``goal`` (``X_OG`` each, or grasp pose
     files). ``options``: gripper ({"name": "bop"}), seed (0), time_limit (5 s).
     ``execute`` True or {mass kg, mu 0.5, grasp_force 20 N} also runs the plan in
-    physics. The report's ``plan.grasps`` are ``X_GO`` (the object in the hand)."""
+    physics. The report's poses (``plan.start``, ``plan.goal``, each step's ``X_GO``) are
+    ``X_GO``, the object in the hand frame G."""
 
 def simulate_pull_in(
     object: Union[Mesh, PathArg],
