@@ -22,8 +22,9 @@ pub enum InhandCommand {
 }
 
 #[derive(Args)]
-#[command(after_help = "Example:
+#[command(after_help = "Examples:
   graspkit inhand plan --object ball.stl --from a.json --to b.json --json
+  graspkit inhand plan --object ball.stl --from a.json --to b.json --execute --out plan.yaml --record run.glb
 
 --from and --to are grasp pose files (JSON {position, orientation, joints}): X_OG, the
 grasp frame G in the object's frame. The planner (the BOP thesis's bidirectional
@@ -66,6 +67,12 @@ pub struct PlanArgs {
     /// For --execute: twice one finger's contact force, newtons.
     #[arg(long, default_value_t = 20.0, value_parser = positive)]
     pub grasp_force: f64,
+    /// Write the plan (and its run) as JSON or YAML.
+    #[arg(long, value_name = "plan.json|plan.yaml")]
+    pub out: Option<PathBuf>,
+    /// For --execute: write the run in physics (JSON poses over time, or an animated .glb).
+    #[arg(long, value_name = "out.json|out.glb")]
+    pub record: Option<PathBuf>,
     #[arg(long)]
     pub json: bool,
 }
@@ -179,7 +186,12 @@ fn run_plan(a: PlanArgs) -> CliResult {
             mu: a.mu,
             grasp_force: a.grasp_force,
         }),
+        out: a.out,
+        record: a.record,
     })?;
+    for p in &r.written {
+        eprintln!("wrote {}", p.display());
+    }
     print_report(a.json, &r)
 }
 

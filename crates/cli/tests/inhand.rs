@@ -202,3 +202,63 @@ fn a_ball_is_planned_from_one_grasp_to_another() {
     ]);
     assert_user_error(&out, "far.json");
 }
+
+#[test]
+fn a_plan_is_written_and_its_run_recorded() {
+    let ball = ball();
+    let a = pose_file("wa.json", [0.0, 0.0, 0.0, 1.0], 0.0);
+    let b = pose_file("wb.json", [0.3, 0.2, 0.1, 0.927], 0.0);
+    let (yaml, run) = (tmp_in("inhand", "plan.yaml"), tmp_in("inhand", "run.json"));
+    let glb = tmp_in("inhand", "run.glb");
+    let plan = |extra: &[&str]| {
+        let mut args = vec![
+            "inhand", "plan", "--object", &ball, "--from", &a, "--to", &b,
+        ];
+        args.extend_from_slice(extra);
+        graspkit(&args)
+    };
+    let (y, r, g) = (
+        yaml.to_str().unwrap(),
+        run.to_str().unwrap(),
+        glb.to_str().unwrap(),
+    );
+    let out = plan(&[
+        "--execute",
+        "--mass",
+        "0.02",
+        "--out",
+        y,
+        "--record",
+        r,
+        "--json",
+    ]);
+    let printed = json(&out);
+    assert!(stderr(&out).contains("wrote"), "{}", stderr(&out));
+    // The file holds the report the command printed, in YAML.
+    let text = std::fs::read_to_string(&yaml).unwrap();
+    let written: serde_json::Value = serde_saphyr::from_str(&text).unwrap();
+    assert_eq!(written["plan"]["steps"], printed["plan"]["steps"]);
+    assert_eq!(written["execution"]["held"], printed["execution"]["held"]);
+    // The recording: the run's frames, every link in each.
+    let rec: serde_json::Value = serde_json::from_slice(&std::fs::read(&run).unwrap()).unwrap();
+    assert_eq!(rec["format"], "graspkit.trajectory/1");
+    let t = &rec["trajectory"];
+    let frames = t["frames"].as_array().unwrap();
+    assert!(frames.len() > 10);
+    let links = t["links"].as_array().unwrap().len();
+    assert!(
+        frames
+            .iter()
+            .all(|f| f["links"].as_array().unwrap().len() == links)
+    );
+    // An animated glTF the same way.
+    assert!(plan(&["--execute", "--record", g]).status.success());
+    assert_eq!(&std::fs::read(&glb).unwrap()[..4], b"glTF");
+    // A recording needs the run; unknown formats are refused before planning.
+    assert_user_error(&plan(&["--record", r]), "--execute");
+    assert_user_error(&plan(&["--out", "plan.txt"]), ".json or .yaml");
+    assert_user_error(
+        &plan(&["--execute", "--record", "run.txt"]),
+        ".json or .glb",
+    );
+}

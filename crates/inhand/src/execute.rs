@@ -2,13 +2,14 @@
 //! held at the plan's start, each step run by its primitive in closed loop, the grasp
 //! compared with the plan's after every step.
 
-use crate::control::{ControlSettings, LoopKind, grasp_now, hold, run_primitive};
+use crate::control::{ControlSettings, LoopKind, grasp_now, hold_recorded, run_primitive};
 use crate::estimate::PoseSensor;
 use crate::metric::grasp_distance;
 use crate::model::HeldObject;
 use crate::plan::InHandPlan;
 use crate::primitive::Primitive;
 use graspkit_gripper::Gripper;
+use graspkit_simulation::record::Trajectory;
 use graspkit_simulation::{SimObject, SimSettings};
 use serde::Serialize;
 
@@ -46,14 +47,29 @@ pub fn execute(
     jaw_force: f64,
     settings: &SimSettings,
 ) -> Execution {
+    execute_recorded(gripper, body, model, plan, jaw_force, settings, None).0
+}
+
+/// [`execute`], recording the run (closing, settling, every step) every `record_every`-th
+/// simulation step.
+pub fn execute_recorded(
+    gripper: &Gripper,
+    body: &SimObject,
+    model: &HeldObject,
+    plan: &InHandPlan,
+    jaw_force: f64,
+    settings: &SimSettings,
+    record_every: Option<usize>,
+) -> (Execution, Option<Trajectory>) {
     let control = ControlSettings::default();
-    let mut run = hold(
+    let mut run = hold_recorded(
         gripper,
         body,
         &plan.start.inverse(),
         jaw_force,
         true,
         settings,
+        record_every,
     );
     let t0 = run.t;
     let centred = |run: &graspkit_simulation::lift::Run| {
@@ -80,10 +96,11 @@ pub fn execute(
     }
     let fingers: std::collections::BTreeSet<usize> =
         run.world.contacts().iter().map(|c| c.0).collect();
-    Execution {
+    let execution = Execution {
         steps,
         error: grasp_distance(&centred(&run), &plan.goal),
         held: fingers.len() >= 2,
         seconds: run.t - t0,
-    }
+    };
+    (execution, run.trajectory.take())
 }

@@ -118,7 +118,8 @@ pub fn inhand_capability(
 /// A grasp-to-grasp plan of belt primitives (`graspkit inhand plan`, RRT-Connect over a
 /// quasi-static model) from `start` to `goal` (`X_OG` each: 4×4, `(position,
 /// quaternion_xyzw)` or a pose file). Keyword arguments: `gripper` `{"name": "bop"}`,
-/// `seed` 0, `time_limit` 5 s, `execute` (None, or `{"mass", "mu": 0.5, "grasp_force":
+/// `seed` 0, `time_limit` 5 s, `out` (the report as `.json` or `.yaml`), `record` (the
+/// physics run, `.json` or `.glb`), `execute` (None, or `{"mass", "mu": 0.5, "grasp_force":
 /// 20}` to run the plan in physics; `True` takes those defaults). The report's poses
 /// (start, goal, each step's) are `X_GO`, the object in the hand frame G.
 #[pyfunction]

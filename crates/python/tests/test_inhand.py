@@ -95,6 +95,16 @@ def test_an_executed_in_hand_plan_holds_the_ball(small_ball):
     run = r.execution
     assert run is not None and run["held"]
     assert len(run["steps"]) == len(r.plan["steps"])
+    # The run recorded, and the report written as the CLI's --out writes it.
+    again = gk.inhand_plan(small_ball, np.eye(4), b, execute={"mass": 0.02},
+                           record="plan_run.json", out="plan.json")
+    assert again.plan["steps"] == r.plan["steps"]
+    trace = gk.Trajectory.load("plan_run.json")
+    assert len(trace) > 10 and trace.X_WL.shape[1] == len(trace.links)
+    with open("plan.json") as f:
+        assert json.load(f)["execution"]["held"] == again.execution["held"]
+    with pytest.raises(gk.InputError, match="add --execute"):
+        gk.inhand_plan(small_ball, np.eye(4), b, record="x.json")
     far = _pose_file("far.json", (0, 0, 0, 1), (0, 0, 0.2))
     with pytest.raises(gk.InputError, match="far.json: not a grasp the belts can hold"):
         gk.inhand_plan(small_ball, np.eye(4), far)

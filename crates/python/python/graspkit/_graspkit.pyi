@@ -369,7 +369,8 @@ def inhand_plan(
 ) -> Report:
     """A grasp-to-grasp plan of belt primitives (``graspkit inhand plan``, RRT-Connect
     over a quasi-static model) from ``start`` to ``goal`` (``X_OG`` each, or grasp pose
-    files). ``options``: gripper ({"name": "bop"}), seed (0), time_limit (5 s).
+    files). ``options``: gripper ({"name": "bop"}), seed (0), time_limit (5 s), out (the
+    report as .json or .yaml), record (the physics run, .json or .glb; needs execute).
     ``execute`` True or {mass kg, mu 0.5, grasp_force 20 N} also runs the plan in
     physics. The report's poses (``plan.start``, ``plan.goal``, each step's ``X_GO``) are
     ``X_GO``, the object in the hand frame G."""

@@ -23,6 +23,9 @@ use std::path::PathBuf;
 /// Most trials one request runs.
 pub const MAX_TRIALS: usize = 1000;
 
+mod plan;
+pub use plan::{ExecuteOptions, InHandPlanReport, InHandPlanRequest, plan, plan_on};
+
 /// `graspkit inhand primitive`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -135,7 +138,7 @@ fn check(req: &PrimitiveRequest) -> Result<()> {
 }
 
 /// The gripper, which must carry belts on at least two fingers.
-fn belted_gripper(r: &GripperRef) -> Result<Gripper> {
+pub(crate) fn belted_gripper(r: &GripperRef) -> Result<Gripper> {
     let g = resolve_gripper(r)?;
     let links: std::collections::BTreeSet<usize> =
         g.active_surfaces().iter().map(|a| a.link).collect();
@@ -366,188 +369,12 @@ impl Display for CapabilityReport {
         Ok(())
     }
 }
-
-/// `graspkit inhand plan`: a grasp-to-grasp plan of belt primitives.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct InHandPlanRequest {
-    /// The object mesh and its scale.
-    pub object: PathBuf,
-    pub scale: f64,
-    pub gripper: GripperRef,
-    /// The start and the goal `X_OG`: grasp pose files or the poses.
-    pub from: GraspPoseSource,
-    pub to: GraspPoseSource,
-    pub seed: u64,
-    /// Wall-clock budget, seconds.
-    pub time_limit: f64,
-    /// Run the plan in physics too.
-    pub execute: Option<ExecuteOptions>,
-}
-
-impl InHandPlanRequest {
-    /// `graspkit inhand plan`'s defaults: `bop`, seed 0, 5 s, not executed.
-    pub fn new(
-        object: impl Into<PathBuf>,
-        from: GraspPoseSource,
-        to: GraspPoseSource,
-    ) -> InHandPlanRequest {
-        InHandPlanRequest {
-            object: object.into(),
-            scale: 1.0,
-            gripper: GripperRef::named("bop"),
-            from,
-            to,
-            seed: 0,
-            time_limit: 5.0,
-            execute: None,
-        }
-    }
-}
-
-impl Default for ExecuteOptions {
-    /// `graspkit inhand plan --execute`'s defaults: mass from the volume, μ 0.5, 20 N.
-    fn default() -> ExecuteOptions {
-        ExecuteOptions {
-            mass: None,
-            mu: 0.5,
-            grasp_force: 20.0,
-        }
-    }
-}
-
-/// How a plan runs in physics.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ExecuteOptions {
-    /// kg (None: from the mesh's volume at 1000 kg/m³).
-    pub mass: Option<f64>,
-    pub mu: f64,
-    /// Twice one finger's contact force, N.
-    pub grasp_force: f64,
-}
-
-/// The plan, and its run in physics when asked.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct InHandPlanReport {
-    pub plan: graspkit_inhand::plan::InHandPlan,
-    pub execution: Option<graspkit_inhand::execute::Execution>,
-}
-
-/// `graspkit inhand plan`. The plan's grasps are `X_GO` (the object in the hand frame G,
-/// centred between the jaws).
-pub fn plan(req: &InHandPlanRequest) -> Result<InHandPlanReport> {
-    check_time_limit(req.time_limit)?;
-    plan_on(req, &load_mesh(&req.object, req.scale)?)
-}
-
-fn check_time_limit(t: f64) -> Result<()> {
-    if t.is_finite() && t > 0.0 && t <= 3600.0 {
-        Ok(())
-    } else {
-        Err(Error::bad_input(format!(
-            "time limit must be in (0, 3600] seconds, got {t:e}"
-        )))
-    }
-}
-
-/// [`plan`] on `mesh` (already at `req.scale`; `req.object` names it in errors).
-pub fn plan_on(req: &InHandPlanRequest, mesh: &Mesh) -> Result<InHandPlanReport> {
-    check_time_limit(req.time_limit)?;
-    let g = belted_gripper(&req.gripper)?;
-    let settings = graspkit_inhand::plan::PlanSettings {
-        time_limit: Some(std::time::Duration::from_secs_f64(req.time_limit)),
-        ..Default::default()
-    };
-    let mut space =
-        graspkit_inhand::plan::InHandSpace::new(mesh, &g, settings).ok_or_else(|| {
-            Error::bad_input(format!(
-                "{}: no convex hull to plan with",
-                req.object.display()
-            ))
-        })?;
-    let start = req.from.resolve("from", &g)?.0.inverse();
-    let goal = req.to.resolve("to", &g)?.0.inverse();
-    let plan = graspkit_inhand::plan::plan(&mut space, &start, &goal, req.seed).map_err(|which| {
-        let source = if which == "start" { req.from.name("from") } else { req.to.name("to") };
-        Error::bad_input(format!(
-            "{source}: not a grasp the belts can hold (both contacts on the belts, within the jaws' opening, clear of the palm)"
-        ))
-    })?;
-    let execution = match req.execute {
-        Some(e) if plan.solved => {
-            check_grasp_force(e.grasp_force)?;
-            let target = SimObjectSpec {
-                mass: e.mass,
-                mu: e.mu,
-                scale: req.scale,
-                ..SimObjectSpec::new(&req.object)
-            };
-            let body = sim_body(&target, mesh)?;
-            let settings = SimSettings {
-                mu: e.mu,
-                ..SimSettings::default()
-            };
-            Some(graspkit_inhand::execute::execute(
-                &g,
-                &body,
-                &space.object,
-                &plan,
-                e.grasp_force / 2.0,
-                &settings,
-            ))
-        }
-        _ => None,
-    };
-    Ok(InHandPlanReport { plan, execution })
-}
-
-fn check_grasp_force(f: f64) -> Result<()> {
+pub(crate) fn check_grasp_force(f: f64) -> Result<()> {
     if f.is_finite() && f > 0.0 && f <= 1000.0 {
         Ok(())
     } else {
         Err(Error::bad_input(format!(
             "grasp force must be in (0, 1000] N, got {f:e}"
         )))
-    }
-}
-
-impl Display for InHandPlanReport {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let p = &self.plan;
-        writeln!(
-            f,
-            "{} in {:.3} s ({} samples, {} nodes): {} steps, {:.1} mm from the goal (10 cm ≡ π rad)",
-            if p.solved { "solved" } else { "not solved" },
-            p.seconds,
-            p.iterations,
-            p.nodes,
-            p.steps.len(),
-            p.error * 1e3
-        )?;
-        let runs = self.execution.as_ref().map(|e| &e.steps);
-        for (k, s) in p.steps.iter().enumerate() {
-            write!(
-                f,
-                "{k:>4}  {:<9} {:>+8.4} {:<3}",
-                s.primitive.as_str(),
-                s.amount,
-                s.primitive.unit_name()
-            )?;
-            match runs.and_then(|r| r.get(k)) {
-                Some(r) => writeln!(f, "  in physics {:.1} mm off the plan", r.error * 1e3)?,
-                None => writeln!(f)?,
-            }
-        }
-        if let Some(e) = &self.execution {
-            writeln!(
-                f,
-                "in physics: {:.1} mm from the goal after {:.1} s, {}",
-                e.error * 1e3,
-                e.seconds,
-                if e.held { "still held" } else { "dropped" }
-            )?;
-        }
-        Ok(())
     }
 }
