@@ -18,7 +18,7 @@
 //! energy collision-free states seen are kept in a best list that suppresses near
 //! duplicates; each is closed (auto-grasp) and scored with epsilon.
 
-use crate::energy::{DEFAULT_DISTANCE_SCALE, contact_energy};
+use crate::energy::{DEFAULT_DISTANCE_SCALE, contact_energy_unless};
 use crate::relevance::RelevanceOptions;
 use crate::{PlanContext, Planner, RestartOutcome, restart_rng};
 use graspkit_geometry::SurfaceSampler;
@@ -204,19 +204,30 @@ impl Search<'_> {
 
     /// Contact energy, or None in collision.
     fn energy(&self, x: &[f64], scale: f64) -> Option<f64> {
+        self.energy_unless(x, scale, &|_| false)
+    }
+
+    /// Contact energy, or None in collision or when `rejects` (monotone) says yes to it or
+    /// to a lower bound of it ([`contact_energy_unless`]). The collision check goes first:
+    /// it is cheaper, and colliding states (pads inside the object) have low energies that
+    /// the bound would not reject (measured: energy first made the paper's runs 10-40 %
+    /// slower).
+    fn energy_unless(&self, x: &[f64], scale: f64, rejects: &dyn Fn(f64) -> bool) -> Option<f64> {
         let (X_OG, q) = self.decode(x);
         let object = &self.ctx.object.query;
         if in_collision(self.ctx.gripper, &X_OG, &q, object) {
             return None;
         }
-        Some(contact_energy(
+        let e = contact_energy_unless(
             self.ctx.gripper,
             object,
             &X_OG,
             &q,
             &self.ctx.contacts,
             scale,
-        ))
+            rejects,
+        )?;
+        (!rejects(e)).then_some(e)
     }
 
     /// A collision-free start: the grasp frame a reach away from a random surface point,
@@ -328,11 +339,12 @@ impl Planner for Annealing {
                 *yi = v;
             }
             let u: f64 = rng.random();
-            let Some(e_new) = search.energy(&y, o.distance_scale) else {
-                continue;
-            };
-            let accept = e_new < e || ((e - e_new) * o.error_adjust / t_accept).exp() > u;
-            if accept {
+            // Metropolis's test, monotone in e_new: the energy stops as soon as a lower
+            // bound of it fails, with the same decisions as the full sum.
+            let rejects =
+                |e_new: f64| !(e_new < e || ((e - e_new) * o.error_adjust / t_accept).exp() > u);
+            // Some: collision-free and accepted.
+            if let Some(e_new) = search.energy_unless(&y, o.distance_scale, &rejects) {
                 std::mem::swap(&mut x, &mut y);
                 e = e_new;
                 best.offer(e, &x, search.decode(&x).0);

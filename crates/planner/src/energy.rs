@@ -24,6 +24,9 @@ pub const DEFAULT_DISTANCE_SCALE: f64 = 0.02;
 /// vector to the closest point has no direction left.
 const ON_SURFACE: f64 = 1e-9;
 
+/// How far below 0 one contact's term can fall by rounding (|cos| ≤ 1 + a few ulps).
+const TERM_ROUNDING: f64 = 1e-9;
+
 /// E for the gripper at `X_OG` with joints `q` and the virtual contacts `contacts`.
 pub fn contact_energy(
     gripper: &Gripper,
@@ -33,20 +36,46 @@ pub fn contact_energy(
     contacts: &[VirtualContact],
     distance_scale: f64,
 ) -> f64 {
+    contact_energy_unless(gripper, object, X_OG, q, contacts, distance_scale, &|_| {
+        false
+    })
+    .expect("never stopped")
+}
+
+/// [`contact_energy`], stopped early: after each contact, `rejects(lower)` is asked with a
+/// lower bound of E (the sum so far; every later term is ≥ 0 up to rounding); once it
+/// says yes, None. The caller's `rejects` must be monotone (true for `lower` implies true
+/// for anything larger), so None means it would reject E itself. When it never says yes,
+/// the value is bit for bit [`contact_energy`]'s (the same terms summed in the same
+/// order). Simulated annealing rejects most moves late in a run; this skips their
+/// remaining closest-point queries, the bulk of a step's cost.
+pub fn contact_energy_unless(
+    gripper: &Gripper,
+    object: &MeshQuery,
+    X_OG: &Pose,
+    q: &[f64],
+    contacts: &[VirtualContact],
+    distance_scale: f64,
+    rejects: &dyn Fn(f64) -> bool,
+) -> Option<f64> {
     let poses = link_poses_in_object(gripper, X_OG, q);
-    contacts
-        .iter()
-        .map(|c| {
-            let X_OL = &poses[c.link];
-            let p = *X_OL * c.p_L;
-            let n = X_OL.rotation * c.n_L;
-            let cp = object.closest_point(p);
-            let cos = if cp.distance > ON_SURFACE {
-                n.dot(cp.point - p) / cp.distance
-            } else {
-                -n.dot(cp.normal)
-            };
-            1.0 - cos + cp.distance / distance_scale
-        })
-        .sum()
+    // -0.0, as `Iterator::sum` starts, so the result matches a plain sum to the bit.
+    let mut sum = -0.0;
+    for (k, c) in contacts.iter().enumerate() {
+        let X_OL = &poses[c.link];
+        let p = *X_OL * c.p_L;
+        let n = X_OL.rotation * c.n_L;
+        let cp = object.closest_point(p);
+        let cos = if cp.distance > ON_SURFACE {
+            n.dot(cp.point - p) / cp.distance
+        } else {
+            -n.dot(cp.normal)
+        };
+        sum += 1.0 - cos + cp.distance / distance_scale;
+        let left = (contacts.len() - k - 1) as f64;
+        if k + 1 < contacts.len() && rejects(sum - left * TERM_ROUNDING) {
+            return None;
+        }
+    }
+    Some(sum)
 }

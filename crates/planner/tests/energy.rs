@@ -3,7 +3,7 @@
 use graspkit_geometry::{MeshQuery, shapes, validate};
 use graspkit_gripper::builtin;
 use graspkit_gripper::kinematics::link_poses_in_object;
-use graspkit_planner::energy::contact_energy;
+use graspkit_planner::energy::{contact_energy, contact_energy_unless};
 use graspkit_spatial::Vec3;
 use graspkit_spatial::{Pose, Rotation};
 use proptest::prelude::*;
@@ -73,5 +73,44 @@ fn a_contact_on_the_surface_facing_it_costs_nothing_and_facing_away_costs_two() 
         let X_OG = Pose::from_parts(Vec3::new(0.0, 0.0, 0.1) - p_turned, turn);
         let e = contact_energy(&g, &object, &X_OG, &q, &[c], 0.02);
         assert!((e - expected).abs() < 1e-9, "{facing}: {e}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(60))]
+    /// The early-stopping energy agrees with the full one: None exactly when the full
+    /// energy is at or above the bound, else the same bits; and it asks after every
+    /// contact but the last, with a bound no higher than the energy.
+    #[test]
+    fn a_stopped_energy_decides_as_the_full_one(
+        dir in prop::array::uniform3(-1.0..1.0f64),
+        angle in 0.0..3.1f64,
+        distance in 0.05..0.3f64,
+        fingers in 0.0..1.0f64,
+        bound in 0.0..60.0f64,
+    ) {
+        let d = Vec3::from(dir);
+        prop_assume!(d.length() > 0.1);
+        let object = &*SPHERE;
+        let g = builtin::builtin("barrett").unwrap();
+        let contacts = &g.contact_set("envelope").unwrap().contacts;
+        let X_OG = Pose::from_parts(d.normalize() * distance, Rotation::from_axis_angle(Vec3::X, angle));
+        let q = g.posture(&[fingers, 0.5]);
+        let full = contact_energy(&g, object, &X_OG, &q, contacts, 0.02);
+        let asked = std::cell::RefCell::new(Vec::new());
+        let rejects = |lower: f64| {
+            asked.borrow_mut().push(lower);
+            lower >= bound
+        };
+        let got = contact_energy_unless(&g, object, &X_OG, &q, contacts, 0.02, &rejects);
+        match got {
+            None => prop_assert!(full >= bound, "stopped below the bound: {full} < {bound}"),
+            Some(e) => {
+                prop_assert_eq!(e.to_bits(), full.to_bits());
+                prop_assert_eq!(asked.borrow().len(), contacts.len() - 1);
+            }
+        }
+        prop_assert!(asked.borrow().iter().all(|&l| l <= full));
+        prop_assert!(asked.borrow().windows(2).all(|w| w[0] <= w[1] + 1e-8));
     }
 }
