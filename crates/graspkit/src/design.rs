@@ -222,6 +222,9 @@ pub struct DesignReport {
 }
 
 fn options(req: &DesignRequest) -> Result<DesignOptions> {
+    if req.objects.is_empty() {
+        return Err(Error::bad_input("design needs at least one object"));
+    }
     positive("q_desired", req.q_desired)?;
     let numbers_ok = req.mu.is_finite() && req.mu >= 0.0;
     if !numbers_ok {

@@ -277,7 +277,17 @@ where
         merge(&mut value, given);
     }
     let _ = py;
-    serde_json::from_value(value).map_err(|e| bad(&e))
+    serde_json::from_value(value).map_err(|e| {
+        // JSON has no NaN or infinity: pythonize turns them into null, as it does None.
+        let text = e.to_string();
+        if text.contains("invalid type: null") {
+            bad(&format_args!(
+                "{text} (None, NaN or infinity where a value is needed)"
+            ))
+        } else {
+            bad(&text)
+        }
+    })
 }
 
 /// `over`'s fields put into `base`, objects merged recursively.

@@ -41,6 +41,12 @@ pub fn grasp_arg(
     joints: Option<BTreeMap<String, f64>>,
     what: &str,
 ) -> PyResult<GraspPoseSource> {
+    // Checked here: a NaN would reach the request's deserializer as a JSON null.
+    if let Some((joint, _)) = joints.iter().flatten().find(|(_, v)| !v.is_finite()) {
+        return Err(input(format!(
+            "{what}: joints.{joint}: value must be finite"
+        )));
+    }
     if let Ok(path) = obj.extract::<PathBuf>() {
         if joints.is_some() {
             return Err(input(format!(

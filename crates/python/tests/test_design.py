@@ -27,6 +27,8 @@ def test_design_refuses_unknown_options_and_mixed_scales(ball):
         gk.design([gk.Mesh.load(ball, 2.0)], scale=1.0)
     with pytest.raises(gk.InputError, match="objects: expected Meshes, paths"):
         gk.design([3])
+    with pytest.raises(gk.InputError, match="at least one object"):
+        gk.design([])
 
 
 def test_an_in_memory_mesh_designs_as_its_file(ball):

@@ -144,6 +144,10 @@ def test_bad_pull_in_requests_raise(can):
         gk.simulate_pull_in(can, "velvet", PINCH, joints={"nope": 1.0})
     with pytest.raises(gk.InputError, match="duration"):
         gk.simulate_pull_in(can, "velvet", PINCH, duration=-1.0)
+    with pytest.raises(gk.InputError, match="pose: joints.a: value must be finite"):
+        gk.simulate_pull_in(can, "velvet", PINCH, joints={"a": float("nan")})
+    with pytest.raises(gk.InputError, match="NaN or infinity"):
+        gk.simulate_pull_in(can, "velvet", PINCH, duration=float("nan"))
 
 
 def test_a_recorded_run_reads_back_as_arrays(small_ball):
