@@ -83,6 +83,7 @@ paths:
                 reference_pose: {$ref: "#/components/schemas/Pose"}
                 gripper: {type: string, description: "A built-in gripper or one the operator configured (never a path). Default: the gripper with most grasps of the object."}
                 top: {type: integer, minimum: 1, maximum: 100, default: 5, description: "Feasible grasps to find (mode best); the maximum is the service's --max-top."}
+                target: {type: string, description: "The name of the scene object that is the object itself: the collision filter lets the closed hand touch it; a motion_plan_filter treats it as an obstacle on the way in and carries it on the lift. Default: the scene does not hold the object."}
                 scene:
                   type: object
                   properties:
@@ -132,10 +133,31 @@ paths:
                         status: {type: string, enum: [feasible, rejected, not_evaluated]}
                         detail:
                           type: object
-                          description: "feasible: arm_joints (radians, the arm's joint order); rejected: filter and reason; not_evaluated: empty."
+                          description: "feasible: arm_joints (radians, the arm's joint order) and, with a motion_plan_filter, motion; rejected: filter and reason (a motion_plan_filter's reason starts with its stage: grasp, approach, lift, transit or verify); not_evaluated: empty."
                           additionalProperties: false
                           properties:
                             arm_joints: {type: array, items: {type: number}}
+                            motion:
+                              type: object
+                              description: "The arm's motion: joint waypoints per stage (radians, joint_names order, the arm at rest at each) and the whole path timed within the joints' velocity limits and 5 rad/s²."
+                              required: [joint_names, duration, transit, approach, lift, trajectory, collision_checks]
+                              additionalProperties: false
+                              properties:
+                                joint_names: {type: array, items: {type: string}}
+                                duration: {type: number, description: Seconds.}
+                                transit: {type: array, items: {type: array, items: {type: number}}, description: "Current joints to the pre-grasp (RRT-Connect, shortcut)."}
+                                approach: {type: array, items: {type: array, items: {type: number}}, description: "Pre-grasp to grasp, the hand on a straight line."}
+                                lift: {type: array, items: {type: array, items: {type: number}}, description: "Grasp to lifted, carrying the object."}
+                                trajectory:
+                                  type: array
+                                  items:
+                                    type: object
+                                    required: [t, q]
+                                    additionalProperties: false
+                                    properties:
+                                      t: {type: number, description: Seconds from the start.}
+                                      q: {type: array, items: {type: number}}
+                                collision_checks: {type: integer}
                             filter: {type: string}
                             reason: {type: string}
         "400": {description: "Malformed JSON or invalid values (a non-unit quaternion, a bad scene, a mesh or gripper the service does not offer, a limit exceeded).", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}

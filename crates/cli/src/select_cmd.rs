@@ -37,6 +37,10 @@ pub struct SelectArgs {
     /// the object); a built-in name or a URDF.
     #[arg(long)]
     pub gripper: Option<String>,
+    /// The scene object that is the object itself (its name in the scene file): the hand
+    /// may touch it at the grasp, and a motion-plan filter carries it on the lift.
+    #[arg(long, value_name = "NAME")]
+    pub target: Option<String>,
     /// How many feasible grasps to report (mode best).
     #[arg(long, default_value_t = 5, value_parser = at_least_one)]
     pub top: usize,
@@ -57,6 +61,7 @@ pub fn run(a: SelectArgs) -> CliResult {
             .transpose()?,
         gripper: a.gripper.clone(),
         top: a.top,
+        target: a.target.clone(),
     };
     let scene_name = a.scene.as_ref().map(|p| p.display().to_string());
     let origin = a

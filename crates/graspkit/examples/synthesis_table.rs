@@ -119,6 +119,7 @@ fn decision(outcome: &PlanOutcome, dir: &Path) -> (f64, f64, usize) {
             reference_pose: None,
             gripper: None,
             top: 1,
+            target: None,
         };
         let t = Instant::now();
         let report = service.select(&req, None).expect("select");

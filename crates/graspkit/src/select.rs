@@ -37,6 +37,11 @@ pub struct SelectRequest {
     /// How many feasible grasps to report.
     #[serde(default = "five")]
     pub top: usize,
+    /// The name of the scene object that is the object itself, if the scene holds it: the
+    /// collision filter lets the closed hand touch it, and the motion-plan filter treats
+    /// it as an obstacle on the way in and carries it on the lift.
+    #[serde(default)]
+    pub target: Option<String>,
 }
 
 fn five() -> usize {
@@ -65,12 +70,49 @@ pub enum RankedDetail {
     Feasible {
         /// Radians (or metres), in the arm's joint order.
         arm_joints: Vec<f64>,
+        /// The arm's motion, when the configuration has a motion-plan filter.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        motion: Option<MotionReport>,
     },
     Rejected {
         filter: &'static str,
         reason: String,
     },
     NotEvaluated {},
+}
+
+/// A feasible grasp's arm motion: joint waypoints of each stage (radians, in
+/// `joint_names` order; the arm at rest at each) and the whole path timed within the arm's
+/// velocity limits and a 5 rad/s² acceleration limit.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MotionReport {
+    pub joint_names: Vec<String>,
+    /// Seconds.
+    pub duration: f64,
+    /// Current joints → pre-grasp (RRT-Connect, shortcut).
+    pub transit: Vec<Vec<f64>>,
+    /// Pre-grasp → grasp, the hand on a straight line.
+    pub approach: Vec<Vec<f64>>,
+    /// Grasp → lifted, carrying the object.
+    pub lift: Vec<Vec<f64>>,
+    /// The three joined: `{t, q}` per waypoint.
+    pub trajectory: Vec<graspkit_selection::TimedPoint>,
+    /// Full-arm collision checks the motion took (the final 1 mm re-check included).
+    pub collision_checks: u64,
+}
+
+impl MotionReport {
+    fn new(m: &graspkit_selection::GraspMotion, joint_names: Vec<String>) -> MotionReport {
+        MotionReport {
+            joint_names,
+            duration: m.timed.duration(),
+            transit: m.transit.clone(),
+            approach: m.approach.clone(),
+            lift: m.lift.clone(),
+            trajectory: m.timed.points.clone(),
+            collision_checks: m.checks,
+        }
+    }
 }
 
 /// The answer of a selection (`POST /select`, `graspkit select --json`).
@@ -90,7 +132,14 @@ pub struct SelectionReport {
 }
 
 impl SelectionReport {
-    fn new(object: &str, gripper: &str, candidates: usize, micros: f64, sel: &Selection) -> Self {
+    fn new(
+        object: &str,
+        gripper: &str,
+        candidates: usize,
+        micros: f64,
+        sel: &Selection,
+        joint_names: &[String],
+    ) -> Self {
         SelectionReport {
             object: object.to_string(),
             gripper: gripper.to_string(),
@@ -103,10 +152,13 @@ impl SelectionReport {
                 .iter()
                 .map(|r| {
                     let (status, detail) = match &r.verdict {
-                        Verdict::Feasible { arm_joints } => (
+                        Verdict::Feasible { arm_joints, motion } => (
                             "feasible",
                             RankedDetail::Feasible {
                                 arm_joints: arm_joints.clone(),
+                                motion: motion
+                                    .as_ref()
+                                    .map(|m| MotionReport::new(m, joint_names.to_vec())),
                             },
                         ),
                         Verdict::Rejected { filter, reason } => (
@@ -283,21 +335,37 @@ impl SelectionService {
             }
             (None, _) => Scene::empty(),
         };
+        let target = match &req.target {
+            None => None,
+            Some(name) => Some(built.index_of(name).ok_or_else(|| {
+                Error::bad_input(format!(
+                    "target: the scene has no object named '{name}' (it has: {})",
+                    if built.names.is_empty() {
+                        "none".to_string()
+                    } else {
+                        built.names.join(", ")
+                    }
+                ))
+            })?),
+        };
         let start = std::time::Instant::now();
         let sel = selector.select(&Request {
             grasps,
             X_BO,
             reference,
             scene: &built,
+            target,
             top: req.top,
         });
         let micros = start.elapsed().as_secs_f64() * 1e6;
+        let joint_names: Vec<String> = selector.arm.joints.iter().map(|j| j.name.clone()).collect();
         Ok(SelectionReport::new(
             &req.object,
             gripper,
             grasps.len(),
             micros,
             &sel,
+            &joint_names,
         ))
     }
 }

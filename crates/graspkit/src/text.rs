@@ -263,13 +263,24 @@ impl Display for SelectionReport {
         for g in &self.ranked {
             let (id, cost) = (g.grasp_id, g.cost);
             match &g.detail {
-                RankedDetail::Feasible { arm_joints } => {
+                RankedDetail::Feasible { arm_joints, motion } => {
                     let q: Vec<String> = arm_joints.iter().map(|q| format!("{q:.4}")).collect();
                     let q = q.join(", ");
                     writeln!(
                         f,
                         "grasp {id:>6}  cost {cost:.4}  FEASIBLE  arm joints [{q}]"
-                    )?
+                    )?;
+                    if let Some(m) = motion {
+                        writeln!(
+                            f,
+                            "              motion {:.2} s: transit {} waypoints, approach {}, lift {} ({} collision checks)",
+                            m.duration,
+                            m.transit.len(),
+                            m.approach.len(),
+                            m.lift.len(),
+                            m.collision_checks
+                        )?;
+                    }
                 }
                 RankedDetail::Rejected { filter, reason } => writeln!(
                     f,

@@ -127,8 +127,9 @@ impl Selector {
     /// Selects for `object` (its name in the database) seen at `object_pose` (`X_BO`, the
     /// object frame in the robot's base frame B: a 4×4 matrix or `(position,
     /// quaternion_xyzw)`); `scene` a scene file (obstacles in B), `reference_pose` the
-    /// frame the distance scorers compare with. Returns `graspkit select --json`'s report.
-    #[pyo3(signature = (object, object_pose, *, scene = None, reference_pose = None, gripper = None, top = 5))]
+    /// frame the distance scorers compare with, `target` the scene object that is the
+    /// object itself. Returns `graspkit select --json`'s report.
+    #[pyo3(signature = (object, object_pose, *, scene = None, reference_pose = None, gripper = None, top = 5, target = None))]
     #[allow(clippy::too_many_arguments)] // Python keyword arguments, one per request field.
     fn select(
         &self,
@@ -139,6 +140,7 @@ impl Selector {
         reference_pose: Option<&Bound<'_, PyAny>>,
         gripper: Option<String>,
         top: usize,
+        target: Option<String>,
     ) -> PyResult<Report> {
         let X_BO = pose_arg(object_pose, "object_pose")?;
         let X_ref = reference_pose
@@ -151,6 +153,7 @@ impl Selector {
             reference_pose: X_ref.map(PoseJson::from),
             gripper,
             top,
+            target,
         };
         let name = scene.as_ref().map(|p| p.display().to_string());
         let r = released(py, || {

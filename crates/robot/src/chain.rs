@@ -2,6 +2,7 @@
 //! forward kinematics and the geometric Jacobian.
 
 use crate::RobotError;
+use crate::links::{ChainLink, LinkFrame, link_collisions};
 use graspkit_spatial::Vec3;
 use graspkit_spatial::{JointKind, Pose};
 use std::collections::HashMap;
@@ -17,7 +18,14 @@ pub struct ChainJoint {
     pub axis: Vec3,
     pub lower: f64,
     pub upper: f64,
+    /// Largest joint speed (rad/s or m/s): the URDF's `limit velocity`, the datasheet's for
+    /// the UR arms; motion timing keeps every joint within it.
+    pub velocity: f64,
 }
+
+/// Joint speed assumed when a URDF gives none (`velocity` absent or 0): 1 rad/s (or m/s),
+/// slower than any arm graspkit ships.
+pub const DEFAULT_JOINT_VELOCITY: f64 = 1.0;
 
 /// A serial arm: joints from base to tip, then the fixed `X_LT` from the last joint's
 /// moving frame to the tip frame T.
@@ -28,6 +36,9 @@ pub struct SerialChain {
     pub tip_link: String,
     pub joints: Vec<ChainJoint>,
     pub X_LT: Pose,
+    /// The links from base to tip with their collision geometry (URDF chains; empty for
+    /// the DH-built UR arms, whose shapes `graspkit-motion` documents).
+    pub links: Vec<ChainLink>,
 }
 
 impl SerialChain {
@@ -42,6 +53,26 @@ impl SerialChain {
             X = X * j.X_PJ * j.kind.motion(j.axis, v);
         }
         X * self.X_LT
+    }
+
+    /// `X_BJ_i` for every joint i: the frame that moves with joint i (its joint frame after
+    /// the joint's motion), in B, at joint values `q`; then `X_BT` last (n + 1 poses).
+    /// Link geometry rides on these frames.
+    pub fn frames(&self, q: &[f64]) -> Vec<Pose> {
+        let mut out = Vec::with_capacity(self.dof() + 1);
+        self.frames_into(q, &mut out);
+        out
+    }
+
+    /// [`Self::frames`] into a reused buffer (the collision checker's inner loop).
+    pub fn frames_into(&self, q: &[f64], out: &mut Vec<Pose>) {
+        out.clear();
+        let mut X = Pose::IDENTITY;
+        for (j, &v) in self.joints.iter().zip(q) {
+            X = X * j.X_PJ * j.kind.motion(j.axis, v);
+            out.push(X);
+        }
+        out.push(X * self.X_LT);
     }
 
     /// `X_BT` and the 6 × n geometric Jacobian in B: rows 0–2 the tip's linear velocity,
@@ -95,39 +126,38 @@ impl SerialChain {
         graspkit_files::check_xml_depth(urdf, graspkit_files::MAX_XML_DEPTH)
             .map_err(|e| err(e.to_string()))?;
         let robot = urdf_rs::read_from_string(urdf).map_err(|e| err(e.to_string()))?;
-        let by_child: HashMap<&str, &urdf_rs::Joint> = robot
-            .joints
-            .iter()
-            .map(|j| (j.child.link.as_str(), j))
-            .collect();
-        if !robot.links.iter().any(|l| l.name == tip) {
-            return Err(err(format!("no link '{tip}'")));
-        }
-        if !robot.links.iter().any(|l| l.name == base) {
-            return Err(err(format!("no link '{base}'")));
-        }
-        // Walk from the tip up to the base.
-        let mut path = Vec::new();
-        let mut link = tip;
-        while link != base {
-            let j = by_child
-                .get(link)
-                .ok_or_else(|| err(format!("'{tip}' is not below '{base}'")))?;
-            path.push(*j);
-            link = j.parent.link.as_str();
-            if path.len() > robot.joints.len() {
-                return Err(err("the joints form a cycle".into()));
-            }
-        }
-        path.reverse();
+        let path = joint_path(&robot, base, tip).map_err(err)?;
+        let links_by_name: HashMap<&str, &urdf_rs::Link> =
+            robot.links.iter().map(|l| (l.name.as_str(), l)).collect();
+        let mut links = Vec::new();
+        let mut place = |name: &str, frame: LinkFrame, X_FL: Pose| -> Result<(), RobotError> {
+            let link = links_by_name[name];
+            let collision = link_collisions(link, &format!("link '{name}'")).map_err(err)?;
+            links.push(ChainLink {
+                name: name.to_string(),
+                frame,
+                X_FL,
+                collision,
+            });
+            Ok(())
+        };
+        place(base, LinkFrame::Base, Pose::IDENTITY)?;
         let mut joints = Vec::new();
         let mut pending = Pose::IDENTITY;
         for j in path {
             let X = urdf_pose(&j.origin);
             let at = format!("joint '{}'", j.name);
+            if !links_by_name.contains_key(j.child.link.as_str()) {
+                return Err(err(format!("{at}: no link '{}'", j.child.link)));
+            }
             let kind = match j.joint_type {
                 urdf_rs::JointType::Fixed => {
                     pending *= X;
+                    let frame = joints
+                        .len()
+                        .checked_sub(1)
+                        .map_or(LinkFrame::Base, LinkFrame::Joint);
+                    place(&j.child.link, frame, pending)?;
                     continue;
                 }
                 urdf_rs::JointType::Revolute | urdf_rs::JointType::Continuous => {
@@ -156,6 +186,12 @@ impl SerialChain {
                     "{at}: the axis must be a non-zero finite vector"
                 )));
             }
+            let velocity = j.limit.velocity;
+            if !(velocity.is_finite() && velocity >= 0.0) {
+                return Err(err(format!(
+                    "{at}: the velocity limit must be a finite number >= 0, got {velocity}"
+                )));
+            }
             joints.push(ChainJoint {
                 name: j.name.clone(),
                 kind,
@@ -163,8 +199,18 @@ impl SerialChain {
                 axis: a.normalize(),
                 lower,
                 upper,
+                velocity: if velocity > 0.0 {
+                    velocity
+                } else {
+                    DEFAULT_JOINT_VELOCITY
+                },
             });
             pending = Pose::IDENTITY;
+            place(
+                &j.child.link,
+                LinkFrame::Joint(joints.len() - 1),
+                Pose::IDENTITY,
+            )?;
         }
         if joints.is_empty() {
             return Err(err(format!("no moving joint between '{base}' and '{tip}'")));
@@ -175,8 +221,43 @@ impl SerialChain {
             tip_link: tip.to_string(),
             joints,
             X_LT: pending,
+            links,
         })
     }
+}
+
+/// The joints from `base` down to `tip`, in that order.
+fn joint_path<'a>(
+    robot: &'a urdf_rs::Robot,
+    base: &str,
+    tip: &str,
+) -> Result<Vec<&'a urdf_rs::Joint>, String> {
+    let by_child: HashMap<&str, &urdf_rs::Joint> = robot
+        .joints
+        .iter()
+        .map(|j| (j.child.link.as_str(), j))
+        .collect();
+    if !robot.links.iter().any(|l| l.name == tip) {
+        return Err(format!("no link '{tip}'"));
+    }
+    if !robot.links.iter().any(|l| l.name == base) {
+        return Err(format!("no link '{base}'"));
+    }
+    // Walk from the tip up to the base.
+    let mut path = Vec::new();
+    let mut link = tip;
+    while link != base {
+        let j = by_child
+            .get(link)
+            .ok_or_else(|| format!("'{tip}' is not below '{base}'"))?;
+        path.push(*j);
+        link = j.parent.link.as_str();
+        if path.len() > robot.joints.len() {
+            return Err("the joints form a cycle".into());
+        }
+    }
+    path.reverse();
+    Ok(path)
 }
 
 fn urdf_pose(p: &urdf_rs::Pose) -> Pose {

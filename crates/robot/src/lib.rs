@@ -5,11 +5,13 @@
 
 pub mod chain;
 pub mod ik;
+pub mod links;
 pub mod ur;
 
-pub use chain::{ChainJoint, SerialChain};
+pub use chain::{ChainJoint, DEFAULT_JOINT_VELOCITY, SerialChain};
 pub use graspkit_spatial::JointKind;
 pub use ik::{IkOptions, IkSolution, pose_distance, rotation_vector, solve};
+pub use links::{ChainLink, LinkCollision, LinkFrame, LinkGeometry};
 
 /// A robot description that could not be used, with its source named.
 #[derive(Debug, thiserror::Error)]
@@ -21,6 +23,31 @@ pub struct RobotError {
 
 /// The Franka Emika Panda's URDF (pybullet_data, Apache-2.0: `assets/franka_panda/LICENSE.txt`).
 pub const PANDA_URDF: &str = include_str!("../assets/franka_panda/panda.urdf");
+
+/// The Panda URDF's collision meshes (OBJ), by the file name the URDF gives
+/// (`package://meshes/collision/link3.obj`); None for any other name.
+pub fn panda_collision_mesh(filename: &str) -> Option<&'static [u8]> {
+    macro_rules! meshes {
+        ($($name:literal),*) => {
+            match filename.strip_prefix("package://meshes/collision/")? {
+                $($name => Some(include_bytes!(concat!("../assets/franka_panda/meshes/collision/", $name))),)*
+                _ => None,
+            }
+        };
+    }
+    meshes!(
+        "link0.obj",
+        "link1.obj",
+        "link2.obj",
+        "link3.obj",
+        "link4.obj",
+        "link5.obj",
+        "link6.obj",
+        "link7.obj",
+        "hand.obj",
+        "finger.obj"
+    )
+}
 
 /// The Panda arm from `panda_link0` to `panda_hand` (the hand's mount frame, where the
 /// built-in `panda-hand` gripper's frame E sits): 7 revolute joints.

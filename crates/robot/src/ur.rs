@@ -20,6 +20,8 @@ pub struct UrDh {
     pub d4: f64,
     pub d5: f64,
     pub d6: f64,
+    /// Largest joint speeds, rad/s (the arm's datasheet).
+    pub joint_speed: [f64; 6],
 }
 
 /// UR10 (Universal Robots' published DH table).
@@ -31,6 +33,8 @@ pub const UR10: UrDh = UrDh {
     d4: 0.163941,
     d5: 0.1157,
     d6: 0.0922,
+    // UR10 (CB3) datasheet: base and shoulder 120 °/s, the other joints 180 °/s.
+    joint_speed: [2.0 * PI / 3.0, 2.0 * PI / 3.0, PI, PI, PI, PI],
 };
 
 /// UR5 (Universal Robots' published DH table).
@@ -42,6 +46,8 @@ pub const UR5: UrDh = UrDh {
     d4: 0.10915,
     d5: 0.09465,
     d6: 0.0823,
+    // UR5 (CB3) datasheet: every joint 180 °/s.
+    joint_speed: [PI; 6],
 };
 
 const ALPHA: [f64; 6] = [FRAC_PI_2, 0.0, 0.0, FRAC_PI_2, -FRAC_PI_2, 0.0];
@@ -83,6 +89,7 @@ impl UrDh {
                 axis: Vec3::Z,
                 lower: -2.0 * PI,
                 upper: 2.0 * PI,
+                velocity: self.joint_speed[i],
             })
             .collect();
         SerialChain {
@@ -91,6 +98,7 @@ impl UrDh {
             tip_link: "flange".into(),
             joints,
             X_LT: fixed(5),
+            links: Vec::new(),
         }
     }
 

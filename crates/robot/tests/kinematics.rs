@@ -172,3 +172,61 @@ fn rotation_vectors_stay_accurate_for_tiny_angles() {
         assert!((v.normalize() - Vec3::new(0.0, 0.6, 0.8)).length() < 1e-9);
     }
 }
+
+#[test]
+fn chains_carry_their_links_frames_collision_shapes_and_speeds() {
+    let p = panda();
+    let names: Vec<&str> = p.links.iter().map(|l| l.name.as_str()).collect();
+    assert_eq!(names[0], "panda_link0");
+    assert_eq!(names.last(), Some(&"panda_hand"));
+    assert_eq!(p.links[0].frame, LinkFrame::Base);
+    assert_eq!(p.links[3].frame, LinkFrame::Joint(2));
+    // link8 and the hand hang off joint 7 by fixed joints: 0.107 m out, the hand turned −45°.
+    let hand = p.links.last().unwrap();
+    assert_eq!(hand.frame, LinkFrame::Joint(6));
+    assert!((hand.X_FL.translation - Vec3::new(0.0, 0.0, 0.107)).length() < 1e-12);
+    assert!(
+        matches!(&p.links[4].collision[0].geometry, LinkGeometry::Mesh { filename, .. } if filename.ends_with("link4.obj"))
+    );
+    assert!(panda_collision_mesh("package://meshes/collision/link4.obj").is_some());
+    assert!(panda_collision_mesh("../../etc/passwd").is_none());
+    assert_eq!(p.joints[0].velocity, 2.175);
+    assert_eq!(p.joints[6].velocity, 2.61);
+    // The frames are the joints' moving frames, then the tip.
+    let q = [0.3, -0.5, 0.2, -2.0, 0.1, 1.8, 0.6];
+    let frames = p.frames(&q);
+    assert_eq!(frames.len(), 8);
+    assert!(pose_error(&frames[7], &p.fk(&q)).0 < 1e-12);
+    assert!(pose_error(&(frames[6] * p.X_LT), &p.fk(&q)).0 < 1e-12);
+    assert_eq!(
+        UR10.chain().joints[0].velocity,
+        2.0 * std::f64::consts::PI / 3.0
+    );
+}
+
+#[test]
+fn link_shapes_must_have_positive_sizes() {
+    let urdf = r#"<robot name="r">
+      <link name="a"/>
+      <link name="b"><collision><geometry><box size="0.1 -0.2 0.1"/></geometry></collision></link>
+      <joint name="j" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/>
+        <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+    </robot>"#;
+    let e = SerialChain::from_urdf("r.urdf", urdf, "a", "b").unwrap_err();
+    assert!(
+        e.to_string()
+            .contains("link 'b': collision box size must be a positive number, got -0.2"),
+        "{e}"
+    );
+    let ok = urdf
+        .replace("-0.2", "0.2")
+        .replace(r#"velocity="1""#, r#"velocity="0""#);
+    let c = SerialChain::from_urdf("r.urdf", &ok, "a", "b").unwrap();
+    assert_eq!(
+        c.links[1].collision[0].geometry,
+        LinkGeometry::Box {
+            size: Vec3::new(0.1, 0.2, 0.1)
+        }
+    );
+    assert_eq!(c.joints[0].velocity, DEFAULT_JOINT_VELOCITY);
+}

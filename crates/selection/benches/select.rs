@@ -94,6 +94,7 @@ fn select_among_150(bencher: divan::Bencher, mode: &str) {
             X_BO,
             reference: None,
             scene: &scene,
+            target: None,
             top: 5,
         })
         .best()

@@ -1,7 +1,7 @@
 //! The selection configuration (YAML): the robot, the gripper's mounting, the cascade of
 //! heuristics and the mode.
 
-use graspkit_spatial::PoseJson;
+use graspkit_spatial::{PoseJson, Xyz};
 use serde::Deserialize;
 
 /// A whole `select.yaml`.
@@ -52,6 +52,22 @@ pub enum Heuristic {
         #[serde(default = "default_pregrasp")]
         pregrasp_offset: f64,
     },
+    /// The whole arm must get there and away (the Velvet paper's "feasible": IK, no
+    /// collision, a collision-free arm plan): from the current joints, a transit to the
+    /// pre-grasp (`pregrasp_offset` metres back along −z of G) planned by RRT-Connect
+    /// within `time_limit` seconds (seeded by `seed`), a straight approach, and a straight
+    /// `lift` (metres, in B) carrying the object: arm links, the gripper at its joint values
+    /// and the object checked against the scene and each other.
+    MotionPlanFilter {
+        #[serde(default = "default_pregrasp")]
+        pregrasp_offset: f64,
+        #[serde(default = "default_lift")]
+        lift: Xyz,
+        #[serde(default = "default_time_limit")]
+        time_limit: f64,
+        #[serde(default)]
+        seed: u64,
+    },
     /// Distance from the reference frame to the grasp frame, metres.
     EuclideanDistance {
         weight: f64,
@@ -89,12 +105,25 @@ fn default_pregrasp() -> f64 {
     0.10
 }
 
+fn default_lift() -> Xyz {
+    Xyz {
+        x: 0.0,
+        y: 0.0,
+        z: 0.10,
+    }
+}
+
+fn default_time_limit() -> f64 {
+    0.5
+}
+
 impl Heuristic {
     /// The name used in the configuration and in reports.
     pub fn name(&self) -> &'static str {
         match self {
             Heuristic::JointSpaceFilter { .. } => "joint_space_filter",
             Heuristic::CollisionFilter { .. } => "collision_filter",
+            Heuristic::MotionPlanFilter { .. } => "motion_plan_filter",
             Heuristic::EuclideanDistance { .. } => "euclidean_distance",
             Heuristic::DepthDistance { .. } => "depth_distance",
             Heuristic::RollDistance { .. } => "roll_distance",
@@ -118,6 +147,17 @@ impl Heuristic {
             Heuristic::CollisionFilter { pregrasp_offset } => {
                 Step::Filter(Filter::Collision { pregrasp_offset })
             }
+            Heuristic::MotionPlanFilter {
+                pregrasp_offset,
+                lift,
+                time_limit,
+                seed,
+            } => Step::Filter(Filter::MotionPlan(MotionPlan {
+                pregrasp_offset,
+                lift: lift.into(),
+                time_limit,
+                seed,
+            })),
             Heuristic::EuclideanDistance { weight } => score(Scorer::EuclideanDistance, weight),
             Heuristic::DepthDistance { weight } => score(Scorer::DepthDistance, weight),
             Heuristic::RollDistance { weight } => score(Scorer::RollDistance, weight),
@@ -145,6 +185,20 @@ pub enum Filter {
     /// No link of the open hand at the pre-grasp (`pregrasp_offset` metres back along −z
     /// of G) or of the closed hand at the grasp touches the scene.
     Collision { pregrasp_offset: f64 },
+    /// Transit, approach and lift planned for the whole arm.
+    MotionPlan(MotionPlan),
+}
+
+/// The motion-plan filter's settings (see [`Heuristic::MotionPlanFilter`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MotionPlan {
+    /// Metres back along −z of G.
+    pub pregrasp_offset: f64,
+    /// Metres, in B.
+    pub lift: graspkit_spatial::Vec3,
+    /// Seconds for the transit's RRT-Connect.
+    pub time_limit: f64,
+    pub seed: u64,
 }
 
 impl Filter {
@@ -152,6 +206,7 @@ impl Filter {
         match self {
             Filter::JointSpace { .. } => "joint_space_filter",
             Filter::Collision { .. } => "collision_filter",
+            Filter::MotionPlan(_) => "motion_plan_filter",
         }
     }
 }

@@ -6,9 +6,13 @@
 //! the answer carries each scorer's contribution, its IK solution, or why it was rejected.
 
 pub mod config;
+mod motion;
 pub mod scene;
 
-pub use config::{Filter, Heuristic, Mode, RobotSpec, ScoreInputs, Scorer, SelectConfig, Step};
+pub use config::{
+    Filter, Heuristic, Mode, MotionPlan, RobotSpec, ScoreInputs, Scorer, SelectConfig, Step,
+};
+pub use graspkit_motion::{GraspMotion, Stage, TimedPoint};
 pub use scene::{Scene, SceneError, SceneFile, SceneObject};
 
 use graspkit_grasp_file::GraspRecord;
@@ -40,13 +44,19 @@ pub struct Selector {
     pub scorers: Vec<(Scorer, f64)>,
     pub filters: Vec<Filter>,
     pub mode: Mode,
+    /// The arm's collision model, when a motion-plan filter needs it.
+    pub arm_model: Option<graspkit_motion::ArmModel>,
 }
 
 /// What happened to one grasp.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Verdict {
-    /// Passed every filter; the arm's joints that reach it.
-    Feasible { arm_joints: Vec<f64> },
+    /// Passed every filter; the arm's joints that reach it, and its motion when the
+    /// motion-plan filter ran.
+    Feasible {
+        arm_joints: Vec<f64>,
+        motion: Option<Box<GraspMotion>>,
+    },
     /// Failed a filter: its name and why.
     Rejected {
         filter: &'static str,
@@ -76,6 +86,9 @@ pub struct Request<'a> {
     /// frame at the current joints).
     pub reference: Option<Pose>,
     pub scene: &'a Scene,
+    /// The scene obstacle that is the object itself (its index), if the scene holds it:
+    /// the collision filter lets the hand touch it, the motion plan carries it.
+    pub target: Option<usize>,
     /// How many feasible grasps to return (`first_feasible` stops at one).
     pub top: usize,
 }
@@ -196,7 +209,7 @@ impl Selector {
                 break;
             }
             let Some(g) = g else { continue };
-            r.verdict = self.check(r, g, req.scene);
+            r.verdict = self.check(r, g, req);
             if matches!(r.verdict, Verdict::Feasible { .. }) {
                 feasible += 1;
             }
@@ -205,39 +218,77 @@ impl Selector {
     }
 
     /// Runs the filters in their configured order.
-    fn check(&self, r: &Ranked, g: &GraspRecord, scene: &Scene) -> Verdict {
+    fn check(&self, r: &Ranked, g: &GraspRecord, req: &Request) -> Verdict {
         let mut arm_joints: Option<Vec<f64>> = None;
+        let mut motion = None;
         for &filter in &self.filters {
             match filter {
-                Filter::JointSpace { margin } => {
-                    let target = self.tip_target(&r.X_BG);
-                    let options = IkOptions {
-                        margin,
-                        attempts: 8,
-                        ..IkOptions::default()
-                    };
-                    match graspkit_robot::solve(&self.arm, &target, Some(&self.current), &options) {
-                        Some(s) => arm_joints = Some(s.q),
-                        None => {
-                            return Verdict::Rejected {
-                                filter: filter.name(),
-                                reason: format!(
-                                    "no IK solution within the joint limits minus {margin} rad"
-                                ),
-                            };
-                        }
+                Filter::JointSpace { margin } => match self.ik(r, margin) {
+                    Some(q) => arm_joints = Some(q),
+                    None => {
+                        return Verdict::Rejected {
+                            filter: filter.name(),
+                            reason: format!(
+                                "no IK solution within the joint limits minus {margin} rad"
+                            ),
+                        };
+                    }
+                },
+                Filter::Collision { pregrasp_offset } => {
+                    if let Some(v) = self.collision_verdict(r, g, req, pregrasp_offset) {
+                        return v;
                     }
                 }
-                Filter::Collision { pregrasp_offset } => {
-                    if let Some(v) = self.collision_verdict(r, g, scene, pregrasp_offset) {
-                        return v;
+                Filter::MotionPlan(settings) => {
+                    let reject = |reason: String| Verdict::Rejected {
+                        filter: filter.name(),
+                        reason,
+                    };
+                    let Some(arm) = &self.arm_model else {
+                        return reject("the selector has no arm collision model".into());
+                    };
+                    if arm_joints.is_none() {
+                        arm_joints = self.ik(r, 0.0);
+                    }
+                    let Some(q) = &arm_joints else {
+                        return reject("no IK solution within the joint limits".into());
+                    };
+                    let inputs = motion::MotionInputs {
+                        arm,
+                        gripper: &self.gripper,
+                        X_TE: self.X_TE,
+                        scene: req.scene,
+                        target: req.target,
+                        start: &self.current,
+                    };
+                    match motion::plan_motion(&inputs, &settings, q, &self.joints_of(g)) {
+                        Ok(m) => motion = Some(Box::new(m)),
+                        Err(e) => return reject(e.to_string()),
                     }
                 }
             }
         }
         Verdict::Feasible {
             arm_joints: arm_joints.unwrap_or_default(),
+            motion,
         }
+    }
+
+    /// The arm's joints at grasp `r` within the limits minus `margin`, from the current
+    /// joints first.
+    fn ik(&self, r: &Ranked, margin: f64) -> Option<Vec<f64>> {
+        let options = IkOptions {
+            margin,
+            attempts: 8,
+            ..IkOptions::default()
+        };
+        graspkit_robot::solve(
+            &self.arm,
+            &self.tip_target(&r.X_BG),
+            Some(&self.current),
+            &options,
+        )
+        .map(|s| s.q)
     }
 
     /// The collision filter's rejection, if the open hand at the pre-grasp or the closed
@@ -246,27 +297,34 @@ impl Selector {
         &self,
         r: &Ranked,
         g: &GraspRecord,
-        scene: &Scene,
+        req: &Request,
         pregrasp_offset: f64,
     ) -> Option<Verdict> {
+        let scene = req.scene;
         let q_grasp = self.joints_of(g);
         let q_open = self.gripper.open_posture();
         let back = r.X_BG.rotation * Vec3::new(0.0, 0.0, -pregrasp_offset);
         let pre = Pose::from_parts(r.X_BG.translation + back, r.X_BG.rotation);
         for (what, X, q) in [("pre-grasp", &pre, &q_open), ("grasp", &r.X_BG, &q_grasp)] {
-            let hits = links_hitting_obstacles(&self.gripper, X, q, &scene.obstacles);
+            // The object itself, when the scene holds it, is what the closed hand touches.
+            let hits: Vec<(&str, Vec<usize>)> = scene
+                .obstacles
+                .iter()
+                .zip(&scene.names)
+                .enumerate()
+                .filter(|&(i, _)| !(what == "grasp" && req.target == Some(i)))
+                .filter_map(|(_, (o, n))| {
+                    let links =
+                        links_hitting_obstacles(&self.gripper, X, q, std::slice::from_ref(o));
+                    (!links.is_empty()).then_some((n.as_str(), links))
+                })
+                .collect();
             if !hits.is_empty() {
-                let hit_obstacles: Vec<&str> = scene
-                    .obstacles
-                    .iter()
-                    .zip(&scene.names)
-                    .filter(|(o, _)| {
-                        !links_hitting_obstacles(&self.gripper, X, q, std::slice::from_ref(o))
-                            .is_empty()
-                    })
-                    .map(|(_, n)| n.as_str())
-                    .collect();
-                let links: Vec<&str> = hits
+                let hit_obstacles: Vec<&str> = hits.iter().map(|(n, _)| *n).collect();
+                let mut link_ids: Vec<usize> = hits.iter().flat_map(|(_, l)| l.clone()).collect();
+                link_ids.sort_unstable();
+                link_ids.dedup();
+                let links: Vec<&str> = link_ids
                     .iter()
                     .map(|&l| self.gripper.links()[l].name.as_str())
                     .collect();
@@ -296,6 +354,10 @@ impl Selector {
     }
 }
 
+/// The longest transit planning time a configuration may ask for, seconds: a selection
+/// tries many grasps, and a service must answer.
+pub const MAX_MOTION_TIME_LIMIT: f64 = 10.0;
+
 /// Reads a `select.yaml`; `name` appears in errors. The robot is resolved by
 /// [`Selector::new`].
 pub fn parse_config(name: &str, text: &str) -> Result<SelectConfig, ConfigError> {
@@ -310,6 +372,21 @@ pub fn parse_config(name: &str, text: &str) -> Result<SelectConfig, ConfigError>
             Heuristic::CollisionFilter { pregrasp_offset } => {
                 !(pregrasp_offset.is_finite() && pregrasp_offset >= 0.0)
             }
+            Heuristic::MotionPlanFilter {
+                pregrasp_offset,
+                lift,
+                time_limit,
+                ..
+            } => {
+                !(pregrasp_offset.is_finite()
+                    && pregrasp_offset >= 0.0
+                    && lift.x.is_finite()
+                    && lift.y.is_finite()
+                    && lift.z.is_finite()
+                    && time_limit.is_finite()
+                    && time_limit > 0.0
+                    && time_limit <= MAX_MOTION_TIME_LIMIT)
+            }
             Heuristic::EuclideanDistance { weight }
             | Heuristic::DepthDistance { weight }
             | Heuristic::RollDistance { weight }
@@ -323,7 +400,10 @@ pub fn parse_config(name: &str, text: &str) -> Result<SelectConfig, ConfigError>
             return Err(ConfigError {
                 file: name.into(),
                 place: format!("heuristics[{i}] ({})", h.name()),
-                message: "margins, offsets and weights must be finite (and not negative)".into(),
+                message: format!(
+                    "margins, offsets, lifts and weights must be finite (margins and offsets \
+                     not negative, time limits in (0, {MAX_MOTION_TIME_LIMIT}] s)"
+                ),
             });
         }
     }
@@ -371,6 +451,20 @@ impl Selector {
             None => Pose::IDENTITY,
             Some(t) => Pose::try_from(t).map_err(|e| err("tool", e.to_string()))?,
         };
+        let needs_motion = config
+            .heuristics
+            .iter()
+            .any(|h| matches!(h.step(), Step::Filter(Filter::MotionPlan(_))));
+        let arm_model = if needs_motion {
+            Some(
+                motion::arm_model(&config.robot, &arm, dir).map_err(|e| ConfigError {
+                    file: name.into(),
+                    ..e
+                })?,
+            )
+        } else {
+            None
+        };
         let current = match &config.current_joints {
             Some(q) if q.len() == arm.dof() && q.iter().all(|v| v.is_finite()) => q.clone(),
             Some(q) => {
@@ -403,6 +497,7 @@ impl Selector {
                 })
                 .collect(),
             mode: config.mode,
+            arm_model,
         })
     }
 }

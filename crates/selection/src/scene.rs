@@ -82,10 +82,13 @@ pub struct SceneError {
     pub source: Option<graspkit_geometry::MeshError>,
 }
 
-/// The scene ready for collision queries: each obstacle as a mesh query in B.
+/// The scene ready for collision queries: each obstacle as a mesh query in B (for the
+/// gripper), and as the arm's motion planner sees it (boxes and cylinders as solids,
+/// meshes as meshes).
 pub struct Scene {
     pub names: Vec<String>,
     pub obstacles: Vec<MeshQuery>,
+    pub motion: Vec<graspkit_motion::Obstacle>,
 }
 
 impl Scene {
@@ -93,7 +96,13 @@ impl Scene {
         Scene {
             names: vec![],
             obstacles: vec![],
+            motion: vec![],
         }
+    }
+
+    /// The index of the obstacle named `name`.
+    pub fn index_of(&self, name: &str) -> Option<usize> {
+        self.names.iter().position(|n| n == name)
     }
 
     /// Builds the obstacles; mesh paths are relative to `dir`, read by
@@ -110,6 +119,7 @@ impl Scene {
     ) -> Result<Scene, SceneError> {
         let mut names = Vec::new();
         let mut obstacles = Vec::new();
+        let mut motion = Vec::new();
         for (i, o) in file.objects.iter().enumerate() {
             let name = o
                 .name()
@@ -130,16 +140,20 @@ impl Scene {
                 }
             };
             let mesh: Mesh = match o {
-                SceneObject::Box { size, .. } => shapes::cuboid(Vec3::new(
-                    positive(size.x, "size.x")?,
-                    positive(size.y, "size.y")?,
-                    positive(size.z, "size.z")?,
-                )),
-                SceneObject::Cylinder { radius, height, .. } => shapes::cylinder(
-                    positive(*radius, "radius")?,
-                    positive(*height, "height")?,
-                    48,
-                ),
+                SceneObject::Box { size, .. } => {
+                    let size = Vec3::new(
+                        positive(size.x, "size.x")?,
+                        positive(size.y, "size.y")?,
+                        positive(size.z, "size.z")?,
+                    );
+                    motion.push(graspkit_motion::box_obstacle(&name, X_BS, size));
+                    shapes::cuboid(size)
+                }
+                SceneObject::Cylinder { radius, height, .. } => {
+                    let (r, h) = (positive(*radius, "radius")?, positive(*height, "height")?);
+                    motion.push(graspkit_motion::cylinder_obstacle(&name, X_BS, r, h));
+                    shapes::cylinder(r, h, 48)
+                }
                 SceneObject::Mesh { path, scale, .. } => {
                     let m = load(path).map_err(|e| SceneError {
                         object: name.clone(),
@@ -150,9 +164,23 @@ impl Scene {
                 }
             };
             let placed = mesh.transformed(&X_BS);
-            obstacles.push(MeshQuery::new(&placed, &validate(&placed)));
+            let report = validate(&placed);
+            if matches!(o, SceneObject::Mesh { .. }) {
+                motion.push(graspkit_motion::Obstacle {
+                    name: name.clone(),
+                    X_BS: Pose::IDENTITY,
+                    shape: graspkit_motion::ObstacleShape::Mesh(std::sync::Arc::new(
+                        MeshQuery::new(&placed, &report),
+                    )),
+                });
+            }
+            obstacles.push(MeshQuery::new(&placed, &report));
             names.push(name);
         }
-        Ok(Scene { names, obstacles })
+        Ok(Scene {
+            names,
+            obstacles,
+            motion,
+        })
     }
 }

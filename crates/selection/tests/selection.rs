@@ -82,7 +82,7 @@ objects:
 
 fn check_feasible(s: &Selector, sel: &Selection, scene: &Scene) {
     let best = sel.best().expect("a feasible grasp");
-    let Verdict::Feasible { arm_joints } = &best.verdict else {
+    let Verdict::Feasible { arm_joints, .. } = &best.verdict else {
         unreachable!()
     };
     assert!(s.arm.within_limits(arm_joints, 0.05 - 1e-12));
@@ -120,6 +120,7 @@ fn on_a_table_the_chosen_grasp_is_reachable_and_free() {
         X_BO: on_table(),
         reference: None,
         scene: &table,
+        target: None,
         top: 1,
     });
     check_feasible(&s, &sel, &table);
@@ -133,6 +134,7 @@ fn on_a_table_the_chosen_grasp_is_reachable_and_free() {
         X_BO: on_table(),
         reference: None,
         scene: &table,
+        target: None,
         top: usize::MAX,
     });
     let mut from_below = 0;
@@ -182,6 +184,7 @@ fn in_clutter_first_feasible_explains_the_rejections() {
         X_BO: on_table(),
         reference: Some(side),
         scene: &clutter,
+        target: None,
         top: 1,
     });
     let rejected: Vec<&String> = sel
@@ -213,6 +216,7 @@ fn an_object_out_of_reach_gets_ik_rejections_only() {
         X_BO: far,
         reference: None,
         scene: &empty,
+        target: None,
         top: 3,
     });
     assert!(sel.best().is_none());

@@ -234,8 +234,10 @@ class Selector:
         reference_pose: Optional[PoseLike] = None,
         gripper: Optional[str] = None,
         top: int = 5,
+        target: Optional[str] = None,
     ) -> Report:
-        """Ranks stored grasps for ``object`` seen at ``X_BO`` (object in base frame B)."""
+        """Ranks stored grasps for ``object`` seen at ``X_BO`` (object in base frame B);
+        ``target`` names the scene object that is the object itself."""
 
 def quality(
     points: ArrayLike,

@@ -1,0 +1,176 @@
+//! The motion-plan filter: first feasible grasp with a collision-free arm motion, for the
+//! Panda and its hand, with the object itself in the scene.
+
+use graspkit_geometry::shapes;
+use graspkit_gripper::builtin;
+use graspkit_motion::{ArmModel, World, verify};
+use graspkit_planner::antipodal::{Antipodal, AntipodalOptions};
+use graspkit_planner::*;
+use graspkit_selection::*;
+use graspkit_spatial::{Pose, Vec3};
+use std::path::Path;
+use std::sync::LazyLock;
+
+/// Planned Panda-hand grasps on a 50 × 60 × 120 mm box.
+static GRASPS: LazyLock<Vec<graspkit_grasp_file::GraspRecord>> = LazyLock::new(|| {
+    let g = builtin::builtin("panda-hand").unwrap();
+    let object = PlanObject::new("box", shapes::cuboid(Vec3::new(0.05, 0.06, 0.12)));
+    let frame = object.frame(0.5, 8);
+    let ctx = PlanContext::new(&object, &g, frame, &ContactChoice::Mixed).unwrap();
+    let report = plan(
+        &Antipodal {
+            options: AntipodalOptions::default(),
+        },
+        &ctx,
+        &Budget {
+            restarts: 32,
+            grasps: Some(40),
+            time_limit: None,
+            keep_without_force_closure: false,
+            min_epsilon: 0.0,
+        },
+        1,
+        &RelevanceOptions {
+            half_turn_symmetric: true,
+            ..Default::default()
+        },
+        &|_| {},
+    );
+    records::grasp_file(&object, "box.stl", 1.0, &g, &frame, &report.grasps).grasps
+});
+
+fn config(lift_z: f64) -> String {
+    format!(
+        "
+robot: {{builtin: panda}}
+heuristics:
+  - {{type: joint_space_filter, margin: 0.05}}
+  - {{type: collision_filter, pregrasp_offset: 0.10}}
+  - {{type: motion_plan_filter, pregrasp_offset: 0.10, lift: {{x: 0, y: 0, z: {lift_z}}}, time_limit: 1.0}}
+  - {{type: euclidean_distance, weight: 1.0}}
+  - {{type: orientation_change, weight: 1.0}}
+mode: first_feasible
+"
+    )
+}
+
+fn selector(yaml: &str) -> Selector {
+    let c = parse_config("select.yaml", yaml).unwrap();
+    Selector::new(
+        "select.yaml",
+        &c,
+        builtin::builtin("panda-hand").unwrap(),
+        Path::new("."),
+    )
+    .unwrap()
+}
+
+/// The table, the box itself (`box`, at `X_BO`) and `extra` scene lines.
+fn scene(extra: &str) -> Scene {
+    let yaml = format!(
+        "
+objects:
+  - {{name: table, type: box, size: {{x: 1.2, y: 1.2, z: 0.04}}, pose: {{position: {{x: 0.55, y: 0, z: -0.02}}, orientation: {{x: 0, y: 0, z: 0, w: 1}}}}}}
+  - {{name: box, type: box, size: {{x: 0.05, y: 0.06, z: 0.12}}, pose: {{position: {{x: 0.55, y: 0, z: 0.06}}, orientation: {{x: 0, y: 0, z: 0, w: 1}}}}}}
+{extra}"
+    );
+    let f: SceneFile = serde_saphyr::from_str(&yaml).unwrap();
+    Scene::build(&f, Path::new(".")).unwrap()
+}
+
+fn X_BO() -> Pose {
+    Pose::from_translation(Vec3::new(0.55, 0.0, 0.06))
+}
+
+fn request<'a>(scene: &'a Scene, target: Option<usize>) -> Request<'a> {
+    Request {
+        grasps: &GRASPS,
+        X_BO: X_BO(),
+        reference: None,
+        scene,
+        target,
+        top: 1,
+    }
+}
+
+#[test]
+fn the_first_feasible_grasp_comes_with_a_motion_that_rechecks_free() {
+    let s = selector(&config(0.1));
+    let sc = scene("");
+    let target = sc.index_of("box");
+    let sel = s.select(&request(&sc, target));
+    let best = sel.best().expect("a feasible grasp");
+    let Verdict::Feasible { arm_joints, motion } = &best.verdict else {
+        unreachable!()
+    };
+    let m = motion.as_ref().expect("the motion");
+    assert_eq!(m.transit[0], s.current);
+    assert_eq!(m.approach.last(), Some(arm_joints));
+    assert_eq!(m.lift.first(), Some(arm_joints));
+    let (at, lifted) = (s.arm.fk(arm_joints), s.arm.fk(m.lift.last().unwrap()));
+    assert!((lifted.translation - at.translation - Vec3::new(0.0, 0.0, 0.1)).length() < 1e-6);
+    // The transit re-checked here, independently, against the whole scene (the box too)
+    // with the hand open.
+    let g = &s.gripper;
+    let arm = ArmModel::panda()
+        .with_gripper(g, &s.X_TE, &g.open_posture())
+        .unwrap();
+    let world = World::new(arm, sc.motion.clone());
+    assert_eq!(verify(&world, &m.transit), None);
+    assert!(m.timed.duration() > 0.0);
+}
+
+#[test]
+fn without_naming_the_target_the_hand_touching_the_box_is_a_collision() {
+    let s = selector(&config(0.1));
+    let sc = scene("");
+    let sel = s.select(&request(&sc, None));
+    assert!(sel.best().is_none());
+    assert!(sel.ranked.iter().any(|r| matches!(
+        &r.verdict,
+        Verdict::Rejected { filter: "collision_filter", reason } if reason.contains("box")
+    )));
+}
+
+#[test]
+fn a_ceiling_over_the_box_rejects_lifts_and_names_it() {
+    let s = selector(&config(0.3));
+    let sc = scene(
+        "  - {name: ceiling, type: box, size: {x: 0.12, y: 0.12, z: 0.01}, pose: {position: {x: 0.55, y: 0, z: 0.36}, orientation: {x: 0, y: 0, z: 0, w: 1}}}\n",
+    );
+    let sel = s.select(&Request {
+        top: 40,
+        ..request(&sc, sc.index_of("box"))
+    });
+    let reasons: Vec<&str> = sel
+        .ranked
+        .iter()
+        .filter_map(|r| match &r.verdict {
+            Verdict::Rejected {
+                filter: "motion_plan_filter",
+                reason,
+            } => Some(reason.as_str()),
+            _ => None,
+        })
+        .collect();
+    assert!(
+        reasons
+            .iter()
+            .any(|r| r.starts_with("lift:") && r.contains("ceiling")),
+        "{reasons:?}"
+    );
+}
+
+#[test]
+fn motion_settings_out_of_range_are_refused() {
+    for bad in ["time_limit: 0", "time_limit: 100", "pregrasp_offset: -0.1"] {
+        let yaml = format!(
+            "robot: {{builtin: panda}}\nheuristics:\n  - {{type: motion_plan_filter, {bad}}}\n"
+        );
+        let e = parse_config("select.yaml", &yaml).expect_err(bad);
+        assert!(e.place.contains("motion_plan_filter"), "{bad}: {e}");
+    }
+    // The YAML reader refuses non-finite numbers before the checks do.
+    let nan = "robot: {builtin: panda}\nheuristics:\n  - {type: motion_plan_filter, lift: {x: .nan, y: 0, z: 0.1}}\n";
+    assert!(parse_config("select.yaml", nan).is_err());
+}
