@@ -118,6 +118,7 @@ paths:
                   best: {type: integer, nullable: true}
                   candidates: {type: integer}
                   micros: {type: number, description: Time spent selecting, microseconds.}
+                  notes: {type: array, items: {type: string}, description: "What the request may have meant (a scene object holding the object's origin that was not named as the target). Absent when empty."}
                   reference_pose: {$ref: "#/components/schemas/Pose"}
                   ranked:
                     type: array

@@ -88,5 +88,8 @@ pub fn run(a: SelectArgs) -> CliResult {
             r.candidates
         ),
     }
+    for note in &r.notes {
+        eprintln!("note: {note}");
+    }
     Ok(())
 }

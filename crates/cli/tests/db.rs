@@ -395,3 +395,91 @@ fn select_picks_a_reachable_grasp_and_explains_the_rest() {
         );
     }
 }
+
+#[test]
+fn select_with_a_motion_plan_returns_the_arm_trajectory_in_clutter() {
+    let dir = tmp("motion");
+    std::fs::create_dir_all(&dir).unwrap();
+    // The examples' box: `box` in examples/clutter_scene.yaml, seen at box_seen_pose.json.
+    let object = make_box(dir.join("box.stl"), "0.06,0.05,0.12");
+    let db = dir.join("grasps.db");
+    remove_db(&db);
+    let out = graspkit(&[
+        "plan",
+        "--object",
+        s(&object),
+        "--gripper",
+        "panda-hand",
+        "--grasps",
+        "100",
+        "--quiet",
+        "--db",
+        s(&db),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let ex = examples();
+    let (config, scene, seen) = (
+        ex.join("select_motion.yaml"),
+        ex.join("clutter_scene.yaml"),
+        ex.join("box_seen_pose.json"),
+    );
+    let select = |extra: &[&str]| {
+        let mut args = vec![
+            "select",
+            "--db",
+            s(&db),
+            "--object",
+            "box",
+            "--object-pose",
+            s(&seen),
+            "--config",
+            s(&config),
+            "--scene",
+            s(&scene),
+        ];
+        args.extend(extra);
+        graspkit(&args)
+    };
+    let v = json(&select(&["--target", "box", "--json"]));
+    let best = v["ranked"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["status"] == "feasible")
+        .expect("a feasible grasp");
+    assert_eq!(v["best"], best["grasp_id"]);
+    let m = &best["detail"]["motion"];
+    assert_eq!(m["joint_names"].as_array().unwrap().len(), 7);
+    // From the Panda's home configuration (the configuration gives no current joints) …
+    let home = [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785];
+    let first: Vec<f64> = serde_json::from_value(m["transit"][0].clone()).unwrap();
+    assert_eq!(first, home);
+    // … through the grasp's IK solution, timed in order.
+    let arm: Vec<f64> = serde_json::from_value(best["detail"]["arm_joints"].clone()).unwrap();
+    let approach = m["approach"].as_array().unwrap();
+    assert_eq!(
+        serde_json::from_value::<Vec<f64>>(approach.last().unwrap().clone()).unwrap(),
+        arm
+    );
+    let t: Vec<f64> = m["trajectory"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["t"].as_f64().unwrap())
+        .collect();
+    assert!(t.windows(2).all(|w| w[0] <= w[1]) && t[0] == 0.0);
+    assert_eq!(*t.last().unwrap(), m["duration"].as_f64().unwrap());
+    // Without --target the box is an obstacle the hand may not touch; the CLI says why.
+    let out = select(&[]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("note: the scene object 'box' holds the object's origin"),
+        "{}",
+        stderr(&out)
+    );
+    assert_user_error(
+        &select(&["--target", "crate"]),
+        "target: the scene has no object named 'crate'",
+    );
+    remove_db(&db);
+}

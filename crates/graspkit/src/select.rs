@@ -129,6 +129,10 @@ pub struct SelectionReport {
     pub micros: f64,
     /// Best first.
     pub ranked: Vec<RankedGrasp>,
+    /// What the request may have meant (a scene object at the object's pose that was not
+    /// named as the target).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
 }
 
 impl SelectionReport {
@@ -147,6 +151,7 @@ impl SelectionReport {
             reference_pose: sel.reference.into(),
             candidates,
             micros,
+            notes: Vec::new(),
             ranked: sel
                 .ranked
                 .iter()
@@ -359,15 +364,36 @@ impl SelectionService {
         });
         let micros = start.elapsed().as_secs_f64() * 1e6;
         let joint_names: Vec<String> = selector.arm.joints.iter().map(|j| j.name.clone()).collect();
-        Ok(SelectionReport::new(
+        let mut report = SelectionReport::new(
             &req.object,
             gripper,
             grasps.len(),
             micros,
             &sel,
             &joint_names,
-        ))
+        );
+        if target.is_none() {
+            report.notes = unnamed_targets(&built, &X_BO);
+        }
+        Ok(report)
     }
+}
+
+/// Notes for scene objects that hold the object frame's origin: most likely the object
+/// itself, which the hand must be allowed to touch.
+fn unnamed_targets(scene: &Scene, X_BO: &Pose) -> Vec<String> {
+    scene
+        .obstacles
+        .iter()
+        .zip(&scene.names)
+        .filter(|(o, _)| o.contains(X_BO.translation).unwrap_or(false))
+        .map(|(_, name)| {
+            format!(
+                "the scene object '{name}' holds the object's origin: if it is the object, \
+                 name it as the target (--target {name}, or \"target\": \"{name}\")"
+            )
+        })
+        .collect()
 }
 
 /// Where a request's scene came from: the folder its mesh paths are relative to, and the

@@ -67,6 +67,25 @@ fn full_arm_check_free(bencher: divan::Bencher) {
     });
 }
 
+/// The check planning's edges make: the bodies grown by 2.5 mm (rounded shapes).
+#[divan::bench]
+fn full_arm_check_padded(bencher: divan::Bencher) {
+    let world = world();
+    let qs = configurations(&world, 1024, false);
+    let mut s = Scratch::default();
+    let mut i = 0;
+    bencher.bench_local(|| {
+        i = (i + 1) % qs.len();
+        world
+            .first_hit_with(
+                divan::black_box(&qs[i]),
+                &mut s,
+                graspkit_motion::Check::Padded,
+            )
+            .is_some()
+    });
+}
+
 /// One RRT-Connect query between random collision-free configurations (64 queries in
 /// turn, each with its own seed), shortcutting included.
 #[divan::bench(sample_count = 64, sample_size = 1)]

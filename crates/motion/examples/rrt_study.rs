@@ -3,7 +3,10 @@
 //! fraction, time percentiles per solved query and whether every path re-checks free at
 //! 1 mm / 0.01 rad.
 //!
-//! `cargo run --release -p graspkit-motion --example rrt_study [queries] [scene seed]`
+//! With `near` as the third argument the goals are pre-grasp-like: the hand 5–30 cm over
+//! the table among the objects (0.3–0.8 m in front, within ±0.4 m sideways).
+//!
+//! `cargo run --release -p graspkit-motion --example rrt_study [queries] [scene seed] [near]`
 
 use graspkit_motion::{
     ArmModel, PlanSettings, Scratch, SweepBound, World, plan_path, scenes, verify,
@@ -15,6 +18,7 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let queries: usize = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(1000);
     let scene_seed: u64 = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(1);
+    let near = args.get(3).is_some_and(|a| a == "near");
     let gripper = graspkit_gripper::builtin::builtin("panda-hand").expect("built in");
     let model = ArmModel::panda()
         .with_gripper(
@@ -27,7 +31,7 @@ fn main() {
     let bound = SweepBound::new(&world.model);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
     let mut scratch = Scratch::default();
-    let mut free = || loop {
+    let mut free = |goal: bool| loop {
         let q: Vec<f64> = world
             .model
             .chain
@@ -35,6 +39,12 @@ fn main() {
             .iter()
             .map(|j| rng.random_range(j.lower..=j.upper))
             .collect();
+        if goal && near {
+            let p = world.model.chain.fk(&q).translation;
+            if !(p.z > 0.05 && p.z < 0.3 && p.x > 0.3 && p.x < 0.8 && p.y.abs() < 0.4) {
+                continue;
+            }
+        }
         if !world.collides(&q, &mut scratch) {
             return q;
         }
@@ -43,7 +53,7 @@ fn main() {
     let mut checks = 0u64;
     let mut tree_times = Vec::new();
     for i in 0..queries {
-        let (a, b) = (free(), free());
+        let (a, b) = (free(false), free(true));
         let settings = PlanSettings {
             seed: i as u64,
             step: std::env::var("STEP")

@@ -1,11 +1,13 @@
 //! Collision-checked straight joint-space segments. A segment is checked at points close
 //! enough that no point of any body moves more than `max_displacement` between two of
-//! them (and no joint more than `max_joint_step`), so a contact the checks miss is at most
-//! `max_displacement / 2` deep: whatever a body sweeps through comes within half a step
-//! of one of the checked poses.
+//! them (and no joint more than `max_joint_step`). Whatever a body sweeps through then
+//! comes within half a step of one of the checked poses, so checks with the bodies grown
+//! by half a step ([`crate::model::PADDING`], [`Resolution::PLANNING`]) prove the segment
+//! free for the true bodies; checks of the true bodies ([`Resolution::VERIFY`]) can miss
+//! contacts at most half a step deep.
 
 use crate::model::ArmModel;
-use crate::world::{Hit, Scratch, World};
+use crate::world::{Check, Hit, Scratch, World};
 use graspkit_robot::JointKind;
 
 /// How finely segments are checked.
@@ -15,19 +17,23 @@ pub struct Resolution {
     pub max_displacement: f64,
     /// Largest motion of any joint between two checks (radians or metres).
     pub max_joint_step: f64,
+    /// Which shapes are tested.
+    pub check: Check,
 }
 
 impl Resolution {
-    /// Planning: 5 mm, 0.05 rad (contacts under 2.5 mm deep may be missed; the final
-    /// path is re-checked at [`Resolution::VERIFY`]).
+    /// Planning: 5 mm, 0.05 rad, bodies grown by 2.5 mm: a segment that passes is free
+    /// (and keeps 2.5 mm from everything at the checked poses).
     pub const PLANNING: Resolution = Resolution {
-        max_displacement: 5e-3,
+        max_displacement: 2.0 * crate::model::PADDING,
         max_joint_step: 0.05,
+        check: Check::Padded,
     };
-    /// Verification: 1 mm, 0.01 rad.
+    /// Verification and short lines near contact: 1 mm, 0.01 rad, the true bodies.
     pub const VERIFY: Resolution = Resolution {
         max_displacement: 1e-3,
         max_joint_step: 0.01,
+        check: Check::Exact,
     };
 }
 
@@ -112,7 +118,7 @@ pub fn segment_hit(
         for (k, v) in q.iter_mut().enumerate() {
             *v = a[k] + t * (b[k] - a[k]);
         }
-        world.first_hit(q, scratch).map(|h| (t, h))
+        world.first_hit_with(q, scratch, res.check).map(|h| (t, h))
     };
     if let Some(hit) = at(n, &mut q) {
         return Some(hit);
@@ -143,7 +149,7 @@ pub fn path_hit(
     scratch: &mut Scratch,
 ) -> Option<(usize, f64, Hit)> {
     let first = path.first()?;
-    if let Some(h) = world.first_hit(first, scratch) {
+    if let Some(h) = world.first_hit_with(first, scratch, res.check) {
         return Some((0, 0.0, h));
     }
     path.windows(2).enumerate().find_map(|(i, w)| {

@@ -7,7 +7,7 @@
 //! fail more often than transit, and cost a few IK solves.
 
 use crate::cartesian::{LineFailure, LineSettings, check_line, line_path, straight_line};
-use crate::edge::{Resolution, SweepBound, path_hit};
+use crate::edge::SweepBound;
 use crate::model::{ArmModel, BodyGroup, hull_shape};
 use crate::plan::{PlanFailure, PlanSettings, plan_path};
 use crate::timing::{DEFAULT_ACCELERATION, TimedPath, time_path};
@@ -25,8 +25,6 @@ pub enum Stage {
     Approach,
     Lift,
     Transit,
-    /// The final re-check at 1 mm / 0.01 rad.
-    Verify,
 }
 
 impl Stage {
@@ -36,7 +34,6 @@ impl Stage {
             Stage::Approach => "approach",
             Stage::Lift => "lift",
             Stage::Transit => "transit",
-            Stage::Verify => "verify",
         }
     }
 }
@@ -97,7 +94,7 @@ pub struct GraspMotion {
     pub lift: Vec<Vec<f64>>,
     /// The three joined, timed within the arm's velocity and acceleration limits.
     pub timed: TimedPath,
-    /// Full-arm collision checks made (all stages, the re-check included).
+    /// Full-arm collision checks made (all stages).
     pub checks: u64,
 }
 
@@ -271,23 +268,9 @@ pub fn plan_grasp_motion(
         stage: Stage::Transit,
         reason: e.to_string(),
     })?;
-    let mut checks = scratch.checks + transit.checks;
-    for (world, path, b) in [
-        (&transit_world, &transit.waypoints[..], &bound),
-        (&approach, &approach_path[..], &bound),
-        (&resting, &lift_path[..=clear], &lift_bound),
-        (&lifted, &lift_path[clear..], &lift_bound),
-    ] {
-        let mut s = Scratch::default();
-        let hit = path_hit(world, b, path, &Resolution::VERIFY, &mut s);
-        checks += s.checks;
-        if let Some((_, _, hit)) = hit {
-            return Err(MotionRejection {
-                stage: Stage::Verify,
-                reason: hit.to_string(),
-            });
-        }
-    }
+    // Transit edges were checked with grown bodies and the lines with the true ones at
+    // 1 mm: no re-check needed (the tests re-check independently).
+    let checks = scratch.checks + transit.checks;
     let joints = &transit_world.model.chain.joints;
     let velocity: Vec<f64> = joints.iter().map(|j| j.velocity).collect();
     let acceleration = settings

@@ -34,7 +34,9 @@ pub use grasp::{
 pub use model::{ArmModel, Body, BodyGroup};
 pub use plan::{JointPath, PlanFailure, PlanSettings, plan_path, verify};
 pub use timing::{TimedPath, TimedPoint, time_path};
-pub use world::{Hit, Obstacle, ObstacleShape, Scratch, World, box_obstacle, cylinder_obstacle};
+pub use world::{
+    Check, Hit, Obstacle, ObstacleShape, Scratch, World, box_obstacle, cylinder_obstacle,
+};
 
 /// An arm description that cannot be turned into collision bodies.
 #[derive(Debug, thiserror::Error)]

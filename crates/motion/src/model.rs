@@ -39,6 +39,44 @@ pub struct Body {
     pub(crate) reach: f64,
     /// The shape's centroid in S: a point inside it (convex), for containment tests.
     pub(crate) local_center: Vec3,
+    /// The shape grown by [`PADDING`] all round, and its box: what planning checks (see
+    /// [`crate::edge`]).
+    pub(crate) padded: SharedShape,
+    pub(crate) padded_aabb: Aabb,
+}
+
+/// How far planning grows every body (metres): half the planning resolution's step, so a
+/// segment checked at that step with grown bodies is free for the true ones (whatever a
+/// body sweeps through comes within half a step of a checked pose).
+pub const PADDING: f64 = 2.5e-3;
+
+/// `shape` grown by `r` all round (exactly for balls, capsules, boxes, cylinders and convex
+/// polyhedra; other shapes by their grown box, which contains them).
+pub fn padded_shape(shape: &SharedShape, r: f64) -> SharedShape {
+    use parry3d_f64::shape::{RoundShape, TypedShape};
+    match shape.as_typed_shape() {
+        TypedShape::Ball(b) => SharedShape::ball(b.radius + r),
+        TypedShape::Capsule(c) => SharedShape::capsule(c.segment.a, c.segment.b, c.radius + r),
+        TypedShape::Cuboid(c) => {
+            let h = c.half_extents;
+            SharedShape::round_cuboid(h.x, h.y, h.z, r)
+        }
+        TypedShape::Cylinder(c) => SharedShape::round_cylinder(c.half_height, c.radius, r),
+        TypedShape::ConvexPolyhedron(p) => SharedShape::new(RoundShape {
+            inner_shape: p.clone(),
+            border_radius: r,
+        }),
+        TypedShape::RoundConvexPolyhedron(p) => SharedShape::new(RoundShape {
+            inner_shape: p.inner_shape.clone(),
+            border_radius: p.border_radius + r,
+        }),
+        _ => {
+            let corners = shape.compute_local_aabb().vertices();
+            SharedShape::round_convex_hull(&corners, r).unwrap_or_else(|| {
+                SharedShape::ball(shape.compute_local_bounding_sphere().radius + r)
+            })
+        }
+    }
 }
 
 impl Body {
@@ -55,8 +93,12 @@ impl Body {
             .map(|&c| (X_FS * c).length())
             .fold(0.0, f64::max);
         let local_center = shape.mass_properties(1.0).local_com;
+        let padded = padded_shape(&shape, PADDING);
+        let padded_aabb = padded.compute_local_aabb();
         Body {
             local_center,
+            padded,
+            padded_aabb,
             name: name.to_string(),
             group,
             frame,

@@ -3,7 +3,7 @@
 //! shortcutting. Seeded: the same seed, world and query give the same path.
 
 use crate::edge::{Resolution, SweepBound, path_hit, segment_hit};
-use crate::world::{Hit, Scratch, World};
+use crate::world::{Check, Hit, Scratch, World};
 use graspkit_rrt::{Outcome, Settings, Space, rrt_connect};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -83,6 +83,7 @@ struct JointSpace<'a> {
     lower: Vec<f64>,
     upper: Vec<f64>,
     step: f64,
+    resolution: Resolution,
     scratch: Scratch,
 }
 
@@ -108,7 +109,7 @@ impl Space for JointSpace<'_> {
             self.bound,
             from,
             &new,
-            &Resolution::PLANNING,
+            &self.resolution,
             &mut self.scratch,
         );
         hit.is_none().then_some(new)
@@ -147,7 +148,11 @@ pub fn check_limits(world: &World, which: &'static str, q: &[f64]) -> Result<(),
     Ok(())
 }
 
-/// A collision-free path from `start` to `goal` (both within the limits), shortcut.
+/// A collision-free path from `start` to `goal` (both within the limits), shortcut. Edges
+/// are checked at [`Resolution::PLANNING`] (grown bodies: free by construction for the
+/// true ones); when an end is itself within the growth of something (a configuration
+/// 2.5 mm from the table), at [`Resolution::VERIFY`] instead, which cannot prove it but
+/// misses only contacts under 0.5 mm deep.
 pub fn plan_path(
     world: &World,
     bound: &SweepBound,
@@ -164,19 +169,35 @@ pub fn plan_path(
     if let Some(h) = world.first_hit(goal, &mut scratch) {
         return Err(PlanFailure::GoalInCollision(h));
     }
+    let close = [start, goal].iter().any(|q| {
+        world
+            .first_hit_with(q, &mut scratch, Check::Padded)
+            .is_some()
+    });
+    let resolution = if close {
+        Resolution::VERIFY
+    } else {
+        Resolution::PLANNING
+    };
+    let mut path = plan_at(world, bound, start, goal, settings, resolution)?;
+    path.checks += scratch.checks;
+    Ok(path)
+}
+
+/// RRT-Connect and shortcutting with edges checked at `resolution` (the ends are free).
+fn plan_at(
+    world: &World,
+    bound: &SweepBound,
+    start: &[f64],
+    goal: &[f64],
+    settings: &PlanSettings,
+    resolution: Resolution,
+) -> Result<JointPath, PlanFailure> {
     let began = Instant::now();
+    let mut scratch = Scratch::default();
     let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
     // The straight segment first: in an open workspace it is the answer.
-    if segment_hit(
-        world,
-        bound,
-        start,
-        goal,
-        &Resolution::PLANNING,
-        &mut scratch,
-    )
-    .is_none()
-    {
+    if segment_hit(world, bound, start, goal, &resolution, &mut scratch).is_none() {
         return Ok(JointPath {
             waypoints: vec![start.to_vec(), goal.to_vec()],
             iterations: 0,
@@ -191,6 +212,7 @@ pub fn plan_path(
         lower: joints.iter().map(|j| j.lower).collect(),
         upper: joints.iter().map(|j| j.upper).collect(),
         step: settings.step,
+        resolution,
         scratch,
     };
     let rrt = Settings {

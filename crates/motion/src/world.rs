@@ -103,7 +103,7 @@ pub(crate) fn always_touching(model: &ArmModel) -> Vec<(usize, usize)> {
             .iter()
             .map(|j| rng.random_range(j.lower..=j.upper))
             .collect();
-        place(model, &q, &mut scratch);
+        place(model, &q, &mut scratch, Check::Exact);
         for (k, &(i, j)) in candidates.iter().enumerate() {
             always[k] &= bodies_touch(model, i, j, &scratch);
         }
@@ -116,8 +116,17 @@ pub(crate) fn always_touching(model: &ArmModel) -> Vec<(usize, usize)> {
         .collect()
 }
 
+/// Which shapes a check tests: the bodies as they are, or grown by
+/// [`crate::model::PADDING`] (planning's edges).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Check {
+    #[default]
+    Exact,
+    Padded,
+}
+
 /// Poses and boxes of every body at `q`.
-fn place(model: &ArmModel, q: &[f64], s: &mut Scratch) {
+fn place(model: &ArmModel, q: &[f64], s: &mut Scratch, check: Check) {
     model.chain.frames_into(q, &mut s.joint_frames);
     s.poses.clear();
     s.aabbs.clear();
@@ -128,8 +137,21 @@ fn place(model: &ArmModel, q: &[f64], s: &mut Scratch) {
             s.joint_frames[b.frame - 1]
         };
         let X_BS = X_BF * b.X_FS;
-        s.aabbs.push(b.local_aabb.transform_by(&X_BS));
+        let local = match check {
+            Check::Exact => &b.local_aabb,
+            Check::Padded => &b.padded_aabb,
+        };
+        s.aabbs.push(local.transform_by(&X_BS));
         s.poses.push(X_BS);
+    }
+    s.check = check;
+}
+
+/// The shape a check tests.
+fn shape_of(b: &crate::model::Body, check: Check) -> &SharedShape {
+    match check {
+        Check::Exact => &b.shape,
+        Check::Padded => &b.padded,
     }
 }
 
@@ -138,7 +160,8 @@ fn bodies_touch(model: &ArmModel, i: usize, j: usize, s: &Scratch) -> bool {
         return false;
     }
     let (a, b) = (&model.bodies[i], &model.bodies[j]);
-    query::intersection_test(&s.poses[i], a.shape.as_ref(), &s.poses[j], b.shape.as_ref())
+    let (sa, sb) = (shape_of(a, s.check), shape_of(b, s.check));
+    query::intersection_test(&s.poses[i], sa.as_ref(), &s.poses[j], sb.as_ref())
         .is_ok_and(|r| r.intersecting)
 }
 
@@ -199,11 +222,12 @@ impl World {
             return false;
         }
         let body = &self.model.bodies[b];
+        let body_shape = shape_of(body, s.check);
         let obstacle = &self.obstacles[o];
         match &obstacle.shape {
             ObstacleShape::Convex(shape) => query::intersection_test(
                 &s.poses[b],
-                body.shape.as_ref(),
+                body_shape.as_ref(),
                 &obstacle.X_BS,
                 shape.as_ref(),
             )
@@ -211,7 +235,7 @@ impl World {
             ObstacleShape::Mesh(mesh) => {
                 let surface = query::intersection_test(
                     &s.poses[b],
-                    body.shape.as_ref(),
+                    body_shape.as_ref(),
                     &obstacle.X_BS,
                     mesh.shape(),
                 )
@@ -232,7 +256,12 @@ impl World {
     /// usual cause), or None when the arm is free. Bodies on the base are not tested
     /// against obstacles: the base cannot move, and it stands on the table.
     pub fn first_hit(&self, q: &[f64], s: &mut Scratch) -> Option<Hit> {
-        place(&self.model, q, s);
+        self.first_hit_with(q, s, Check::Exact)
+    }
+
+    /// [`Self::first_hit`] with the bodies as `check` says.
+    pub fn first_hit_with(&self, q: &[f64], s: &mut Scratch, check: Check) -> Option<Hit> {
+        place(&self.model, q, s, check);
         s.checks += 1;
         let m = self.obstacles.len();
         for (b, body) in self.model.bodies.iter().enumerate() {
@@ -266,7 +295,7 @@ impl World {
     /// `distance` of it) at `q`: the gripper links in contact with the object at a grasp.
     pub fn bodies_near(&self, q: &[f64], group: BodyGroup, o: usize, distance: f64) -> Vec<usize> {
         let mut s = Scratch::default();
-        place(&self.model, q, &mut s);
+        place(&self.model, q, &mut s, Check::Exact);
         let obstacle = &self.obstacles[o];
         let shape: &dyn parry3d_f64::shape::Shape = match &obstacle.shape {
             ObstacleShape::Convex(c) => c.as_ref(),
@@ -294,9 +323,12 @@ pub struct Scratch {
     joint_frames: Vec<Pose>,
     poses: Vec<Pose>,
     aabbs: Vec<Aabb>,
+    /// What the boxes were computed for.
+    check: Check,
     /// Full-arm collision checks made with this scratch.
     pub checks: u64,
 }
+
 
 /// A box obstacle (edge lengths `size`) centred at `X_BS`.
 pub fn box_obstacle(name: &str, X_BS: Pose, size: Vec3) -> Obstacle {

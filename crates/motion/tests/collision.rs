@@ -154,3 +154,49 @@ proptest! {
             "moved {moved}, bound {}", bound.displacement(&a, &q_t));
     }
 }
+
+/// A segment that planning's grown-body checks pass is free for the true bodies at every
+/// point, here sampled 25 times finer (0.2 mm), for 200 seeded random segments with the
+/// hand over a table and five objects (some pass, some are blocked: both are counted).
+#[test]
+fn a_segment_planning_passes_is_free_when_sampled_finely() {
+    use rand::{Rng, SeedableRng};
+    let w = World::new(panda_with_hand(), graspkit_motion::scenes::tabletop(5, 1));
+    let bound = SweepBound::new(&w.model);
+    let fine = Resolution {
+        max_displacement: 2e-4,
+        max_joint_step: 1e-3,
+        check: graspkit_motion::Check::Exact,
+    };
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+    let mut s = Scratch::default();
+    let (mut passed, mut blocked) = (0, 0);
+    while passed + blocked < 200 {
+        let a: Vec<f64> = w
+            .model
+            .chain
+            .joints
+            .iter()
+            .map(|j| rng.random_range(j.lower..=j.upper))
+            .collect();
+        let b: Vec<f64> = a
+            .iter()
+            .zip(&w.model.chain.joints)
+            .map(|(x, j)| (x + rng.random_range(-0.5..0.5)).clamp(j.lower, j.upper))
+            .collect();
+        let low = w.model.chain.fk(&a).translation.z < 0.3;
+        if !low || w.first_hit(&a, &mut s).is_some() {
+            continue;
+        }
+        if segment_hit(&w, &bound, &a, &b, &Resolution::PLANNING, &mut s).is_none() {
+            passed += 1;
+            assert_eq!(segment_hit(&w, &bound, &a, &b, &fine, &mut s), None);
+        } else {
+            blocked += 1;
+        }
+    }
+    assert!(
+        passed >= 20 && blocked >= 20,
+        "{passed} passed, {blocked} blocked"
+    );
+}
