@@ -2,7 +2,8 @@
 # The main job on built-in example data: make a bottle, report it, score grasps on it,
 # close a gripper on a box, plan grasps on the bottle, on a ball and (from the launch file
 # examples/plan.yaml) on an L-bracket, and store a box's
-# grasps in a database and select one for a Panda arm on a table; design a modular
+# grasps in a database and select one for a Panda arm on a table (and, with its arm
+# motion, in clutter); design a modular
 # gripper for the ball; lift-test grasps of the bottle in physics and pull a can into the
 # Velvet hand with its belts; turn the ball in the BOP belt gripper.
 # Writes into ./demo-output (or $1).
@@ -30,6 +31,9 @@ $gk plan --object "$out/box.stl" --gripper panda-hand --grasps 150 --db "$out/gr
 $gk db list --db "$out/grasps.db"
 $gk select --db "$out/grasps.db" --object box --object-pose examples/box_seen_pose.json \
     --config examples/select.yaml --scene examples/table_scene.yaml --top 3
+# The same box among five neighbours, up to a collision-free motion of the whole arm.
+$gk select --db "$out/grasps.db" --object box --object-pose examples/box_seen_pose.json \
+    --config examples/select_motion.yaml --scene examples/clutter_scene.yaml --target box
 $gk design --object "$out/ball.stl" --quiet --out "$out/designed_gripper"
 $gk plan --object "$out/bottle.stl" --gripper robotiq-2f85 --grasps 20 --out "$out/bottle_grasps20.yaml" --quiet
 $gk simulate lift --object "$out/bottle.stl" --gripper robotiq-2f85 --grasps "$out/bottle_grasps20.yaml" \

@@ -329,7 +329,6 @@ pub struct Scratch {
     pub checks: u64,
 }
 
-
 /// A box obstacle (edge lengths `size`) centred at `X_BS`.
 pub fn box_obstacle(name: &str, X_BS: Pose, size: Vec3) -> Obstacle {
     Obstacle {

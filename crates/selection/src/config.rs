@@ -65,6 +65,11 @@ pub enum Heuristic {
         lift: Xyz,
         #[serde(default = "default_time_limit")]
         time_limit: f64,
+        /// Seconds of motion planning one selection may spend over all its grasps; the
+        /// grasps left when it is spent are rejected with that reason (a selection, and a
+        /// service's request, always ends).
+        #[serde(default = "default_total_time_limit")]
+        total_time_limit: f64,
         #[serde(default)]
         seed: u64,
     },
@@ -117,6 +122,10 @@ fn default_time_limit() -> f64 {
     0.5
 }
 
+fn default_total_time_limit() -> f64 {
+    5.0
+}
+
 impl Heuristic {
     /// The name used in the configuration and in reports.
     pub fn name(&self) -> &'static str {
@@ -151,11 +160,13 @@ impl Heuristic {
                 pregrasp_offset,
                 lift,
                 time_limit,
+                total_time_limit,
                 seed,
             } => Step::Filter(Filter::MotionPlan(MotionPlan {
                 pregrasp_offset,
                 lift: lift.into(),
                 time_limit,
+                total_time_limit,
                 seed,
             })),
             Heuristic::EuclideanDistance { weight } => score(Scorer::EuclideanDistance, weight),
@@ -198,6 +209,8 @@ pub struct MotionPlan {
     pub lift: graspkit_spatial::Vec3,
     /// Seconds for the transit's RRT-Connect.
     pub time_limit: f64,
+    /// Seconds of motion planning per selection.
+    pub total_time_limit: f64,
     pub seed: u64,
 }
 

@@ -201,6 +201,7 @@ impl Selector {
             Mode::Best => req.top.max(1),
         };
         let mut feasible = 0;
+        let mut motion_seconds = 0.0;
         for (r, g) in ranked.iter_mut().map(|r| {
             let g = req.grasps.iter().find(|g| g.id == r.grasp_id);
             (r, g)
@@ -209,7 +210,7 @@ impl Selector {
                 break;
             }
             let Some(g) = g else { continue };
-            r.verdict = self.check(r, g, req);
+            r.verdict = self.check(r, g, req, &mut motion_seconds);
             if matches!(r.verdict, Verdict::Feasible { .. }) {
                 feasible += 1;
             }
@@ -218,7 +219,14 @@ impl Selector {
     }
 
     /// Runs the filters in their configured order.
-    fn check(&self, r: &Ranked, g: &GraspRecord, req: &Request) -> Verdict {
+    /// `motion_seconds`: motion planning this selection has spent so far.
+    fn check(
+        &self,
+        r: &Ranked,
+        g: &GraspRecord,
+        req: &Request,
+        motion_seconds: &mut f64,
+    ) -> Verdict {
         let mut arm_joints: Option<Vec<f64>> = None;
         let mut motion = None;
         for &filter in &self.filters {
@@ -253,6 +261,18 @@ impl Selector {
                     let Some(q) = &arm_joints else {
                         return reject("no IK solution within the joint limits".into());
                     };
+                    let left = settings.total_time_limit - *motion_seconds;
+                    if left <= 0.0 {
+                        return reject(format!(
+                            "the selection's motion-planning budget ({} s, total_time_limit) is spent",
+                            settings.total_time_limit
+                        ));
+                    }
+                    let settings = MotionPlan {
+                        time_limit: settings.time_limit.min(left),
+                        ..settings
+                    };
+                    let began = std::time::Instant::now();
                     let inputs = motion::MotionInputs {
                         arm,
                         gripper: &self.gripper,
@@ -261,7 +281,9 @@ impl Selector {
                         target: req.target,
                         start: &self.current,
                     };
-                    match motion::plan_motion(&inputs, &settings, q, &self.joints_of(g)) {
+                    let planned = motion::plan_motion(&inputs, &settings, q, &self.joints_of(g));
+                    *motion_seconds += began.elapsed().as_secs_f64();
+                    match planned {
                         Ok(m) => motion = Some(Box::new(m)),
                         Err(e) => return reject(e.to_string()),
                     }
@@ -358,6 +380,9 @@ impl Selector {
 /// tries many grasps, and a service must answer.
 pub const MAX_MOTION_TIME_LIMIT: f64 = 10.0;
 
+/// The most motion planning one selection may be allowed over all its grasps, seconds.
+pub const MAX_MOTION_TOTAL_TIME_LIMIT: f64 = 60.0;
+
 /// Reads a `select.yaml`; `name` appears in errors. The robot is resolved by
 /// [`Selector::new`].
 pub fn parse_config(name: &str, text: &str) -> Result<SelectConfig, ConfigError> {
@@ -402,7 +427,8 @@ pub fn parse_config(name: &str, text: &str) -> Result<SelectConfig, ConfigError>
                 place: format!("heuristics[{i}] ({})", h.name()),
                 message: format!(
                     "margins, offsets, lifts and weights must be finite (margins and offsets \
-                     not negative, time limits in (0, {MAX_MOTION_TIME_LIMIT}] s)"
+                     not negative, time_limit in (0, {MAX_MOTION_TIME_LIMIT}] s, \
+                     total_time_limit in (0, {MAX_MOTION_TOTAL_TIME_LIMIT}] s)"
                 ),
             });
         }

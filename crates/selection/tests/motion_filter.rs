@@ -40,13 +40,17 @@ static GRASPS: LazyLock<Vec<graspkit_grasp_file::GraspRecord>> = LazyLock::new(|
 });
 
 fn config(lift_z: f64) -> String {
+    config_with(lift_z, 5.0)
+}
+
+fn config_with(lift_z: f64, total: f64) -> String {
     format!(
         "
 robot: {{builtin: panda}}
 heuristics:
   - {{type: joint_space_filter, margin: 0.05}}
   - {{type: collision_filter, pregrasp_offset: 0.10}}
-  - {{type: motion_plan_filter, pregrasp_offset: 0.10, lift: {{x: 0, y: 0, z: {lift_z}}}, time_limit: 1.0}}
+  - {{type: motion_plan_filter, pregrasp_offset: 0.10, lift: {{x: 0, y: 0, z: {lift_z}}}, time_limit: 1.0, total_time_limit: {total}}}
   - {{type: euclidean_distance, weight: 1.0}}
   - {{type: orientation_change, weight: 1.0}}
 mode: first_feasible
@@ -173,4 +177,30 @@ fn motion_settings_out_of_range_are_refused() {
     // The YAML reader refuses non-finite numbers before the checks do.
     let nan = "robot: {builtin: panda}\nheuristics:\n  - {type: motion_plan_filter, lift: {x: .nan, y: 0, z: 0.1}}\n";
     assert!(parse_config("select.yaml", nan).is_err());
+}
+
+#[test]
+fn a_selection_stops_planning_motions_when_its_budget_is_spent() {
+    // A microsecond for every motion together: the first grasp that reaches the filter
+    // spends it, and every later one is rejected for that reason, not planned.
+    let s = selector(&config_with(0.1, 1e-6).replace("first_feasible", "best"));
+    let sc = scene("");
+    let sel = s.select(&Request {
+        top: 40,
+        ..request(&sc, sc.index_of("box"))
+    });
+    let motion: Vec<&Verdict> = sel
+        .ranked
+        .iter()
+        .map(|r| &r.verdict)
+        .filter(|v| match v {
+            Verdict::Feasible { motion, .. } => motion.is_some(),
+            Verdict::Rejected { filter, .. } => *filter == "motion_plan_filter",
+            Verdict::NotEvaluated => false,
+        })
+        .collect();
+    assert!(motion.len() >= 2, "{motion:?}");
+    assert!(motion[1..].iter().all(|v| matches!(v,
+        Verdict::Rejected { reason, .. } if reason.contains("motion-planning budget (0.000001 s, total_time_limit) is spent"))),
+        "{motion:?}");
 }
