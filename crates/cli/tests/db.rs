@@ -217,6 +217,7 @@ fn big_file(path: &std::path::Path) -> usize {
                 joints: BTreeMap::from([("j".to_string(), 0.02)]),
                 width: Some(0.04),
                 pregrasp_width: Some(0.085),
+                pregrasp_joints: None,
                 quality: QualityRecord {
                     epsilon: 0.1,
                     volume: 0.01,

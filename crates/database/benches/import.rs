@@ -66,6 +66,7 @@ fn file(n: usize) -> GraspFile {
                 ]),
                 width: Some(0.07),
                 pregrasp_width: Some(0.085),
+                pregrasp_joints: None,
                 quality: QualityRecord {
                     epsilon: 0.05,
                     volume: 0.003,

@@ -211,7 +211,8 @@ impl GraspDb {
             .prepare_cached(
                 "SELECT s.id, g.name, s.px, s.py, s.pz, s.qx, s.qy, s.qz, s.qw, s.joints, s.width,
                         s.pregrasp_width, s.epsilon, s.volume, s.force_closure, s.energy,
-                        s.contacts, s.planner, s.seed, s.restart, s.review, s.review_reason
+                        s.contacts, s.planner, s.seed, s.restart, s.review, s.review_reason,
+                        s.pregrasp_joints
                  FROM grasps s JOIN objects o ON o.id = s.object_id
                  JOIN grippers g ON g.id = s.gripper_id
                  WHERE o.name = ?1 AND (?2 IS NULL OR g.name = ?2)
@@ -243,7 +244,11 @@ impl GraspDb {
                         r.get::<_, i64>(18)?,
                         r.get::<_, i64>(19)?,
                     ),
-                    (review, r.get::<_, Option<String>>(21)?),
+                    (
+                        review,
+                        r.get::<_, Option<String>>(21)?,
+                        r.get::<_, Option<String>>(22)?,
+                    ),
                 ))
             })
             .map_err(self.err())?;
@@ -270,6 +275,10 @@ impl GraspDb {
                 serde_json::from_str(&joints).map_err(|e| corrupt("joints", e))?;
             let contacts: Vec<ContactRecord> =
                 serde_json::from_str(&contacts).map_err(|e| corrupt("contacts", e))?;
+            let (review, review_reason, pregrasp) = review;
+            let pregrasp_joints: Option<BTreeMap<String, f64>> = pregrasp
+                .map(|j| serde_json::from_str(&j).map_err(|e| corrupt("pre-grasp joints", e)))
+                .transpose()?;
             let pose = PoseJson::from_arrays(p, q);
             // Checked here, once: readers of stored grasps (selection) trust the pose.
             graspkit_spatial::Pose::try_from(pose).map_err(|e| DbError::Corrupt {
@@ -285,6 +294,7 @@ impl GraspDb {
                     joints,
                     width,
                     pregrasp_width: pre,
+                    pregrasp_joints,
                     quality: QualityRecord {
                         epsilon: eps,
                         volume: vol,
@@ -298,8 +308,8 @@ impl GraspDb {
                         restart: planner.2 as u64,
                     },
                 },
-                review: Review::parse(&review.0),
-                review_reason: review.1,
+                review: Review::parse(&review),
+                review_reason,
             });
         }
         Ok(out)
@@ -514,9 +524,9 @@ fn insert_grasps(
     let mut insert = tx.prepare_cached(
         "INSERT INTO grasps (object_id, gripper_id, px, py, pz, qx, qy, qz, qw, joints,
             width, pregrasp_width, epsilon, volume, force_closure, energy, contacts,
-            planner, seed, restart, mu, edges, rho, import_id)
+            planner, seed, restart, mu, edges, rho, import_id, pregrasp_joints)
          VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,
-            ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24)",
+            ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25)",
     )?;
     for g in &file.grasps {
         let p = &g.pose.position;
@@ -524,6 +534,10 @@ fn insert_grasps(
         // Our own plain maps and vectors always serialise.
         let joints = serde_json::to_string(&g.joints).expect("joints serialise");
         let contacts = serde_json::to_string(&g.contacts).expect("contacts serialise");
+        let pregrasp = g
+            .pregrasp_joints
+            .as_ref()
+            .map(|j| serde_json::to_string(j).expect("joints serialise"));
         insert.execute(params![
             object_id,
             gripper_id,
@@ -549,7 +563,8 @@ fn insert_grasps(
             qm.map(|m| m.mu),
             qm.map(|m| m.edges as i64),
             qm.map(|m| m.rho),
-            import_id
+            import_id,
+            pregrasp
         ])?;
     }
     Ok(())

@@ -59,6 +59,11 @@ pub const MIGRATIONS: &[&str] = &[
     ALTER TABLE objects ADD COLUMN inertia TEXT;
     ALTER TABLE objects ADD COLUMN mass_source TEXT;
     ",
+    // 2 → 3: a hand's pre-grasp posture (JSON joint values by name), for planners that
+    // record one.
+    "
+    ALTER TABLE grasps ADD COLUMN pregrasp_joints TEXT;
+    ",
 ];
 
 /// Every table, column and declared column type as the migrations leave them, read

@@ -45,6 +45,7 @@ fn file(object: &str, gripper: &str, n: usize) -> GraspFile {
                 joints: BTreeMap::from([("j".to_string(), 0.01 * i as f64)]),
                 width: Some(0.05),
                 pregrasp_width: Some(0.085),
+                pregrasp_joints: (i % 3 == 0).then(|| BTreeMap::from([("j".to_string(), 0.3)])),
                 quality: QualityRecord {
                     epsilon: 0.2 - 0.001 * i as f64,
                     volume: 0.01,
@@ -230,8 +231,21 @@ fn a_version_1_database_is_migrated_keeping_its_grasps() {
     let g = db.grasps("old", None, false).unwrap();
     assert_eq!(g.len(), 1);
     assert_eq!(g[0].record.quality.epsilon, 0.1);
+    // Version 3's pre-grasp posture: none for grasps stored before it.
+    assert_eq!(g[0].record.pregrasp_joints, None);
     assert_eq!(
         db.object_properties("old").unwrap(),
         ObjectProperties::default()
+    );
+    drop(db);
+    testing::execute(&path, "UPDATE grasps SET pregrasp_joints = 'not json'").unwrap();
+    let e = GraspDb::open(&path)
+        .unwrap()
+        .grasps("old", None, false)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("grasp 1: stored pre-grasp joints are not valid JSON"),
+        "{e}"
     );
 }

@@ -85,6 +85,10 @@ pub struct GraspRecord {
     /// Parallel jaws: the opening before closing, metres.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub pregrasp_width: Option<f64>,
+    /// Other hands: the joint values before closing (the planner's pre-grasp posture; the
+    /// Velvet paper's pre-grasp closure α), by joint name. The hand approaches in it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pregrasp_joints: Option<BTreeMap<String, f64>>,
     pub quality: QualityRecord,
     /// The planner's contact energy of the pre-grasp state (lower is better; unitless).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -257,6 +261,17 @@ impl GraspFile {
                 .map_err(|e| (at(&format!(".pose.{}", e.field())), e.problem()))?;
             if let Some((joint, _)) = g.joints.iter().find(|(_, v)| !v.is_finite()) {
                 return Err((at(&format!(".joints.{joint}")), "must be finite".into()));
+            }
+            if let Some((joint, _)) = g
+                .pregrasp_joints
+                .iter()
+                .flatten()
+                .find(|(_, v)| !v.is_finite())
+            {
+                return Err((
+                    at(&format!(".pregrasp_joints.{joint}")),
+                    "must be finite".into(),
+                ));
             }
             for (field, v) in [("width", g.width), ("pregrasp_width", g.pregrasp_width)] {
                 if let Some(v) = v

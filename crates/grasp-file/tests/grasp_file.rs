@@ -45,6 +45,7 @@ fn sample(n: usize) -> GraspFile {
                 joints: BTreeMap::from([("finger_joint".to_string(), 0.42)]),
                 width: Some(0.043),
                 pregrasp_width: Some(0.085),
+                pregrasp_joints: (i % 3 == 0).then(|| BTreeMap::from([("j".to_string(), 0.3)])),
                 quality: QualityRecord {
                     epsilon: 0.12 / (i + 1) as f64,
                     volume: 0.003,

@@ -40,6 +40,17 @@ pub fn grasp_file(
     }
 }
 
+/// The moving joints' values by name.
+fn named_joints(gripper: &Gripper, q: &[f64]) -> std::collections::BTreeMap<String, f64> {
+    gripper
+        .joints()
+        .iter()
+        .zip(q)
+        .filter(|(j, _)| j.kind != graspkit_gripper::JointKind::Fixed)
+        .map(|(j, v)| (j.name.clone(), *v))
+        .collect()
+}
+
 fn record(id: u64, gripper: &Gripper, g: &Grasp) -> GraspRecord {
     GraspRecord {
         id,
@@ -47,15 +58,14 @@ fn record(id: u64, gripper: &Gripper, g: &Grasp) -> GraspRecord {
             position: Xyz::from(g.X_OG.translation),
             orientation: QuatXyzw::from(g.X_OG.rotation),
         },
-        joints: gripper
-            .joints()
-            .iter()
-            .zip(&g.q)
-            .filter(|(j, _)| j.kind != graspkit_gripper::JointKind::Fixed)
-            .map(|(j, v)| (j.name.clone(), *v))
-            .collect(),
+        joints: named_joints(gripper, &g.q),
         width: gripper.jaw_opening(&g.q),
         pregrasp_width: gripper.jaw_opening(&g.pregrasp_q),
+        // A parallel jaw's pre-grasp is its width; other hands record the posture.
+        pregrasp_joints: gripper
+            .jaw_opening(&g.pregrasp_q)
+            .is_none()
+            .then(|| named_joints(gripper, &g.pregrasp_q)),
         quality: QualityRecord {
             epsilon: g.epsilon,
             // Plans fill the volume in for every grasp they return.

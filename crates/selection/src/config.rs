@@ -46,8 +46,9 @@ pub enum Heuristic {
         #[serde(default)]
         margin: f64,
     },
-    /// The open gripper at the pre-grasp (backed off `pregrasp_offset` metres along −z of
-    /// G) and the closed gripper at the grasp must not touch the scene.
+    /// The gripper before closing (the grasp's pre-grasp posture, else open) at the
+    /// pre-grasp (backed off `pregrasp_offset` metres along −z of G) and the closed gripper
+    /// at the grasp must not touch the scene.
     CollisionFilter {
         #[serde(default = "default_pregrasp")]
         pregrasp_offset: f64,
@@ -193,8 +194,9 @@ pub enum Step {
 pub enum Filter {
     /// An IK solution within the joint limits minus `margin` (radians).
     JointSpace { margin: f64 },
-    /// No link of the open hand at the pre-grasp (`pregrasp_offset` metres back along −z
-    /// of G) or of the closed hand at the grasp touches the scene.
+    /// No link of the hand before closing (its pre-grasp posture, else open) at the
+    /// pre-grasp (`pregrasp_offset` metres back along −z of G) or of the closed hand at the
+    /// grasp touches the scene.
     Collision { pregrasp_offset: f64 },
     /// Transit, approach and lift planned for the whole arm.
     MotionPlan(MotionPlan),

@@ -281,7 +281,8 @@ impl Selector {
                         target: req.target,
                         start: &self.current,
                     };
-                    let planned = motion::plan_motion(&inputs, &settings, q, &self.joints_of(g));
+                    let hand = [&self.pregrasp_of(g)[..], &self.joints_of(g)[..]];
+                    let planned = motion::plan_motion(&inputs, &settings, q, hand);
                     *motion_seconds += began.elapsed().as_secs_f64();
                     match planned {
                         Ok(m) => motion = Some(Box::new(m)),
@@ -313,8 +314,8 @@ impl Selector {
         .map(|s| s.q)
     }
 
-    /// The collision filter's rejection, if the open hand at the pre-grasp or the closed
-    /// hand at the grasp touches the scene.
+    /// The collision filter's rejection, if the hand before closing at the pre-grasp or
+    /// the closed hand at the grasp touches the scene.
     fn collision_verdict(
         &self,
         r: &Ranked,
@@ -324,7 +325,7 @@ impl Selector {
     ) -> Option<Verdict> {
         let scene = req.scene;
         let q_grasp = self.joints_of(g);
-        let q_open = self.gripper.open_posture();
+        let q_open = self.pregrasp_of(g);
         let back = r.X_BG.rotation * Vec3::new(0.0, 0.0, -pregrasp_offset);
         let pre = Pose::from_parts(r.X_BG.translation + back, r.X_BG.rotation);
         for (what, X, q) in [("pre-grasp", &pre, &q_open), ("grasp", &r.X_BG, &q_grasp)] {
@@ -366,9 +367,23 @@ impl Selector {
     /// The grasp's joint values in the gripper's joint order (joints not in the record:
     /// open).
     fn joints_of(&self, g: &GraspRecord) -> Vec<f64> {
+        self.posture(&g.joints)
+    }
+
+    /// The hand before closing: the record's pre-grasp posture (the Velvet paper's α) when
+    /// it has one, else open.
+    fn pregrasp_of(&self, g: &GraspRecord) -> Vec<f64> {
+        match &g.pregrasp_joints {
+            Some(joints) => self.posture(joints),
+            None => self.gripper.open_posture(),
+        }
+    }
+
+    /// Joint values by name in the gripper's joint order (those not named: open).
+    fn posture(&self, named: &std::collections::BTreeMap<String, f64>) -> Vec<f64> {
         let mut q = self.gripper.open_posture();
         for (j, v) in self.gripper.joints().iter().zip(q.iter_mut()) {
-            if let Some(x) = g.joints.get(&j.name) {
+            if let Some(x) = named.get(&j.name) {
                 *v = *x;
             }
         }

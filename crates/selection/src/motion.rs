@@ -47,13 +47,13 @@ pub(crate) struct MotionInputs<'a> {
     pub start: &'a [f64],
 }
 
-/// Plans transit, approach and lift to a grasp whose arm joints are `q_grasp` and hand
-/// joints `hand_closed`.
+/// Plans transit, approach and lift to a grasp whose arm joints are `q_grasp`, the hand
+/// at `[before closing, at the grasp]`.
 pub(crate) fn plan_motion(
     inputs: &MotionInputs,
     settings: &MotionPlan,
     q_grasp: &[f64],
-    hand_closed: &[f64],
+    [hand_open, hand_closed]: [&[f64]; 2],
 ) -> Result<GraspMotion, MotionRejection> {
     let problem = GraspProblem {
         arm: inputs.arm,
@@ -65,7 +65,7 @@ pub(crate) fn plan_motion(
     let query = GraspQuery {
         start: inputs.start,
         q_grasp,
-        hand_open: &inputs.gripper.open_posture(),
+        hand_open,
         hand_closed,
         pregrasp_offset: settings.pregrasp_offset,
         lift: settings.lift,

@@ -30,6 +30,11 @@ grasps:
     left_proximal_joint: -0.2999450743198394
     right_distal_joint: -0.1499725371599197
     right_proximal_joint: -0.2999450743198394
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.04079966986131118
     volume: 0.049870582939081774
@@ -92,6 +97,11 @@ grasps:
     left_proximal_joint: -0.2999980747699737
     right_distal_joint: 0.46600208074966387
     right_proximal_joint: -0.2999980747699737
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 8.830610089497028e-12
@@ -136,6 +146,11 @@ grasps:
     left_proximal_joint: -0.23393867611885064
     right_distal_joint: -0.11696933805942532
     right_proximal_joint: -0.23393867611885064
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 8.647130299881388e-12
@@ -180,6 +195,11 @@ grasps:
     left_proximal_joint: -0.26009077429771416
     right_distal_joint: -0.13004538714885708
     right_proximal_joint: -0.26009077429771416
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 7.552446288345023e-12
@@ -224,6 +244,11 @@ grasps:
     left_proximal_joint: -0.2613972127437591
     right_distal_joint: 0.4646383692254177
     right_proximal_joint: -0.2613972127437591
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 7.569884618530218e-12
@@ -268,6 +293,11 @@ grasps:
     left_proximal_joint: -0.29483460783958426
     right_distal_joint: -0.14741730391979213
     right_proximal_joint: -0.29483460783958426
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 9.399106798875106e-12
@@ -312,6 +342,11 @@ grasps:
     left_proximal_joint: -0.29477424621582027
     right_distal_joint: 0.5155249171255037
     right_proximal_joint: -0.29477424621582027
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 9.399667912679252e-12
@@ -356,6 +391,11 @@ grasps:
     left_proximal_joint: -0.2870673239231109
     right_distal_joint: -0.14353366196155545
     right_proximal_joint: -0.2870673239231109
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 7.455721943636829e-12
@@ -400,6 +440,11 @@ grasps:
     left_proximal_joint: -0.2999065697193145
     right_distal_joint: 0.6189654752640803
     right_proximal_joint: -0.2999065697193145
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 6.922270570377947e-12
@@ -444,6 +489,11 @@ grasps:
     left_proximal_joint: -0.14083987474441523
     right_distal_joint: -0.07041993737220761
     right_proximal_joint: -0.14083987474441523
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 9.464922698810809e-12
@@ -488,6 +538,11 @@ grasps:
     left_proximal_joint: -0.2959530532360076
     right_distal_joint: 0.7606281443801737
     right_proximal_joint: -0.2959530532360076
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 7.564364615743065e-12
@@ -532,6 +587,11 @@ grasps:
     left_proximal_joint: -0.29999943375587457
     right_distal_joint: -0.14999971687793728
     right_proximal_joint: -0.29999943375587457
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 9.850783107664953e-12
@@ -576,6 +636,11 @@ grasps:
     left_proximal_joint: -0.29999580979347223
     right_distal_joint: -0.14999790489673612
     right_proximal_joint: -0.29999580979347223
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 7.328655404045196e-12
@@ -620,6 +685,11 @@ grasps:
     left_proximal_joint: -0.2992615044116973
     right_distal_joint: 0.7521725158972201
     right_proximal_joint: -0.2992615044116973
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 6.722999752792637e-12
@@ -664,6 +734,11 @@ grasps:
     left_proximal_joint: -0.29999864101409907
     right_distal_joint: -0.14999932050704953
     right_proximal_joint: -0.29999864101409907
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 6.4594122332674896e-12
@@ -708,6 +783,11 @@ grasps:
     left_proximal_joint: -0.28068416714668265
     right_distal_joint: 0.7908943971062973
     right_proximal_joint: -0.28068416714668265
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 6.2459604689767055e-12
@@ -752,6 +832,11 @@ grasps:
     left_proximal_joint: -0.280862534046173
     right_distal_joint: 0.8601423075469665
     right_proximal_joint: -0.280862534046173
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 5.376197318625942e-12
@@ -796,6 +881,11 @@ grasps:
     left_proximal_joint: -0.2617742180824279
     right_distal_joint: 1.1318612640172325
     right_proximal_joint: -0.2617742180824279
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 3.979344611067573e-12
@@ -840,6 +930,11 @@ grasps:
     left_proximal_joint: -0.2161556661128997
     right_distal_joint: 0.9201965236447243
     right_proximal_joint: -0.2161556661128997
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 3.6082412294734346e-12
@@ -884,6 +979,11 @@ grasps:
     left_proximal_joint: -0.29999660253524774
     right_distal_joint: -0.14999830126762387
     right_proximal_joint: -0.29999660253524774
+  pregrasp_joints:
+    left_distal_joint: -0.14999999999999997
+    left_proximal_joint: -0.29999999999999993
+    right_distal_joint: -0.14999999999999997
+    right_proximal_joint: -0.29999999999999993
   quality:
     epsilon: 0.0
     volume: 1.8431681458935407e-43
