@@ -57,23 +57,27 @@ pub fn straight_line(
     settings: &LineSettings,
 ) -> Result<Vec<Vec<f64>>, LineFailure> {
     let path = line_path(&world.model.chain, q_start, X_BT_goal, settings)?;
-    check_line(world, bound, &path, 0)?;
+    check_line(world, bound, &path, 0..path.len())?;
     Ok(path)
 }
 
-/// The first contact on `path[from..]` as a failure placed along the whole line.
+/// The first contact on the waypoints `path[part]` as a failure placed along the whole
+/// line.
 pub fn check_line(
     world: &World,
     bound: &SweepBound,
     path: &[Vec<f64>],
-    from: usize,
+    part: std::ops::Range<usize>,
 ) -> Result<(), LineFailure> {
     let n = (path.len() - 1).max(1) as f64;
+    let from = part.start;
+    // Lines end in contact (the grasp, the object on the table): checked with the true
+    // bodies, finely (grown bodies would find the fingers on the object at the grasp).
     match path_hit(
         world,
         bound,
-        &path[from..],
-        &Resolution::PLANNING,
+        &path[part],
+        &Resolution::VERIFY,
         &mut Scratch::default(),
     ) {
         Some((i, t, hit)) => Err(LineFailure::Collision {

@@ -251,8 +251,8 @@ pub fn plan_grasp_motion(
             (lifted.model.chain.fk(p).translation - X_BT.translation).length() >= SUPPORT_CLEARANCE
         })
         .unwrap_or(lift_path.len() - 1);
-    check_line(&resting, &lift_bound, &lift_path[..=clear], 0)
-        .and_then(|()| check_line(&lifted, &lift_bound, &lift_path, clear))
+    check_line(&resting, &lift_bound, &lift_path, 0..clear + 1)
+        .and_then(|()| check_line(&lifted, &lift_bound, &lift_path, clear..lift_path.len()))
         .map_err(|e| line_rejection(Stage::Lift, e))?;
     // Transit: the hand open, the object an obstacle to everything.
     let mut transit_world = approach.clone();

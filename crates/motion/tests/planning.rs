@@ -210,9 +210,17 @@ fn closed(g: &graspkit_gripper::Gripper, q: f64) -> Vec<f64> {
 fn grasp_setup(
     extra: Vec<graspkit_motion::Obstacle>,
 ) -> (Vec<graspkit_motion::Obstacle>, Vec<f64>) {
+    grasp_setup_at(0.0, extra)
+}
+
+/// The same with the box `gap` metres above the table.
+fn grasp_setup_at(
+    gap: f64,
+    extra: Vec<graspkit_motion::Obstacle>,
+) -> (Vec<graspkit_motion::Obstacle>, Vec<f64>) {
     let block = box_obstacle(
         "block",
-        Pose::from_translation(Vec3::new(0.5, 0.0, 0.05)),
+        Pose::from_translation(Vec3::new(0.5, 0.0, 0.05 + gap)),
         Vec3::new(0.04, 0.04, 0.1),
     );
     let mut obstacles = vec![scenes::table(), block];
@@ -231,7 +239,18 @@ fn grasp_setup(
 
 #[test]
 fn a_grasp_from_above_gets_transit_approach_and_lift() {
-    let (obstacles, q_grasp) = grasp_setup(vec![]);
+    a_grasp_from_above_gets_its_motion(0.0);
+}
+
+/// Regression: lines were checked with the grown bodies, so a box 1 mm above the table
+/// (within the 2.5 mm growth) could not be lifted.
+#[test]
+fn a_box_a_millimetre_above_the_table_is_lifted_too() {
+    a_grasp_from_above_gets_its_motion(1e-3);
+}
+
+fn a_grasp_from_above_gets_its_motion(gap: f64) {
+    let (obstacles, q_grasp) = grasp_setup_at(gap, vec![]);
     let g = hand();
     let arm = ArmModel::panda();
     let problem = GraspProblem {

@@ -110,7 +110,13 @@ fn assert_valid(doc: &Value, schema: &Value, value: &Value, what: &str) {
 
 /// A database with planned Panda-hand grasps of a box, and the example configuration.
 fn service() -> (SelectionService, PathBuf) {
-    let dir = std::env::temp_dir().join(format!("graspkit-openapi-{}", std::process::id()));
+    service_with("select.yaml")
+}
+
+/// The same with the example configuration `config` (in `examples/`).
+fn service_with(config: &str) -> (SelectionService, PathBuf) {
+    let dir =
+        std::env::temp_dir().join(format!("graspkit-openapi-{}-{config}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let mesh = dir.join("box.stl");
     graspkit::mesh::make_mesh(
@@ -139,8 +145,83 @@ fn service() -> (SelectionService, PathBuf) {
         false,
     )
     .unwrap();
-    let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/select.yaml");
+    let config = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples")
+        .join(config);
     (SelectionService::open(&db, &config).unwrap(), dir)
+}
+
+#[test]
+fn a_selection_with_the_arm_motion_matches_the_document() {
+    let doc = document();
+    let (service, _dir) = service_with("select_motion.yaml");
+    let pose = serde_json::json!({"position": {"x": 0.55, "y": 0.0, "z": 0.06},
+                                  "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}});
+    let request = |target: Option<&str>| -> SelectRequest {
+        serde_json::from_value(serde_json::json!({
+            "object": "box",
+            "object_pose": pose,
+            "scene": {"objects": [
+                {"name": "table", "type": "box", "size": {"x": 1.0, "y": 1.0, "z": 0.02},
+                 "pose": {"position": {"x": 0.55, "y": 0, "z": -0.011},
+                          "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}},
+                {"name": "box", "type": "box", "size": {"x": 0.05, "y": 0.06, "z": 0.12},
+                 "pose": pose}]},
+            "target": target,
+            "top": 1
+        }))
+        .unwrap()
+    };
+    let report = service.select(&request(Some("box")), None).unwrap();
+    let best = report.best.unwrap_or_else(|| {
+        panic!(
+            "{:#?}",
+            report
+                .ranked
+                .iter()
+                .map(|r| (
+                    r.status,
+                    format!("{:?}", r.detail)
+                        .chars()
+                        .take(160)
+                        .collect::<String>()
+                ))
+                .collect::<Vec<_>>()
+        )
+    });
+    let answer = serde_json::to_value(&report).unwrap();
+    assert_valid(
+        &doc,
+        response_schema(&doc, "/select", "post", "200"),
+        &answer,
+        "POST /select with a motion",
+    );
+    let chosen = answer["ranked"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["grasp_id"] == best)
+        .unwrap();
+    assert!(
+        !chosen["detail"]["motion"]["trajectory"]
+            .as_array()
+            .unwrap()
+            .is_empty()
+    );
+    // Without the target the box is an obstacle; the answer says which object it was.
+    let report = service.select(&request(None), None).unwrap();
+    assert!(
+        report.notes.iter().any(|n| n.contains("'box'")),
+        "{:?}",
+        report.notes
+    );
+    let answer = serde_json::to_value(&report).unwrap();
+    assert_valid(
+        &doc,
+        response_schema(&doc, "/select", "post", "200"),
+        &answer,
+        "POST /select with notes",
+    );
 }
 
 #[test]
