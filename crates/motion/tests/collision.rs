@@ -200,3 +200,34 @@ fn a_segment_planning_passes_is_free_when_sampled_finely() {
         "{passed} passed, {blocked} blocked"
     );
 }
+
+#[test]
+fn the_ur_arms_are_capsules_free_upright_and_hit_at_the_flange() {
+    use graspkit_robot::ur::{UR5, UR10};
+    for dh in [UR5, UR10] {
+        let m = ArmModel::ur(&dh);
+        assert_eq!(m.bodies.len(), 6);
+        // Upright with the flange down (selection's home for the UR arms).
+        let home = [
+            0.0,
+            -std::f64::consts::FRAC_PI_2,
+            std::f64::consts::FRAC_PI_2,
+            -std::f64::consts::FRAC_PI_2,
+            -std::f64::consts::FRAC_PI_2,
+            0.0,
+        ];
+        let X_BT = m.chain.fk(&home);
+        let w = World::new(m.clone(), vec![]);
+        assert_eq!(
+            w.first_hit(&home, &mut Scratch::default()),
+            None,
+            "{}",
+            dh.name
+        );
+        let w = World::new(m, vec![box_obstacle("crate", X_BT, Vec3::splat(0.04))]);
+        let hit = w
+            .first_hit(&home, &mut Scratch::default())
+            .expect("the flange is in the crate");
+        assert_eq!(hit.second, "crate");
+    }
+}

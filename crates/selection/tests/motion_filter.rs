@@ -204,3 +204,45 @@ fn a_selection_stops_planning_motions_when_its_budget_is_spent() {
         Verdict::Rejected { reason, .. } if reason.contains("motion-planning budget (0.000001 s, total_time_limit) is spent"))),
         "{motion:?}");
 }
+
+#[test]
+fn a_urdf_arm_gets_its_collision_meshes_from_beside_the_urdf() {
+    // The Panda's URDF and meshes as files: the same bodies as the built-in model.
+    let urdf =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../robot/assets/franka_panda/panda.urdf");
+    let yaml = format!(
+        "robot: {{urdf: {}, base_link: panda_link0, tip_link: panda_hand}}\nheuristics:\n  - {{type: motion_plan_filter}}\n",
+        urdf.display()
+    );
+    let s = selector(&yaml);
+    let from_files = s
+        .arm_model
+        .as_ref()
+        .expect("a motion filter builds the arm model");
+    let built_in = ArmModel::panda();
+    let names = |m: &ArmModel| {
+        m.bodies
+            .iter()
+            .map(|b| (b.name.clone(), b.frame))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(names(from_files), names(&built_in));
+    // A URDF whose meshes are missing is refused, naming the mesh.
+    let dir = std::env::temp_dir().join(format!("graspkit-urdf-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("panda.urdf"), graspkit_robot::PANDA_URDF).unwrap();
+    let c = parse_config(
+        "select.yaml",
+        &yaml.replace(&urdf.display().to_string(), "panda.urdf"),
+    )
+    .unwrap();
+    let e = Selector::new(
+        "select.yaml",
+        &c,
+        builtin::builtin("panda-hand").unwrap(),
+        &dir,
+    )
+    .err()
+    .expect("no meshes beside the URDF");
+    assert!(e.to_string().contains("link0.obj"), "{e}");
+}
