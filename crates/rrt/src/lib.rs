@@ -2,7 +2,7 @@
 //! [`Space`] says how to sample a state, how to take one step from a state toward another,
 //! and how far apart two states are. The BOP thesis (§3.1.4) plans in-hand motions with it
 //! by replacing `Sample` (antipodal grasps) and `Extend` (the best primitive step); arm
-//! motion planning will use the same core with joint-space states.
+//! motion planning (`graspkit-motion`) uses the same core with joint-space states.
 //!
 //! Written here rather than taken from a crate: the maintained Rust RRT crates plan in
 //! fixed-dimension float vectors with straight-line steering, while in-hand planning
