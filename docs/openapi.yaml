@@ -134,7 +134,7 @@ paths:
                         status: {type: string, enum: [feasible, rejected, not_evaluated]}
                         detail:
                           type: object
-                          description: "feasible: arm_joints (radians, the arm's joint order) and, with a motion_plan_filter, motion; rejected: filter and reason (a motion_plan_filter's reason starts with its stage: grasp, approach, lift, transit or verify); not_evaluated: empty."
+                          description: "feasible: arm_joints (radians, the arm's joint order) and, with a motion_plan_filter, motion; rejected: filter and reason (a motion_plan_filter's reason starts with its stage: grasp, approach, lift or transit); not_evaluated: empty."
                           additionalProperties: false
                           properties:
                             arm_joints: {type: array, items: {type: number}}
