@@ -416,16 +416,17 @@ pub fn parse_config(name: &str, text: &str) -> Result<SelectConfig, ConfigError>
                 pregrasp_offset,
                 lift,
                 time_limit,
+                total_time_limit,
                 ..
             } => {
+                let seconds = |t: f64, max: f64| t.is_finite() && t > 0.0 && t <= max;
                 !(pregrasp_offset.is_finite()
                     && pregrasp_offset >= 0.0
                     && lift.x.is_finite()
                     && lift.y.is_finite()
                     && lift.z.is_finite()
-                    && time_limit.is_finite()
-                    && time_limit > 0.0
-                    && time_limit <= MAX_MOTION_TIME_LIMIT)
+                    && seconds(time_limit, MAX_MOTION_TIME_LIMIT)
+                    && seconds(total_time_limit, MAX_MOTION_TOTAL_TIME_LIMIT))
             }
             Heuristic::EuclideanDistance { weight }
             | Heuristic::DepthDistance { weight }

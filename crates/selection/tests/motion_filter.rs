@@ -167,7 +167,14 @@ fn a_ceiling_over_the_box_rejects_lifts_and_names_it() {
 
 #[test]
 fn motion_settings_out_of_range_are_refused() {
-    for bad in ["time_limit: 0", "time_limit: 100", "pregrasp_offset: -0.1"] {
+    for bad in [
+        "time_limit: 0",
+        "time_limit: 100",
+        "pregrasp_offset: -0.1",
+        "total_time_limit: 0",
+        "total_time_limit: 1000",
+        "total_time_limit: 1e308",
+    ] {
         let yaml = format!(
             "robot: {{builtin: panda}}\nheuristics:\n  - {{type: motion_plan_filter, {bad}}}\n"
         );
