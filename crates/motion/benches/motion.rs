@@ -39,51 +39,39 @@ fn configurations(world: &World, n: usize, free_only: bool) -> Vec<Vec<f64>> {
     out
 }
 
-/// One full-arm check (8 links, the hand, table and 5 objects) at random configurations,
-/// colliding or not: the planner's inner loop.
-#[divan::bench]
-fn full_arm_check(bencher: divan::Bencher) {
+/// Checks at 1,024 random configurations in turn (collision-free ones only with
+/// `free_only`), with the bodies as `check` says.
+fn bench_checks(bencher: divan::Bencher, free_only: bool, check: graspkit_motion::Check) {
     let world = world();
-    let qs = configurations(&world, 1024, false);
+    let qs = configurations(&world, 1024, free_only);
     let mut s = Scratch::default();
     let mut i = 0;
     bencher.bench_local(|| {
         i = (i + 1) % qs.len();
-        world.collides(divan::black_box(&qs[i]), &mut s)
+        world
+            .first_hit_with(divan::black_box(&qs[i]), &mut s, check)
+            .is_some()
     });
+}
+
+/// One full-arm check (8 links, the hand, table and 5 objects) at random configurations,
+/// colliding or not: the planner's inner loop.
+#[divan::bench]
+fn full_arm_check(bencher: divan::Bencher) {
+    bench_checks(bencher, false, graspkit_motion::Check::Exact);
 }
 
 /// The same at collision-free configurations (every pair that the boxes let through is
 /// tested: the slow case).
 #[divan::bench]
 fn full_arm_check_free(bencher: divan::Bencher) {
-    let world = world();
-    let qs = configurations(&world, 1024, true);
-    let mut s = Scratch::default();
-    let mut i = 0;
-    bencher.bench_local(|| {
-        i = (i + 1) % qs.len();
-        world.collides(divan::black_box(&qs[i]), &mut s)
-    });
+    bench_checks(bencher, true, graspkit_motion::Check::Exact);
 }
 
 /// The check planning's edges make: the bodies grown by 2.5 mm (rounded shapes).
 #[divan::bench]
 fn full_arm_check_padded(bencher: divan::Bencher) {
-    let world = world();
-    let qs = configurations(&world, 1024, false);
-    let mut s = Scratch::default();
-    let mut i = 0;
-    bencher.bench_local(|| {
-        i = (i + 1) % qs.len();
-        world
-            .first_hit_with(
-                divan::black_box(&qs[i]),
-                &mut s,
-                graspkit_motion::Check::Padded,
-            )
-            .is_some()
-    });
+    bench_checks(bencher, false, graspkit_motion::Check::Padded);
 }
 
 /// One RRT-Connect query between random collision-free configurations (64 queries in

@@ -1,43 +1,15 @@
 //! The motion-plan filter: first feasible grasp with a collision-free arm motion, for the
 //! Panda and its hand, with the object itself in the scene.
 
-use graspkit_geometry::shapes;
 use graspkit_gripper::builtin;
 use graspkit_motion::{ArmModel, World, verify};
-use graspkit_planner::antipodal::{Antipodal, AntipodalOptions};
-use graspkit_planner::*;
+mod common;
+
 use graspkit_selection::*;
 use graspkit_spatial::{Pose, Vec3};
 use std::path::Path;
-use std::sync::LazyLock;
 
-/// Planned Panda-hand grasps on a 50 × 60 × 120 mm box.
-static GRASPS: LazyLock<Vec<graspkit_grasp_file::GraspRecord>> = LazyLock::new(|| {
-    let g = builtin::builtin("panda-hand").unwrap();
-    let object = PlanObject::new("box", shapes::cuboid(Vec3::new(0.05, 0.06, 0.12)));
-    let frame = object.frame(0.5, 8);
-    let ctx = PlanContext::new(&object, &g, frame, &ContactChoice::Mixed).unwrap();
-    let report = plan(
-        &Antipodal {
-            options: AntipodalOptions::default(),
-        },
-        &ctx,
-        &Budget {
-            restarts: 32,
-            grasps: Some(40),
-            time_limit: None,
-            keep_without_force_closure: false,
-            min_epsilon: 0.0,
-        },
-        1,
-        &RelevanceOptions {
-            half_turn_symmetric: true,
-            ..Default::default()
-        },
-        &|_| {},
-    );
-    records::grasp_file(&object, "box.stl", 1.0, &g, &frame, &report.grasps).grasps
-});
+use common::GRASPS;
 
 fn config(lift_z: f64) -> String {
     config_with(lift_z, 5.0)
