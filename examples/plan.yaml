@@ -34,9 +34,20 @@ planner:
     rolls: 4                 # initial rolls per vertex
     delta_roll: 0.3141592653589793   # roll range about its start, rad
     delta_pitch: 0.3141592653589793  # pitch range, rad
-    delta_offset: 0.4        # approach offset range, in object radii
+    delta_offset: 0.4        # approach offset range, m (clamped to the object's diameter)
     max_energy: 20.0         # largest energy kept
+    optimizer: annealing     # or nelder_mead
     evaluations: 120         # energy evaluations per search
+    schedule:                # the annealing schedule (GraspIt!'s)
+      schedule_span: 70000
+      t0: 1000000.0
+      k0: 30000
+      neighbour_c: 7.0
+      neighbour_dims: 8.0
+      error_c: 7.0
+      error_dims: 8.0
+      neighbour_adjust: 1.0
+      error_adjust: 0.000001
     distance_scale: 0.02     # m
   antipodal:                 # the antipodal sampler (parallel jaws)
     samples_per_restart: 32
@@ -47,6 +58,7 @@ quality:
   edges: 8                   # friction cone edges
   torque_scale: null         # 1/m; null: 1/rho of the object
   min_epsilon: 0.0           # keep force-closure grasps with epsilon at least this
+  rank: epsilon              # or energy: every closed grasp, lowest energy first
 budget:
   grasps: 300                # distinct grasps wanted
   max_restarts: 30           # the paper's 30 iterations; null: the planner's cap

@@ -7,7 +7,7 @@ use crate::values::{
 };
 use clap::Args;
 use graspkit::plan::{OutputSpec, PlanOutcome, PlanRequest, ValidateOptions, plan};
-use graspkit::{PlannerName, Progress, Syntax};
+use graspkit::{PlannerName, Progress, Rank, Syntax};
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -86,7 +86,13 @@ pub struct PlanArgs {
     /// Keep only force-closure grasps with Ferrari–Canny epsilon at least this [default: 0].
     #[arg(long, value_name = "EPSILON", value_parser = non_negative)]
     pub min_epsilon: Option<f64>,
-    /// Virtual contact set for the energy: a set name (pinch, envelope, ...) or mixed.
+    /// How grasps are ranked: epsilon (force-closure grasps, highest ε first) or energy
+    /// (every closed grasp, lowest contact energy first, as the Velvet paper) [default:
+    /// epsilon].
+    #[arg(long, value_parser = named(&Rank::ALL))]
+    pub rank: Option<Rank>,
+    /// Virtual contact set for the energy: a set name (pinch, envelope, ...) or mixed (one
+    /// plan per set, an equal share of --grasps each, merged).
     #[arg(long)]
     pub contacts: Option<String>,
     /// Multiply the object's coordinates by S first (0.001 for millimetres) [default: 1].
@@ -169,6 +175,7 @@ impl PlanArgs {
         put(&mut r.quality.mu, self.mu);
         put(&mut r.quality.edges, self.edges.map(usize::from));
         put(&mut r.quality.min_epsilon, self.min_epsilon);
+        put(&mut r.quality.rank, self.rank);
         put(&mut r.budget.grasps, self.grasps);
         put(&mut r.budget.max_restarts, self.restarts.map(Some));
         put(&mut r.budget.time_limit, self.time_limit.map(Some));

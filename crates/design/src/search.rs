@@ -167,7 +167,7 @@ pub fn best_sampled_grasp(
     seed: u64,
 ) -> Option<Grasp> {
     let frame = object.frame(options.mu, options.edges);
-    let ctx = PlanContext::new(object, g, frame, &ContactChoice::Mixed).ok()?;
+    let ctx = PlanContext::new(object, g, frame, &ContactChoice::All).ok()?;
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     // Far enough that the open hand starts clear of the object.
     let reach: f64 = g.links().len().max(1) as f64 * options.module.length;
@@ -226,7 +226,7 @@ pub fn best_annealing_grasp(
     steps: u64,
 ) -> Option<Grasp> {
     let frame = object.frame(options.mu, options.edges);
-    let ctx = PlanContext::new(object, g, frame, &ContactChoice::Mixed).ok()?;
+    let ctx = PlanContext::new(object, g, frame, &ContactChoice::All).ok()?;
     let planner = Annealing {
         options: AnnealingOptions {
             steps: steps.max(1),

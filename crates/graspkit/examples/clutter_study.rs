@@ -1,7 +1,8 @@
 //! The Velvet paper's clutter experiment (§IV, Table II, Fig. 8) in simulation: the Velvet
 //! gripper on a Franka Panda (the paper's arm differs; the Panda's geometry is what
 //! graspkit ships), five objects (ball, box, cylinder, bottle, an irregular mesh), 400
-//! planned grasps per object and flavour (pinch, envelope, and mixed: 200 of each), and for
+//! planned grasps per object and flavour (pinch, envelope, and mixed: 200 of each; ranked by
+//! energy without a force-closure filter, as the paper), and for
 //! every grasp, feasibility up to a collision-free arm motion (IK, the hand against the
 //! scene, transit, approach and lift: the selection cascade's filters). Scenes: each object
 //! alone on the table at 3 placements; 15 random scenes with all five, cleared one object
@@ -12,9 +13,11 @@
 //! `cargo run --release -p graspkit --example clutter_study [--quick] [--svg FILE]`
 //! (`--quick`: 3 clutter scenes and 100 grasps per flavour, for a look in a minute.)
 
+mod common;
+
 use graspkit::plan::plan_prepared;
 use graspkit::plan_request::PlanRequest;
-use graspkit_geometry::{Mesh, MeshError, MeshFormat, shapes};
+use graspkit_geometry::{Mesh, MeshError};
 use graspkit_grasp_file::GraspRecord;
 use graspkit_gripper::Gripper;
 use graspkit_planner::PlanObject;
@@ -37,23 +40,7 @@ struct StudyObject {
 }
 
 fn study_objects() -> Vec<StudyObject> {
-    let irregular = graspkit_geometry::parse_mesh(
-        include_bytes!("data/irregular.obj"),
-        MeshFormat::Obj,
-        "irregular.obj",
-    )
-    .expect("the bundled mesh")
-    .scaled(0.02);
-    let meshes: Vec<(&'static str, Mesh)> = vec![
-        ("ball", shapes::sphere(0.035, 48, 24)),
-        ("box", shapes::cuboid(Vec3::new(0.05, 0.05, 0.1))),
-        ("cylinder", shapes::cylinder(0.03, 0.12, 48)),
-        (
-            "bottle",
-            graspkit_geometry::household::Household::Ketchup.mesh(),
-        ),
-        ("irregular", irregular),
-    ];
+    let meshes = common::study_meshes();
     meshes
         .into_iter()
         .map(|(name, mesh)| {
@@ -80,6 +67,8 @@ fn planned(object: &PlanObject, contacts: &str, n: usize, first_id: u64) -> Vec<
         graspkit::GripperRef::named("velvet"),
     );
     req.planner.contacts = Some(contacts.to_string());
+    // As the paper: every grasp with E ≤ E_max, ranked by energy, no force-closure filter.
+    req.quality.rank = graspkit::Rank::Energy;
     req.budget.grasps = n;
     let out = plan_prepared(&req, object, &|_| {}).expect("planning");
     out.file
@@ -181,20 +170,15 @@ struct Task {
     placed: Vec<(usize, PoseJson)>,
 }
 
-/// grasps[object][flavour]: pinch, envelope, and mixed (the first half of each).
+/// grasps[object][flavour]: pinch, envelope, and mixed (the planner's equal union of the
+/// two sets, half of each).
 fn plan_all(objects: &[StudyObject], per_flavour: usize) -> Vec<Vec<Vec<GraspRecord>>> {
     objects
         .iter()
         .map(|o| {
             let pinch = planned(&o.plan, "pinch", per_flavour, 0);
             let envelope = planned(&o.plan, "envelope", per_flavour, 100_000);
-            let half = per_flavour / 2;
-            let mixed: Vec<GraspRecord> = pinch
-                .iter()
-                .take(half)
-                .chain(envelope.iter().take(half))
-                .cloned()
-                .collect();
+            let mixed = planned(&o.plan, "mixed", per_flavour, 200_000);
             eprintln!(
                 "{}: {} pinch, {} envelope, {} mixed grasps",
                 o.name,

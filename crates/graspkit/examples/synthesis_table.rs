@@ -71,7 +71,7 @@ fn requests(part: Part, mesh: &Path) -> [(&'static str, PlanRequest); 4] {
     let mut paper = short.clone();
     // One iteration is one annealing run over the whole schedule, 100,000 poses long.
     paper.planner.annealing.steps = PAPER_POSES;
-    paper.planner.annealing.schedule_span = PAPER_POSES;
+    paper.planner.annealing.schedule.schedule_span = PAPER_POSES;
     // The paper's Fig. 8: fewer ICR points per finger, cheaper energy.
     let mut line = paper.clone();
     line.planner.contacts = Some("pinch-line".into());

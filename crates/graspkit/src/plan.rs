@@ -8,8 +8,10 @@ use crate::validate::plan_validated;
 use graspkit_database::ObjectProperties;
 use graspkit_grasp_file::GraspFile;
 use graspkit_gripper::Gripper;
+use graspkit_planner::relevance::sort_best_first;
 use graspkit_planner::{
-    Budget, ContactChoice, PlanContext, PlanObject, PlanReport, Progress, RelevanceOptions, records,
+    Budget, ContactChoice, PlanContext, PlanObject, PlanReport, Progress, RelevanceOptions,
+    StopReason, records,
 };
 use graspkit_simulation::SimObject;
 use serde::Serialize;
@@ -63,16 +65,88 @@ impl PlanOutcome {
     }
 }
 
-/// The energy's contact set: the named one, all (`mixed`), or the gripper's first.
-fn contact_choice(req: &PlanRequest, g: &Gripper) -> ContactChoice {
+/// The contact sets the plan runs with, one plan each: the named one; for `mixed`, every
+/// set of the gripper (the Velvet paper's mixed grasps: an equal union of the pinch and
+/// envelope plans), or all contacts at once for a planner without an energy; by default
+/// the gripper's first set.
+fn contact_choices(req: &PlanRequest, g: &Gripper, uses_energy: bool) -> Vec<ContactChoice> {
+    let sets = g.contact_sets();
     match req.planner.contacts.as_deref() {
-        Some("mixed") => ContactChoice::Mixed,
-        Some(name) => ContactChoice::Set(name.to_string()),
-        None => match g.contact_sets().first() {
-            Some(s) => ContactChoice::Set(s.name.clone()),
-            None => ContactChoice::Mixed,
+        Some("mixed") if uses_energy && !sets.is_empty() => sets
+            .iter()
+            .map(|s| ContactChoice::Set(s.name.clone()))
+            .collect(),
+        Some("mixed") => vec![ContactChoice::All],
+        Some(name) => vec![ContactChoice::Set(name.to_string())],
+        None => match sets.first() {
+            Some(s) => vec![ContactChoice::Set(s.name.clone())],
+            None => vec![ContactChoice::All],
         },
     }
+}
+
+/// `total` split into `parts` shares differing by at most one, the larger first.
+fn shares(total: usize, parts: usize) -> impl Iterator<Item = usize> {
+    (0..parts).map(move |k| total / parts + usize::from(k < total % parts))
+}
+
+/// One plan per context, each wanting an equal share of `budget.grasps` (and of the time
+/// left), merged: the union ranked best first.
+fn plan_union(
+    planner: &dyn graspkit_planner::Planner,
+    contexts: &[PlanContext],
+    budget: &Budget,
+    seed: u64,
+    relevance: &RelevanceOptions,
+    progress: &(dyn Fn(&Progress) + Sync),
+    interrupted: &(dyn Fn() -> bool + Sync),
+) -> PlanReport {
+    let start = std::time::Instant::now();
+    let wanted = budget.grasps.unwrap_or(usize::MAX);
+    let mut reports: Vec<PlanReport> = Vec::new();
+    for (k, (ctx, share)) in contexts
+        .iter()
+        .zip(shares(wanted, contexts.len()))
+        .enumerate()
+    {
+        let time_limit = budget
+            .time_limit
+            .map(|t| t.saturating_sub(start.elapsed()) / (contexts.len() - k) as u32);
+        let part = Budget {
+            grasps: budget.grasps.map(|_| share),
+            time_limit,
+            ..*budget
+        };
+        let r = graspkit_planner::plan_until(
+            planner,
+            ctx,
+            &part,
+            seed,
+            relevance,
+            progress,
+            interrupted,
+        );
+        let stop = r.stop;
+        reports.push(r);
+        if stop == StopReason::Interrupted {
+            break;
+        }
+    }
+    let mut merged = reports.remove(0);
+    for r in reports {
+        merged.grasps.extend(r.grasps);
+        merged.force_closure += r.force_closure;
+        merged.relevant += r.relevant;
+        merged.closed += r.closed;
+        merged.candidates += r.candidates;
+        merged.restarts += r.restarts;
+        if merged.stop == StopReason::EnoughGrasps {
+            merged.stop = r.stop;
+        }
+    }
+    sort_best_first(&mut merged.grasps, budget.rank);
+    merged.elapsed = start.elapsed();
+    merged
 }
 
 /// Plans grasps as `req` asks (made effective first, [`PlanRequest::effective`]), on the
@@ -108,6 +182,32 @@ pub fn plan_prepared_until(
     plan_effective(&req, &g, object, progress, interrupted)
 }
 
+/// The plan's contexts, one per contact set it runs with ([`contact_choices`]), under the
+/// request's quality model.
+fn plan_contexts<'a>(
+    req: &PlanRequest,
+    g: &'a Gripper,
+    object: &'a PlanObject,
+    kind: crate::PlannerName,
+) -> Result<Vec<PlanContext<'a>>> {
+    let mut frame = object.frame(req.quality.mu, req.quality.edges);
+    if let Some(t) = req.quality.torque_scale {
+        frame.model.torque_scale = t;
+    }
+    let contexts = contact_choices(req, g, kind.uses_energy())
+        .iter()
+        .map(|choice| PlanContext::new(object, g, frame, choice))
+        .collect::<std::result::Result<Vec<_>, _>>()
+        .map_err(|e| Error::from_source(ErrorKind::BadInput, e))?;
+    if contexts.iter().any(|c| c.contacts.is_empty()) && kind.uses_energy() {
+        return Err(Error::bad_input(format!(
+            "{} has no virtual contacts, which the {kind:?} planner's energy needs",
+            g.name()
+        )));
+    }
+    Ok(contexts)
+}
+
 fn plan_effective(
     req: &PlanRequest,
     g: &Gripper,
@@ -119,7 +219,6 @@ fn plan_effective(
         .planner
         .name
         .expect("an effective request names its planner");
-    let choice = contact_choice(req, g);
     let path = &req.object.mesh;
     let name = object.name.clone();
     let warnings = object
@@ -127,18 +226,8 @@ fn plan_effective(
         .iter()
         .map(|w| format!("{}: {w}", path.display()))
         .collect();
-    let mut frame = object.frame(req.quality.mu, req.quality.edges);
-    if let Some(t) = req.quality.torque_scale {
-        frame.model.torque_scale = t;
-    }
-    let ctx = PlanContext::new(object, g, frame, &choice)
-        .map_err(|e| Error::from_source(ErrorKind::BadInput, e))?;
-    if ctx.contacts.is_empty() && kind.uses_energy() {
-        return Err(Error::bad_input(format!(
-            "{} has no virtual contacts, which the {kind:?} planner's energy needs",
-            g.name()
-        )));
-    }
+    let contexts = plan_contexts(req, g, object, kind)?;
+    let frame = contexts[0].frame;
     let planner = kind.build(&req.planner);
     let relevance = RelevanceOptions {
         distance: req.relevance.distance,
@@ -155,12 +244,14 @@ fn plan_effective(
             time_limit,
             keep_without_force_closure: req.budget.keep_all,
             min_epsilon: req.quality.min_epsilon,
+            rank: req.quality.rank,
         };
-        graspkit_planner::plan_until(
+        let seed = req.planner.seed;
+        plan_union(
             planner.as_ref(),
-            &ctx,
+            &contexts,
             &budget,
-            req.planner.seed,
+            seed,
             &relevance,
             progress,
             interrupted,

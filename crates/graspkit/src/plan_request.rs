@@ -14,6 +14,7 @@ use crate::planners::PlannerName;
 use crate::quality::{MAX_TORQUE_SCALE, check_friction};
 use graspkit_grasp_file::Syntax;
 use graspkit_gripper::Gripper;
+use graspkit_planner::Rank;
 use graspkit_planner::annealing::AnnealingOptions;
 use graspkit_planner::antipodal::AntipodalOptions;
 use graspkit_planner::normal_constrained::NormalOptions;
@@ -102,6 +103,10 @@ pub struct QualitySpec {
     pub torque_scale: Option<f64>,
     /// Keep only force-closure grasps with Ferrari–Canny ε at least this.
     pub min_epsilon: f64,
+    /// How grasps are ranked: `epsilon` (force-closure grasps, highest ε first) or
+    /// `energy` (every closed grasp, lowest contact energy first: the Velvet paper's
+    /// ranking, which distrusts wrench metrics on reconstructed models).
+    pub rank: Rank,
 }
 
 impl Default for QualitySpec {
@@ -111,6 +116,7 @@ impl Default for QualitySpec {
             edges: graspkit_quality::DEFAULT_EDGES,
             torque_scale: None,
             min_epsilon: 0.0,
+            rank: Rank::Epsilon,
         }
     }
 }
@@ -306,6 +312,12 @@ impl PlanRequest {
         let jaw = g.max_jaw_opening().is_some();
         r.relevance.half_turn_symmetric = Some(r.relevance.half_turn_symmetric.unwrap_or(jaw));
         r.check_values()?;
+        if r.quality.rank == Rank::Energy && !kind.uses_energy() {
+            return Err(Error::bad_input(format!(
+                "rank energy needs a planner with an energy (sa or normal); {} has none",
+                kind.as_str()
+            )));
+        }
         if kind.needs_jaw() && !jaw {
             return Err(Error::bad_input(format!(
                 "--planner antipodal needs a parallel jaw; {} is not one (use sa or normal)",
@@ -339,6 +351,11 @@ impl PlanRequest {
         if !(q.min_epsilon.is_finite() && (0.0..=1.0).contains(&q.min_epsilon)) {
             return Err(Error::bad_input(
                 "quality.min_epsilon must be between 0 and 1",
+            ));
+        }
+        if q.rank == Rank::Energy && q.min_epsilon > 0.0 {
+            return Err(Error::bad_input(
+                "quality.min_epsilon needs rank epsilon: ranking by energy keeps grasps without force closure",
             ));
         }
         let b = &req.budget;

@@ -39,8 +39,8 @@ proptest! {
         let mut r = PlanRequest::new("/objects/part.stl", GripperRef::named("barrett"));
         r.planner.name = Some(planner);
         r.planner.seed = seed;
-        r.planner.annealing.t0 = t0;
-        r.planner.annealing.error_adjust = error_adjust;
+        r.planner.annealing.schedule.t0 = t0;
+        r.planner.annealing.schedule.error_adjust = error_adjust;
         r.quality.mu = mu;
         r.quality.edges = edges;
         r.quality.min_epsilon = min_epsilon;
@@ -94,7 +94,7 @@ fn unknown_keys_are_refused_with_their_dotted_path() {
 fn an_empty_file_is_the_defaults_and_partial_sections_keep_theirs() {
     assert_eq!(load("").unwrap(), PlanRequest::default());
     let r = load("planner: {annealing: {t0: 5.0}}\n").unwrap();
-    assert_eq!(r.planner.annealing.t0, 5.0);
+    assert_eq!(r.planner.annealing.schedule.t0, 5.0);
     assert_eq!(
         r.planner.annealing.steps,
         PlanRequest::default().planner.annealing.steps
@@ -133,7 +133,7 @@ fn relative_paths_follow_the_file_and_absolute_ones_stay() {
 fn set_changes_one_key_and_names_what_it_refuses() {
     let mut r = PlanRequest::default();
     r.set("planner.annealing.t0", "1e5").unwrap();
-    assert_eq!(r.planner.annealing.t0, 1e5);
+    assert_eq!(r.planner.annealing.schedule.t0, 1e5);
     r.set("planner.name", "normal").unwrap();
     assert_eq!(r.planner.name, Some(PlannerName::Normal));
     // An absent section starts from its defaults.

@@ -327,6 +327,22 @@ impl Gripper {
         self.apply_mimic(q);
     }
 
+    /// The hand as it moves through free space at eigengrasp amplitudes `amplitudes`: the
+    /// [`Gripper::posture`], with every underactuated joint (`keeps_closing`) that has a
+    /// spring at the spring's rest (within limits), as nothing pushes it away from there.
+    /// The Velvet Fingers paper (§III) plans with this model: one proximal angle α and
+    /// extended distal links; closing (`graspkit_mechanics::close`) starts from the
+    /// coupled [`Gripper::posture`] at the same amplitudes.
+    pub fn approach_posture(&self, amplitudes: &[f64]) -> Vec<f64> {
+        let mut q = self.posture(amplitudes);
+        for (v, joint) in q.iter_mut().zip(&self.joints) {
+            if let (true, Some(spring)) = (joint.keeps_closing, joint.spring) {
+                *v = spring.rest.clamp(joint.lower, joint.upper);
+            }
+        }
+        q
+    }
+
     /// Joint values from eigengrasp amplitudes: `p_m + Σ a_i e_i`, amplitudes clamped to
     /// their bounds, joints to their limits, couplings applied.
     pub fn posture(&self, amplitudes: &[f64]) -> Vec<f64> {

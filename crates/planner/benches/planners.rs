@@ -9,7 +9,7 @@ use graspkit_gripper::{Gripper, builtin};
 use graspkit_planner::annealing::{Annealing, AnnealingOptions};
 use graspkit_planner::antipodal::{Antipodal, AntipodalOptions};
 use graspkit_planner::energy::{DEFAULT_DISTANCE_SCALE, contact_energy};
-use graspkit_planner::normal_constrained::{NormalConstrained, NormalOptions};
+use graspkit_planner::normal_constrained::{NormalConstrained, NormalOptions, Optimizer};
 use graspkit_planner::*;
 use graspkit_spatial::Vec3;
 use graspkit_spatial::{Pose, Rotation};
@@ -60,12 +60,16 @@ fn annealing_restart_4000_steps(bencher: divan::Bencher) {
     });
 }
 
-#[divan::bench(sample_count = 10)]
-fn normal_restart_velvet_envelope(bencher: divan::Bencher) {
+/// One normal-constrained restart (4 rolls × 120 evaluations), with each minimiser.
+#[divan::bench(sample_count = 10, args = [Optimizer::Annealing, Optimizer::NelderMead])]
+fn normal_restart_velvet_envelope(bencher: divan::Bencher, optimizer: Optimizer) {
     let g = builtin::builtin("velvet").unwrap();
     let c = ctx(&g, "envelope");
     let p = NormalConstrained {
-        options: NormalOptions::default(),
+        options: NormalOptions {
+            optimizer,
+            ..NormalOptions::default()
+        },
     };
     let mut r = 0;
     bencher.bench_local(|| {
@@ -119,6 +123,7 @@ fn default_plan_robotiq_two_threads() -> usize {
                 time_limit: None,
                 keep_without_force_closure: false,
                 min_epsilon: 0.0,
+                rank: Rank::Epsilon,
             },
             1,
             &RelevanceOptions {
@@ -154,7 +159,7 @@ fn relevance_filter_2000(bencher: divan::Bencher) {
             }
         })
         .collect();
-    relevance::sort_best_first(&mut grasps);
+    relevance::sort_best_first(&mut grasps, Rank::Epsilon);
     let options = RelevanceOptions::default();
     bencher.bench_local(|| relevance::relevant(&grasps, &options).len());
 }

@@ -22,6 +22,7 @@ fn budget(restarts: u64, grasps: Option<usize>, keep_all: bool) -> Budget {
         time_limit: None,
         keep_without_force_closure: keep_all,
         min_epsilon: 0.0,
+        rank: Rank::Epsilon,
     }
 }
 
@@ -144,10 +145,7 @@ fn jaw_rows(bottle: &PlanObject, jaw: &Gripper, threads: usize) -> PlanReport {
         );
     }
     let graspit = Annealing {
-        options: AnnealingOptions {
-            schedule_span: 70_000,
-            ..AnnealingOptions::graspit()
-        },
+        options: AnnealingOptions::graspit(),
     };
     let r = run(
         &graspit,

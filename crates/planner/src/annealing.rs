@@ -1,16 +1,7 @@
 //! Simulated annealing over eigengrasp amplitudes and the wrist pose (Ciocarlie and Allen's
-//! EigenGrasp planner as in GraspIt!; the pipeline paper §3.2), with Ingber's very fast
-//! simulated re-annealing schedule:
-//!
-//! - temperature T(k) = T0 · exp(−c · k^(1/D)), k counting from K0;
-//! - neighbour: each variable moves by its maximum jump times
-//!   y = sign(u − ½) · T · ((1 + 1/T)^|2u − 1| − 1), u ~ U(0, 1) (heavy-tailed: most moves
-//!   are small, a few span the range); out-of-range values are drawn again, circular
-//!   variables (angles) wrap;
-//! - Metropolis acceptance: a worse state is taken when exp((E_cur − E_new)·ε / T) > U(0, 1),
-//!   ε the error scaling;
-//! - the energy is the contact energy of [`crate::energy`]; states in collision are
-//!   rejected outright.
+//! EigenGrasp planner as in GraspIt!; the pipeline paper §3.2), with the schedule, neighbour
+//! and Metropolis test of [`crate::optimize::anneal`]; the energy is the contact energy of
+//! [`crate::energy`], and states in collision are rejected outright.
 //!
 //! The state is the b eigengrasp amplitudes, then the grasp frame's position in O and its
 //! orientation as Z-Y-X Euler angles (yaw, pitch, roll), all three treated as circular
@@ -19,6 +10,7 @@
 //! duplicates; each is closed (auto-grasp) and scored with epsilon.
 
 use crate::energy::{DEFAULT_DISTANCE_SCALE, contact_energy_unless};
+use crate::optimize::{Schedule, Variable, anneal};
 use crate::relevance::RelevanceOptions;
 use crate::{PlanContext, Planner, RestartOutcome, restart_rng};
 use graspkit_geometry::SurfaceSampler;
@@ -36,24 +28,10 @@ use std::f64::consts::PI;
 pub struct AnnealingOptions {
     /// Steps per restart.
     pub steps: u64,
-    /// Schedule steps the run spans: step i of `steps` uses the temperature of schedule
-    /// step K0 + i · span / steps, so a short run still cools over GraspIt!'s whole range
-    /// (span = steps is GraspIt!'s own schedule).
-    pub schedule_span: u64,
-    /// Starting temperature T0.
-    pub t0: f64,
-    /// Starting step K0.
-    pub k0: u64,
-    /// Schedule constant c and dimension D for neighbour generation.
-    pub neighbour_c: f64,
-    pub neighbour_dims: f64,
-    /// Schedule constant c and dimension D for acceptance.
-    pub error_c: f64,
-    pub error_dims: f64,
-    /// Multiplies every variable's maximum jump.
-    pub neighbour_adjust: f64,
-    /// Error scaling ε: energies are multiplied by it before the Metropolis test.
-    pub error_adjust: f64,
+    /// The schedule, spread over `steps` (its fields sit beside `steps` in a launch file:
+    /// `planner.annealing.t0`).
+    #[serde(flatten)]
+    pub schedule: Schedule,
     /// Size of the best list.
     pub best_list: usize,
     /// The energy's distance scale s, metres.
@@ -65,50 +43,30 @@ pub struct AnnealingOptions {
 
 impl AnnealingOptions {
     /// Most steps per restart a request may ask for (GraspIt! uses 70,000).
-    pub const MAX_STEPS: u64 = 10_000_000;
+    pub const MAX_STEPS: u64 = Schedule::MAX_STEPS;
 
     /// `Err` naming the first option out of its range.
     pub fn check(&self) -> Result<(), crate::PlannerError> {
         use crate::bounds::{count, positive, within};
         count("steps", self.steps, 1, Self::MAX_STEPS)?;
-        count("schedule_span", self.schedule_span, 1, Self::MAX_STEPS)?;
-        positive("t0", self.t0, 1e12)?;
-        count("k0", self.k0, 0, u64::from(u32::MAX))?;
-        within("neighbour_c", self.neighbour_c, 0.0, 1e3)?;
-        within("error_c", self.error_c, 0.0, 1e3)?;
-        positive("neighbour_dims", self.neighbour_dims, 1e3)?;
-        positive("error_dims", self.error_dims, 1e3)?;
-        positive("neighbour_adjust", self.neighbour_adjust, 1e3)?;
-        positive("error_adjust", self.error_adjust, 1e12)?;
+        self.schedule.check()?;
         count("best_list", self.best_list as u64, 1, 10_000)?;
         positive("distance_scale", self.distance_scale, 10.0)?;
         within("duplicate_distance", self.duplicate_distance, 0.0, 10.0)?;
         within("duplicate_angle", self.duplicate_angle, 0.0, PI)
     }
 
-    /// GraspIt!'s ANNEAL_DEFAULT schedule (T0 = 1e6, K0 = 30000, c = 7, D = 8, ε = 1e-6)
-    /// with its 70,000 steps per planning run and a best list of 20.
+    /// GraspIt!'s ANNEAL_DEFAULT schedule ([`Schedule::graspit`]) with its 70,000 steps per
+    /// planning run and a best list of 20.
     pub fn graspit() -> AnnealingOptions {
         AnnealingOptions {
             steps: 70_000,
-            schedule_span: 70_000,
-            t0: 1e6,
-            k0: 30_000,
-            neighbour_c: 7.0,
-            neighbour_dims: 8.0,
-            error_c: 7.0,
-            error_dims: 8.0,
-            neighbour_adjust: 1.0,
-            error_adjust: 1e-6,
+            schedule: Schedule::graspit(),
             best_list: 20,
             distance_scale: DEFAULT_DISTANCE_SCALE,
             duplicate_distance: 0.01,
             duplicate_angle: 20f64.to_radians(),
         }
-    }
-
-    fn temperature(&self, c: f64, dims: f64, k: u64) -> f64 {
-        self.t0 * (-c * (k as f64).powf(1.0 / dims)).exp()
     }
 }
 
@@ -122,15 +80,6 @@ impl Default for AnnealingOptions {
             ..AnnealingOptions::graspit()
         }
     }
-}
-
-/// One search variable: range, largest jump, and whether it wraps.
-#[derive(Clone, Copy, Debug)]
-struct Variable {
-    lo: f64,
-    hi: f64,
-    jump: f64,
-    circular: bool,
 }
 
 /// The simulated-annealing planner.
@@ -260,17 +209,6 @@ impl Search<'_> {
     }
 }
 
-/// Ingber's heavy-tailed step in [-1, 1] at temperature `t`.
-fn ingber_step(rng: &mut ChaCha8Rng, t: f64) -> f64 {
-    let u: f64 = rng.random();
-    let sign = if u < 0.5 { -1.0 } else { 1.0 };
-    sign * t * ((1.0 + 1.0 / t).powf((2.0 * u - 1.0).abs()) - 1.0)
-}
-
-fn wrap(v: f64, lo: f64, hi: f64) -> f64 {
-    lo + (v - lo).rem_euclid(hi - lo)
-}
-
 /// The lowest-energy distinct states seen, ascending.
 struct BestList {
     states: Vec<(f64, Vec<f64>, Pose)>,
@@ -305,7 +243,7 @@ impl Planner for Annealing {
         let mut out = RestartOutcome::default();
         let search = Search::new(ctx);
         let mut rng = restart_rng(seed, restart);
-        let Some((mut x, mut e)) = search.start(&mut rng, o.distance_scale) else {
+        let Some((x, e)) = search.start(&mut rng, o.distance_scale) else {
             return out;
         };
         let mut best = BestList {
@@ -318,38 +256,19 @@ impl Planner for Annealing {
             },
         };
         best.offer(e, &x, search.decode(&x).0);
-        let mut y = x.clone();
-        for step in 0..o.steps {
-            let k = o.k0 + (step as u128 * o.schedule_span as u128 / o.steps as u128) as u64;
-            let t_move = o.temperature(o.neighbour_c, o.neighbour_dims, k);
-            let t_accept = o.temperature(o.error_c, o.error_dims, k);
-            for ((yi, &xi), var) in y.iter_mut().zip(&x).zip(&search.vars) {
-                let mut v = xi + var.jump * o.neighbour_adjust * ingber_step(&mut rng, t_move);
-                if var.circular {
-                    v = wrap(v, var.lo, var.hi);
-                } else {
-                    // Draw again a few times, then settle on the bound.
-                    let mut tries = 0;
-                    while !(var.lo..=var.hi).contains(&v) && tries < 8 {
-                        v = xi + var.jump * o.neighbour_adjust * ingber_step(&mut rng, t_move);
-                        tries += 1;
-                    }
-                    v = v.clamp(var.lo, var.hi);
-                }
-                *yi = v;
-            }
-            let u: f64 = rng.random();
-            // Metropolis's test, monotone in e_new: the energy stops as soon as a lower
-            // bound of it fails, with the same decisions as the full sum.
-            let rejects =
-                |e_new: f64| !(e_new < e || ((e - e_new) * o.error_adjust / t_accept).exp() > u);
-            // Some: collision-free and accepted.
-            if let Some(e_new) = search.energy_unless(&y, o.distance_scale, &rejects) {
-                std::mem::swap(&mut x, &mut y);
-                e = e_new;
-                best.offer(e, &x, search.decode(&x).0);
-            }
-        }
+        let mut energy = |y: &[f64], rejects: &dyn Fn(f64) -> bool| {
+            search.energy_unless(y, o.distance_scale, rejects)
+        };
+        let mut accepted = |x: &[f64], e: f64| best.offer(e, x, search.decode(x).0);
+        anneal(
+            &o.schedule,
+            o.steps,
+            &search.vars,
+            (x, e),
+            &mut rng,
+            &mut energy,
+            &mut accepted,
+        );
         for (energy, state, X_OG) in &best.states {
             let (_, q) = search.decode(state);
             out.candidates += 1;
@@ -360,5 +279,24 @@ impl Planner for Annealing {
             }
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_schedule_reads_beside_steps_and_unknown_keys_are_refused() {
+        let o: AnnealingOptions =
+            serde_json::from_str(r#"{"steps": 5, "t0": 2.0, "k0": 7, "best_list": 3}"#).unwrap();
+        assert_eq!(
+            (o.steps, o.schedule.t0, o.schedule.k0, o.best_list),
+            (5, 2.0, 7, 3)
+        );
+        assert_eq!(o.schedule.error_c, Schedule::graspit().error_c);
+        let back = serde_json::to_value(o).unwrap();
+        assert_eq!(back["t0"], 2.0);
+        assert!(serde_json::from_str::<AnnealingOptions>(r#"{"t1": 2.0}"#).is_err());
     }
 }

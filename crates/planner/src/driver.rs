@@ -3,7 +3,7 @@
 //! threads (unless a wall-clock limit cuts the run short).
 
 use crate::candidate::Grasp;
-use crate::relevance::{RelevanceOptions, relevant_indices, sort_best_first};
+use crate::relevance::{Rank, RelevanceOptions, relevant_indices, sort_best_first};
 use crate::{PlanContext, Planner};
 use rayon::prelude::*;
 use std::time::{Duration, Instant};
@@ -36,12 +36,18 @@ pub struct Budget {
     /// threshold of the pipeline paper, §4.1); 0 keeps every force-closure grasp. Grasps
     /// kept by `keep_without_force_closure` are kept whatever their epsilon.
     pub min_epsilon: f64,
+    /// How grasps are ordered (and which of two twins the relevance filter keeps). Ranking
+    /// by energy keeps every closed grasp, force closure or not (the Velvet paper ranks
+    /// by its energy, Eq. 1, and uses no wrench metric).
+    pub rank: Rank,
 }
 
 impl Budget {
     /// Whether a closed grasp is eligible for output under this budget.
     fn keeps(&self, g: &Grasp) -> bool {
-        self.keep_without_force_closure || (g.force_closure() && g.epsilon >= self.min_epsilon)
+        self.keep_without_force_closure
+            || self.rank == Rank::Energy
+            || (g.force_closure() && g.epsilon >= self.min_epsilon)
     }
 }
 
@@ -164,7 +170,7 @@ pub fn plan_until(
             force_closure.extend(o.grasps.into_iter().filter(|g| budget.keeps(g)));
         }
         done += ran as u64;
-        sort_best_first(&mut force_closure);
+        sort_best_first(&mut force_closure, budget.rank);
         let mut keep = relevant_indices(&force_closure, relevance);
         n_relevant = keep.len();
         if let Some(n) = budget.grasps {

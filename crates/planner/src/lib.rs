@@ -20,6 +20,7 @@ pub mod energy;
 pub mod error;
 pub mod normal_constrained;
 pub mod object;
+pub mod optimize;
 pub mod records;
 pub mod relevance;
 
@@ -27,7 +28,7 @@ pub use candidate::Grasp;
 pub use driver::{Budget, PlanReport, Progress, SATURATION_WINDOW, StopReason, plan, plan_until};
 pub use error::PlannerError;
 pub use object::PlanObject;
-pub use relevance::RelevanceOptions;
+pub use relevance::{Rank, RelevanceOptions};
 
 use graspkit_gripper::{Gripper, VirtualContact};
 use graspkit_mechanics::ObjectFrame;
@@ -46,8 +47,9 @@ pub struct PlanContext<'a> {
 pub enum ContactChoice {
     /// One named set (`pinch`, `envelope`, ...).
     Set(String),
-    /// Every set together.
-    Mixed,
+    /// Every set's contacts in one energy (the Velvet paper's mixed grasps are instead a
+    /// union of plans with each set: `graspkit::plan` with `contacts: mixed`).
+    All,
 }
 
 impl<'a> PlanContext<'a> {
@@ -59,7 +61,7 @@ impl<'a> PlanContext<'a> {
         choice: &ContactChoice,
     ) -> Result<PlanContext<'a>, PlannerError> {
         let contacts: Vec<VirtualContact> = match choice {
-            ContactChoice::Mixed => gripper
+            ContactChoice::All => gripper
                 .contact_sets()
                 .iter()
                 .flat_map(|s| s.contacts.iter().copied())

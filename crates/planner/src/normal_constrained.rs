@@ -2,39 +2,64 @@
 //! underactuated grippers whose grasp depends on where along the fingers the object sits.
 //!
 //! For surface vertices taken without replacement (restart r takes the r-th vertex of a
-//! seeded permutation; meshes with under 256 vertices are sampled uniformly by area): the approach axis z of G points along −n (n the vertex's outward
-//! normal); the grasp frame starts at offset d0 along n, d0 being the mean height of the
-//! chosen virtual contacts above G, so those contacts start on the surface; the initial
-//! roll puts the lateral axis x of G normal to the object's largest principal direction
-//! that is not parallel to the approach, plus φ0 = (j − 1)·2π/n_J for j = 1..n_J. From each
-//! start, a bounded Nelder–Mead search minimises the contact energy E over the approach
-//! offset d ∈ d0 ± Δd, roll φ ∈ φ0 ± Δφ, pitch ψ ∈ ±Δψ (about x of G) and the eigengrasp
-//! amplitudes α within their bounds. Solutions with E ≤ E_max are closed and scored.
+//! seeded permutation; meshes with under 256 vertices are sampled uniformly by area): the
+//! approach axis z of G points along −n (n the vertex's outward normal); the grasp frame
+//! starts at offset d0 along n, d0 being the mean height of the chosen virtual contacts
+//! above G, so those contacts start on the surface; the initial roll puts the lateral axis
+//! x of G normal to the object's largest principal direction that is not parallel to the
+//! approach, plus φ0 = (j − 1)·2π/n_J for j = 1..n_J. From each start, a box-constrained
+//! search (simulated annealing as the paper's GraspIt! solver, or Nelder–Mead) minimises
+//! the contact energy E (Eq. 1) over the four decision variables: the approach offset
+//! d ∈ d0 ± Δd, roll φ ∈ φ0 ± Δφ, pitch ψ ∈ ±Δψ (about x of G) and the eigengrasp
+//! amplitudes (the Velvet's one proximal angle α) within their bounds. The hand is the
+//! paper's planning model: underactuated joints held by springs at rest (extended distal
+//! links, [`graspkit_gripper::Gripper::approach_posture`]); solutions with E ≤ E_max are
+//! closed from the coupled posture at the same α (graspkit's closing model of the
+//! underactuated fingers, as the paper relies on the real mechanism) and scored; the
+//! pre-shape (α) is kept with the grasp.
 
-use crate::energy::{DEFAULT_DISTANCE_SCALE, contact_energy};
+use crate::energy::{DEFAULT_DISTANCE_SCALE, contact_energy_unless};
+use crate::optimize::{Schedule, StateEnergy, Variable, anneal, nelder_mead};
 use crate::{PlanContext, Planner, RestartOutcome, restart_rng};
 use graspkit_geometry::SurfaceSampler;
 use graspkit_mechanics::collision::in_collision;
 use graspkit_spatial::{Mat3, Vec3};
 use graspkit_spatial::{Pose, Rotation};
+use rand_chacha::ChaCha8Rng;
 use std::f64::consts::PI;
 
-/// Settings (the paper's defaults where it gives them).
+/// The minimiser of each search.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Optimizer {
+    /// Simulated annealing with box constraints, as the paper (GraspIt!'s solver).
+    #[default]
+    Annealing,
+    /// Bounded Nelder–Mead: deterministic, greedy.
+    NelderMead,
+}
+
+/// Settings: Table I of the paper where it gives them.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct NormalOptions {
-    /// Initial rolls per vertex, n_J.
+    /// Initial rolls per vertex, n_J (4).
     pub rolls: usize,
-    /// Roll and pitch ranges about their starts, radians (±π/10).
+    /// Roll and pitch ranges about their starts, radians (Δφ = Δψ = ±π/10).
     pub delta_roll: f64,
     pub delta_pitch: f64,
-    /// Approach offset range about d0, as a fraction of the object's enclosing radius
-    /// (the paper's ±0.4, here in units of that radius so it scales with the object).
+    /// Approach offset range about d0, metres (Δd = ±0.4), clamped to the object's
+    /// reach: at most one enclosing-sphere diameter either way, past which the contacts
+    /// are through the object or a diameter away from it.
     pub delta_offset: f64,
     /// Largest energy kept, E_max (20).
     pub max_energy: f64,
-    /// Energy evaluations per Nelder–Mead search.
+    /// The minimiser.
+    pub optimizer: Optimizer,
+    /// Energy evaluations per search (annealing steps, or Nelder–Mead evaluations).
     pub evaluations: usize,
+    /// The annealing schedule (GraspIt!'s, spread over `evaluations` steps).
+    pub schedule: Schedule,
     /// The energy's distance scale s, metres.
     pub distance_scale: f64,
 }
@@ -49,6 +74,7 @@ impl NormalOptions {
         within("delta_offset", self.delta_offset, 0.0, 10.0)?;
         within("max_energy", self.max_energy, -1e12, 1e12)?;
         count("evaluations", self.evaluations as u64, 1, 1_000_000)?;
+        self.schedule.check()?;
         positive("distance_scale", self.distance_scale, 10.0)
     }
 }
@@ -61,11 +87,17 @@ impl Default for NormalOptions {
             delta_pitch: PI / 10.0,
             delta_offset: 0.4,
             max_energy: 20.0,
-            evaluations: 120,
+            optimizer: Optimizer::Annealing,
+            evaluations: DEFAULT_EVALUATIONS,
+            schedule: Schedule::graspit(),
             distance_scale: DEFAULT_DISTANCE_SCALE,
         }
     }
 }
+
+/// Energy evaluations per search by default (see `docs/velvet-planner.md` for the budget
+/// study that chose it).
+pub const DEFAULT_EVALUATIONS: usize = 120;
 
 /// The normal-constrained planner.
 pub struct NormalConstrained {
@@ -103,96 +135,100 @@ fn vertex_of(seed: u64, r: u64, n: u64) -> u64 {
     ((a.max(1) as u128 * r as u128 + b as u128) % n as u128) as u64
 }
 
-/// Bounded Nelder–Mead (reflection 1, expansion 2, contraction ½, shrink ½), every point
-/// clamped into the box. Hand-written: four to six variables, a fixed evaluation budget
-/// and box constraints are all this needs, and no maintained crate offers a bounded
-/// variant without pulling in a framework.
-fn nelder_mead(
-    f: &mut dyn FnMut(&[f64]) -> f64,
-    start: &[f64],
-    lo: &[f64],
-    hi: &[f64],
-    budget: usize,
-) -> (Vec<f64>, f64) {
-    let m = start.len();
-    let clamp = |x: &mut Vec<f64>| {
-        for k in 0..m {
-            x[k] = x[k].clamp(lo[k], hi[k]);
-        }
-    };
-    let mut simplex: Vec<(Vec<f64>, f64)> = Vec::with_capacity(m + 1);
-    let mut evals = 0;
-    let mut eval = |x: &[f64], evals: &mut usize| {
-        *evals += 1;
-        f(x)
-    };
-    simplex.push((start.to_vec(), eval(start, &mut evals)));
-    for k in 0..m {
-        let mut x = start.to_vec();
-        let step = 0.5 * (hi[k] - lo[k]);
-        x[k] = if x[k] + step <= hi[k] {
-            x[k] + step
-        } else {
-            x[k] - step
-        };
-        clamp(&mut x);
-        let e = eval(&x, &mut evals);
-        simplex.push((x, e));
-    }
-    while evals < budget {
-        simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
-        let worst = simplex[m].clone();
-        let mut centroid = vec![0.0; m];
-        for (x, _) in &simplex[..m] {
-            for k in 0..m {
-                centroid[k] += x[k] / m as f64;
-            }
-        }
-        let along = |t: f64| {
-            let mut x: Vec<f64> = (0..m)
-                .map(|k| centroid[k] + t * (worst.0[k] - centroid[k]))
-                .collect();
-            clamp(&mut x);
-            x
-        };
-        let xr = along(-1.0);
-        let er = eval(&xr, &mut evals);
-        if er < simplex[0].1 {
-            let xe = along(-2.0);
-            let ee = eval(&xe, &mut evals);
-            simplex[m] = if ee < er { (xe, ee) } else { (xr, er) };
-        } else if er < simplex[m - 1].1 {
-            simplex[m] = (xr, er);
-        } else {
-            let xc = if er < worst.1 {
-                along(-0.5)
-            } else {
-                along(0.5)
-            };
-            let ec = eval(&xc, &mut evals);
-            if ec < worst.1.min(er) {
-                simplex[m] = (xc, ec);
-            } else {
-                let best = simplex[0].0.clone();
-                for s in simplex.iter_mut().skip(1) {
-                    let mut x: Vec<f64> =
-                        (0..m).map(|k| best[k] + 0.5 * (s.0[k] - best[k])).collect();
-                    clamp(&mut x);
-                    s.1 = eval(&x, &mut evals);
-                    s.0 = x;
-                }
-            }
-        }
-    }
-    simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
-    simplex.swap_remove(0)
-}
-
 impl NormalConstrained {
     /// The mean height (z of G, metres) of the chosen virtual contacts at the open posture.
     fn contact_height(ctx: &PlanContext) -> f64 {
         let ps = ctx.open_contacts_in_G();
         ps.iter().map(|p| p.z).sum::<f64>() / ps.len().max(1) as f64
+    }
+
+    /// Restart `restart`'s surface point and outward normal in O: a vertex taken without
+    /// replacement, or an area sample on meshes with few vertices.
+    fn surface_point(
+        ctx: &PlanContext,
+        seed: u64,
+        restart: u64,
+        rng: &mut ChaCha8Rng,
+    ) -> Option<(Vec3, Vec3)> {
+        let mesh = &ctx.object.mesh;
+        let nv = mesh.vertices().len() as u64;
+        if nv == 0 || (nv >= MIN_VERTICES && restart >= nv) {
+            return None;
+        }
+        let (p, n) = if nv >= MIN_VERTICES {
+            let v = vertex_of(seed, restart, nv) as usize;
+            (mesh.vertices()[v], ctx.object.vertex_normals[v])
+        } else {
+            let s = SurfaceSampler::new(mesh).sample(rng);
+            (s.point, s.normal)
+        };
+        (n != Vec3::ZERO).then_some((p, n))
+    }
+
+    /// The start orientation of G in O for approach along −n: x of G normal to the
+    /// object's largest principal direction not (nearly) parallel to the approach.
+    fn start_rotation(ctx: &PlanContext, n: Vec3) -> Rotation {
+        let z = -n;
+        let axes = &ctx.object.axes.axes;
+        let a = axes
+            .iter()
+            .copied()
+            .find(|a| a.dot(z).abs() < 0.95)
+            .unwrap_or(axes[2]);
+        let x0 = z.cross(a).normalize();
+        Rotation::from_mat3(&Mat3::from_cols(x0, z.cross(x0), z))
+    }
+
+    /// Minimises `energy` (None: in collision) over the box from `start` with the chosen
+    /// optimizer; the best collision-free state and its energy.
+    fn minimise(
+        &self,
+        energy: &StateEnergy,
+        start: &[f64],
+        lo: &[f64],
+        hi: &[f64],
+        rng: &mut ChaCha8Rng,
+    ) -> Option<(Vec<f64>, f64)> {
+        let o = &self.options;
+        match o.optimizer {
+            Optimizer::NelderMead => {
+                let mut f = |x: &[f64]| energy(x, &|_| false).unwrap_or(COLLIDING);
+                let (x, e) = nelder_mead(&mut f, start, lo, hi, o.evaluations);
+                (e < COLLIDING).then_some((x, e))
+            }
+            Optimizer::Annealing => {
+                let vars: Vec<Variable> = lo
+                    .iter()
+                    .zip(hi)
+                    .map(|(&lo, &hi)| Variable {
+                        lo,
+                        hi,
+                        jump: hi - lo,
+                        circular: false,
+                    })
+                    .collect();
+                let e0 = energy(start, &|_| false);
+                let mut best = e0.map(|e| (start.to_vec(), e));
+                let mut keep = |x: &[f64], e: f64| {
+                    if best.as_ref().is_none_or(|b| e < b.1) {
+                        best = Some((x.to_vec(), e));
+                    }
+                };
+                let mut energy = |x: &[f64], rejects: &dyn Fn(f64) -> bool| energy(x, rejects);
+                let steps = o.evaluations as u64;
+                let (x0, e0) = (start.to_vec(), e0.unwrap_or(COLLIDING));
+                anneal(
+                    &o.schedule,
+                    steps,
+                    &vars,
+                    (x0, e0),
+                    rng,
+                    &mut energy,
+                    &mut keep,
+                );
+                best
+            }
+        }
     }
 }
 
@@ -209,66 +245,42 @@ impl Planner for NormalConstrained {
     fn restart(&self, ctx: &PlanContext, seed: u64, restart: u64) -> RestartOutcome {
         let o = &self.options;
         let mut out = RestartOutcome::default();
-        let mesh = &ctx.object.mesh;
-        let nv = mesh.vertices().len() as u64;
-        if nv == 0 || (nv >= MIN_VERTICES && restart >= nv) {
+        let mut rng = restart_rng(seed, restart);
+        let Some((p, n)) = Self::surface_point(ctx, seed, restart, &mut rng) else {
             return out;
-        }
-        let (p, n) = if nv >= MIN_VERTICES {
-            let v = vertex_of(seed, restart, nv) as usize;
-            (mesh.vertices()[v], ctx.object.vertex_normals[v])
-        } else {
-            let s = SurfaceSampler::new(mesh).sample(&mut restart_rng(seed, restart));
-            (s.point, s.normal)
         };
-        if n == Vec3::ZERO {
-            return out;
-        }
-        let z = -n;
-        // The largest principal direction not (nearly) parallel to the approach.
-        let axes = &ctx.object.axes.axes;
-        let a = axes
-            .iter()
-            .copied()
-            .find(|a| a.dot(z).abs() < 0.95)
-            .unwrap_or(axes[2]);
-        let x0 = z.cross(a).normalize();
-        let R0 = Rotation::from_mat3(&Mat3::from_cols(x0, z.cross(x0), z));
+        let R0 = Self::start_rotation(ctx, n);
         let d0 = Self::contact_height(ctx);
-        let dd = o.delta_offset * ctx.object.bounding_radius;
+        let dd = o.delta_offset.min(2.0 * ctx.object.bounding_radius);
         let eg = &ctx.gripper.eigengrasps();
         let mut lo = vec![d0 - dd, 0.0, -o.delta_pitch];
         let mut hi = vec![d0 + dd, 0.0, o.delta_pitch];
         lo.extend(eg.bounds.iter().map(|&(l, _)| l));
         hi.extend(eg.bounds.iter().map(|&(_, h)| h));
         let object = &ctx.object.query;
+        let decode = |x: &[f64]| {
+            let rotation = R0
+                * Rotation::from_axis_angle(Vec3::Z, x[1])
+                * Rotation::from_axis_angle(Vec3::X, x[2]);
+            (
+                Pose::from_parts(p + x[0] * n, rotation),
+                ctx.gripper.approach_posture(&x[3..]),
+            )
+        };
+        let energy = |x: &[f64], rejects: &dyn Fn(f64) -> bool| {
+            let (X_OG, q) = decode(x);
+            if in_collision(ctx.gripper, &X_OG, &q, object) {
+                return None;
+            }
+            let g = ctx.gripper;
+            let s = o.distance_scale;
+            let e = contact_energy_unless(g, object, &X_OG, &q, &ctx.contacts, s, rejects)?;
+            (!rejects(e)).then_some(e)
+        };
         for j in 0..o.rolls.max(1) {
             let phi0 = j as f64 * 2.0 * PI / o.rolls.max(1) as f64;
             lo[1] = phi0 - o.delta_roll;
             hi[1] = phi0 + o.delta_roll;
-            let decode = |x: &[f64]| {
-                let rotation = R0
-                    * Rotation::from_axis_angle(Vec3::Z, x[1])
-                    * Rotation::from_axis_angle(Vec3::X, x[2]);
-                (
-                    Pose::from_parts(p + x[0] * n, rotation),
-                    ctx.gripper.posture(&x[3..]),
-                )
-            };
-            let mut energy = |x: &[f64]| {
-                let (X_OG, q) = decode(x);
-                if in_collision(ctx.gripper, &X_OG, &q, object) {
-                    return COLLIDING;
-                }
-                contact_energy(
-                    ctx.gripper,
-                    object,
-                    &X_OG,
-                    &q,
-                    &ctx.contacts,
-                    o.distance_scale,
-                )
-            };
             // The hand starts open: each amplitude at the bound its closing moves away from.
             let mut start = vec![d0, phi0, 0.0];
             start.extend(eg.basis.iter().zip(&eg.bounds).map(|(e, &(l, h))| {
@@ -282,11 +294,16 @@ impl Planner for NormalConstrained {
             for k in 0..start.len() {
                 start[k] = start[k].clamp(lo[k], hi[k]);
             }
-            let (x, e) = nelder_mead(&mut energy, &start, &lo, &hi, o.evaluations);
+            let Some((x, e)) = self.minimise(&energy, &start, &lo, &hi, &mut rng) else {
+                continue;
+            };
             if e > o.max_energy {
                 continue;
             }
-            let (X_OG, q) = decode(&x);
+            // The search saw the planning model; the hand closes from the coupled posture
+            // at the same α, the closing model of the underactuated fingers.
+            let (X_OG, _) = decode(&x);
+            let q = ctx.gripper.posture(&x[3..]);
             out.candidates += 1;
             if let Some(g) = ctx.close_and_score(&X_OG, &q, Some(e), self.name(), seed, restart) {
                 out.grasps.push(g);
@@ -309,15 +326,5 @@ mod tests {
                 assert_eq!(seen, (0..n).collect::<Vec<_>>(), "n {n} seed {seed}");
             }
         }
-    }
-
-    #[test]
-    fn nelder_mead_finds_a_bounded_minimum() {
-        // Minimum of the bowl at (0.3, -2) lies outside the box in y: expect y on the bound.
-        let mut f = |x: &[f64]| (x[0] - 0.3).powi(2) + (x[1] + 2.0).powi(2);
-        let (x, e) = nelder_mead(&mut f, &[0.0, 0.0], &[-1.0, -1.0], &[1.0, 1.0], 200);
-        assert!((x[0] - 0.3).abs() < 1e-3, "{x:?}");
-        assert!((x[1] + 1.0).abs() < 1e-3, "{x:?}");
-        assert!((e - 1.0).abs() < 1e-5);
     }
 }

@@ -46,15 +46,34 @@ impl RelevanceOptions {
     }
 }
 
-/// Orders grasps best first: by epsilon, then lower energy, then (restart, position found;
-/// the sort is stable) so the order never depends on how the work was scheduled.
-pub fn sort_best_first(grasps: &mut [Grasp]) {
+/// What "best" means when grasps are ordered.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Rank {
+    /// Highest Ferrari–Canny epsilon first, then lower energy.
+    #[default]
+    Epsilon,
+    /// Lowest contact energy first (grasps without one last), then higher epsilon.
+    Energy,
+}
+
+impl Rank {
+    pub const ALL: [Rank; 2] = [Rank::Epsilon, Rank::Energy];
+}
+
+/// Orders grasps best first under `rank`, ties broken by the other criterion, then by
+/// (restart, position found; the sort is stable) so the order never depends on how the
+/// work was scheduled.
+pub fn sort_best_first(grasps: &mut [Grasp], rank: Rank) {
+    let energy = |g: &Grasp| g.energy.unwrap_or(f64::INFINITY);
     grasps.sort_by(|a, b| {
-        let energy = |g: &Grasp| g.energy.unwrap_or(f64::INFINITY);
-        b.epsilon
-            .total_cmp(&a.epsilon)
-            .then(energy(a).total_cmp(&energy(b)))
-            .then(a.restart.cmp(&b.restart))
+        let by_epsilon = b.epsilon.total_cmp(&a.epsilon);
+        let by_energy = energy(a).total_cmp(&energy(b));
+        match rank {
+            Rank::Epsilon => by_epsilon.then(by_energy),
+            Rank::Energy => by_energy.then(by_epsilon),
+        }
+        .then(a.restart.cmp(&b.restart))
     });
 }
 

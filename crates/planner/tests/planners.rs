@@ -26,6 +26,7 @@ fn budget(restarts: u64) -> Budget {
         time_limit: None,
         keep_without_force_closure: false,
         min_epsilon: 0.0,
+        rank: Rank::Epsilon,
     }
 }
 
@@ -184,6 +185,7 @@ fn velvet_pinch_and_envelope_grasp_with_different_links() {
             &Budget {
                 keep_without_force_closure: true,
                 min_epsilon: 0.0,
+                rank: Rank::Epsilon,
                 ..budget(24)
             },
             3,

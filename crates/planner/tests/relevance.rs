@@ -1,6 +1,6 @@
 //! The relevance filter's invariants.
 
-use graspkit_planner::relevance::{relevant, sort_best_first};
+use graspkit_planner::relevance::{Rank, relevant, sort_best_first};
 use graspkit_planner::{Grasp, RelevanceOptions};
 use graspkit_spatial::Vec3;
 use graspkit_spatial::{Pose, Rotation};
@@ -53,7 +53,7 @@ proptest! {
         mut gs in grasps(), symmetric in any::<bool>()
     ) {
         let options = RelevanceOptions { half_turn_symmetric: symmetric, ..Default::default() };
-        sort_best_first(&mut gs);
+        sort_best_first(&mut gs, Rank::Epsilon);
         prop_assert!(gs.windows(2).all(|w| w[0].epsilon >= w[1].epsilon));
         let kept = relevant(&gs, &options);
         for (i, a) in kept.iter().enumerate() {
@@ -75,7 +75,7 @@ proptest! {
         distance in prop_oneof![Just(0.0), 1e-4..0.05f64, Just(1.0)],
     ) {
         let options = RelevanceOptions { distance, half_turn_symmetric: symmetric, ..Default::default() };
-        sort_best_first(&mut gs);
+        sort_best_first(&mut gs, Rank::Epsilon);
         let mut exhaustive: Vec<&Grasp> = Vec::new();
         for g in &gs {
             if !exhaustive.iter().any(|k| options.same(&k.X_OG, &g.X_OG)) {
@@ -127,4 +127,33 @@ fn a_jaw_turned_half_way_about_its_approach_is_the_same_grasp_only_if_symmetric(
     assert!(d.same(&a, &near));
     assert!(!d.same(&a, &turned));
     assert!(!d.same(&a, &far));
+}
+
+proptest! {
+    /// Ranked by energy: ascending energies, grasps without one last, ties by epsilon.
+    #[test]
+    fn energy_rank_orders_by_energy_then_epsilon(
+        raw in prop::collection::vec((prop::option::of(0..6u8), 0..4u8), 0..40)
+    ) {
+        let mut gs: Vec<Grasp> = raw
+            .iter()
+            .enumerate()
+            .map(|(i, &(e, eps))| {
+                let mut g = grasp([0.0; 3], [0.0; 3], 0.0, f64::from(eps) * 0.1, i as u64);
+                g.energy = e.map(f64::from);
+                g
+            })
+            .collect();
+        sort_best_first(&mut gs, Rank::Energy);
+        let key = |g: &Grasp| g.energy.unwrap_or(f64::INFINITY);
+        for w in gs.windows(2) {
+            prop_assert!(key(&w[0]) <= key(&w[1]));
+            if key(&w[0]) == key(&w[1]) {
+                prop_assert!(w[0].epsilon >= w[1].epsilon);
+                if w[0].epsilon == w[1].epsilon {
+                    prop_assert!(w[0].restart < w[1].restart);
+                }
+            }
+        }
+    }
 }

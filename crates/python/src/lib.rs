@@ -24,7 +24,7 @@ use usecases::PlanArgs;
 #[pyfunction]
 #[pyo3(signature = (object, gripper, *, planner = None, grasps = None, seed = None,
     max_restarts = None, time_limit = None, mu = None, edges = None, min_epsilon = None,
-    contacts = None, keep_all = false, validate = false, config = None, settings = None,
+    rank = None, contacts = None, keep_all = false, validate = false, config = None, settings = None,
     threads = None, progress = None))]
 #[allow(clippy::too_many_arguments)] // Python keyword arguments, each a launch-file key.
 fn plan(
@@ -39,6 +39,7 @@ fn plan(
     mu: Option<f64>,
     edges: Option<usize>,
     min_epsilon: Option<f64>,
+    rank: Option<String>,
     contacts: Option<String>,
     keep_all: bool,
     validate: bool,
@@ -57,6 +58,7 @@ fn plan(
         mu,
         edges,
         min_epsilon,
+        rank,
         contacts,
         keep_all,
         validate,

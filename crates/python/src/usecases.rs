@@ -144,6 +144,7 @@ pub struct PlanArgs {
     pub mu: Option<f64>,
     pub edges: Option<usize>,
     pub min_epsilon: Option<f64>,
+    pub rank: Option<String>,
     pub contacts: Option<String>,
     pub keep_all: bool,
     pub validate: bool,
@@ -192,6 +193,9 @@ fn request(
     }
     if let Some(e) = a.min_epsilon {
         r.quality.min_epsilon = e;
+    }
+    if let Some(k) = &a.rank {
+        r.quality.rank = named(k, "rank", "epsilon or energy")?;
     }
     if a.contacts.is_some() {
         r.planner.contacts = a.contacts.clone();

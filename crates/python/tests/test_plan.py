@@ -24,6 +24,19 @@ def test_sa_with_the_barrett_matches_the_cli_as_json(cli, ball):
     assert r.grasps.to_text("json") == (cli.cwd / "cli.json").read_text()
 
 
+def test_velvet_mixed_by_energy_matches_the_cli(cli, ball):
+    cli.run("plan", "--object", ball, "--gripper", "velvet", "--contacts", "mixed",
+            "--rank", "energy", "--grasps", "12", "--restarts", "32", "--out", "cli.yaml",
+            "--quiet")
+    r = gk.plan(gk.Mesh.load(ball), "velvet", contacts="mixed", rank="energy", grasps=12,
+                max_restarts=32)
+    assert r.grasps.to_text() == (cli.cwd / "cli.yaml").read_text()
+    energies = [g["energy"] for g in r.grasps.to_dict()["grasps"]]
+    assert energies == sorted(energies) and len(energies) == 12
+    with pytest.raises(gk.InputError, match="rank: expected epsilon or energy"):
+        gk.plan(gk.Mesh.load(ball), "velvet", rank="volume")
+
+
 def test_a_launch_file_with_overrides(cli, work):
     cli.run("mesh", "make", "bottle", "-o", "bottle.stl")
     text = (EXAMPLES / "plan.yaml").read_text()

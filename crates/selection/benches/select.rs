@@ -23,7 +23,7 @@ fn planned(n: usize, restarts: u64) -> Vec<graspkit_grasp_file::GraspRecord> {
     let g = builtin::builtin("panda-hand").unwrap();
     let object = PlanObject::new("box", shapes::cuboid(Vec3::new(0.05, 0.06, 0.12)));
     let frame = object.frame(0.5, 8);
-    let ctx = PlanContext::new(&object, &g, frame, &ContactChoice::Mixed).unwrap();
+    let ctx = PlanContext::new(&object, &g, frame, &ContactChoice::All).unwrap();
     let report = plan(
         &Antipodal {
             options: AntipodalOptions::default(),
@@ -35,6 +35,7 @@ fn planned(n: usize, restarts: u64) -> Vec<graspkit_grasp_file::GraspRecord> {
             time_limit: None,
             keep_without_force_closure: false,
             min_epsilon: 0.0,
+            rank: Rank::Epsilon,
         },
         1,
         &RelevanceOptions {

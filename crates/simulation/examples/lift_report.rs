@@ -11,7 +11,7 @@ use graspkit_gripper::Gripper;
 use graspkit_gripper::builtin::builtin;
 use graspkit_planner::antipodal::Antipodal;
 use graspkit_planner::{
-    Budget, ContactChoice, PlanContext, PlanObject, PlanReport, RelevanceOptions, plan,
+    Budget, ContactChoice, PlanContext, PlanObject, PlanReport, Rank, RelevanceOptions, plan,
 };
 use graspkit_simulation::*;
 use graspkit_spatial::Pose;
@@ -88,13 +88,14 @@ fn main() {
 /// 30 planned grasps and, from the best three, grasps moved off-centre, to the edge, past
 /// the object (a miss) and too deep.
 fn grasp_set(g: &Gripper, po: &PlanObject) -> (PlanReport, Vec<(&'static str, Pose)>) {
-    let ctx = PlanContext::new(po, g, po.frame(0.5, 8), &ContactChoice::Mixed).unwrap();
+    let ctx = PlanContext::new(po, g, po.frame(0.5, 8), &ContactChoice::All).unwrap();
     let budget = Budget {
         restarts: 128,
         grasps: Some(30),
         time_limit: None,
         keep_without_force_closure: false,
         min_epsilon: 0.0,
+        rank: Rank::Epsilon,
     };
     let relevance = RelevanceOptions {
         distance: 0.01,

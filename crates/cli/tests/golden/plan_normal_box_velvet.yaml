@@ -17,43 +17,43 @@ grasps:
 - id: 0
   pose:
     position:
-      x: 0.02973075377359214
-      "y": -0.0035836017588386816
-      z: -0.029068646785802513
+      x: 0.03715809465406236
+      "y": -0.009096184820747696
+      z: -0.0095569221512621
     orientation:
-      x: 0.41532330762401015
-      "y": 0.4159304508891494
-      z: -0.5718407645692539
-      w: -0.5722818799719697
+      x: 0.47607215663061325
+      "y": 0.475056604598394
+      z: -0.5237568352083295
+      w: -0.522833914050224
   joints:
-    left_distal_joint: 0.8606231224789798
-    left_proximal_joint: -0.2999450743198394
-    right_distal_joint: -0.1499725371599197
-    right_proximal_joint: -0.2999450743198394
+    left_distal_joint: 0.3183237218590416
+    left_proximal_joint: -0.1911301759970263
+    right_distal_joint: -0.09556508799851315
+    right_proximal_joint: -0.1911301759970263
   pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
+    left_distal_joint: -0.10981654594446832
+    left_proximal_joint: -0.21963309188893665
+    right_distal_joint: -0.10981654594446832
+    right_proximal_joint: -0.21963309188893665
   quality:
-    epsilon: 0.04079966986131118
-    volume: 0.049870582939081774
+    epsilon: 0.047063159602023064
+    volume: 0.04793140237081896
     force_closure: true
-  energy: 15.962632668668252
+  energy: 7.970638011369845
   contacts:
   - link: left_distal
     point:
-      x: -0.009942167655000007
-      "y": 0.011428008416998769
-      z: -0.03999999910593033
+      x: -0.013212035287242796
+      "y": -0.024155293584417033
+      z: -0.03999999910593032
     normal:
       x: -0.0
       "y": -0.0
       z: 1.0
   - link: left_distal
     point:
-      x: -0.009942167655000013
-      "y": -0.018571974686828946
+      x: -0.01321203528724281
+      "y": 0.005844649921701146
       z: -0.03999999910593033
     normal:
       x: -0.0
@@ -61,851 +61,958 @@ grasps:
       z: 1.0
   - link: right_distal
     point:
-      x: 0.019999999552965168
-      "y": -0.018656914545847707
-      z: 0.039999999105930335
+      x: 0.019999999552965164
+      "y": 0.0060000179446868095
+      z: 0.03999999910593033
     normal:
-      x: -0.691870778820818
-      "y": 0.0007662994465093553
-      z: -0.7220209402773807
+      x: -0.37295667732447274
+      "y": -0.0018006614423964895
+      z: -0.9278470102648704
   - link: right_distal
     point:
-      x: 0.020015908211621147
-      "y": 0.011343084733878928
-      z: 0.040016601027897496
+      x: 0.02002014711801571
+      "y": -0.023999941277669322
+      z: 0.0400501225093518
     normal:
-      x: -0.691870778820818
-      "y": 0.0007662994465093553
-      z: -0.7220209402773807
+      x: -0.37295667732447274
+      "y": -0.0018006614423964895
+      z: -0.9278470102648704
+  planner:
+    name: normal
+    seed: 5
+    restart: 9
+- id: 1
+  pose:
+    position:
+      x: 0.02725329241096524
+      "y": -0.0035836017588386816
+      z: -0.029068646785802513
+    orientation:
+      x: 0.7069337781709412
+      "y": -0.04123240637581003
+      z: -0.7059035972882276
+      w: -0.01564075704557292
+  joints:
+    left_distal_joint: 0.04083770879943584
+    left_proximal_joint: 0.02299638417338215
+    right_distal_joint: 0.011498192086691075
+    right_proximal_joint: 0.02299638417338215
+  pregrasp_joints:
+    left_distal_joint: 0.005280779658675572
+    left_proximal_joint: 0.010561559317351144
+    right_distal_joint: 0.005280779658675572
+    right_proximal_joint: 0.010561559317351144
+  quality:
+    epsilon: 0.0
+    volume: 3.669031048017662e-12
+    force_closure: false
+  energy: 2.4417444932485513
+  contacts:
+  - link: left_distal
+    point:
+      x: -0.019999999552965164
+      "y": -0.02500000037252903
+      z: -0.013282687177103313
+    normal:
+      x: 0.14379953449209593
+      "y": 0.9889576620936793
+      z: -0.035839035506841824
+  - link: right_distal
+    point:
+      x: 0.019999999552965164
+      "y": 0.025000000372529037
+      z: -0.03999999910593033
+    normal:
+      x: -0.045954932443171254
+      "y": -0.9982882132709026
+      z: 0.03617716722648578
   planner:
     name: normal
     seed: 5
     restart: 6
-- id: 1
-  pose:
-    position:
-      x: 0.024437493130104283
-      "y": -0.009096184820747696
-      z: -0.0095569221512621
-    orientation:
-      x: 0.3727280909281623
-      "y": -0.5290504703916186
-      z: -0.4691541322192603
-      w: 0.6008941422855174
-  joints:
-    left_distal_joint: -0.14999903738498685
-    left_proximal_joint: -0.2999980747699737
-    right_distal_joint: 0.46600208074966387
-    right_proximal_joint: -0.2999980747699737
-  pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
-  quality:
-    epsilon: 0.0
-    volume: 8.830610089497028e-12
-    force_closure: false
-  energy: 11.916837223698451
-  contacts:
-  - link: left_distal
-    point:
-      x: 0.01999999955296516
-      "y": 0.02135325012172575
-      z: 0.03999999910593032
-    normal:
-      x: -0.5812455558913201
-      "y": -0.23278551562943284
-      z: -0.7797207881477379
-  - link: right_distal
-    point:
-      x: -0.01999999955296516
-      "y": -0.02500000037252903
-      z: -0.03999999910593032
-    normal:
-      x: 0.3299639888534812
-      "y": 0.27005087813163026
-      z: 0.9045420328985465
-  planner:
-    name: normal
-    seed: 5
-    restart: 9
 - id: 2
   pose:
     position:
-      x: 0.024437493130104283
+      x: 0.02174081219498719
+      "y": -0.0035836017588386816
+      z: -0.029068646785802513
+    orientation:
+      x: -0.053022575643936934
+      "y": -0.7070919616004411
+      z: -0.0045779733551286825
+      w: 0.7051160234118091
+  joints:
+    left_distal_joint: 0.0073357646593769435
+    left_proximal_joint: 0.014671529318753887
+    right_distal_joint: 0.06721089101096714
+    right_proximal_joint: 0.014671529318753887
+  pregrasp_joints:
+    left_distal_joint: 0.005310438390985439
+    left_proximal_joint: 0.010620876781970878
+    right_distal_joint: 0.005310438390985439
+    right_proximal_joint: 0.010620876781970878
+  quality:
+    epsilon: 0.0
+    volume: 3.777471289763061e-12
+    force_closure: false
+  energy: 3.032929584975476
+  contacts:
+  - link: left_distal
+    point:
+      x: 0.019999999552965164
+      "y": 0.02500000037252903
+      z: -0.03999999910593033
+    normal:
+      x: -0.059487536846219824
+      "y": -0.9958824276469576
+      z: 0.06840631011808489
+  - link: right_distal
+    point:
+      x: -0.019999999552965164
+      "y": -0.02500000037252903
+      z: -0.012562227684333842
+    normal:
+      x: 0.16268607953572922
+      "y": 0.9843584139271135
+      z: -0.06761473549598071
+  planner:
+    name: normal
+    seed: 5
+    restart: 6
+- id: 3
+  pose:
+    position:
+      x: 0.006687014261857327
+      "y": 0.024000920370812785
+      z: 0.0226384941774101
+    orientation:
+      x: 0.44641583399825857
+      "y": -0.551750202488215
+      z: 0.4669506110102155
+      w: 0.527486250140266
+  joints:
+    left_distal_joint: 0.021428365202329575
+    left_proximal_joint: 0.04285673040465915
+    right_distal_joint: 0.07488740683353483
+    right_proximal_joint: 0.04285673040465915
+  pregrasp_joints:
+    left_distal_joint: 0.01854717637391856
+    left_proximal_joint: 0.03709435274783712
+    right_distal_joint: 0.01854717637391856
+    right_proximal_joint: 0.03709435274783712
+  quality:
+    epsilon: 0.0
+    volume: 3.4307691126559133e-12
+    force_closure: false
+  energy: 4.041909786275698
+  contacts:
+  - link: left_distal
+    point:
+      x: -0.019999999552965164
+      "y": 0.02500000037252903
+      z: 0.006422733015763047
+    normal:
+      x: 0.9938158696868162
+      "y": -0.10164188123955764
+      z: 0.04470956426448941
+  - link: right_distal
+    point:
+      x: 0.019999999552965164
+      "y": -0.02500000037252903
+      z: 0.03825258750477254
+    normal:
+      x: -0.959015219977612
+      "y": 0.2800507213438577
+      z: -0.04314396048206015
+  planner:
+    name: normal
+    seed: 5
+    restart: 15
+- id: 4
+  pose:
+    position:
+      x: 0.006687014261857327
+      "y": 0.029848371428017183
+      z: 0.0226384941774101
+    orientation:
+      x: 0.5013870672088008
+      "y": 0.49839506105885456
+      z: -0.5104344280633932
+      w: 0.48956109587618846
+  joints:
+    left_distal_joint: 0.24929155019974855
+    left_proximal_joint: 0.03129847161468835
+    right_distal_joint: 0.015649235807344175
+    right_proximal_joint: 0.03129847161468835
+  pregrasp_joints:
+    left_distal_joint: 0.005155644035019891
+    left_proximal_joint: 0.010311288070039781
+    right_distal_joint: 0.005155644035019891
+    right_proximal_joint: 0.010311288070039781
+  quality:
+    epsilon: 0.0
+    volume: 1.7301632955057117e-12
+    force_closure: false
+  energy: 5.467503041974007
+  contacts:
+  - link: left_distal
+    point:
+      x: 0.019999999552965164
+      "y": -0.015734771594157156
+      z: 0.0073979959839142045
+    normal:
+      x: -1.0
+      "y": -0.0
+      z: -0.0
+  - link: right_distal
+    point:
+      x: -0.019999999552965164
+      "y": -0.01896837044804691
+      z: 0.03811818356879172
+    normal:
+      x: 1.0
+      "y": -0.0
+      z: -0.0
+  planner:
+    name: normal
+    seed: 5
+    restart: 15
+- id: 5
+  pose:
+    position:
+      x: 0.03239804543882878
       "y": -0.009096184820747696
       z: -0.0095569221512621
     orientation:
-      x: 0.49091212854510463
-      "y": 0.3323168324050901
-      z: -0.6241518428237214
-      w: -0.5089256154363964
+      x: 0.43033241064711425
+      "y": -0.40714380536004247
+      z: -0.5781296755546663
+      w: 0.5610828961451626
   joints:
-    left_distal_joint: 0.17932487119144463
-    left_proximal_joint: -0.23393867611885064
-    right_distal_joint: -0.11696933805942532
-    right_proximal_joint: -0.23393867611885064
+    left_distal_joint: -0.07096406303991872
+    left_proximal_joint: -0.14192812607983743
+    right_distal_joint: -0.02461171632097249
+    right_proximal_joint: -0.14192812607983743
   pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
+    left_distal_joint: -0.09553400344724067
+    left_proximal_joint: -0.19106800689448133
+    right_distal_joint: -0.09553400344724067
+    right_proximal_joint: -0.19106800689448133
   quality:
     epsilon: 0.0
-    volume: 8.647130299881388e-12
+    volume: 5.969856524858934e-12
     force_closure: false
-  energy: 12.241665658023106
+  energy: 5.758747219342672
   contacts:
   - link: left_distal
+    point:
+      x: 0.019999999552965164
+      "y": -0.025000000372529026
+      z: 0.03999999910593033
+    normal:
+      x: -0.4932729437902026
+      "y": 0.03539782669298108
+      z: -0.8691540696504624
+  - link: right_distal
+    point:
+      x: -0.019999999552965164
+      "y": 0.0071560979630405815
+      z: -0.03999999910593033
+    normal:
+      x: 0.1359935610027237
+      "y": -0.040314973443058344
+      z: 0.9898891121141216
+  planner:
+    name: normal
+    seed: 5
+    restart: 9
+- id: 6
+  pose:
+    position:
+      x: 0.030645079430079616
+      "y": -0.009220108265176986
+      z: -0.034552695806227135
+    orientation:
+      x: -0.06422883277522415
+      "y": -0.6970313567303942
+      z: -0.11894237148546302
+      w: 0.7041836813220911
+  joints:
+    left_distal_joint: -0.008818783557170553
+    left_proximal_joint: -0.017637567114341106
+    right_distal_joint: 0.07141494987049019
+    right_proximal_joint: -0.017637567114341106
+  pregrasp_joints:
+    left_distal_joint: -0.012640133778457796
+    left_proximal_joint: -0.025280267556915592
+    right_distal_joint: -0.012640133778457796
+    right_proximal_joint: -0.025280267556915592
+  quality:
+    epsilon: 0.0
+    volume: 4.688694703150497e-12
+    force_closure: false
+  energy: 7.16355627031425
+  contacts:
+  - link: left_distal
+    point:
+      x: 0.019999999552965164
+      "y": 0.02500000037252903
+      z: -0.016830404860529277
+    normal:
+      x: -0.2825279788470759
+      "y": -0.9563383764062643
+      z: -0.07479873649478816
+  - link: right_distal
     point:
       x: -0.019999999552965164
       "y": -0.02500000037252903
       z: -0.03999999910593033
     normal:
-      x: 0.25664126286646777
-      "y": 0.2653624668972497
-      z: 0.9293643114282533
-  - link: right_distal
-    point:
-      x: 0.019999999552965168
-      "y": 0.020653342942368546
-      z: 0.039999999105930335
-    normal:
-      x: -0.6171120747286385
-      "y": -0.2160431535609078
-      z: -0.7566360043135498
+      x: 0.3086272276802458
+      "y": 0.9482869780430593
+      z: 0.07416900706068666
   planner:
     name: normal
     seed: 5
-    restart: 9
-- id: 3
+    restart: 8
+- id: 7
   pose:
     position:
-      x: -0.024437493130104283
+      x: -0.03104391581446799
       "y": 0.014956848493130127
       z: 0.011974806358879113
     orientation:
-      x: -0.5265701641340211
-      "y": -0.5669846136721861
-      z: -0.422526268838994
-      w: -0.47193629045017293
+      x: 0.5527666315442077
+      "y": -0.5780386815386049
+      z: 0.4072729829550582
+      w: -0.44096377521432534
   joints:
-    left_distal_joint: 0.4621654378384652
-    left_proximal_joint: -0.26009077429771416
-    right_distal_joint: -0.13004538714885708
-    right_proximal_joint: -0.26009077429771416
+    left_distal_joint: -0.08829817835726922
+    left_proximal_joint: -0.17659635671453844
+    right_distal_joint: 0.1392447962010245
+    right_proximal_joint: -0.17659635671453844
   pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
+    left_distal_joint: -0.1140205213878498
+    left_proximal_joint: -0.2280410427756996
+    right_distal_joint: -0.1140205213878498
+    right_proximal_joint: -0.2280410427756996
   quality:
     epsilon: 0.0
-    volume: 7.552446288345023e-12
+    volume: 6.807154110835256e-12
     force_closure: false
-  energy: 12.517942737418169
+  energy: 8.068720997586086
   contacts:
   - link: left_distal
     point:
-      x: 0.019999999552965168
-      "y": 0.025000000372529033
-      z: 0.039999999105930335
+      x: -0.019999999552965168
+      "y": 0.02500000037252903
+      z: -0.039999999105930335
     normal:
-      x: -0.39098478512694557
-      "y": -0.08300304990937224
-      z: -0.9166468193939136
-  - link: right_distal
-    point:
-      x: -0.019999999552965164
-      "y": -0.004810879001804889
-      z: -0.03999999910593033
-    normal:
-      x: 0.5561639118794465
-      "y": 0.07494760601438744
-      z: 0.8276862687490127
-  planner:
-    name: normal
-    seed: 5
-    restart: 3
-- id: 4
-  pose:
-    position:
-      x: -0.024437559879616235
-      "y": 0.014956848493130127
-      z: 0.011974806358879113
-    orientation:
-      x: 0.5679874027229643
-      "y": -0.5251945150152716
-      z: 0.47346670569098487
-      w: -0.42117729087407013
-  joints:
-    left_distal_joint: -0.13069860637187955
-    left_proximal_joint: -0.2613972127437591
-    right_distal_joint: 0.4646383692254177
-    right_proximal_joint: -0.2613972127437591
-  pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
-  quality:
-    epsilon: 0.0
-    volume: 7.569884618530218e-12
-    force_closure: false
-  energy: 12.517986457915793
-  contacts:
-  - link: left_distal
-    point:
-      x: -0.019999999552965164
-      "y": -0.005095498725144649
-      z: -0.03999999910593033
-    normal:
-      x: 0.5573489414757041
-      "y": 0.07924695011710525
-      z: 0.8264877968446052
+      x: 0.5214405885660176
+      "y": -0.05079997212459764
+      z: 0.8517740753439638
   - link: right_distal
     point:
       x: 0.019999999552965164
-      "y": 0.02500000037252903
+      "y": -0.0017412330457633966
       z: 0.03999999910593033
     normal:
-      x: -0.3915677050800674
-      "y": -0.08782479344511751
-      z: -0.9159484363186892
+      x: -0.24380979752046433
+      "y": 0.05773784282868355
+      z: -0.9681028479136502
   planner:
     name: normal
     seed: 5
     restart: 3
-- id: 5
+- id: 8
   pose:
     position:
-      x: -0.02574128471821178
-      "y": 0.013184238423389671
-      z: -0.016768505066664923
+      x: -0.028943537728141927
+      "y": 0.014956848493130127
+      z: 0.011974806358879113
     orientation:
-      x: 0.32101976096010315
-      "y": -0.5000000000000001
-      z: 0.5000000000000001
-      w: -0.6300367553350507
+      x: -0.5487356463849906
+      "y": -0.5778106294132039
+      z: -0.4075964628613905
+      w: -0.4459699433666426
   joints:
-    left_distal_joint: 0.5157687588153117
-    left_proximal_joint: -0.29483460783958426
-    right_distal_joint: -0.14741730391979213
-    right_proximal_joint: -0.29483460783958426
+    left_distal_joint: 0.22169874106016468
+    left_proximal_joint: -0.19779332571347533
+    right_distal_joint: -0.09889666285673766
+    right_proximal_joint: -0.19779332571347533
   pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
+    left_distal_joint: -0.12295682584430445
+    left_proximal_joint: -0.2459136516886089
+    right_distal_joint: -0.12295682584430445
+    right_proximal_joint: -0.2459136516886089
   quality:
     epsilon: 0.0
-    volume: 9.399106798875106e-12
+    volume: 7.416124368084589e-12
     force_closure: false
-  energy: 12.741842957336594
+  energy: 8.444985837290016
   contacts:
   - link: left_distal
     point:
       x: 0.019999999552965164
       "y": 0.025000000372529026
-      z: -0.03999999910593033
+      z: 0.03999999910593033
     normal:
-      x: -0.509921400346197
-      "y": -0.26582290731254593
-      z: 0.8181187856398853
+      x: -0.2935132234918661
+      "y": -0.0650498041923826
+      z: -0.9537392256848545
   - link: right_distal
-    point:
-      x: -0.01999999955296516
-      "y": -0.02103290197909099
-      z: 0.03999999910593032
-    normal:
-      x: 0.686315706105079
-      "y": 0.22474922026497454
-      z: -0.691706975202487
-  planner:
-    name: normal
-    seed: 5
-    restart: 10
-- id: 6
-  pose:
-    position:
-      x: -0.02575001074729717
-      "y": 0.013184238423389671
-      z: -0.016768505066664923
-    orientation:
-      x: -0.5000001784533573
-      "y": -0.3210199858244713
-      z: -0.6300366407608816
-      w: -0.499999821546579
-  joints:
-    left_distal_joint: -0.14738712310791013
-    left_proximal_joint: -0.29477424621582027
-    right_distal_joint: 0.5155249171255037
-    right_proximal_joint: -0.29477424621582027
-  pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
-  quality:
-    epsilon: 0.0
-    volume: 9.399667912679252e-12
-    force_closure: false
-  energy: 12.741852757918032
-  contacts:
-  - link: left_distal
     point:
       x: -0.019999999552965164
-      "y": -0.021032900747398917
-      z: 0.03999999910593033
-    normal:
-      x: 0.686249332234772
-      "y": 0.22476857324799912
-      z: -0.6917665375597377
-  - link: right_distal
-    point:
-      x: 0.019999999552965164
-      "y": 0.02500000037252903
+      "y": -0.00362294342069284
       z: -0.03999999910593033
     normal:
-      x: -0.5097629442539997
-      "y": -0.26585192703914523
-      z: 0.8182080991746946
+      x: 0.5402081538405719
+      "y": 0.05726363070038576
+      z: 0.8395808639572309
   planner:
     name: normal
     seed: 5
-    restart: 10
-- id: 7
-  pose:
-    position:
-      x: 0.006687014261857327
-      "y": 0.030454599481765203
-      z: 0.0226384941774101
-    orientation:
-      x: 0.8087338264962188
-      "y": -0.015549832265836654
-      z: 0.021402506682585722
-      w: 0.5875795548732018
-  joints:
-    left_distal_joint: 0.5811449220263227
-    left_proximal_joint: -0.2870673239231109
-    right_distal_joint: -0.14353366196155545
-    right_proximal_joint: -0.2870673239231109
-  pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
-  quality:
-    epsilon: 0.0
-    volume: 7.455721943636829e-12
-    force_closure: false
-  energy: 13.212655261289097
-  contacts:
-  - link: left_distal
-    point:
-      x: -0.009253572543251858
-      "y": -0.0201392955547028
-      z: 0.03999999910593033
-    normal:
-      x: -0.0
-      "y": -0.0
-      z: -1.0
-  - link: right_distal
-    point:
-      x: 0.019999999552965164
-      "y": 0.02500000037252903
-      z: -0.03999999910593033
-    normal:
-      x: -0.0388884185065919
-      "y": -0.6777955116157423
-      z: 0.7342213122346763
-  planner:
-    name: normal
-    seed: 5
-    restart: 15
-- id: 8
-  pose:
-    position:
-      x: 0.006687014261857327
-      "y": 0.03041186817450531
-      z: 0.0226384941774101
-    orientation:
-      x: -0.02777526790304383
-      "y": 0.8054281140728352
-      z: -0.590830291036659
-      w: -0.037863633575327814
-  joints:
-    left_distal_joint: -0.14995328485965725
-    left_proximal_joint: -0.2999065697193145
-    right_distal_joint: 0.6189654752640803
-    right_proximal_joint: -0.2999065697193145
-  pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
-  quality:
-    epsilon: 0.0
-    volume: 6.922270570377947e-12
-    force_closure: false
-  energy: 13.311459348329977
-  contacts:
-  - link: left_distal
-    point:
-      x: -0.014281819136600945
-      "y": 0.025000000372529033
-      z: -0.03999999910593033
-    normal:
-      x: 0.06833073274446466
-      "y": -0.6851889103413008
-      z: 0.7251531342467638
-  - link: right_distal
-    point:
-      x: 0.01999999955296516
-      "y": -0.01910065362469295
-      z: 0.03999999910593032
-    normal:
-      x: -0.07613098850008884
-      "y": 0.5843363973574631
-      z: -0.807932575969864
-  planner:
-    name: normal
-    seed: 5
-    restart: 15
+    restart: 3
 - id: 9
   pose:
     position:
-      x: -0.02928197106785358
-      "y": 0.02356471926113079
-      z: -0.008072248858795171
+      x: 0.020737262017882535
+      "y": -0.009096184820747696
+      z: -0.0095569221512621
     orientation:
-      x: 0.40440791387789904
-      "y": -0.4266988198324439
-      z: 0.563851148046716
-      w: -0.5800467560403436
+      x: -0.0394606455906558
+      "y": -0.7046670387775879
+      z: -0.05868870811685611
+      w: 0.7060048565339822
   joints:
-    left_distal_joint: -0.05335104811409683
-    left_proximal_joint: -0.14083987474441523
-    right_distal_joint: -0.07041993737220761
-    right_proximal_joint: -0.14083987474441523
+    left_distal_joint: -0.030140702799717804
+    left_proximal_joint: -0.06028140559943561
+    right_distal_joint: 0.3498008806028906
+    right_proximal_joint: -0.06028140559943561
   pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
+    left_distal_joint: -0.05231347142132131
+    left_proximal_joint: -0.10462694284264262
+    right_distal_joint: -0.05231347142132131
+    right_proximal_joint: -0.10462694284264262
   quality:
     epsilon: 0.0
-    volume: 9.464922698810809e-12
+    volume: 4.316435314812363e-12
     force_closure: false
-  energy: 13.46458914181704
+  energy: 8.477974379364074
   contacts:
   - link: left_distal
     point:
       x: 0.019999999552965164
-      "y": 0.025000000372529033
-      z: -0.03999999910593033
+      "y": 0.02500000037252903
+      z: 0.006378316547500033
     normal:
-      x: -0.1196623056223503
-      "y": -0.03867886691782646
-      z: 0.9920609244734402
+      x: -0.227345420876959
+      "y": -0.9734524013514553
+      z: -0.026542078090524238
   - link: right_distal
     point:
       x: -0.019999999552965164
-      "y": 0.006679062544955927
-      z: 0.03999999910593033
+      "y": -0.02500000037252903
+      z: -0.024996129118953797
     normal:
-      x: 0.5015595024827142
-      "y": 0.033704159328563466
-      z: -0.8644663643619965
+      x: 0.41545978393332517
+      "y": 0.9092736197249403
+      z: 0.024792184380959537
   planner:
     name: normal
     seed: 5
-    restart: 14
+    restart: 9
 - id: 10
   pose:
     position:
-      x: -0.04156265161292061
+      x: 0.02969054241336887
+      "y": -0.009096184820747696
+      z: -0.0095569221512621
+    orientation:
+      x: 0.7065267841985118
+      "y": -0.14018093883884042
+      z: -0.6930723659086843
+      w: 0.028633952051882974
+  joints:
+    left_distal_joint: 0.23406773248095214
+    left_proximal_joint: -0.08133602230683809
+    right_distal_joint: -0.040668011153419045
+    right_proximal_joint: -0.08133602230683809
+  pregrasp_joints:
+    left_distal_joint: -0.054972007587495264
+    left_proximal_joint: -0.10994401517499053
+    right_distal_joint: -0.054972007587495264
+    right_proximal_joint: -0.10994401517499053
+  quality:
+    epsilon: 0.0
+    volume: 4.810260866609204e-12
+    force_closure: false
+  energy: 8.507273255305288
+  contacts:
+  - link: left_distal
+    point:
+      x: -0.01999999955296516
+      "y": -0.02500000037252903
+      z: 0.009779139881828202
+    normal:
+      x: 0.3067666025336365
+      "y": 0.9244880710042833
+      z: -0.22630965101106207
+  - link: right_distal
+    point:
+      x: 0.019999999552965168
+      "y": 0.025000000372529033
+      z: -0.03334637728980597
+    normal:
+      x: -0.2773802582677203
+      "y": -0.9332061040218254
+      z: 0.22844377807184651
+  planner:
+    name: normal
+    seed: 5
+    restart: 9
+- id: 11
+  pose:
+    position:
+      x: -0.037421649543087895
+      "y": 0.013184238423389671
+      z: -0.016768505066664923
+    orientation:
+      x: -0.1051862159466745
+      "y": -0.7004817746026504
+      z: 0.0965675072139781
+      w: -0.6992394868532665
+  joints:
+    left_distal_joint: 0.10342224790939253
+    left_proximal_joint: -0.018686255315120304
+    right_distal_joint: -0.009343127657560152
+    right_proximal_joint: -0.018686255315120304
+  pregrasp_joints:
+    left_distal_joint: -0.02111734956281397
+    left_proximal_joint: -0.04223469912562794
+    right_distal_joint: -0.02111734956281397
+    right_proximal_joint: -0.04223469912562794
+  quality:
+    epsilon: 0.0
+    volume: 3.8691976355500675e-12
+    force_closure: false
+  energy: 8.510364560956518
+  contacts:
+  - link: left_distal
+    point:
+      x: 0.017152960556062122
+      "y": 0.02500000037252903
+      z: -0.0016218522208820939
+    normal:
+      x: -0.0
+      "y": -1.0
+      z: 0.0
+  - link: right_distal
+    point:
+      x: -0.019999999552965164
+      "y": -0.02500000037252903
+      z: -0.03223989525876579
+    normal:
+      x: 0.3091836482230753
+      "y": 0.9509302408818135
+      z: 0.01171104811388729
+  planner:
+    name: normal
+    seed: 5
+    restart: 10
+- id: 12
+  pose:
+    position:
+      x: -0.031498392577541
       "y": 0.02356471926113079
       z: -0.008072248858795171
     orientation:
-      x: -0.5737182183375749
-      "y": -0.49826350946889697
-      z: -0.5017304805687397
-      w: -0.4133369157812531
+      x: -0.3796598181713583
+      "y": -0.4820236943733366
+      z: -0.5173520639397123
+      w: -0.5965387015660352
   joints:
-    left_distal_joint: -0.1479765266180038
-    left_proximal_joint: -0.2959530532360076
-    right_distal_joint: 0.7606281443801737
-    right_proximal_joint: -0.2959530532360076
+    left_distal_joint: -0.06519079518175387
+    left_proximal_joint: -0.14040226994730626
+    right_distal_joint: -0.07020113497365313
+    right_proximal_joint: -0.14040226994730626
   pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
+    left_distal_joint: -0.08884881264715588
+    left_proximal_joint: -0.17769762529431177
+    right_distal_joint: -0.08884881264715588
+    right_proximal_joint: -0.17769762529431177
   quality:
     epsilon: 0.0
-    volume: 7.564364615743065e-12
+    volume: 1.015576185868945e-11
     force_closure: false
-  energy: 13.532617081768786
+  energy: 8.555706580651592
   contacts:
   - link: left_distal
     point:
       x: -0.019999999552965164
-      "y": 0.0003771772903753915
+      "y": 0.02500000037252903
       z: 0.03999999910593033
     normal:
-      x: 0.282423588945826
-      "y": 0.15713400025733792
-      z: -0.9463328285387155
+      x: 0.4435402687153871
+      "y": -0.1633477469567008
+      z: -0.8812431807350635
   - link: right_distal
     point:
-      x: -0.008525184550922691
-      "y": 0.02500000037252903
-      z: -0.039999999105930335
+      x: 0.019999999552965164
+      "y": 0.0023910587909178466
+      z: -0.03999999910593033
     normal:
-      x: -0.30226234680542824
-      "y": -0.15614053493649793
-      z: 0.9403497259282949
+      x: -0.04333485665770698
+      "y": 0.18208478590084437
+      z: 0.9823274509764552
   planner:
     name: normal
     seed: 5
     restart: 14
-- id: 11
-  pose:
-    position:
-      x: -0.017358476092397917
-      "y": -0.030904568641494292
-      z: 0.023317762773971646
-    orientation:
-      x: 0.03318249546148935
-      "y": -0.8077268010133697
-      z: -0.5868478719459368
-      w: -0.04567178682931071
-  joints:
-    left_distal_joint: 0.655007521210909
-    left_proximal_joint: -0.29999943375587457
-    right_distal_joint: -0.14999971687793728
-    right_proximal_joint: -0.29999943375587457
-  pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
-  quality:
-    epsilon: 0.0
-    volume: 9.850783107664953e-12
-    force_closure: false
-  energy: 14.061876167093555
-  contacts:
-  - link: left_distal
-    point:
-      x: -0.019999999552965164
-      "y": 0.01740029679911346
-      z: 0.03999999910593033
-    normal:
-      x: 0.08841596919423608
-      "y": -0.6203331249423675
-      z: -0.779339098525591
-  - link: right_distal
-    point:
-      x: 0.004921143563444643
-      "y": -0.025000000372529026
-      z: -0.03999999910593033
-    normal:
-      x: -0.08138480077179833
-      "y": 0.6919296495305913
-      z: 0.7173631397721856
-  planner:
-    name: normal
-    seed: 5
-    restart: 12
-- id: 12
-  pose:
-    position:
-      x: 0.0251997129224192
-      "y": -0.016027642191720932
-      z: 0.024503295499218328
-    orientation:
-      x: 0.5753280778828564
-      "y": -0.5687528434366178
-      z: -0.4201430745386173
-      w: 0.4110931801910825
-  joints:
-    left_distal_joint: 0.7144985876053371
-    left_proximal_joint: -0.29999580979347223
-    right_distal_joint: -0.14999790489673612
-    right_proximal_joint: -0.29999580979347223
-  pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
-  quality:
-    epsilon: 0.0
-    volume: 7.328655404045196e-12
-    force_closure: false
-  energy: 14.365781872596713
-  contacts:
-  - link: left_distal
-    point:
-      x: -0.019999999552965164
-      "y": -0.02500000037252903
-      z: 0.03999999910593033
-    normal:
-      x: 0.6658610923894696
-      "y": 0.011802459115592301
-      z: -0.7459823775403323
-  - link: right_distal
-    point:
-      x: 0.019999999552965164
-      "y": -5.234797306552172e-6
-      z: -0.03999999910593033
-    normal:
-      x: -0.6919151433004175
-      "y": -0.011421260908426878
-      z: 0.7218884881135206
-  planner:
-    name: normal
-    seed: 5
-    restart: 4
 - id: 13
   pose:
     position:
-      x: 0.030630556597266875
-      "y": -0.016027642191720932
-      z: 0.024503295499218328
+      x: -0.032133070912170075
+      "y": 0.02356471926113079
+      z: -0.008072248858795171
     orientation:
-      x: 0.5426838892881986
-      "y": 0.577567848882064
-      z: -0.4079404122390244
-      w: -0.4533146769155331
+      x: 0.4704308828572198
+      "y": -0.40042731092564177
+      z: 0.582801826236723
+      w: -0.5279155088214182
   joints:
-    left_distal_joint: -0.14963075220584865
-    left_proximal_joint: -0.2992615044116973
-    right_distal_joint: 0.7521725158972201
-    right_proximal_joint: -0.2992615044116973
+    left_distal_joint: -0.01839563177292003
+    left_proximal_joint: -0.14394192569909178
+    right_distal_joint: -0.07197096284954589
+    right_proximal_joint: -0.14394192569909178
   pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
+    left_distal_joint: -0.08181141423355676
+    left_proximal_joint: -0.1636228284671135
+    right_distal_joint: -0.08181141423355676
+    right_proximal_joint: -0.1636228284671135
   quality:
     epsilon: 0.0
-    volume: 6.722999752792637e-12
+    volume: 1.0217895785459297e-11
     force_closure: false
-  energy: 15.215360041618439
+  energy: 8.587785625723669
   contacts:
   - link: left_distal
     point:
-      x: 0.019999999552965168
-      "y": 0.004255477316951267
-      z: -0.039999999105930335
+      x: 0.01999999955296516
+      "y": 0.004404499013524629
+      z: -0.03999999910593032
     normal:
-      x: -0.6509479218402451
-      "y": -0.0613937094744742
-      z: 0.7566357217901029
+      x: -0.07849886167600922
+      "y": 0.1251649509862452
+      z: 0.9890256132983523
   - link: right_distal
     point:
-      x: -0.012904734534472453
-      "y": -0.02500000037252903
-      z: 0.03999999910593033
+      x: -0.01999999955296516
+      "y": 0.02500000037252903
+      z: 0.03999999910593032
     normal:
-      x: 0.6539933839043021
-      "y": 0.06118164634938772
-      z: -0.7540221879755118
+      x: 0.44110553052919804
+      "y": -0.1126776416416242
+      z: -0.8903536713074403
   planner:
     name: normal
     seed: 5
-    restart: 4
+    restart: 14
 - id: 14
   pose:
     position:
-      x: 0.03118521760019092
-      "y": 0.020504652681212324
-      z: 0.029337184015220594
+      x: -0.033578040331477634
+      "y": 0.014956848493130127
+      z: 0.011974806358879113
     orientation:
-      x: 0.5579636408431277
-      "y": -0.5855298764875471
-      z: -0.39642750124137177
-      w: 0.4343691695977986
+      x: -0.7040017315922614
+      "y": 0.10572176323566104
+      z: -0.699158715012795
+      w: -0.06619336760656269
   joints:
-    left_distal_joint: 0.8612159587533594
-    left_proximal_joint: -0.29999864101409907
-    right_distal_joint: -0.14999932050704953
-    right_proximal_joint: -0.29999864101409907
+    left_distal_joint: -0.033904844489960055
+    left_proximal_joint: -0.06780968897992011
+    right_distal_joint: 0.3022635596648175
+    right_proximal_joint: -0.06780968897992011
   pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
+    left_distal_joint: -0.03873401449841185
+    left_proximal_joint: -0.0774680289968237
+    right_distal_joint: -0.03873401449841185
+    right_proximal_joint: -0.0774680289968237
   quality:
     epsilon: 0.0
-    volume: 6.4594122332674896e-12
+    volume: 3.523286401127956e-12
     force_closure: false
-  energy: 16.46478590647757
-  contacts:
-  - link: left_distal
-    point:
-      x: -0.00846359567571094
-      "y": 0.02500000037252903
-      z: 0.03999999910593033
-    normal:
-      x: -0.6407077688086213
-      "y": -0.050894912484265364
-      z: -0.7660961185592163
-  - link: right_distal
-    point:
-      x: 0.019999999552965168
-      "y": 0.0008652338514416585
-      z: -0.039999999105930335
-    normal:
-      x: -0.6919287910324613
-      "y": 0.047857657590057334
-      z: 0.7203778125055968
-  planner:
-    name: normal
-    seed: 5
-    restart: 2
-- id: 15
-  pose:
-    position:
-      x: 0.03530884952106553
-      "y": 0.020504652681212324
-      z: 0.029337184015220594
-    orientation:
-      x: 0.593297649261802
-      "y": 0.5492152069140096
-      z: -0.44537922773115685
-      w: -0.3847049510734426
-  joints:
-    left_distal_joint: -0.14034208357334133
-    left_proximal_joint: -0.28068416714668265
-    right_distal_joint: 0.7908943971062973
-    right_proximal_joint: -0.28068416714668265
-  pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
-  quality:
-    epsilon: 0.0
-    volume: 6.2459604689767055e-12
-    force_closure: false
-  energy: 17.18665352776408
-  contacts:
-  - link: left_distal
-    point:
-      x: 0.019999999552965164
-      "y": -0.0019654627294589007
-      z: -0.03999999910593033
-    normal:
-      x: -0.6707247656302335
-      "y": 0.07855655015104335
-      z: 0.7375345125474706
-  - link: right_distal
-    point:
-      x: -0.00656462524674481
-      "y": 0.02500000037252903
-      z: 0.03999999910593033
-    normal:
-      x: -0.6790199665331189
-      "y": -0.07775303556303187
-      z: -0.7299906509744468
-  planner:
-    name: normal
-    seed: 5
-    restart: 2
-- id: 16
-  pose:
-    position:
-      x: 0.0419365345332549
-      "y": -0.0035836017588386816
-      z: -0.029068646785802513
-    orientation:
-      x: 0.4631011427017305
-      "y": -0.41153360433565656
-      z: -0.5750131237654523
-      w: 0.5343569327971254
-  joints:
-    left_distal_joint: -0.1404312670230865
-    left_proximal_joint: -0.280862534046173
-    right_distal_joint: 0.8601423075469665
-    right_proximal_joint: -0.280862534046173
-  pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
-  quality:
-    epsilon: 0.0
-    volume: 5.376197318625942e-12
-    force_closure: false
-  energy: 18.07879968521221
-  contacts:
-  - link: left_distal
-    point:
-      x: 0.019999999552965168
-      "y": -0.02500000037252903
-      z: 0.039999999105930335
-    normal:
-      x: -0.6106068291265342
-      "y": 0.073465173815873
-      z: -0.788518971528424
-  - link: right_distal
-    point:
-      x: 0.003982863085786407
-      "y": 0.01249981892748938
-      z: -0.03999999910593033
-    normal:
-      x: -0.0
-      "y": -0.0
-      z: 1.0
-  planner:
-    name: normal
-    seed: 5
-    restart: 6
-- id: 17
-  pose:
-    position:
-      x: -0.036277404844054145
-      "y": 0.013184238423389671
-      z: -0.016768505066664923
-    orientation:
-      x: -0.6724985119639574
-      "y": -9.71445146547012e-17
-      z: -0.7071067811865476
-      w: 0.21850801222441046
-  joints:
-    left_distal_joint: -0.13088710904121395
-    left_proximal_joint: -0.2617742180824279
-    right_distal_joint: 1.1318612640172325
-    right_proximal_joint: -0.2617742180824279
-  pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
-  quality:
-    epsilon: 0.0
-    volume: 3.979344611067573e-12
-    force_closure: false
-  energy: 19.512220262265487
+  energy: 9.169259664069303
   contacts:
   - link: left_distal
     point:
       x: -0.01999999955296516
       "y": -0.025000000372529026
-      z: -0.03999999910593032
+      z: -0.005302055796766151
     normal:
-      x: 0.07842145748160845
-      "y": 0.9481275429886803
-      z: 0.30806531325793357
+      x: 0.3387040809573165
+      "y": 0.9394007430469042
+      z: 0.05296970365958112
   - link: right_distal
     point:
-      x: -0.018187175635848603
+      x: 0.01671316300795917
+      "y": 0.025000000372529026
+      z: 0.027564933700262306
+    normal:
+      x: -0.0
+      "y": -1.0
+      z: 0.0
+  planner:
+    name: normal
+    seed: 5
+    restart: 3
+- id: 15
+  pose:
+    position:
+      x: -0.032527645977604394
+      "y": 0.014956848493130127
+      z: 0.011974806358879113
+    orientation:
+      x: -0.07736899908231996
+      "y": -0.7008186957460294
+      z: 0.09409120943443221
+      w: -0.7028613220123867
+  joints:
+    left_distal_joint: 0.31219151653055677
+    left_proximal_joint: -0.06634417624650327
+    right_distal_joint: -0.033172088123251633
+    right_proximal_joint: -0.06634417624650327
+  pregrasp_joints:
+    left_distal_joint: -0.040431808627639454
+    left_proximal_joint: -0.08086361725527891
+    right_distal_joint: -0.040431808627639454
+    right_proximal_joint: -0.08086361725527891
+  quality:
+    epsilon: 0.0
+    volume: 3.642215300018405e-12
+    force_closure: false
+  energy: 9.221021875293793
+  contacts:
+  - link: left_distal
+    point:
+      x: 0.017374618650004163
       "y": 0.02500000037252903
-      z: 0.0028426027480579485
+      z: -0.0032687764649431614
+    normal:
+      x: -0.0
+      "y": -1.0
+      z: 0.0
+  - link: right_distal
+    point:
+      x: -0.019999999552965164
+      "y": -0.02500000037252903
+      z: 0.02793122135322346
+    normal:
+      x: 0.3359493367522402
+      "y": 0.941612747790943
+      z: -0.022438278305611792
+  planner:
+    name: normal
+    seed: 5
+    restart: 3
+- id: 16
+  pose:
+    position:
+      x: -0.007621343881572773
+      "y": 0.017284174005641785
+      z: 0.03877060599224983
+    orientation:
+      x: -0.7410469199946634
+      "y": -0.6705742697668873
+      z: 0.02304478230270161
+      w: 0.025466627213867228
+  joints:
+    left_distal_joint: -0.010314659354092672
+    left_proximal_joint: -0.020629318708185344
+    right_distal_joint: 0.4745210673241563
+    right_proximal_joint: -0.020629318708185344
+  pregrasp_joints:
+    left_distal_joint: -0.03320763459434817
+    left_proximal_joint: -0.06641526918869634
+    right_distal_joint: -0.03320763459434817
+    right_proximal_joint: -0.06641526918869634
+  quality:
+    epsilon: 0.0
+    volume: 2.4557767747574354e-12
+    force_closure: false
+  energy: 9.515226904642844
+  contacts:
+  - link: left_distal
+    point:
+      x: 0.019999999552965164
+      "y": -0.0005555655888452964
+      z: -0.013634483420473412
+    normal:
+      x: -1.0
+      "y": -0.0
+      z: -0.0
+  - link: right_distal
+    point:
+      x: -0.019999999552965164
+      "y": 0.02500000037252903
+      z: -0.0009647510077422788
+    normal:
+      x: 0.9221201403616784
+      "y": -0.09230042338162125
+      z: 0.37573272226801346
+  planner:
+    name: normal
+    seed: 5
+    restart: 0
+- id: 17
+  pose:
+    position:
+      x: 0.03581191144744643
+      "y": -0.016027642191720932
+      z: 0.024503295499218328
+    orientation:
+      x: 0.699115642905398
+      "y": -0.07363709660328505
+      z: -0.7032620976590722
+      w: -0.10600621606760563
+  joints:
+    left_distal_joint: 0.31199018583369426
+    left_proximal_joint: -0.064799604521627
+    right_distal_joint: -0.0323998022608135
+    right_proximal_joint: -0.064799604521627
+  pregrasp_joints:
+    left_distal_joint: -0.04243543562208546
+    left_proximal_joint: -0.08487087124417092
+    right_distal_joint: -0.04243543562208546
+    right_proximal_joint: -0.08487087124417092
+  quality:
+    epsilon: 0.0
+    volume: 3.548910753569765e-12
+    force_closure: false
+  energy: 9.709646767441201
+  contacts:
+  - link: left_distal
+    point:
+      x: -0.014147300305131802
+      "y": -0.02500000037252903
+      z: 0.009072890587741984
+    normal:
+      x: -0.0
+      "y": 1.0
+      z: -0.0
+  - link: right_distal
+    point:
+      x: 0.019999999552965168
+      "y": 0.025000000372529033
+      z: 0.039999999105930335
+    normal:
+      x: -0.34478513422984325
+      "y": -0.9376819828360781
+      z: -0.043309471004727096
+  planner:
+    name: normal
+    seed: 5
+    restart: 4
+- id: 18
+  pose:
+    position:
+      x: -0.007621343881572773
+      "y": 0.017284174005641785
+      z: 0.05091002371897644
+    orientation:
+      x: 0.7043154914428323
+      "y": -0.7061487091568501
+      z: -0.05151431714852503
+      w: 0.0513805819203817
+  joints:
+    left_distal_joint: 0.6052378739845288
+    left_proximal_joint: -0.039574268682913256
+    right_distal_joint: -0.019787134341456628
+    right_proximal_joint: -0.039574268682913256
+  pregrasp_joints:
+    left_distal_joint: -0.030304853616229532
+    left_proximal_joint: -0.060609707232459065
+    right_distal_joint: -0.030304853616229532
+    right_proximal_joint: -0.060609707232459065
+  quality:
+    epsilon: 0.0
+    volume: 0.004332593915718418
+    force_closure: false
+  energy: 9.712798743169095
+  contacts:
+  - link: left_distal
+    point:
+      x: -0.019999999552965168
+      "y": 0.025000000372529033
+      z: 0.015529942031939513
+    normal:
+      x: 0.913077933175424
+      "y": -0.002373507201842262
+      z: 0.4077781926631914
+  - link: right_distal
+    point:
+      x: 0.019999999552965164
+      "y": 0.0022123227936204186
+      z: -0.0041454431640665125
+    normal:
+      x: -1.0
+      "y": -0.0
+      z: -0.0
+  - link: left_distal
+    point:
+      x: -0.019999999552965164
+      "y": 0.00231645439231902
+      z: 0.015529942031939501
+    normal:
+      x: 1.0
+      "y": -0.0
+      z: -0.0
+  planner:
+    name: normal
+    seed: 5
+    restart: 0
+- id: 19
+  pose:
+    position:
+      x: -0.03343474896149977
+      "y": 0.013184238423389671
+      z: -0.016768505066664923
+    orientation:
+      x: -0.7062896853995112
+      "y": -0.014049689544494072
+      z: -0.7069671889300827
+      w: 0.03398352980871093
+  joints:
+    left_distal_joint: -0.06256136344682575
+    left_proximal_joint: -0.1251227268936515
+    right_distal_joint: 0.7549843618871328
+    right_proximal_joint: -0.1251227268936515
+  pregrasp_joints:
+    left_distal_joint: -0.0674639166264886
+    left_proximal_joint: -0.1349278332529772
+    right_distal_joint: -0.0674639166264886
+    right_proximal_joint: -0.1349278332529772
+  quality:
+    epsilon: 0.0
+    volume: 2.949006877234657e-12
+    force_closure: false
+  energy: 10.040231012240843
+  contacts:
+  - link: left_distal
+    point:
+      x: -0.019999999552965164
+      "y": -0.02500000037252903
+      z: -0.03285185853217471
+    normal:
+      x: 0.11944914064191284
+      "y": 0.9924453521408679
+      z: 0.028002246586600547
+  - link: right_distal
+    point:
+      x: -0.00014316845056396368
+      "y": 0.02500000037252903
+      z: -0.0014291488710902744
     normal:
       x: -0.0
       "y": -1.0
@@ -914,92 +1021,3 @@ grasps:
     name: normal
     seed: 5
     restart: 10
-- id: 18
-  pose:
-    position:
-      x: 0.036268633767894784
-      "y": -0.009096184820747696
-      z: -0.0095569221512621
-    orientation:
-      x: 9.71445146547012e-17
-      "y": -0.6724985119639574
-      z: 0.21850801222441046
-      w: 0.7071067811865476
-  joints:
-    left_distal_joint: -0.10807783305644986
-    left_proximal_joint: -0.2161556661128997
-    right_distal_joint: 0.9201965236447243
-    right_proximal_joint: -0.2161556661128997
-  pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
-  quality:
-    epsilon: 0.0
-    volume: 3.6082412294734346e-12
-    force_closure: false
-  energy: 19.636553579058845
-  contacts:
-  - link: left_distal
-    point:
-      x: 0.01999999955296516
-      "y": 0.025000000372529026
-      z: -0.036407379389770324
-    normal:
-      x: -0.010074063405256295
-      "y": -0.9510082552515446
-      z: 0.30900131341131787
-  - link: right_distal
-    point:
-      x: 0.011486920785339524
-      "y": -0.02500000037252903
-      z: 0.011382474513476314
-    normal:
-      x: -0.0
-      "y": 1.0
-      z: -0.0
-  planner:
-    name: normal
-    seed: 5
-    restart: 9
-- id: 19
-  pose:
-    position:
-      x: 0.01548095550224509
-      "y": -0.04325929317413563
-      z: -0.03613408559758807
-    orientation:
-      x: 0.5874775383060957
-      "y": 0.026174601037100464
-      z: 0.019016960807026712
-      w: -0.8085934624074216
-  joints:
-    left_distal_joint: 1.6
-    left_proximal_joint: -0.29999660253524774
-    right_distal_joint: -0.14999830126762387
-    right_proximal_joint: -0.29999660253524774
-  pregrasp_joints:
-    left_distal_joint: -0.14999999999999997
-    left_proximal_joint: -0.29999999999999993
-    right_distal_joint: -0.14999999999999997
-    right_proximal_joint: -0.29999999999999993
-  quality:
-    epsilon: 0.0
-    volume: 1.8431681458935407e-43
-    force_closure: false
-  energy: 19.639332480468813
-  contacts:
-  - link: right_distal
-    point:
-      x: -0.004484685295783285
-      "y": -0.02500000037252903
-      z: 0.03999999910593033
-    normal:
-      x: 0.04669204252725637
-      "y": 0.6919265834613494
-      z: -0.7204564221825891
-  planner:
-    name: normal
-    seed: 5
-    restart: 13

@@ -129,4 +129,26 @@ mod tests {
         let springs = frog.joints.iter().filter(|j| j.spring.is_some()).count();
         assert_eq!(springs, 10);
     }
+
+    #[test]
+    fn the_approach_posture_holds_spring_held_underactuated_joints_at_rest() {
+        // The Velvet paper's planning model: distal links extended whatever α.
+        let velvet = builtin("velvet").unwrap();
+        let distal = velvet.joint_index("left_distal_joint").unwrap();
+        let proximal = velvet.joint_index("left_proximal_joint").unwrap();
+        for a in [-0.9, 0.0, 0.5, 0.95] {
+            let coupled = velvet.posture(&[a]);
+            let approach = velvet.approach_posture(&[a]);
+            assert_eq!(approach[proximal], coupled[proximal]);
+            assert_eq!(approach[distal], 0.0);
+            assert!(a <= -0.65 || coupled[distal] > 0.0, "coupled at α = {a}");
+        }
+        // The Barrett's breakaway distal joints have no spring: they stay coupled.
+        let barrett = builtin("barrett").unwrap();
+        let amplitudes = vec![0.3; barrett.eigengrasps().basis.len()];
+        assert_eq!(
+            barrett.approach_posture(&amplitudes),
+            barrett.posture(&amplitudes)
+        );
+    }
 }

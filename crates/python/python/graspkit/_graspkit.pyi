@@ -291,6 +291,7 @@ def plan(
     mu: Optional[float] = None,
     edges: Optional[int] = None,
     min_epsilon: Optional[float] = None,
+    rank: Optional[str] = None,
     contacts: Optional[str] = None,
     keep_all: bool = False,
     validate: bool = False,
@@ -300,6 +301,8 @@ def plan(
     progress: Optional[Callable[[dict[str, Any]], None]] = None,
 ) -> PlanResult:
     """Plans grasps (defaults: 300 grasps, seed 1, the gripper's default planner);
+    ``rank`` "epsilon" (force-closure grasps by ε) or "energy" (every closed grasp by
+    energy); ``contacts`` a contact set or "mixed" (an equal union of per-set plans);
     ``config`` a launch file, ``settings`` its dotted keys; same seed, same grasps as
     ``graspkit plan``."""
 

@@ -12,7 +12,7 @@ pub static GRASPS: LazyLock<Vec<graspkit_grasp_file::GraspRecord>> = LazyLock::n
     let g = builtin::builtin("panda-hand").unwrap();
     let object = PlanObject::new("box", shapes::cuboid(Vec3::new(0.05, 0.06, 0.12)));
     let frame = object.frame(0.5, 8);
-    let ctx = PlanContext::new(&object, &g, frame, &ContactChoice::Mixed).unwrap();
+    let ctx = PlanContext::new(&object, &g, frame, &ContactChoice::All).unwrap();
     let report = plan(
         &Antipodal {
             options: AntipodalOptions::default(),
@@ -24,6 +24,7 @@ pub static GRASPS: LazyLock<Vec<graspkit_grasp_file::GraspRecord>> = LazyLock::n
             time_limit: None,
             keep_without_force_closure: false,
             min_epsilon: 0.0,
+            rank: Rank::Epsilon,
         },
         1,
         &RelevanceOptions {
