@@ -31,10 +31,11 @@ writes one as a file.
 
 Modules are the Y1 (80 mm, 50 × 50 mm, 1.5 N·m servo, 60 g) unless --module names a YAML
 file. The search adds modules one at a time and tries every finger partition and base
-layout (and assembly orientation, --twists), in the paper's order; the first
-configuration whose best grasp reaches --q-desired on every object wins. The table on
-stdout lists every configuration tried: iteration (total modules m), step, fingers, base,
-twist, Q (epsilon, the worst object's) and time. The result is the same with any
+layout (and each module's assembly orientation, --twists), in the paper's order; the
+first configuration whose best grasp reaches --q-desired on every object wins. The table
+on stdout lists every configuration tried: iteration (total modules m), step, fingers,
+base, assembly (fF:… the turned modules' orientations), Q (epsilon, the worst object's)
+and time. The result is the same with any
 --threads for the same --seed. No design found is not an error (exit 0).")]
 pub struct DesignArgs {
     /// Target object meshes, or built-in objects by name (the gripper must grasp each).
@@ -69,9 +70,9 @@ pub struct DesignArgs {
         default_value = "linear,circular,opposable,thumb"
     )]
     pub bases: Vec<BaseName>,
-    /// Assembly orientations to try, degrees, comma-separated: every second module of a
-    /// finger turned by this much about the finger's axis (0: all parallel; 90: alternating
-    /// pitch and yaw joints).
+    /// Orientations a module may be mounted at, degrees, comma-separated: every module
+    /// after a finger's first is tried at each, about the finger's axis relative to the
+    /// first (0: parallel; 90: a yaw joint on a pitch finger), fewest turned first.
     #[arg(long, value_delimiter = ',', default_value = "0", value_parser = number)]
     pub twists: Vec<f64>,
     #[arg(long, default_value_t = 0.5, value_parser = non_negative)]

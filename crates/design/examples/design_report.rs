@@ -85,8 +85,14 @@ fn main() {
                     "{} {:?}{}",
                     f.configuration.base.as_str(),
                     f.configuration.fingers,
-                    if f.configuration.twist != 0.0 {
-                        format!(" twist {:.0}°", f.configuration.twist.to_degrees())
+                    if f.configuration.twisted() {
+                        let degrees: Vec<Vec<f64>> = f
+                            .configuration
+                            .orientations
+                            .iter()
+                            .map(|o| o.iter().map(|v| v.to_degrees().round()).collect())
+                            .collect();
+                        format!(" module orientations {degrees:?}°")
                     } else {
                         String::new()
                     }

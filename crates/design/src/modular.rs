@@ -78,11 +78,27 @@ pub struct ModularDescription {
     pub base: BaseType,
     pub fingers: Vec<usize>,
     pub module: ModuleSpec,
-    /// Assembly orientation, radians: every second module of a finger is mounted turned
-    /// by this angle about the finger's axis (0: all joints parallel, the fingers bend in
-    /// one plane; π/2: alternating pitch and yaw joints, as in the modular-grasping
-    /// paper's aircraft-model experiment).
-    pub twist: f64,
+    /// The assembly: per finger, the orientation (radians) about the finger's axis of each
+    /// module after the first, relative to the first (`fingers[f] - 1` values; empty
+    /// lists mean all 0). 0: the module's joint parallel to the first's, bending in the
+    /// same plane; π/2: a yaw joint on a pitch finger, as in the modular-grasping paper's
+    /// aircraft-model experiment, where each module's orientation is chosen.
+    pub orientations: Vec<Vec<f64>>,
+}
+
+impl ModularDescription {
+    /// Module `i`'s orientation in finger `f` (0 for the first and when not given).
+    fn orientation(&self, f: usize, i: usize) -> f64 {
+        match i {
+            0 => 0.0,
+            _ => self
+                .orientations
+                .get(f)
+                .and_then(|o| o.get(i - 1))
+                .copied()
+                .unwrap_or(0.0),
+        }
+    }
 }
 
 impl ModularDescription {
@@ -92,7 +108,7 @@ impl ModularDescription {
             base: BaseType::Opposable,
             fingers: vec![2, 2],
             module: ModuleSpec::Y1,
-            twist: 0.0,
+            orientations: vec![],
         }
     }
 }
@@ -177,7 +193,8 @@ pub fn modular(desc: &ModularDescription) -> Result<Gripper, GripperError> {
     )
 }
 
-/// `modular-BASE-N1-N2-…`, with `-tDEG` for a twisted assembly.
+/// `modular-BASE-N1-N2-…`, with `-fF-tDEG.DEG…` for each finger F with a turned module
+/// (its modules' orientations after the first, degrees).
 fn gripper_name(desc: &ModularDescription) -> String {
     let mut name = format!(
         "modular-{}-{}",
@@ -188,13 +205,21 @@ fn gripper_name(desc: &ModularDescription) -> String {
             .collect::<Vec<_>>()
             .join("-")
     );
-    if desc.twist != 0.0 {
-        name.push_str(&format!("-t{}", desc.twist.to_degrees().round()));
+    for (f, &n) in desc.fingers.iter().enumerate() {
+        let turns: Vec<f64> = (1..n).map(|i| desc.orientation(f, i)).collect();
+        if turns.iter().any(|&o| o != 0.0) {
+            let degrees: Vec<String> = turns
+                .iter()
+                .map(|o| format!("{}", o.to_degrees().round()))
+                .collect();
+            name.push_str(&format!("-f{f}-t{}", degrees.join(".")));
+        }
     }
     name
 }
 
-/// At least one module per finger, at most 64 in all, a sound module and a finite twist.
+/// At least one module per finger, at most 64 in all, a sound module and finite
+/// orientations, no more than the fingers have modules to turn.
 fn check(desc: &ModularDescription, name: &str) -> Result<(), GripperError> {
     let m = desc.module;
     if desc.fingers.is_empty() || desc.fingers.contains(&0) {
@@ -216,13 +241,25 @@ fn check(desc: &ModularDescription, name: &str) -> Result<(), GripperError> {
         && m.range > 0.0
         && m.length.is_finite()
         && m.width.is_finite()
-        && m.range.is_finite()
-        && desc.twist.is_finite())
+        && m.range.is_finite())
     {
         return Err(GripperError::new(
             name,
             "module",
-            "length, width and range must be positive and the twist finite",
+            "length, width and range must be positive",
+        ));
+    }
+    let fits = desc.orientations.len() <= desc.fingers.len()
+        && desc
+            .orientations
+            .iter()
+            .zip(&desc.fingers)
+            .all(|(o, &n)| o.len() < n.max(1) && o.iter().all(|v| v.is_finite()));
+    if !fits {
+        return Err(GripperError::new(
+            name,
+            "orientations",
+            "one finite angle per module after a finger's first, for at most every finger",
         ));
     }
     Ok(())
@@ -302,8 +339,9 @@ fn fingers(
             let X_PJ = if i == 0 {
                 Pose::from_parts(p, Rotation::from_axis_angle(Vec3::Z, yaw))
             } else {
-                // Odd modules turned by +twist, even ones back: the mounting alternates.
-                let turn = if i % 2 == 1 { desc.twist } else { -desc.twist };
+                // Mounted turned from the previous module by the difference of their
+                // orientations.
+                let turn = desc.orientation(f, i) - desc.orientation(f, i - 1);
                 Pose::from_parts(
                     Vec3::new(0.0, 0.0, m.length),
                     Rotation::from_axis_angle(Vec3::Z, turn),

@@ -62,8 +62,9 @@ pub struct DesignOptions {
     pub planner: DesignPlanner,
     /// The base layouts tried (all three by default).
     pub bases: Vec<BaseType>,
-    /// Assembly orientations tried for each partition and base (radians; `[0]`: all
-    /// modules parallel, the paper's default).
+    /// The orientations a module may be mounted at (radians): every module after a
+    /// finger's first takes each of them in turn, for every partition and base
+    /// ([`crate::enumerate::assemblies`]); `[0]`: all modules parallel, the paper's default.
     pub twists: Vec<f64>,
 }
 
@@ -150,7 +151,7 @@ pub fn gripper_of(
         base: c.base,
         fingers: c.fingers.clone(),
         module: *module,
-        twist: c.twist,
+        orientations: c.orientations.clone(),
     })
 }
 
@@ -241,9 +242,10 @@ pub fn best_annealing_grasp(
         })
 }
 
-/// A seed for configuration `c` from its content (FNV-1a over fingers, base and twist),
-/// so a configuration is planned alike whatever else the search enumerates: restricting
-/// the bases or adding twists leaves the other configurations' qualities unchanged.
+/// A seed for configuration `c` from its content (FNV-1a over fingers, base and
+/// assembly), so a configuration is planned alike whatever else the search enumerates:
+/// restricting the bases or allowing more orientations leaves the other configurations'
+/// qualities unchanged.
 fn configuration_seed(c: &Configuration) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     let mut eat = |v: u64| {
@@ -257,8 +259,38 @@ fn configuration_seed(c: &Configuration) -> u64 {
     }
     eat(u64::MAX);
     eat(c.base as u64);
-    eat(c.twist.to_bits());
+    // An assembly that one global twist t described before orientations were per module
+    // (every finger's modules at t, 0, t, …; t = 0 for all parallel) hashes as that t did,
+    // so those configurations keep their seeds and results.
+    match global_twist(c) {
+        Some(t) => eat(t.to_bits()),
+        None => {
+            for &o in c.orientations.iter().flatten() {
+                eat(o.to_bits());
+            }
+            eat(u64::MAX);
+        }
+    }
     h
+}
+
+/// The t of an assembly with every module after a finger's first at t, 0, t, 0, …
+fn global_twist(c: &Configuration) -> Option<f64> {
+    let t = c
+        .orientations
+        .iter()
+        .flatten()
+        .next()
+        .copied()
+        .unwrap_or(0.0);
+    c.orientations
+        .iter()
+        .all(|o| {
+            o.iter()
+                .enumerate()
+                .all(|(i, &v)| v == if i % 2 == 0 { t } else { 0.0 })
+        })
+        .then_some(t)
 }
 
 /// Plans configuration `c` on every object.

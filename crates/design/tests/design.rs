@@ -110,7 +110,7 @@ fn every_enumerated_configuration_builds_a_gripper() {
                 base: c.base,
                 fingers: c.fingers.clone(),
                 module: ModuleSpec::Y1,
-                twist: c.twist,
+                orientations: c.orientations.clone(),
             };
             let g = modular(&desc).unwrap_or_else(|e| panic!("{c:?}: {e}"));
             let moving = g
@@ -177,17 +177,20 @@ fn summary(r: &DesignResult) -> Vec<String> {
                 })
                 .collect();
             format!(
-                "{} {} {:?} {} {} {:?} {grasps:?}",
+                "{} {} {:?} {} {:?} {:?} {grasps:?}",
                 t.iteration,
                 t.step,
                 t.configuration.fingers,
                 t.configuration.base.as_str(),
-                t.configuration.twist,
+                t.configuration.orientations,
                 t.epsilon
             )
         })
         .collect()
 }
+
+/// Fingers, base and assembly of a configuration.
+type Row = (Vec<usize>, &'static str, Vec<Vec<f64>>);
 
 #[test]
 fn restricting_bases_and_adding_twists() {
@@ -200,21 +203,42 @@ fn restricting_bases_and_adding_twists() {
     )
     .collect();
     assert!(all.iter().all(|c| c.base != BaseType::Linear));
-    // [2, 2] circular ×2 twists; [2, 1, 1] circular, opposable ×2; [1, 1, 1, 1] circular,
-    // opposable once each (single-module fingers have nothing to turn).
-    let got: Vec<(Vec<usize>, &str, f64)> = all
+    // [2, 2] circular: each finger's second module at 0° or 90° (4 assemblies, fewest
+    // turned first); [2, 1, 1] circular, opposable ×2; [1, 1, 1, 1] circular, opposable
+    // once each (single-module fingers have nothing to turn).
+    let got: Vec<Row> = all
         .iter()
-        .map(|c| (c.fingers.clone(), c.base.as_str(), c.twist))
+        .map(|c| (c.fingers.clone(), c.base.as_str(), c.orientations.clone()))
         .collect();
-    let want: Vec<(Vec<usize>, &str, f64)> = vec![
-        (vec![2, 2], "circular", 0.0),
-        (vec![2, 2], "circular", FRAC_PI_2),
-        (vec![2, 1, 1], "circular", 0.0),
-        (vec![2, 1, 1], "circular", FRAC_PI_2),
-        (vec![2, 1, 1], "opposable", 0.0),
-        (vec![2, 1, 1], "opposable", FRAC_PI_2),
-        (vec![1, 1, 1, 1], "circular", 0.0),
-        (vec![1, 1, 1, 1], "opposable", 0.0),
+    let q = FRAC_PI_2;
+    let e: Vec<f64> = vec![];
+    let want: Vec<Row> = vec![
+        (vec![2, 2], "circular", vec![vec![0.0], vec![0.0]]),
+        (vec![2, 2], "circular", vec![vec![0.0], vec![q]]),
+        (vec![2, 2], "circular", vec![vec![q], vec![0.0]]),
+        (vec![2, 2], "circular", vec![vec![q], vec![q]]),
+        (
+            vec![2, 1, 1],
+            "circular",
+            vec![vec![0.0], e.clone(), e.clone()],
+        ),
+        (
+            vec![2, 1, 1],
+            "circular",
+            vec![vec![q], e.clone(), e.clone()],
+        ),
+        (
+            vec![2, 1, 1],
+            "opposable",
+            vec![vec![0.0], e.clone(), e.clone()],
+        ),
+        (
+            vec![2, 1, 1],
+            "opposable",
+            vec![vec![q], e.clone(), e.clone()],
+        ),
+        (vec![1, 1, 1, 1], "circular", vec![e.clone(); 4]),
+        (vec![1, 1, 1, 1], "opposable", vec![e.clone(); 4]),
     ];
     assert_eq!(got, want);
     // The default enumeration is the all-bases, parallel-assembly one.
@@ -292,10 +316,11 @@ fn a_twisted_assembly_is_a_free_parameter_of_the_search() {
     let twisted = r
         .trials
         .iter()
-        .filter(|t| t.configuration.twist != 0.0)
+        .filter(|t| t.configuration.twisted())
         .count();
-    // [2], [2, 1] ×2 bases, [2, 2] ×2, [2, 1, 1] ×4: 9 twisted configurations.
-    assert_eq!(twisted, 9);
+    // One module to turn: [2], [2, 1] ×2 bases, [2, 1, 1] ×4 — one twisted assembly each;
+    // [2, 2] ×2 bases: three each (either finger's second module or both): 13.
+    assert_eq!(twisted, 13);
     assert!(
         r.trials
             .iter()

@@ -13,7 +13,7 @@ fn desc(base: BaseType, fingers: &[usize]) -> ModularDescription {
         base,
         fingers: fingers.to_vec(),
         module: ModuleSpec::Y1,
-        twist: 0.0,
+        orientations: vec![],
     }
 }
 
@@ -122,13 +122,14 @@ fn opposable_two_by_two_grasps_a_box() {
 }
 
 #[test]
-fn a_twisted_assembly_alternates_pitch_and_yaw_joints() {
+fn each_module_takes_its_own_orientation() {
+    // The old global twist (every second module turned) is the assembly [90°, 0°].
     let twisted = ModularDescription {
-        twist: PI / 2.0,
+        orientations: vec![vec![PI / 2.0, 0.0]],
         ..desc(BaseType::Linear, &[3])
     };
     let g = modular(&twisted).unwrap();
-    assert!(g.name().ends_with("-t90"), "{}", g.name());
+    assert!(g.name().ends_with("-f0-t90.0"), "{}", g.name());
     // Bending only the middle module moves the tip sideways (along x of the base), not
     // toward -y as a parallel assembly does.
     let straight = kinematics::link_poses(&g, &[0.0; 3]);
@@ -140,13 +141,41 @@ fn a_twisted_assembly_alternates_pitch_and_yaw_joints() {
     let d = tip(&kinematics::link_poses(&parallel, &[0.0, 0.5, 0.0]))
         - tip(&kinematics::link_poses(&parallel, &[0.0; 3]));
     assert!(d.y < -0.05 && d.x.abs() < 1e-12, "{d:?}");
+    let axis = |poses: &[Pose], l: usize| poses[l].rotation * Vec3::X;
     // The first and third modules stay parallel to each other.
-    let axis = |l: usize| straight[l].rotation * Vec3::X;
-    assert!((axis(1) - axis(3)).length() < 1e-12);
-    assert!(axis(1).dot(axis(2)).abs() < 1e-12);
-    let nan = ModularDescription {
-        twist: f64::NAN,
-        ..desc(BaseType::Linear, &[2])
-    };
-    assert!(modular(&nan).is_err());
+    assert!((axis(&straight, 1) - axis(&straight, 3)).length() < 1e-12);
+    assert!(axis(&straight, 1).dot(axis(&straight, 2)).abs() < 1e-12);
+    // Only the last module turned: the first two bend in one plane, the third across it.
+    let last = modular(&ModularDescription {
+        orientations: vec![vec![0.0, PI / 2.0]],
+        ..desc(BaseType::Linear, &[3])
+    })
+    .unwrap();
+    let p = kinematics::link_poses(&last, &[0.0; 3]);
+    assert!((axis(&p, 1) - axis(&p, 2)).length() < 1e-12);
+    assert!(axis(&p, 2).dot(axis(&p, 3)).abs() < 1e-12);
+    // Per finger: turning the second finger's module leaves the first finger as it was.
+    let two = modular(&ModularDescription {
+        orientations: vec![vec![0.0], vec![PI / 2.0]],
+        ..desc(BaseType::Circular, &[2, 2])
+    })
+    .unwrap();
+    let plain = modular(&desc(BaseType::Circular, &[2, 2])).unwrap();
+    let (pt, pp) = (
+        kinematics::link_poses(&two, &[0.0; 4]),
+        kinematics::link_poses(&plain, &[0.0; 4]),
+    );
+    assert!((axis(&pt, 2) - axis(&pp, 2)).length() < 1e-12);
+    assert!(axis(&pt, 4).dot(axis(&pp, 4)).abs() < 1e-12);
+    for bad in [
+        vec![vec![f64::NAN]],
+        vec![vec![0.0, 0.0]],       // a two-module finger has one module to turn
+        vec![vec![0.0], vec![0.0]], // one finger only
+    ] {
+        let d = ModularDescription {
+            orientations: bad.clone(),
+            ..desc(BaseType::Linear, &[2])
+        };
+        assert!(modular(&d).is_err(), "{bad:?}");
+    }
 }

@@ -145,8 +145,8 @@ pub struct TrialRow {
     pub modules: usize,
     pub fingers: Vec<usize>,
     pub base: &'static str,
-    /// Radians.
-    pub twist: f64,
+    /// Per finger, each module's orientation after the first, relative to it (radians).
+    pub orientations: Vec<Vec<f64>>,
     pub epsilon: f64,
     pub seconds: f64,
 }
@@ -159,7 +159,7 @@ impl TrialRow {
             modules: t.configuration.modules(),
             fingers: t.configuration.fingers.clone(),
             base: t.configuration.base.as_str(),
-            twist: t.configuration.twist,
+            orientations: t.configuration.orientations.clone(),
             epsilon: t.epsilon,
             seconds: t.seconds,
         }

@@ -297,18 +297,18 @@ impl DesignReport {
     /// The paper's Table I: every configuration tried.
     pub fn table(&self) -> String {
         let mut s = format!(
-            "{:>9} {:>4} {:>3}  {:<20} {:<10} {:>5}  {:>7} {:>8}\n",
-            "iteration", "step", "m", "fingers {x_j}", "base", "twist", "Q", "time s"
+            "{:>9} {:>4} {:>3}  {:<20} {:<10} {:<10}  {:>7} {:>8}\n",
+            "iteration", "step", "m", "fingers {x_j}", "base", "assembly", "Q", "time s"
         );
         for t in &self.trials {
             s.push_str(&format!(
-                "{:>9} {:>4} {:>3}  {:<20} {:<10} {:>5.0}  {:>7.4} {:>8.3}\n",
+                "{:>9} {:>4} {:>3}  {:<20} {:<10} {:<10}  {:>7.4} {:>8.3}\n",
                 t.iteration,
                 t.step,
                 t.modules,
                 format!("{:?}", t.fingers),
                 t.base,
-                t.twist.to_degrees(),
+                assembly_text(&t.orientations),
                 t.epsilon,
                 t.seconds
             ));
@@ -344,11 +344,11 @@ impl DesignReport {
         let n = self.trials.len();
         match &self.found {
             Some(t) => format!(
-                "design: {} base, fingers of {:?} modules ({} modules, twist {:.0}°), epsilon {:.4} >= {}; {n} configurations in {:.2} s (M_min {}, M_max {}, M {})",
+                "design: {} base, fingers of {:?} modules ({} modules, assembly {}), epsilon {:.4} >= {}; {n} configurations in {:.2} s (M_min {}, M_max {}, M {})",
                 t.base,
                 t.fingers,
                 t.modules,
-                t.twist.to_degrees(),
+                assembly_text(&t.orientations),
                 t.epsilon,
                 self.q_desired,
                 self.seconds,
@@ -375,7 +375,26 @@ impl DesignReport {
     }
 }
 
-/// The paper's Table I in the columns of ours (it has no twist column).
+/// An assembly in a few characters: `parallel`, or each finger with a turned module as
+/// `fF:` and its modules' orientations after the first in degrees (`f0:90.0`).
+fn assembly_text(orientations: &[Vec<f64>]) -> String {
+    let turned: Vec<String> = orientations
+        .iter()
+        .enumerate()
+        .filter(|(_, o)| o.iter().any(|&v| v != 0.0))
+        .map(|(f, o)| {
+            let degrees: Vec<String> = o.iter().map(|v| format!("{:.0}", v.to_degrees())).collect();
+            format!("f{f}:{}", degrees.join("."))
+        })
+        .collect();
+    if turned.is_empty() {
+        "parallel".to_string()
+    } else {
+        turned.join(" ")
+    }
+}
+
+/// The paper's Table I in the columns of ours (it has no assembly column).
 fn paper_table_text(paper: &[graspkit_design::paper::PaperTrial]) -> String {
     let mut s = String::from(
         "\nThe paper's Table I for its ketchup bottle (M = 3; OpenRAVE, Intel i5 2.5 GHz):\n",
