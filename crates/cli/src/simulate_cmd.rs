@@ -3,8 +3,8 @@
 use crate::error::{CliResult, emit, print_json, print_report, warn_all};
 use crate::values::{named, non_negative, number, positive, threads};
 use clap::{Args, Subcommand};
-use graspkit::GripperRef;
 use graspkit::simulate::{CollisionKind, LiftRequest, PullInRequest, SimObjectSpec, lift, pull_in};
+use graspkit::{ClosingMode, GripperRef};
 use std::path::PathBuf;
 
 /// The object and its physics, shared by the simulate commands.
@@ -133,6 +133,11 @@ pub struct LiftArgs {
     /// The grasp id whose run --record writes.
     #[arg(long, default_value_t = 0)]
     pub record_id: u64,
+    /// How the hand closes: free (the object floats, gravity off) or on_support (it stands
+    /// on a table under gravity, a pick from a surface) [default: the gripper's
+    /// closing_mode, free unless its sidecar says otherwise].
+    #[arg(long, value_parser = named(&ClosingMode::ALL))]
+    pub closing_mode: Option<ClosingMode>,
     /// Print the verdicts as JSON instead of the table.
     #[arg(long)]
     pub json: bool,
@@ -168,6 +173,7 @@ fn run_lift(a: LiftArgs) -> CliResult {
         force: a.force,
         record: a.record,
         record_id: a.record_id,
+        closing_mode: a.closing_mode,
     })?;
     warn_all(&r.warnings);
     if let Some(p) = &r.recorded {

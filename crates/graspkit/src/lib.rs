@@ -62,6 +62,6 @@ pub use planners::PlannerName;
 pub use graspkit_database::{ObjectProperties, Review};
 pub use graspkit_geometry::Mesh;
 pub use graspkit_grasp_file::{GraspFile, GraspRecord, Syntax};
-pub use graspkit_gripper::Gripper;
+pub use graspkit_gripper::{ClosingMode, Gripper};
 pub use graspkit_planner::{Progress, Rank};
 pub use graspkit_spatial::{Pose, PoseJson, QuatXyzw, Vec3, Xyz, pose_from_matrix, pose_to_matrix};

@@ -10,7 +10,7 @@ pub(crate) use crate::trajectory::check_record;
 pub use crate::trajectory::{TRAJECTORY_FORMAT, TrajectoryFile};
 use graspkit_geometry::Mesh;
 use graspkit_grasp_file::GraspFile;
-use graspkit_gripper::Gripper;
+use graspkit_gripper::{ClosingMode, Gripper};
 use graspkit_simulation::lift::start_penetration;
 use graspkit_simulation::object::{CollisionModel, DEFAULT_HULL_DIRECTIONS};
 use graspkit_simulation::{Failure, LiftOptions, LiftOutcome, SimObject, SimSettings};
@@ -218,6 +218,18 @@ pub struct LiftRequest {
     /// Write the run of grasp `record_id` here (`.json` or `.glb`).
     pub record: Option<PathBuf>,
     pub record_id: u64,
+    /// How the hand closes: floating (`free`) or resting on a table (`on_support`);
+    /// None: as the gripper's metadata says (its sidecar's `closing_mode`).
+    #[serde(default)]
+    pub closing_mode: Option<ClosingMode>,
+}
+
+/// The gripper of a lift request: `g` with the request's closing mode, if it sets one.
+fn with_request_mode(g: Gripper, req: &LiftRequest) -> Gripper {
+    match req.closing_mode {
+        Some(m) => g.with_closing_mode(m),
+        None => g,
+    }
 }
 
 /// One grasp's verdict.
@@ -236,7 +248,8 @@ pub struct LiftVerdict {
     pub squeeze: f64,
     pub simulated_seconds: f64,
     pub wall_seconds: f64,
-    /// How far the object moved while the jaws closed (gravity off), metres.
+    /// How far the object moved while the jaws closed (floating, or standing on the
+    /// table: the closing mode), metres.
     pub closing_shift: f64,
     /// Convex parts of the collision shape simulated: 1 for the hull, more for the
     /// decomposition (`--collision auto` takes it where the open hand overlaps the hull).
@@ -267,7 +280,9 @@ fn verdict(id: u64, o: &LiftOutcome) -> LiftVerdict {
         success: o.success,
         failure: o.failure.map(|f| f.as_str()),
         penetration: match o.failure {
-            Some(Failure::PenetratesAtStart { depth }) => Some(depth),
+            Some(Failure::PenetratesAtStart { depth } | Failure::HandInSupport { depth }) => {
+                Some(depth)
+            }
             _ => None,
         },
         slip: o.slip,
@@ -309,7 +324,7 @@ fn check_joint_names(path: &Path, file: &GraspFile, g: &Gripper) -> Result<()> {
 pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
     check_lift(req)?;
     let (mesh, object) = sim_object(&req.target)?;
-    let g = resolve_gripper(&req.gripper)?;
+    let g = with_request_mode(resolve_gripper(&req.gripper)?, req);
     let file = GraspFile::read(&req.grasps)?;
     lift_run(req, &g, &mesh, object, &file)
 }
@@ -320,7 +335,7 @@ pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
 pub fn lift_grasps(req: &LiftRequest, mesh: &Mesh, file: &GraspFile) -> Result<LiftReport> {
     check_lift(req)?;
     let object = sim_body(&req.target, mesh)?;
-    let g = resolve_gripper(&req.gripper)?;
+    let g = with_request_mode(resolve_gripper(&req.gripper)?, req);
     lift_run(req, &g, mesh, object, file)
 }
 

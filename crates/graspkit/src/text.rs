@@ -223,6 +223,9 @@ impl Display for LiftReport {
         for g in &self.grasps {
             let verdict = match (g.failure, g.penetration) {
                 (None, _) => "held".to_string(),
+                (Some("hand in the support"), Some(depth)) => {
+                    format!("in the table {:.1} mm", depth * 1e3)
+                }
                 (Some(_), Some(depth)) => format!("penetrates {:.1} mm", depth * 1e3),
                 (Some(why), None) => why.to_string(),
             };

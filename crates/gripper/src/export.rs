@@ -185,6 +185,7 @@ fn sidecar(g: &Gripper) -> Sidecar {
         root_link: Some(g.links[0].name.clone()),
         grasp_frame: g.X_EG.into(),
         planner: g.planner.clone(),
+        closing_mode: (g.closing_mode != crate::model::ClosingMode::Free).then_some(g.closing_mode),
         closing: g
             .joints
             .iter()

@@ -27,6 +27,6 @@ mod validate;
 
 pub use error::GripperError;
 pub use model::{
-    ActiveSurface, Collision, ContactSet, Eigengrasps, Gripper, Joint, JointKind, JointSpring,
-    Link, Mimic, VirtualContact,
+    ActiveSurface, ClosingMode, Collision, ContactSet, Eigengrasps, Gripper, Joint, JointKind,
+    JointSpring, Link, Mimic, VirtualContact,
 };

@@ -80,6 +80,26 @@ pub struct Joint {
     pub spring: Option<JointSpring>,
 }
 
+/// How the hand closes on an object in a pick (what the simulator's lift test does before
+/// it lifts).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ClosingMode {
+    /// The object floats, gravity off, while the fingers close, each driven on its own
+    /// until it touches: the first to arrive pushes the object until the others do (a
+    /// compliant wrist or a self-centring hand).
+    #[default]
+    Free,
+    /// The object rests on a table under gravity while the fingers close, as in a pick
+    /// from a surface: the table holds it up and its friction resists the push; a hand
+    /// that would start inside the table cannot grasp.
+    OnSupport,
+}
+
+impl ClosingMode {
+    pub const ALL: [ClosingMode; 2] = [ClosingMode::Free, ClosingMode::OnSupport];
+}
+
 /// A linear spring on a joint: generalised force `-stiffness (q - rest)` (N/m and N for a
 /// prismatic joint, N·m/rad and N·m for a revolute one).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -149,6 +169,8 @@ pub struct Gripper {
     /// The grasp planner that suits this hand (`sa`, `normal`, `antipodal`), from the
     /// sidecar's `planner`; None: the application picks by the hand's kinematics.
     pub(crate) planner: Option<String>,
+    /// How the hand closes in a pick (the sidecar's `closing_mode`).
+    pub(crate) closing_mode: ClosingMode,
     /// `parent_joint[l]`: the joint whose child is link l (None for the root).
     parent_joint: Vec<Option<usize>>,
 }
@@ -187,6 +209,7 @@ impl Gripper {
             contact_sets,
             active_surfaces: Vec::new(),
             planner: None,
+            closing_mode: ClosingMode::Free,
             parent_joint,
         })
     }
@@ -276,6 +299,17 @@ impl Gripper {
         }
         self.active_surfaces = surfaces;
         Ok(self)
+    }
+
+    /// How the hand closes in a pick, for the simulator's lift test.
+    pub fn closing_mode(&self) -> ClosingMode {
+        self.closing_mode
+    }
+
+    /// The same gripper closing in `mode`.
+    pub fn with_closing_mode(mut self, mode: ClosingMode) -> Gripper {
+        self.closing_mode = mode;
+        self
     }
 
     /// The same gripper with `planner` as its default grasp planner.

@@ -105,3 +105,28 @@ fn names_that_xml_must_escape_survive_the_round_trip() {
     assert!(back.links().iter().any(|l| l.name == "left<finger>&co"));
     assert!(back.joints().iter().any(|j| j.name == "j'1&2"));
 }
+
+#[test]
+fn the_closing_mode_survives_export_and_a_bad_one_is_refused_by_name() {
+    let dir = std::env::temp_dir().join(format!("graspkit-closing-{}", std::process::id()));
+    let g = builtin::builtin("robotiq-2f85")
+        .unwrap()
+        .with_closing_mode(ClosingMode::OnSupport);
+    let urdf = export::export_gripper(&g, &dir).unwrap();
+    let sidecar = urdf.with_extension("yaml");
+    let text = std::fs::read_to_string(&sidecar).unwrap();
+    assert!(text.contains("closing_mode: on_support"), "{text}");
+    let back = load_gripper_files(&urdf, &sidecar, &[]).unwrap();
+    assert_eq!(back.closing_mode(), ClosingMode::OnSupport);
+    // The default is not written, and reads back as free.
+    let plain = export::export_gripper(&builtin::builtin("robotiq-2f85").unwrap(), &dir).unwrap();
+    let text = std::fs::read_to_string(plain.with_extension("yaml")).unwrap();
+    assert!(!text.contains("closing_mode"));
+    std::fs::write(&sidecar, format!("{text}closing_mode: on_table\n")).unwrap();
+    let Err(e) = load_gripper_files(&urdf, &sidecar, &[]) else {
+        panic!("on_table was accepted");
+    };
+    let e = e.to_string();
+    assert!(e.contains("closing_mode") || e.contains("on_table"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
+}

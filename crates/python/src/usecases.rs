@@ -279,7 +279,8 @@ fn plan_result(py: Python<'_>, o: PlanOutcome) -> PyResult<PlanResult> {
 /// Returns the verdicts as `simulate lift --json` prints them.
 #[pyfunction]
 #[pyo3(signature = (object, gripper, grasps, *, force = 40.0, mu = 0.8, mass = None,
-    density = 1000.0, collision = "auto", record = None, record_id = 0, threads = None))]
+    density = 1000.0, collision = "auto", record = None, record_id = 0, closing_mode = None,
+    threads = None))]
 #[allow(clippy::too_many_arguments)] // Python keyword arguments.
 pub fn simulate_lift(
     py: Python<'_>,
@@ -293,10 +294,14 @@ pub fn simulate_lift(
     collision: &str,
     record: Option<PathBuf>,
     record_id: u64,
+    closing_mode: Option<&str>,
     threads: Option<usize>,
 ) -> PyResult<Report> {
     let g = gripper_arg(gripper)?;
     let (file, grasps_name) = grasps_arg(grasps)?;
+    let closing_mode = closing_mode
+        .map(|m| named(m, "closing_mode", "free or on_support"))
+        .transpose()?;
     let collision: CollisionKind = named(collision, "collision", "auto, hull or decomposition")?;
     let req = LiftRequest {
         target: SimObjectSpec {
@@ -312,6 +317,7 @@ pub fn simulate_lift(
         force,
         record,
         record_id,
+        closing_mode,
     };
     let mesh = object.mesh.clone();
     let r = detached(py, threads, || lift_grasps(&req, &mesh, &file))?;

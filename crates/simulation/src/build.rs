@@ -4,7 +4,7 @@
 use crate::belts::{Belt, belt_of_collider, belts_of};
 use crate::drive::{JointDrive, joint_axis, set_drive};
 use crate::object::SimObject;
-use crate::world::{HAND, JointHandle, OBJECT, SimSettings};
+use crate::world::{HAND, JointHandle, OBJECT, SUPPORT, SimSettings};
 use graspkit_gripper::kinematics::link_poses;
 use graspkit_gripper::{Gripper, JointKind};
 use graspkit_spatial::{Pose, Rotation, Vec3};
@@ -46,7 +46,8 @@ pub(crate) fn physics_world(gripper: &Gripper, settings: &SimSettings) -> Physic
     world
 }
 
-/// The object as a dynamic body at the origin of W (its collider touches only the hand).
+/// The object as a dynamic body at the origin of W (its collider touches the hand and the
+/// support, if there is one).
 pub(crate) fn add_object(
     world: &mut PhysicsWorld,
     object: &SimObject,
@@ -67,7 +68,7 @@ pub(crate) fn add_object(
         .friction_combine_rule(CoefficientCombineRule::Min)
         .collision_groups(InteractionGroups::new(
             OBJECT,
-            HAND,
+            HAND | SUPPORT,
             InteractionTestMode::And,
         ))
         .build();
@@ -119,7 +120,7 @@ pub(crate) fn add_links(
                 .friction_combine_rule(CoefficientCombineRule::Min)
                 .collision_groups(InteractionGroups::new(
                     HAND,
-                    OBJECT,
+                    OBJECT | SUPPORT,
                     InteractionTestMode::And,
                 ))
                 .user_data(l as u128)

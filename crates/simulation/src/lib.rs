@@ -5,6 +5,7 @@
 //! - [`world`]: the gripper's links as bodies joined at their URDF joints, driven by
 //!   force-capped motors; the palm follows a commanded wrist trajectory;
 //! - [`lift`]: the lift test (close, gravity on, lift, shake, hold) and its verdict;
+//! - [`start`]: where a test may start (hand clear of the object and of the table);
 //! - [`pull_in`]: belts pull a fingertip grasp into an enveloping one (Velvet Fingers
 //!   §III-A), with the pull-out force before and after;
 //! - [`patch`]: the torsional friction of a contact patch, which rapier's contact points
@@ -23,6 +24,7 @@ pub mod object;
 pub mod patch;
 pub mod pull_in;
 pub mod record;
+pub mod start;
 pub mod world;
 
 pub use belts::Belt;

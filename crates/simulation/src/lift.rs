@@ -1,11 +1,13 @@
-//! The lift test: place the open hand at `X_OG`, close with bounded effort (gravity off),
-//! switch gravity on, lift, shake, hold; the grasp passes when the object is still held
-//! and has slipped less than a threshold relative to the palm.
+//! The lift test: place the open hand at `X_OG`, close with bounded effort (gravity off,
+//! or, in a pick from a surface, with the object resting on a table under gravity: the
+//! gripper's [`ClosingMode`]), switch gravity on, lift, shake, hold; the grasp passes when
+//! the object is still held and has slipped less than a threshold relative to the palm.
 
 use crate::object::SimObject;
 use crate::record::{Frame, Trajectory};
+pub use crate::start::{clear_start, resting_height, start_penetration, support_penetration};
 use crate::world::{GraspWorld, JointDrive, SimSettings, Wrap};
-use graspkit_gripper::{Gripper, JointKind};
+use graspkit_gripper::{ClosingMode, Gripper, JointKind};
 use graspkit_spatial::{Pose, Rotation};
 use graspkit_spatial::{PoseJson, Vec3};
 use std::time::Instant;
@@ -55,6 +57,8 @@ pub struct LiftOptions {
     pub settings: SimSettings,
     /// Record every n-th step (None: no recording).
     pub record_every: Option<usize>,
+    /// How the hand closes (None: as the gripper's metadata says).
+    pub closing_mode: Option<ClosingMode>,
 }
 
 impl Default for LiftOptions {
@@ -78,6 +82,7 @@ impl Default for LiftOptions {
             max_start_penetration: 1e-3,
             settings: SimSettings::default(),
             record_every: None,
+            closing_mode: None,
         }
     }
 }
@@ -87,6 +92,9 @@ impl Default for LiftOptions {
 pub enum Failure {
     /// The open hand overlaps the object by `depth` metres.
     PenetratesAtStart { depth: f64 },
+    /// In a pick from a surface, the open hand starts `depth` metres inside the table
+    /// (it would come from below or beside the object's foot).
+    HandInSupport { depth: f64 },
     /// Closing ended with no link touching the object.
     ClosedOnNothing,
     /// Still held, but moved more than the allowed slip relative to the palm.
@@ -99,6 +107,7 @@ impl Failure {
     pub fn as_str(&self) -> &'static str {
         match self {
             Failure::PenetratesAtStart { .. } => "penetrates at start",
+            Failure::HandInSupport { .. } => "hand in the support",
             Failure::ClosedOnNothing => "closed on nothing",
             Failure::Slipped => "slipped",
             Failure::Dropped => "dropped",
@@ -124,9 +133,10 @@ pub struct LiftOutcome {
     /// Wall-clock seconds.
     pub wall: f64,
     pub trajectory: Option<Trajectory>,
-    /// How far the object's origin moved while the hand closed and squeezed (gravity
-    /// off, the object free: the jaws close independently, so this is the push of the
-    /// first jaw to arrive before the other), metres.
+    /// How far the object's origin moved while the hand closed and squeezed, metres. With
+    /// [`ClosingMode::Free`] (gravity off, the object free) the jaws close independently,
+    /// so this is the push of the first jaw to arrive before the other; on a support the
+    /// table's friction resists that push.
     pub closing_shift: f64,
     /// Convex parts of the collision shape simulated (1: the hull; more: the object's
     /// [`SimObject::fallback`], taken because the open hand overlapped the hull).
@@ -207,54 +217,6 @@ pub fn closing_drives(gripper: &Gripper, jaw_force: f64) -> Vec<JointDrive> {
             }
         })
         .collect()
-}
-
-/// How deep the hand at `X_OG` with joints `q` overlaps the object's collision shape.
-pub fn start_penetration(gripper: &Gripper, object: &SimObject, X_OG: &Pose, q: &[f64]) -> f64 {
-    let poses = graspkit_gripper::kinematics::link_poses_in_object(gripper, X_OG, q);
-    let mut depth: f64 = 0.0;
-    for (l, link) in gripper.links().iter().enumerate() {
-        for c in &link.collision {
-            let X_OS = poses[l] * c.X_LS;
-            if let Ok(Some(contact)) = parry3d_f64::query::contact(
-                &Pose::IDENTITY,
-                object.shape.as_ref(),
-                &X_OS,
-                c.shape.as_ref(),
-                0.0,
-            ) {
-                depth = depth.max(-contact.dist);
-            }
-        }
-    }
-    depth
-}
-
-/// The collision shape to simulate from the open hand at `X_OG`: `object`'s own when the
-/// hand overlaps it by at most `max_depth`, else its fallback if that one is clear; Err
-/// with the smallest overlap otherwise.
-pub fn clear_start<'a>(
-    gripper: &Gripper,
-    object: &'a SimObject,
-    X_OG: &Pose,
-    q: &[f64],
-    max_depth: f64,
-) -> Result<&'a SimObject, f64> {
-    let depth = start_penetration(gripper, object, X_OG, q);
-    if depth <= max_depth {
-        return Ok(object);
-    }
-    match &object.fallback {
-        Some(finer) => {
-            let d = start_penetration(gripper, finer, X_OG, q);
-            if d <= max_depth {
-                Ok(finer)
-            } else {
-                Err(d.min(depth))
-            }
-        }
-        None => Err(depth),
-    }
 }
 
 fn smoothstep(x: f64) -> f64 {
@@ -465,8 +427,24 @@ pub fn lift_test(
         }
     };
     outcome.collision_parts = object.parts;
+    let on_support =
+        options.closing_mode.unwrap_or(gripper.closing_mode()) == ClosingMode::OnSupport;
+    let top = resting_height(object);
+    if on_support {
+        let depth = support_penetration(gripper, X_OG, q0, top);
+        if depth > options.max_start_penetration {
+            outcome.failure = Some(Failure::HandInSupport { depth });
+            outcome.wall = wall.elapsed().as_secs_f64();
+            return outcome;
+        }
+    }
     let drives = closing_drives(gripper, options.jaw_force);
-    let w = GraspWorld::new(gripper, object, X_OG, q0, &drives, &options.settings);
+    let mut w = GraspWorld::new(gripper, object, X_OG, q0, &drives, &options.settings);
+    if on_support {
+        // The object stands on the table and feels its weight while the hand closes.
+        w.add_support(top, options.settings.mu);
+        w.set_gravity(true);
+    }
     let mut run = Run::new(w, gripper, options.record_every);
     run.close(gripper, options.close_time, 0.1);
     outcome.closing_shift = run.world.object_pose().translation.length();

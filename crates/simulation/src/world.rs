@@ -119,6 +119,11 @@ fn joint_data(world: &mut PhysicsWorld, h: JointHandle) -> Option<&mut GenericJo
 /// Collision groups: hand links touch the object only (never each other).
 pub(crate) const HAND: Group = Group::GROUP_1;
 pub(crate) const OBJECT: Group = Group::GROUP_2;
+/// The table of a pick from a surface ([`GraspWorld::add_support`]).
+pub(crate) const SUPPORT: Group = Group::GROUP_3;
+
+/// Half extents of the support's slab, metres: wider than any object and hand here.
+const SUPPORT_HALF: Vec3 = Vec3::new(1.0, 1.0, 0.05);
 
 /// The simulated scene.
 pub struct GraspWorld {
@@ -149,6 +154,8 @@ pub struct GraspWorld {
     belts: Vec<Belt>,
     /// Force at which a belt's motor stalls, N.
     belt_stall_force: f64,
+    /// The table under the object, once added.
+    support: Option<ColliderHandle>,
 }
 
 impl GraspWorld {
@@ -196,7 +203,34 @@ impl GraspWorld {
             jaw_damping: settings.jaw_damping,
             belts,
             belt_stall_force: settings.belt_stall_force,
+            support: None,
         }
+    }
+
+    /// The support's pose in W when its top face is at height `top` (metres).
+    pub fn support_pose(top: f64) -> Pose {
+        Pose::from_translation(Vec3::new(0.0, 0.0, top - SUPPORT_HALF.z))
+    }
+
+    /// The support's shape: a slab, [`GraspWorld::support_pose`] placing it.
+    pub fn support_shape() -> SharedShape {
+        SharedShape::cuboid(SUPPORT_HALF.x, SUPPORT_HALF.y, SUPPORT_HALF.z)
+    }
+
+    /// Adds a fixed table whose top face is at height `top` of W (metres), touching the
+    /// object and the hand, with friction `mu` against both.
+    pub fn add_support(&mut self, top: f64, mu: f64) {
+        let collider = ColliderBuilder::new(Self::support_shape())
+            .position(Self::support_pose(top))
+            .friction(mu)
+            .friction_combine_rule(CoefficientCombineRule::Min)
+            .collision_groups(InteractionGroups::new(
+                SUPPORT,
+                HAND | OBJECT,
+                InteractionTestMode::And,
+            ))
+            .build();
+        self.support = Some(self.world.colliders.insert(collider));
     }
 
     /// Pose of link `l` in W.
@@ -460,6 +494,12 @@ impl GraspWorld {
             .narrow_phase
             .contact_pairs_with(self.object_collider)
         {
+            if self
+                .support
+                .is_some_and(|t| pair.collider1 == t || pair.collider2 == t)
+            {
+                continue;
+            }
             // Impulses are those on collider1's body; the normal points from 1 to 2.
             let sign = if pair.collider1 == self.object_collider {
                 1.0
@@ -512,6 +552,9 @@ impl GraspWorld {
             } else {
                 pair.collider1
             };
+            if Some(other) == self.support {
+                continue;
+            }
             let Some(c) = self.world.colliders.get(other) else {
                 continue;
             };

@@ -49,6 +49,9 @@ pub struct Sidecar {
     /// The grasp planner that suits this hand by default (`sa`, `normal`, `antipodal`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub planner: Option<String>,
+    /// How the hand closes in a pick (`free` by default, or `on_support`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub closing_mode: Option<crate::model::ClosingMode>,
 }
 
 #[derive(Deserialize, Serialize)]
@@ -219,6 +222,7 @@ pub fn gripper_from_urdf(
         Some(p) => g.with_planner(p),
         None => g,
     })
+    .map(|g| g.with_closing_mode(side.closing_mode.unwrap_or_default()))
     .map_err(|e| GripperError::new(sidecar_name, e.element, e.message))
 }
 

@@ -318,10 +318,13 @@ def simulate_lift(
     collision: str = "auto",
     record: Optional[PathArg] = None,
     record_id: int = 0,
+    closing_mode: Optional[str] = None,
     threads: Optional[int] = None,
 ) -> Report:
     """Close, lift 10 cm, shake, hold (rapier3d); verdicts per grasp. ``record`` (.json
-    or .glb) writes the run of grasp ``record_id`` (``Trajectory.load`` reads it)."""
+    or .glb) writes the run of grasp ``record_id`` (``Trajectory.load`` reads it).
+    ``closing_mode`` "free" (the object floats while the hand closes) or "on_support"
+    (it stands on a table under gravity); None: the gripper's own."""
 
 def design(
     objects: Sequence[Union[Mesh, PathArg]],
