@@ -28,8 +28,8 @@ pub(crate) fn within(name: &str, value: f64, lo: f64, hi: f64) -> Result<(), Pla
     } else {
         Err(out_of_range(
             name,
-            format!("between {lo} and {hi}"),
-            value.to_string(),
+            format!("between {} and {}", show(lo), show(hi)),
+            show(value),
         ))
     }
 }
@@ -78,5 +78,18 @@ mod tests {
         );
         assert!(count("steps", 0, 1, 10).is_err());
         assert!(count("steps", 10, 1, 10).is_ok());
+        // Regression: `within` wrote 1e308 out as 309 digits, and its bounds too.
+        assert_eq!(
+            within("delta_offset", 1e308, 0.0, 10.0)
+                .unwrap_err()
+                .to_string(),
+            "delta_offset must be between 0 and 10 (got 1e308)"
+        );
+        assert_eq!(
+            within("max_energy", f64::INFINITY, -1e12, 1e12)
+                .unwrap_err()
+                .to_string(),
+            "max_energy must be between -1e12 and 1e12 (got inf)"
+        );
     }
 }
