@@ -230,6 +230,7 @@ fn big_file(path: &std::path::Path) -> usize {
                     seed: 1,
                     restart: 0,
                 },
+                lift: None,
             })
             .collect(),
     };

@@ -79,6 +79,7 @@ fn file(n: usize) -> GraspFile {
                     seed: 1,
                     restart: i as u64 / 10,
                 },
+                lift: None,
             })
             .collect(),
     }

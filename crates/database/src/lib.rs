@@ -6,6 +6,7 @@
 
 mod error;
 mod records;
+mod rows;
 pub mod schema;
 #[doc(hidden)]
 pub mod testing;
@@ -14,13 +15,9 @@ pub use error::DbError;
 use error::sql;
 pub use records::{ImportReport, ObjectProperties, ObjectSummary, Review, StoredGrasp};
 
-use graspkit_grasp_file::{
-    ContactRecord, FORMAT, GraspFile, GraspRecord, GripperInfo, ObjectInfo, PlannerRecord,
-    QualityModelRecord, QualityRecord,
-};
-use graspkit_spatial::{PoseJson, Xyz};
+use graspkit_grasp_file::{FORMAT, GraspFile, GripperInfo, ObjectInfo, QualityModelRecord};
+use graspkit_spatial::Xyz;
 use rusqlite::{Connection, OptionalExtension, params};
-use std::collections::BTreeMap;
 use std::path::Path;
 
 /// An open grasp database.
@@ -212,7 +209,7 @@ impl GraspDb {
                 "SELECT s.id, g.name, s.px, s.py, s.pz, s.qx, s.qy, s.qz, s.qw, s.joints, s.width,
                         s.pregrasp_width, s.epsilon, s.volume, s.force_closure, s.energy,
                         s.contacts, s.planner, s.seed, s.restart, s.review, s.review_reason,
-                        s.pregrasp_joints
+                        s.pregrasp_joints, s.lift
                  FROM grasps s JOIN objects o ON o.id = s.object_id
                  JOIN grippers g ON g.id = s.gripper_id
                  WHERE o.name = ?1 AND (?2 IS NULL OR g.name = ?2)
@@ -221,96 +218,11 @@ impl GraspDb {
             )
             .map_err(self.err())?;
         let rows = stmt
-            .query_map(params![object, gripper, include_rejected], |r| {
-                let joints: String = r.get(9)?;
-                let contacts: String = r.get(16)?;
-                let review: String = r.get(20)?;
-                Ok((
-                    r.get::<_, i64>(0)?,
-                    r.get::<_, String>(1)?,
-                    [r.get::<_, f64>(2)?, r.get(3)?, r.get(4)?],
-                    [r.get::<_, f64>(5)?, r.get(6)?, r.get(7)?, r.get(8)?],
-                    joints,
-                    (r.get::<_, Option<f64>>(10)?, r.get::<_, Option<f64>>(11)?),
-                    (
-                        r.get::<_, f64>(12)?,
-                        r.get::<_, f64>(13)?,
-                        r.get::<_, bool>(14)?,
-                    ),
-                    r.get::<_, Option<f64>>(15)?,
-                    contacts,
-                    (
-                        r.get::<_, String>(17)?,
-                        r.get::<_, i64>(18)?,
-                        r.get::<_, i64>(19)?,
-                    ),
-                    (
-                        review,
-                        r.get::<_, Option<String>>(21)?,
-                        r.get::<_, Option<String>>(22)?,
-                    ),
-                ))
-            })
+            .query_map(params![object, gripper, include_rejected], rows::Row::read)
             .map_err(self.err())?;
         let mut out = Vec::new();
         for row in rows {
-            let (
-                id,
-                gripper,
-                p,
-                q,
-                joints,
-                (width, pre),
-                (eps, vol, fc),
-                energy,
-                contacts,
-                planner,
-                review,
-            ) = row.map_err(self.err())?;
-            let corrupt = |what: &str, e: serde_json::Error| DbError::Corrupt {
-                path: self.path.clone(),
-                message: format!("grasp {id}: stored {what} are not valid JSON: {e}"),
-            };
-            let joints: BTreeMap<String, f64> =
-                serde_json::from_str(&joints).map_err(|e| corrupt("joints", e))?;
-            let contacts: Vec<ContactRecord> =
-                serde_json::from_str(&contacts).map_err(|e| corrupt("contacts", e))?;
-            let (review, review_reason, pregrasp) = review;
-            let pregrasp_joints: Option<BTreeMap<String, f64>> = pregrasp
-                .map(|j| serde_json::from_str(&j).map_err(|e| corrupt("pre-grasp joints", e)))
-                .transpose()?;
-            let pose = PoseJson::from_arrays(p, q);
-            // Checked here, once: readers of stored grasps (selection) trust the pose.
-            graspkit_spatial::Pose::try_from(pose).map_err(|e| DbError::Corrupt {
-                path: self.path.clone(),
-                message: format!("grasp {id}: stored pose: {e}"),
-            })?;
-            out.push(StoredGrasp {
-                id,
-                gripper,
-                record: GraspRecord {
-                    id: id as u64,
-                    pose,
-                    joints,
-                    width,
-                    pregrasp_width: pre,
-                    pregrasp_joints,
-                    quality: QualityRecord {
-                        epsilon: eps,
-                        volume: vol,
-                        force_closure: fc,
-                    },
-                    energy,
-                    contacts,
-                    planner: PlannerRecord {
-                        name: planner.0,
-                        seed: planner.1 as u64,
-                        restart: planner.2 as u64,
-                    },
-                },
-                review: Review::parse(&review),
-                review_reason,
-            });
+            out.push(row.map_err(self.err())?.decode(&self.path)?);
         }
         Ok(out)
     }
@@ -524,9 +436,9 @@ fn insert_grasps(
     let mut insert = tx.prepare_cached(
         "INSERT INTO grasps (object_id, gripper_id, px, py, pz, qx, qy, qz, qw, joints,
             width, pregrasp_width, epsilon, volume, force_closure, energy, contacts,
-            planner, seed, restart, mu, edges, rho, import_id, pregrasp_joints)
+            planner, seed, restart, mu, edges, rho, import_id, pregrasp_joints, lift)
          VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16,
-            ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25)",
+            ?17, ?18, ?19, ?20, ?21, ?22, ?23, ?24, ?25, ?26)",
     )?;
     for g in &file.grasps {
         let p = &g.pose.position;
@@ -538,6 +450,10 @@ fn insert_grasps(
             .pregrasp_joints
             .as_ref()
             .map(|j| serde_json::to_string(j).expect("joints serialise"));
+        let lift = g
+            .lift
+            .as_ref()
+            .map(|l| serde_json::to_string(l).expect("a lift record serialises"));
         insert.execute(params![
             object_id,
             gripper_id,
@@ -564,7 +480,8 @@ fn insert_grasps(
             qm.map(|m| m.edges as i64),
             qm.map(|m| m.rho),
             import_id,
-            pregrasp
+            pregrasp,
+            lift
         ])?;
     }
     Ok(())

@@ -64,6 +64,11 @@ pub const MIGRATIONS: &[&str] = &[
     "
     ALTER TABLE grasps ADD COLUMN pregrasp_joints TEXT;
     ",
+    // 3 → 4: the physics lift test's verdict (JSON: verdict, slip, force, mu), for grasps
+    // that were tested.
+    "
+    ALTER TABLE grasps ADD COLUMN lift TEXT;
+    ",
 ];
 
 /// Every table, column and declared column type as the migrations leave them, read

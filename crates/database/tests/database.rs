@@ -70,6 +70,12 @@ fn file(object: &str, gripper: &str, n: usize) -> GraspFile {
                     seed: u64::MAX - i as u64,
                     restart: i as u64,
                 },
+                lift: (i % 2 == 1).then(|| LiftRecord {
+                    verdict: "held".into(),
+                    slip: 0.001 * i as f64,
+                    force: 40.0,
+                    mu: 0.8,
+                }),
             })
             .collect(),
     }
@@ -237,7 +243,20 @@ fn a_version_1_database_is_migrated_keeping_its_grasps() {
         db.object_properties("old").unwrap(),
         ObjectProperties::default()
     );
+    // Version 4's lift verdict: none for grasps stored before it.
+    assert_eq!(g[0].record.lift, None);
     drop(db);
+    testing::execute(&path, "UPDATE grasps SET lift = '{\"verdict\": 3}'").unwrap();
+    let e = GraspDb::open(&path)
+        .unwrap()
+        .grasps("old", None, false)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("grasp 1: stored lift-test results are not valid JSON"),
+        "{e}"
+    );
+    testing::execute(&path, "UPDATE grasps SET lift = NULL").unwrap();
     testing::execute(&path, "UPDATE grasps SET pregrasp_joints = 'not json'").unwrap();
     let e = GraspDb::open(&path)
         .unwrap()

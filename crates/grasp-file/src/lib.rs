@@ -95,6 +95,35 @@ pub struct GraspRecord {
     pub energy: Option<f64>,
     pub contacts: Vec<ContactRecord>,
     pub planner: PlannerRecord,
+    /// The physics lift test's verdict on this grasp, when one ran (`plan --validate`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lift: Option<LiftRecord>,
+}
+
+/// A lift test's verdict on a grasp and the conditions it ran under.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LiftRecord {
+    /// `held`, or why not (one of [`LiftRecord::VERDICTS`]).
+    pub verdict: String,
+    /// How far the object moved in the hand, metres.
+    pub slip: f64,
+    /// Squeeze per jaw, newtons.
+    pub force: f64,
+    /// Friction coefficient of the simulation.
+    pub mu: f64,
+}
+
+impl LiftRecord {
+    /// The verdicts a lift test gives.
+    pub const VERDICTS: [&'static str; 6] = [
+        "held",
+        "slipped",
+        "dropped",
+        "closed on nothing",
+        "penetrates at start",
+        "hand in the support",
+    ];
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -278,6 +307,26 @@ impl GraspFile {
                     && !(v.is_finite() && v >= 0.0)
                 {
                     return Err((at(&format!(".{field}")), "must be a number >= 0".into()));
+                }
+            }
+            if let Some(l) = &g.lift {
+                if !LiftRecord::VERDICTS.contains(&l.verdict.as_str()) {
+                    return Err((
+                        at(".lift.verdict"),
+                        format!("must be one of {}", LiftRecord::VERDICTS.join(", ")),
+                    ));
+                }
+                let ok = l.slip.is_finite()
+                    && l.slip >= 0.0
+                    && l.force.is_finite()
+                    && l.force > 0.0
+                    && l.mu.is_finite()
+                    && l.mu >= 0.0;
+                if !ok {
+                    return Err((
+                        at(".lift"),
+                        "slip must be >= 0 m, force > 0 N and mu >= 0".into(),
+                    ));
                 }
             }
             let q = &g.quality;

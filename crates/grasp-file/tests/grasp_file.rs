@@ -70,6 +70,7 @@ fn sample(n: usize) -> GraspFile {
                     seed: 7,
                     restart: i as u64,
                 },
+                lift: None,
             })
             .collect(),
     }
@@ -139,6 +140,45 @@ fn bad_files_name_the_file_and_the_place() {
             .unwrap_or_else(|| panic!("expected an error about {what}"))
             .to_string();
         assert!(e.starts_with("g.yaml: "), "{e}");
+        assert!(e.contains(what), "expected '{what}' in: {e}");
+    }
+}
+
+#[test]
+fn lift_verdicts_round_trip_and_bad_ones_are_named() {
+    let lift = |verdict: &str, slip: f64| LiftRecord {
+        verdict: verdict.into(),
+        slip,
+        force: 40.0,
+        mu: 0.8,
+    };
+    let mut f = sample(2);
+    f.grasps[1].lift = Some(lift("held", 0.0012));
+    for syntax in Syntax::ALL {
+        assert_eq!(GraspFile::parse("g", &f.to_text(syntax)).unwrap(), f);
+    }
+    for (bad, what) in [
+        (
+            lift("floating", 0.0),
+            "grasps[1].lift.verdict: must be one of held,",
+        ),
+        (
+            lift("held", f64::NAN),
+            "grasps[1].lift: slip must be >= 0 m",
+        ),
+        (lift("held", -0.1), "grasps[1].lift: slip must be >= 0 m"),
+        (
+            LiftRecord {
+                force: 0.0,
+                ..lift("dropped", 0.05)
+            },
+            "force > 0 N",
+        ),
+    ] {
+        f.grasps[1].lift = Some(bad);
+        let e = GraspFile::parse("g.yaml", &f.to_text(Syntax::Yaml))
+            .unwrap_err()
+            .to_string();
         assert!(e.contains(what), "expected '{what}' in: {e}");
     }
 }

@@ -6,7 +6,7 @@ use crate::object::{object_name, object_properties, prepare_object};
 use crate::simulate::{LiftSummary, add_fallback, lift_outcomes};
 use crate::validate::plan_validated;
 use graspkit_database::ObjectProperties;
-use graspkit_grasp_file::GraspFile;
+use graspkit_grasp_file::{GraspFile, LiftRecord};
 use graspkit_gripper::Gripper;
 use graspkit_planner::relevance::sort_best_first;
 use graspkit_planner::{
@@ -266,31 +266,20 @@ fn plan_effective(
             (report, grasps, None)
         }
         Some(v) => {
-            let sim = SimObject::new(
-                &object.mesh,
-                req.object.mass,
-                1000.0,
-                graspkit_simulation::object::DEFAULT_HULL_DIRECTIONS,
-            )
-            .map_err(|e| Error::from(e).context(req.object.mesh.display()))?;
-            let mass = sim.mass;
-            // The hull, with the decomposition for grasps reaching into a concavity
-            // (`--collision auto`), added once some grasp needs it.
-            let sim = std::cell::RefCell::new(sim);
-            let lift = |starts: &[(graspkit_spatial::Pose, Vec<f64>)]| {
-                let mut sim = sim.borrow_mut();
-                add_fallback(&mut sim, &object.mesh, req.object.mass, 1000.0, g, starts)
-                    .map_err(|e| Error::from(e).context(req.object.mesh.display()))?;
-                Ok(lift_outcomes(g, &sim, starts, v.force, v.mu).0)
-            };
-            let (report, grasps, summary) =
-                plan_validated(&run, &lift, g, req.budget.grasps, time_limit, mass)?;
-            (report, grasps, Some(summary))
+            let (report, held, lifts) = plan_and_lift(req, g, object, v, &run, time_limit)?;
+            (report, held, Some(lifts))
         }
     };
     let mesh_name = path.display().to_string();
     let scale = req.object.scale;
-    let file = records::grasp_file(object, &mesh_name, scale, g, &frame, &grasps);
+    let mut file = records::grasp_file(object, &mesh_name, scale, g, &frame, &grasps);
+    let validation = validation.map(|(summary, verdicts): (LiftSummary, Vec<LiftRecord>)| {
+        // The file's records are the held grasps, in order: each carries its verdict.
+        for (record, lift) in file.grasps.iter_mut().zip(verdicts) {
+            record.lift = Some(lift);
+        }
+        summary
+    });
     let no_grasp = report
         .grasps
         .is_empty()
@@ -317,6 +306,56 @@ fn plan_effective(
         validation,
         no_grasp,
     })
+}
+
+/// The held grasps of a validated plan: the last report, the grasps, and the lift tests'
+/// summary with each held grasp's lift record.
+type Lifted = (
+    PlanReport,
+    Vec<graspkit_planner::Grasp>,
+    (LiftSummary, Vec<LiftRecord>),
+);
+
+/// `plan --validate`: plans with `run`, lift-tests, plans more while too few held
+/// ([`plan_validated`]); the report, the held grasps, and the summary with each held
+/// grasp's lift record.
+fn plan_and_lift(
+    req: &PlanRequest,
+    g: &Gripper,
+    object: &PlanObject,
+    v: &ValidateOptions,
+    run: &dyn Fn(usize, Option<Duration>) -> PlanReport,
+    time_limit: Option<Duration>,
+) -> Result<Lifted> {
+    let sim = SimObject::new(
+        &object.mesh,
+        req.object.mass,
+        1000.0,
+        graspkit_simulation::object::DEFAULT_HULL_DIRECTIONS,
+    )
+    .map_err(|e| Error::from(e).context(req.object.mesh.display()))?;
+    let mass = sim.mass;
+    // The hull, with the decomposition for grasps reaching into a concavity
+    // (`--collision auto`), added once some grasp needs it.
+    let sim = std::cell::RefCell::new(sim);
+    let lift = |starts: &[(graspkit_spatial::Pose, Vec<f64>)]| {
+        let mut sim = sim.borrow_mut();
+        add_fallback(&mut sim, &object.mesh, req.object.mass, 1000.0, g, starts)
+            .map_err(|e| Error::from(e).context(req.object.mesh.display()))?;
+        Ok(lift_outcomes(g, &sim, starts, v.force, v.mu).0)
+    };
+    let found = plan_validated(run, &lift, g, req.budget.grasps, time_limit, mass)?;
+    let verdicts = found
+        .slips
+        .iter()
+        .map(|&slip| LiftRecord {
+            verdict: "held".to_string(),
+            slip,
+            force: v.force,
+            mu: v.mu,
+        })
+        .collect();
+    Ok((found.report, found.held, (found.summary, verdicts)))
 }
 
 /// A best guess at why nothing was found, for the user.

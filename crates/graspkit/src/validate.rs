@@ -18,6 +18,17 @@ pub const MAX_OVERSAMPLING: usize = 16;
 /// Lift tests of grasps started as `(X_OG, open posture)`, one outcome each.
 pub(crate) type LiftTests<'a> = dyn Fn(&[(Pose, Vec<f64>)]) -> Result<Vec<LiftOutcome>> + 'a;
 
+/// What [`plan_validated`] found.
+pub(crate) struct Validated {
+    /// The last plan's report.
+    pub report: PlanReport,
+    /// Its grasps that held, best first, at most those wanted.
+    pub held: Vec<Grasp>,
+    /// Each held grasp's slip in the hand, metres.
+    pub slips: Vec<f64>,
+    pub summary: LiftSummary,
+}
+
 /// A grasp's identity across rounds: its pose's bits (the planner is deterministic, so a
 /// grasp found again is the same pose exactly).
 fn key(X_OG: &Pose) -> [u64; 7] {
@@ -29,8 +40,9 @@ fn key(X_OG: &Pose) -> [u64; 7] {
 /// tests (with `lift`) each grasp not tested before, and while fewer than `wanted` held
 /// and the planner stopped only because it had as many as asked, asks for twice as many
 /// again (up to [`MAX_OVERSAMPLING`] × `wanted`, within `time_limit` over all rounds).
-/// Returns the last plan's report, its grasps that held (best first, at most `wanted`),
-/// and the lift tests' summary over every grasp tested; a lift-test error ends it.
+/// Returns the last plan's report, its grasps that held (best first, at most `wanted`)
+/// with their slips, and the lift tests' summary over every grasp tested; a lift-test
+/// error ends it.
 pub(crate) fn plan_validated(
     run: &dyn Fn(usize, Option<Duration>) -> PlanReport,
     lift: &LiftTests<'_>,
@@ -38,9 +50,10 @@ pub(crate) fn plan_validated(
     wanted: usize,
     time_limit: Option<Duration>,
     mass: f64,
-) -> Result<(PlanReport, Vec<Grasp>, LiftSummary)> {
+) -> Result<Validated> {
     let start = Instant::now();
     let mut verdicts: HashMap<[u64; 7], Option<&'static str>> = HashMap::new();
+    let mut slips: HashMap<[u64; 7], f64> = HashMap::new();
     let mut failures: BTreeMap<&'static str, usize> = BTreeMap::new();
     let mut lift_seconds = 0.0;
     let mut target = wanted.saturating_mul(2);
@@ -63,6 +76,7 @@ pub(crate) fn plan_validated(
                 *failures.entry(f).or_default() += 1;
             }
             verdicts.insert(key(X_OG), failure);
+            slips.insert(key(X_OG), o.slip);
         }
         rounds += 1;
         let held: Vec<Grasp> = report
@@ -85,7 +99,13 @@ pub(crate) fn plan_validated(
                 rounds,
                 planned: report.grasps.len(),
             };
-            return Ok((report, held, summary));
+            let held_slips = held.iter().map(|x| slips[&key(&x.X_OG)]).collect();
+            return Ok(Validated {
+                report,
+                held,
+                slips: held_slips,
+                summary,
+            });
         }
         target = target.saturating_mul(2);
     }
@@ -163,9 +183,10 @@ mod tests {
                 .collect())
         };
         let run = |n: usize, _: Option<Duration>| fake_plan(n, available);
-        let (_, kept, summary) = plan_validated(&run, &lift, &g, wanted, None, 1.0).unwrap();
-        let kept = kept.iter().map(|x| index(&x.X_OG)).collect();
-        (kept, summary, log.into_inner())
+        let v = plan_validated(&run, &lift, &g, wanted, None, 1.0).unwrap();
+        assert_eq!(v.slips.len(), v.held.len());
+        let kept = v.held.iter().map(|x| index(&x.X_OG)).collect();
+        (kept, v.summary, log.into_inner())
     }
 
     #[test]

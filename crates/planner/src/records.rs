@@ -87,5 +87,6 @@ fn record(id: u64, gripper: &Gripper, g: &Grasp) -> GraspRecord {
             seed: g.seed,
             restart: g.restart,
         },
+        lift: None,
     }
 }

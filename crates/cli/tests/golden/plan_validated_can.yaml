@@ -174,6 +174,11 @@ grasps:
     name: antipodal
     seed: 9
     restart: 3
+  lift:
+    verdict: held
+    slip: 0.00016669646558589685
+    force: 40.0
+    mu: 0.8
 - id: 1
   pose:
     position:
@@ -343,6 +348,11 @@ grasps:
     name: antipodal
     seed: 9
     restart: 3
+  lift:
+    verdict: held
+    slip: 0.00035339811248752916
+    force: 40.0
+    mu: 0.8
 - id: 2
   pose:
     position:
@@ -557,6 +567,11 @@ grasps:
     name: antipodal
     seed: 9
     restart: 9
+  lift:
+    verdict: held
+    slip: 0.00038537109736307704
+    force: 40.0
+    mu: 0.8
 - id: 3
   pose:
     position:
@@ -708,3 +723,8 @@ grasps:
     name: antipodal
     seed: 9
     restart: 1
+  lift:
+    verdict: held
+    slip: 0.00015953972117421861
+    force: 40.0
+    mu: 0.8
