@@ -138,6 +138,10 @@ pub struct LiftArgs {
     /// closing_mode, free unless its sidecar says otherwise].
     #[arg(long, value_parser = named(&ClosingMode::ALL))]
     pub closing_mode: Option<ClosingMode>,
+    /// Store each grasp's verdict in this database (--grasps must be exported from it:
+    /// graspkit db export); all or nothing.
+    #[arg(long)]
+    pub db: Option<PathBuf>,
     /// Print the verdicts as JSON instead of the table.
     #[arg(long)]
     pub json: bool,
@@ -174,6 +178,7 @@ fn run_lift(a: LiftArgs) -> CliResult {
         record: a.record,
         record_id: a.record_id,
         closing_mode: a.closing_mode,
+        db: a.db,
     })?;
     warn_all(&r.warnings);
     if let Some(p) = &r.recorded {

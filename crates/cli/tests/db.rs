@@ -485,3 +485,110 @@ fn select_with_a_motion_plan_returns_the_arm_trajectory_in_clutter() {
     );
     remove_db(&db);
 }
+
+#[test]
+fn simulate_lift_stores_its_verdicts_only_on_the_grasps_it_was_given() {
+    let object = make_box(tmp("lift_box.stl"), "0.04,0.05,0.08");
+    let db = tmp("lift.db");
+    remove_db(&db);
+    let planned = tmp("lift_planned.yaml");
+    let args = ["--gripper", "robotiq-2f85", "--grasps", "6", "--quiet"];
+    let out = graspkit(
+        &[
+            &["plan", "--object", s(&object), "-o", s(&planned)][..],
+            &args,
+        ]
+        .concat(),
+    );
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(
+        graspkit(&["db", "import", "--db", s(&db), s(&planned)])
+            .status
+            .success()
+    );
+    let exported = tmp("lift_exported.yaml");
+    let export = |to: &std::path::Path| {
+        let o = graspkit(&[
+            "db",
+            "export",
+            "--db",
+            s(&db),
+            "--object",
+            "lift_box",
+            "-o",
+            s(to),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        GraspFile::read(to).unwrap()
+    };
+    export(&exported);
+    let lift = |grasps: &std::path::Path| {
+        graspkit(&[
+            "simulate",
+            "lift",
+            "--object",
+            s(&object),
+            "--gripper",
+            "robotiq-2f85",
+            "--grasps",
+            s(grasps),
+            "--closing-mode",
+            "on_support",
+            "--db",
+            s(&db),
+        ])
+    };
+    // The plan's own file numbers its grasps 0.., not as the database does: refused, and
+    // nothing is written.
+    let refused = lift(&planned);
+    assert_eq!(refused.status.code(), Some(2), "{}", stderr(&refused));
+    assert!(
+        stderr(&refused).contains("no grasp with id 0"),
+        "{}",
+        stderr(&refused)
+    );
+    assert!(
+        export(&tmp("lift_after_refusal.yaml"))
+            .grasps
+            .iter()
+            .all(|g| g.lift.is_none())
+    );
+    // A grasp moved after the export is another grasp: refused by name.
+    let mut moved = GraspFile::read(&exported).unwrap();
+    moved.grasps[2].pose.position.x += 0.001;
+    let moved_path = tmp("lift_moved.yaml");
+    moved.write(&moved_path, Syntax::Yaml).unwrap();
+    let refused = lift(&moved_path);
+    assert_eq!(refused.status.code(), Some(2), "{}", stderr(&refused));
+    assert!(
+        stderr(&refused).contains("at another pose"),
+        "{}",
+        stderr(&refused)
+    );
+    // Grasps 0 and 1 came before the moved one: rolled back with it.
+    assert!(
+        export(&tmp("lift_after_moved.yaml"))
+            .grasps
+            .iter()
+            .all(|g| g.lift.is_none())
+    );
+    // The exported file: every grasp gets its verdict, as the run printed it.
+    let out = lift(&exported);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let back = export(&tmp("lift_back.yaml"));
+    let held = back
+        .grasps
+        .iter()
+        .filter(|g| g.lift.as_ref().is_some_and(|l| l.verdict == "held"))
+        .count();
+    assert!(
+        back.grasps
+            .iter()
+            .all(|g| g.lift.as_ref().is_some_and(|l| l.force == 40.0))
+    );
+    assert!(
+        stderr(&out).contains(&format!("{held} of 6 grasps held")),
+        "{held}: {}",
+        stderr(&out)
+    );
+}

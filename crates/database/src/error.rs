@@ -26,6 +26,12 @@ pub enum DbError {
     },
     #[error("{path}: no grasp with id {id}")]
     NoGrasp { path: String, id: i64 },
+    /// A grasp named by id is another grasp than the one given (another object, gripper
+    /// or pose): its file was not exported from this database.
+    #[error(
+        "{path}: grasp {id} is {what}; export the grasps from this database first (graspkit db export)"
+    )]
+    NotThisGrasp { path: String, id: i64, what: String },
 }
 
 /// The error for a failed SQLite call: damaged or foreign files and unopenable paths are

@@ -15,8 +15,10 @@ pub use error::DbError;
 use error::sql;
 pub use records::{ImportReport, ObjectProperties, ObjectSummary, Review, StoredGrasp};
 
-use graspkit_grasp_file::{FORMAT, GraspFile, GripperInfo, ObjectInfo, QualityModelRecord};
-use graspkit_spatial::Xyz;
+use graspkit_grasp_file::{
+    FORMAT, GraspFile, GripperInfo, LiftRecord, ObjectInfo, QualityModelRecord,
+};
+use graspkit_spatial::{PoseJson, Xyz};
 use rusqlite::{Connection, OptionalExtension, params};
 use std::path::Path;
 
@@ -344,6 +346,67 @@ impl GraspDb {
         }
         tx.commit().map_err(|e| sql(&path, e))?;
         Ok(ids.len())
+    }
+
+    /// Stores lift-test verdicts on grasps of `object` held by `gripper`, one transaction:
+    /// each `(id, pose, lift)` must name a stored grasp of that object and gripper at that
+    /// pose (within 1e-9), else nothing is written and the error names the grasp.
+    pub fn record_lifts(
+        &mut self,
+        object: &str,
+        gripper: &str,
+        lifts: &[(i64, PoseJson, LiftRecord)],
+    ) -> Result<usize, DbError> {
+        self.object_id(object)?;
+        let path = self.path.clone();
+        let tx = self.conn.transaction().map_err(|e| sql(&path, e))?;
+        for (id, pose, lift) in lifts {
+            let stored: Option<(String, String, [f64; 7])> = tx
+                .query_row(
+                    "SELECT o.name, g.name, s.px, s.py, s.pz, s.qx, s.qy, s.qz, s.qw
+                     FROM grasps s JOIN objects o ON o.id = s.object_id
+                     JOIN grippers g ON g.id = s.gripper_id WHERE s.id = ?1",
+                    [id],
+                    |r| {
+                        let v = |i| r.get::<_, f64>(i);
+                        Ok((
+                            r.get(0)?,
+                            r.get(1)?,
+                            [v(2)?, v(3)?, v(4)?, v(5)?, v(6)?, v(7)?, v(8)?],
+                        ))
+                    },
+                )
+                .optional()
+                .map_err(|e| sql(&path, e))?;
+            let Some((o, g, at)) = stored else {
+                return Err(DbError::NoGrasp { path, id: *id });
+            };
+            let (p, q) = (&pose.position, &pose.orientation);
+            let given = [p.x, p.y, p.z, q.x, q.y, q.z, q.w];
+            let same_pose = at.iter().zip(given).all(|(a, b)| (a - b).abs() <= 1e-9);
+            let what = if o != object || g != gripper {
+                Some(format!(
+                    "a grasp of '{o}' by '{g}', not of '{object}' by '{gripper}'"
+                ))
+            } else {
+                (!same_pose).then(|| "at another pose".to_string())
+            };
+            if let Some(what) = what {
+                return Err(DbError::NotThisGrasp {
+                    path,
+                    id: *id,
+                    what,
+                });
+            }
+            let json = serde_json::to_string(lift).expect("a lift record serialises");
+            tx.execute(
+                "UPDATE grasps SET lift = ?1 WHERE id = ?2",
+                params![json, id],
+            )
+            .map_err(|e| sql(&path, e))?;
+        }
+        tx.commit().map_err(|e| sql(&path, e))?;
+        Ok(lifts.len())
     }
 
     /// The stored properties of `object`.

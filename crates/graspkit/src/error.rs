@@ -162,7 +162,7 @@ impl From<graspkit_database::DbError> for Error {
         let kind = match &e {
             D::NoObject { .. } | D::NoGrasp { .. } => ErrorKind::NotFound,
             D::Corrupt { .. } => ErrorKind::CorruptData,
-            D::CannotOpen { .. } | D::TooNew { .. } => ErrorKind::BadInput,
+            D::CannotOpen { .. } | D::TooNew { .. } | D::NotThisGrasp { .. } => ErrorKind::BadInput,
             D::Sqlite { .. } => ErrorKind::Internal,
         };
         Error::from_source(kind, e)

@@ -9,7 +9,7 @@ use crate::mesh::load_mesh;
 pub(crate) use crate::trajectory::check_record;
 pub use crate::trajectory::{TRAJECTORY_FORMAT, TrajectoryFile};
 use graspkit_geometry::Mesh;
-use graspkit_grasp_file::GraspFile;
+use graspkit_grasp_file::{GraspFile, LiftRecord};
 use graspkit_gripper::{ClosingMode, Gripper};
 use graspkit_simulation::lift::start_penetration;
 use graspkit_simulation::object::{CollisionModel, DEFAULT_HULL_DIRECTIONS};
@@ -222,6 +222,10 @@ pub struct LiftRequest {
     /// None: as the gripper's metadata says (its sidecar's `closing_mode`).
     #[serde(default)]
     pub closing_mode: Option<ClosingMode>,
+    /// Store each grasp's verdict in this database: the grasp file must be one exported
+    /// from it (its ids the database's, its object and gripper the stored ones).
+    #[serde(default)]
+    pub db: Option<PathBuf>,
 }
 
 /// The gripper of a lift request: `g` with the request's closing mode, if it sets one.
@@ -326,7 +330,37 @@ pub fn lift(req: &LiftRequest) -> Result<LiftReport> {
     let (mesh, object) = sim_object(&req.target)?;
     let g = with_request_mode(resolve_gripper(&req.gripper)?, req);
     let file = GraspFile::read(&req.grasps)?;
-    lift_run(req, &g, &mesh, object, &file)
+    let report = lift_run(req, &g, &mesh, object, &file)?;
+    if let Some(db) = &req.db {
+        record_verdicts(db, &file, &report, req)?;
+    }
+    Ok(report)
+}
+
+/// Writes the verdicts of `report` (on the grasps of `file`) into the database `db`.
+fn record_verdicts(
+    db: &Path,
+    file: &GraspFile,
+    report: &LiftReport,
+    req: &LiftRequest,
+) -> Result<()> {
+    let lifts: Vec<(i64, graspkit_spatial::PoseJson, LiftRecord)> = file
+        .grasps
+        .iter()
+        .zip(&report.grasps)
+        .map(|(record, v)| {
+            let lift = LiftRecord {
+                verdict: v.failure.unwrap_or("held").to_string(),
+                slip: v.slip,
+                force: req.force,
+                mu: req.target.mu,
+            };
+            (record.id as i64, record.pose, lift)
+        })
+        .collect();
+    let mut db_ = crate::db::open_db(db)?;
+    db_.record_lifts(&file.object.name, &file.gripper.name, &lifts)?;
+    Ok(())
 }
 
 /// [`lift`] on a mesh already loaded (at `req.target.scale`) and a grasp file in memory;

@@ -318,6 +318,7 @@ pub fn simulate_lift(
         record,
         record_id,
         closing_mode,
+        db: None,
     };
     let mesh = object.mesh.clone();
     let r = detached(py, threads, || lift_grasps(&req, &mesh, &file))?;
