@@ -246,25 +246,20 @@ fn a_version_1_database_is_migrated_keeping_its_grasps() {
     // Version 4's lift verdict: none for grasps stored before it.
     assert_eq!(g[0].record.lift, None);
     drop(db);
-    testing::execute(&path, "UPDATE grasps SET lift = '{\"verdict\": 3}'").unwrap();
-    let e = GraspDb::open(&path)
-        .unwrap()
-        .grasps("old", None, false)
-        .unwrap_err()
-        .to_string();
-    assert!(
-        e.contains("grasp 1: stored lift-test results are not valid JSON"),
-        "{e}"
-    );
-    testing::execute(&path, "UPDATE grasps SET lift = NULL").unwrap();
-    testing::execute(&path, "UPDATE grasps SET pregrasp_joints = 'not json'").unwrap();
-    let e = GraspDb::open(&path)
-        .unwrap()
-        .grasps("old", None, false)
-        .unwrap_err()
-        .to_string();
-    assert!(
-        e.contains("grasp 1: stored pre-grasp joints are not valid JSON"),
-        "{e}"
-    );
+    for (column, value, what) in [
+        ("lift", "'{\"verdict\": 3}'", "lift-test results"),
+        ("pregrasp_joints", "'not json'", "pre-grasp joints"),
+    ] {
+        testing::execute(&path, &format!("UPDATE grasps SET {column} = {value}")).unwrap();
+        let e = GraspDb::open(&path)
+            .unwrap()
+            .grasps("old", None, false)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains(&format!("grasp 1: stored {what} are not valid JSON")),
+            "{e}"
+        );
+        testing::execute(&path, &format!("UPDATE grasps SET {column} = NULL")).unwrap();
+    }
 }

@@ -108,12 +108,7 @@ impl Search<'_> {
         let mut vars: Vec<Variable> = eg
             .bounds
             .iter()
-            .map(|&(lo, hi)| Variable {
-                lo,
-                hi,
-                jump: hi - lo,
-                circular: false,
-            })
+            .map(|&(lo, hi)| Variable::bounded(lo, hi))
             .collect();
         let amplitudes = vars.len();
         let half = ctx.object.bounding_radius + reach(ctx);

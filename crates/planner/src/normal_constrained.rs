@@ -200,12 +200,7 @@ impl NormalConstrained {
                 let vars: Vec<Variable> = lo
                     .iter()
                     .zip(hi)
-                    .map(|(&lo, &hi)| Variable {
-                        lo,
-                        hi,
-                        jump: hi - lo,
-                        circular: false,
-                    })
+                    .map(|(&lo, &hi)| Variable::bounded(lo, hi))
                     .collect();
                 let e0 = energy(start, &|_| false);
                 let mut best = e0.map(|e| (start.to_vec(), e));

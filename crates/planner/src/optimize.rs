@@ -95,6 +95,18 @@ pub(crate) struct Variable {
     pub circular: bool,
 }
 
+impl Variable {
+    /// A bounded, non-wrapping variable in `lo..=hi` whose largest jump spans the range.
+    pub fn bounded(lo: f64, hi: f64) -> Variable {
+        Variable {
+            lo,
+            hi,
+            jump: hi - lo,
+            circular: false,
+        }
+    }
+}
+
 /// A state's energy for a minimiser: None when the state is refused; `rejects` as in
 /// [`Energy`].
 pub(crate) type StateEnergy<'a> = dyn Fn(&[f64], &dyn Fn(f64) -> bool) -> Option<f64> + 'a;
@@ -261,15 +273,7 @@ mod tests {
     }
 
     fn box_vars() -> Vec<Variable> {
-        [(-1.0, 1.0), (-1.0, 1.0)]
-            .iter()
-            .map(|&(lo, hi)| Variable {
-                lo,
-                hi,
-                jump: hi - lo,
-                circular: false,
-            })
-            .collect()
+        vec![Variable::bounded(-1.0, 1.0); 2]
     }
 
     /// The best state [`anneal`] accepts on `f` from (0.9, 0.9), with the seed's stream.
