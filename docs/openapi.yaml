@@ -56,13 +56,15 @@ paths:
                       type: array
                       items:
                         type: object
-                        required: [gripper, grasps, accepted, rejected]
+                        required: [gripper, grasps, accepted, rejected, lift_tested, lift_held]
                         additionalProperties: false
                         properties:
                           gripper: {type: string}
                           grasps: {type: integer}
                           accepted: {type: integer}
                           rejected: {type: integer}
+                          lift_tested: {type: integer, description: Grasps with a stored lift-test verdict.}
+                          lift_held: {type: integer, description: Of those the ones held.}
         "401": {$ref: "#/components/responses/Unauthorized"}
         "500": {description: "The database failed.", content: {application/json: {schema: {$ref: "#/components/schemas/Error"}}}}
         "503": {$ref: "#/components/responses/OverBudget"}

@@ -591,4 +591,10 @@ fn simulate_lift_stores_its_verdicts_only_on_the_grasps_it_was_given() {
         "{held}: {}",
         stderr(&out)
     );
+    let list = graspkit(&["db", "list", "--db", s(&db)]);
+    let text = String::from_utf8_lossy(&list.stdout).to_string();
+    assert!(
+        text.contains(&format!("6 lift-tested, {held} held")),
+        "{text}"
+    );
 }

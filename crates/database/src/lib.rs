@@ -13,7 +13,9 @@ pub mod testing;
 
 pub use error::DbError;
 use error::sql;
-pub use records::{ImportReport, ObjectProperties, ObjectSummary, Review, StoredGrasp};
+pub use records::{
+    GripperSummary, ImportReport, ObjectProperties, ObjectSummary, Review, StoredGrasp,
+};
 
 use graspkit_grasp_file::{
     FORMAT, GraspFile, GripperInfo, LiftRecord, ObjectInfo, QualityModelRecord,
@@ -156,7 +158,9 @@ impl GraspDb {
             .conn
             .prepare(
                 "SELECT o.name, o.mesh, o.mesh_sha256, g.name, COUNT(s.id),
-                        SUM(s.review = 'accepted'), SUM(s.review = 'rejected'), o.mass
+                        SUM(s.review = 'accepted'), SUM(s.review = 'rejected'), o.mass,
+                        SUM(s.lift IS NOT NULL),
+                        SUM(json_extract(s.lift, '$.verdict') = 'held')
                  FROM objects o
                  LEFT JOIN grasps s ON s.object_id = o.id
                  LEFT JOIN grippers g ON g.id = s.gripper_id
@@ -174,12 +178,17 @@ impl GraspDb {
                     r.get::<_, Option<i64>>(5)?.unwrap_or(0),
                     r.get::<_, Option<i64>>(6)?.unwrap_or(0),
                     r.get::<_, Option<f64>>(7)?,
+                    [
+                        r.get::<_, Option<i64>>(8)?.unwrap_or(0),
+                        r.get::<_, Option<i64>>(9)?.unwrap_or(0),
+                    ],
                 ))
             })
             .map_err(self.err())?;
         let mut out: Vec<ObjectSummary> = Vec::new();
         for row in rows {
-            let (name, mesh, sha, gripper, n, acc, rej, mass) = row.map_err(self.err())?;
+            let (name, mesh, sha, gripper, n, acc, rej, mass, [tested, held]) =
+                row.map_err(self.err())?;
             if out.last().is_none_or(|o| o.name != name) {
                 out.push(ObjectSummary {
                     name,
@@ -190,7 +199,14 @@ impl GraspDb {
                 });
             }
             if let (Some(g), Some(o)) = (gripper, out.last_mut()) {
-                o.grippers.push((g, n as u64, acc as u64, rej as u64));
+                o.grippers.push(GripperSummary {
+                    gripper: g,
+                    grasps: n as u64,
+                    accepted: acc as u64,
+                    rejected: rej as u64,
+                    lift_tested: tested as u64,
+                    lift_held: held as u64,
+                });
             }
         }
         Ok(out)

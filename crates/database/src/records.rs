@@ -36,8 +36,20 @@ pub struct ObjectSummary {
     pub mesh: String,
     pub mesh_sha256: Option<String>,
     pub mass: Option<f64>,
-    /// Per gripper: (gripper, grasps, accepted, rejected).
-    pub grippers: Vec<(String, u64, u64, u64)>,
+    /// Per gripper, by name.
+    pub grippers: Vec<GripperSummary>,
+}
+
+/// One gripper's grasps of an object: how many, how reviewed, how lift-tested.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct GripperSummary {
+    pub gripper: String,
+    pub grasps: u64,
+    pub accepted: u64,
+    pub rejected: u64,
+    /// Grasps with a stored lift-test verdict, and of those the ones held.
+    pub lift_tested: u64,
+    pub lift_held: u64,
 }
 
 /// A stored grasp: its database id, the record as in a grasp file, and its review.

@@ -121,7 +121,15 @@ fn a_grasp_file_round_trips_through_the_database() {
     assert_eq!(objects[0].mesh_sha256.as_deref(), Some("abc"));
     assert_eq!(
         objects[0].grippers,
-        vec![("robotiq-2f85".to_string(), 25, 0, 0)]
+        vec![GripperSummary {
+            gripper: "robotiq-2f85".to_string(),
+            grasps: 25,
+            accepted: 0,
+            rejected: 0,
+            // Every odd grasp of `file` carries a "held" verdict.
+            lift_tested: 12,
+            lift_held: 12,
+        }]
     );
 }
 
@@ -151,8 +159,11 @@ fn rejected_grasps_drop_out_of_export_and_selection_lists() {
     assert_eq!(r.review_reason.as_deref(), Some("collides with the table"));
     assert_eq!(db.export("box", None).unwrap().grasps.len(), 4);
     assert_eq!(
-        db.objects().unwrap()[0].grippers[0],
-        ("barrett".into(), 5, 1, 1)
+        {
+            let c = db.objects().unwrap()[0].grippers[0].clone();
+            (c.gripper, c.grasps, c.accepted, c.rejected)
+        },
+        ("barrett".to_string(), 5, 1, 1)
     );
     // A missing id fails the whole review.
     let e = db

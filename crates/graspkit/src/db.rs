@@ -133,6 +133,10 @@ pub struct GripperCounts {
     pub grasps: u64,
     pub accepted: u64,
     pub rejected: u64,
+    /// Grasps with a stored lift-test verdict (`plan --validate`, `simulate lift --db`),
+    /// and of those the ones held.
+    pub lift_tested: u64,
+    pub lift_held: u64,
 }
 
 /// One object of the database (`graspkit db list --json`, `GET /objects`).
@@ -156,11 +160,13 @@ impl From<ObjectSummary> for ObjectListing {
             grippers: o
                 .grippers
                 .into_iter()
-                .map(|(gripper, grasps, accepted, rejected)| GripperCounts {
-                    gripper,
-                    grasps,
-                    accepted,
-                    rejected,
+                .map(|c| GripperCounts {
+                    gripper: c.gripper,
+                    grasps: c.grasps,
+                    accepted: c.accepted,
+                    rejected: c.rejected,
+                    lift_tested: c.lift_tested,
+                    lift_held: c.lift_held,
                 })
                 .collect(),
         }

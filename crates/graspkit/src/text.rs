@@ -156,9 +156,16 @@ pub fn objects_table(objects: &[ObjectListing]) -> String {
         s.push_str(&format!("{}  ({})\n", o.name, o.mesh));
         for c in &o.grippers {
             s.push_str(&format!(
-                "  {:<16} {:>7} grasps  {} accepted  {} rejected\n",
+                "  {:<16} {:>7} grasps  {} accepted  {} rejected",
                 c.gripper, c.grasps, c.accepted, c.rejected
             ));
+            if c.lift_tested > 0 {
+                s.push_str(&format!(
+                    "  {} lift-tested, {} held",
+                    c.lift_tested, c.lift_held
+                ));
+            }
+            s.push('\n');
         }
     }
     if objects.is_empty() {
