@@ -40,14 +40,16 @@ pub struct ObjectSummary {
     pub grippers: Vec<GripperSummary>,
 }
 
-/// One gripper's grasps of an object: how many, how reviewed, how lift-tested.
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// One gripper's grasps of an object: how many, how reviewed, how lift-tested (`graspkit
+/// db list --json`, `GET /objects`).
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct GripperSummary {
     pub gripper: String,
     pub grasps: u64,
     pub accepted: u64,
     pub rejected: u64,
-    /// Grasps with a stored lift-test verdict, and of those the ones held.
+    /// Grasps with a stored lift-test verdict (`plan --validate`, `simulate lift --db`),
+    /// and of those the ones held.
     pub lift_tested: u64,
     pub lift_held: u64,
 }

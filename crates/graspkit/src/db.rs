@@ -3,7 +3,9 @@
 
 use crate::error::{Error, ErrorKind, Result};
 use crate::object::locate_object_properties;
-use graspkit_database::{GraspDb, ImportReport, ObjectProperties, ObjectSummary, Review};
+use graspkit_database::{
+    GraspDb, GripperSummary, ImportReport, ObjectProperties, ObjectSummary, Review,
+};
 use graspkit_grasp_file::GraspFile;
 use serde::Serialize;
 use std::path::Path;
@@ -126,19 +128,6 @@ pub fn export_grasps(db: &Path, object: &str, gripper: Option<&str>) -> Result<G
     Ok(open_db(db)?.export(object, gripper)?)
 }
 
-/// Grasp counts of one gripper on one object.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct GripperCounts {
-    pub gripper: String,
-    pub grasps: u64,
-    pub accepted: u64,
-    pub rejected: u64,
-    /// Grasps with a stored lift-test verdict (`plan --validate`, `simulate lift --db`),
-    /// and of those the ones held.
-    pub lift_tested: u64,
-    pub lift_held: u64,
-}
-
 /// One object of the database (`graspkit db list --json`, `GET /objects`).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ObjectListing {
@@ -147,7 +136,7 @@ pub struct ObjectListing {
     pub mesh_sha256: Option<String>,
     /// kg.
     pub mass: Option<f64>,
-    pub grippers: Vec<GripperCounts>,
+    pub grippers: Vec<GripperSummary>,
 }
 
 impl From<ObjectSummary> for ObjectListing {
@@ -157,18 +146,7 @@ impl From<ObjectSummary> for ObjectListing {
             mesh: o.mesh,
             mesh_sha256: o.mesh_sha256,
             mass: o.mass,
-            grippers: o
-                .grippers
-                .into_iter()
-                .map(|c| GripperCounts {
-                    gripper: c.gripper,
-                    grasps: c.grasps,
-                    accepted: c.accepted,
-                    rejected: c.rejected,
-                    lift_tested: c.lift_tested,
-                    lift_held: c.lift_held,
-                })
-                .collect(),
+            grippers: o.grippers,
         }
     }
 }
