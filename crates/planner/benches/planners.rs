@@ -117,14 +117,7 @@ fn default_plan_robotiq_two_threads() -> usize {
         plan(
             &p,
             &c,
-            &Budget {
-                restarts: 128,
-                grasps: Some(300),
-                time_limit: None,
-                keep_without_force_closure: false,
-                min_epsilon: 0.0,
-                rank: Rank::Epsilon,
-            },
+            &Budget::new(128, Some(300)),
             1,
             &RelevanceOptions {
                 half_turn_symmetric: true,

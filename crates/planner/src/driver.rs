@@ -43,6 +43,19 @@ pub struct Budget {
 }
 
 impl Budget {
+    /// At most `restarts` restarts, stopping at `grasps` distinct grasps: no time limit,
+    /// force-closure grasps only, any epsilon, ranked by epsilon.
+    pub fn new(restarts: u64, grasps: Option<usize>) -> Budget {
+        Budget {
+            restarts,
+            grasps,
+            time_limit: None,
+            keep_without_force_closure: false,
+            min_epsilon: 0.0,
+            rank: Rank::Epsilon,
+        }
+    }
+
     /// Whether a closed grasp is eligible for output under this budget.
     fn keeps(&self, g: &Grasp) -> bool {
         self.keep_without_force_closure

@@ -29,14 +29,7 @@ fn planned(n: usize, restarts: u64) -> Vec<graspkit_grasp_file::GraspRecord> {
             options: AntipodalOptions::default(),
         },
         &ctx,
-        &Budget {
-            restarts,
-            grasps: Some(n),
-            time_limit: None,
-            keep_without_force_closure: false,
-            min_epsilon: 0.0,
-            rank: Rank::Epsilon,
-        },
+        &Budget::new(restarts, Some(n)),
         1,
         &RelevanceOptions {
             half_turn_symmetric: true,

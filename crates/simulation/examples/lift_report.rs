@@ -11,7 +11,7 @@ use graspkit_gripper::Gripper;
 use graspkit_gripper::builtin::builtin;
 use graspkit_planner::antipodal::Antipodal;
 use graspkit_planner::{
-    Budget, ContactChoice, PlanContext, PlanObject, PlanReport, Rank, RelevanceOptions, plan,
+    Budget, ContactChoice, PlanContext, PlanObject, PlanReport, RelevanceOptions, plan,
 };
 use graspkit_simulation::*;
 use graspkit_spatial::Pose;
@@ -89,14 +89,7 @@ fn main() {
 /// the object (a miss) and too deep.
 fn grasp_set(g: &Gripper, po: &PlanObject) -> (PlanReport, Vec<(&'static str, Pose)>) {
     let ctx = PlanContext::new(po, g, po.frame(0.5, 8), &ContactChoice::All).unwrap();
-    let budget = Budget {
-        restarts: 128,
-        grasps: Some(30),
-        time_limit: None,
-        keep_without_force_closure: false,
-        min_epsilon: 0.0,
-        rank: Rank::Epsilon,
-    };
+    let budget = Budget::new(128, Some(30));
     let relevance = RelevanceOptions {
         distance: 0.01,
         angle: 20f64.to_radians(),

@@ -18,14 +18,7 @@ pub static GRASPS: LazyLock<Vec<graspkit_grasp_file::GraspRecord>> = LazyLock::n
             options: AntipodalOptions::default(),
         },
         &ctx,
-        &Budget {
-            restarts: 32,
-            grasps: Some(40),
-            time_limit: None,
-            keep_without_force_closure: false,
-            min_epsilon: 0.0,
-            rank: Rank::Epsilon,
-        },
+        &Budget::new(32, Some(40)),
         1,
         &RelevanceOptions {
             half_turn_symmetric: true,
