@@ -10,3 +10,4 @@ else
 fi
 cargo test --workspace --doc --quiet
 bash scripts/python-test.sh
+bash scripts/browser-test.sh

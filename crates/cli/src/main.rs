@@ -15,6 +15,7 @@ mod select_cmd;
 mod serve_cmd;
 mod simulate_cmd;
 mod values;
+mod view_cmd;
 
 use clap::{Parser, Subcommand};
 use error::{CliError, exit_code};
@@ -60,6 +61,8 @@ enum Command {
     Select(select_cmd::SelectArgs),
     /// Serve selection over HTTP/JSON (POST /select, GET /objects, GET /health).
     Serve(serve_cmd::ServeArgs),
+    /// Look at grasps in a web page and review them: accept, reject, compare, replay.
+    View(view_cmd::ViewArgs),
     /// Design a modular gripper: add modules until a grasp reaches the desired quality.
     Design(design_cmd::DesignArgs),
     /// Physics validation of grasps (rapier3d): close, lift, shake, hold.
@@ -91,6 +94,7 @@ impl Command {
             Command::Db(cmd) => db_cmd::run(cmd),
             Command::Select(args) => select_cmd::run(args),
             Command::Serve(args) => serve_cmd::serve(args),
+            Command::View(args) => view_cmd::run(args),
             Command::Design(args) => design_cmd::run(args),
             Command::Simulate(cmd) => simulate_cmd::run(cmd),
             Command::Inhand(cmd) => inhand_cmd::run(cmd),

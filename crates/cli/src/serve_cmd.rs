@@ -109,11 +109,18 @@ pub fn serve(a: ServeArgs) -> CliResult {
         time_budget,
         header_timeout,
         max_connections: a.max_connections,
+        ..ServeOptions::default()
     };
     let listen = Listen {
         address: a.listen,
         threads: a.threads,
         logs: a.log_format,
     };
-    Ok(graspkit_service::run(&listen, service, options)?)
+    let app = graspkit_service::router(service, options.clone());
+    Ok(graspkit_service::run(
+        &listen,
+        "graspkit serve",
+        app,
+        &options,
+    )?)
 }

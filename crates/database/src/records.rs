@@ -4,7 +4,8 @@
 use graspkit_grasp_file::GraspRecord;
 
 /// What a human reviewer said of a grasp.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Review {
     Pending,
     Accepted,

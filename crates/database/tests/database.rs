@@ -177,6 +177,41 @@ fn rejected_grasps_drop_out_of_export_and_selection_lists() {
 }
 
 #[test]
+fn one_grasp_its_review_and_the_best_few_are_read_alone() {
+    let mut db = GraspDb::in_memory().unwrap();
+    db.import(&file("box", "barrett", 6), "a", &Default::default(), false)
+        .unwrap();
+    db.import(
+        &file("box", "panda-hand", 6),
+        "b",
+        &Default::default(),
+        false,
+    )
+    .unwrap();
+    let all = db.grasps("box", None, true).unwrap();
+    let (best, total) = db.best_grasps("box", 4).unwrap();
+    assert_eq!(total, 12);
+    assert_eq!(best, all[..4].to_vec(), "the first four of the full list");
+    db.review(&[all[5].id], Review::Rejected, None).unwrap();
+    assert_eq!(db.review_of(all[5].id).unwrap(), Review::Rejected);
+    assert_eq!(db.review_of(all[4].id).unwrap(), Review::Pending);
+    // Rejected grasps still count and are still listed by id.
+    assert_eq!(db.best_grasps("box", 100).unwrap().0.len(), 12);
+    let one = db.grasp("box", all[5].id).unwrap();
+    assert_eq!((one.id, one.review), (all[5].id, Review::Rejected));
+    assert_eq!(one.record, all[5].record);
+    for e in [
+        db.grasp("box", 999).unwrap_err(),
+        db.review_of(999).unwrap_err(),
+    ] {
+        assert!(e.to_string().contains("no grasp with id 999"), "{e}");
+    }
+    assert!(db.grasp("ball", all[0].id).is_err());
+    let info = db.object_info("box").unwrap();
+    assert_eq!((info.mesh.as_str(), info.scale), ("box.stl", 1.0));
+}
+
+#[test]
 fn imports_append_or_replace_per_object_and_gripper() {
     let mut db = GraspDb::in_memory().unwrap();
     db.import(&file("can", "a", 3), "1", &Default::default(), false)

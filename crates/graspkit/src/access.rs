@@ -154,7 +154,7 @@ impl ServicePolicy {
 /// `root/rel`, if it is a regular file inside `root` once every symlink is resolved; `rel`
 /// must be relative and free of `..`. The same `None` for a missing file, an escape and a
 /// device, so the answer tells nothing about what lies outside the folder.
-fn confined(root: &Path, rel: &str) -> Option<PathBuf> {
+pub(crate) fn confined(root: &Path, rel: &str) -> Option<PathBuf> {
     let rel_path = Path::new(rel);
     let plain = !rel.is_empty()
         && !rel.contains('\0')

@@ -18,6 +18,7 @@
 //! | design a modular gripper | [`design::design`] | [`design::DesignRequest`] → [`design::DesignReport`] |
 //! | lift-test grasps | [`simulate::lift`] | [`simulate::LiftRequest`] → [`simulate::LiftReport`] |
 //! | belt pull-in | [`simulate::pull_in`] | [`simulate::PullInRequest`] → [`simulate::PullInReport`] |
+//! | look at and review grasps | [`view::Viewer`] | [`view::ViewerOptions`] → [`view::ViewerInfo`], [`view::ObjectGrasps`], [`view::GripperView`], [`view::ReviewChange`], [`view::ReplayView`] |
 //!
 //! Parallel use cases (plan, design, lift) run on the caller's rayon pool: install one
 //! with `rayon::ThreadPoolBuilder` to choose the thread count; results do not depend on it.
@@ -52,6 +53,7 @@ pub mod simulate;
 pub mod text;
 pub mod trajectory;
 pub mod validate;
+pub mod view;
 
 pub use error::{Error, ErrorKind, Result};
 pub use graspkit_files::{max_bytes as max_file_bytes, set_max_bytes as set_max_file_bytes};

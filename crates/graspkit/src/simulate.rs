@@ -440,7 +440,8 @@ fn lift_run(
         );
         let file = TrajectoryFile {
             format: TRAJECTORY_FORMAT.to_string(),
-            object: object_name.clone(),
+            object: req.target.object.display().to_string(),
+            scale: req.target.scale,
             gripper: g.name().to_string(),
             grasp_id: Some(req.record_id),
             verdict: Some(run.failure.map_or("held", |f| f.as_str()).to_string()),

@@ -39,6 +39,9 @@ pub struct TrajectoryFile {
     pub format: String,
     /// The object's file (or name).
     pub object: String,
+    /// The factor the file's coordinates were multiplied by (1 when absent).
+    #[serde(default = "unit_scale", skip_serializing_if = "is_unit")]
+    pub scale: f64,
     pub gripper: String,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub grasp_id: Option<u64>,
@@ -59,6 +62,7 @@ impl TrajectoryFile {
         TrajectoryFile {
             format: TRAJECTORY_FORMAT.to_string(),
             object: target.object.display().to_string(),
+            scale: target.scale,
             gripper: gripper.name().to_string(),
             grasp_id: None,
             verdict: None,
@@ -77,6 +81,9 @@ impl TrajectoryFile {
                 "format '{}' is not {TRAJECTORY_FORMAT}",
                 file.format
             )));
+        }
+        if !(file.scale.is_finite() && file.scale > 0.0) {
+            return Err(bad(&"scale must be a positive number"));
         }
         if let Some(t) = &file.trajectory {
             check_trajectory(t).map_err(|e| bad(&e))?;
@@ -98,6 +105,14 @@ impl TrajectoryFile {
         };
         write_file(path, &bytes)
     }
+}
+
+fn unit_scale() -> f64 {
+    1.0
+}
+
+fn is_unit(s: &f64) -> bool {
+    *s == 1.0
 }
 
 /// A read trajectory's frames: finite, increasing times, one pose per link each.

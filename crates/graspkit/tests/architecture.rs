@@ -170,7 +170,9 @@ fn files_and_functions_are_short_front_ends_build_no_json_and_one_crate_names_th
         if lines > 600 {
             problems.push(format!("{rel}: {lines} lines (at most 600)"));
         }
-        let front_end = rel.contains("crates/cli/src") || rel.contains("crates/service/src");
+        let front_end = ["crates/cli/src", "crates/service/src", "crates/viewer/src"]
+            .iter()
+            .any(|f| rel.contains(f));
         if front_end && text.contains("json!(") {
             problems.push(format!("{rel}: builds JSON by hand (json!)"));
         }

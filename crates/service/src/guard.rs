@@ -27,16 +27,20 @@ pub struct ServeOptions {
     pub header_timeout: Duration,
     /// Most connections open at once; more wait in the kernel's accept queue.
     pub max_connections: usize,
+    /// Paths answered without the token: `GET /health`, and for the viewer its page and
+    /// script (they hold no data; the data endpoints they call need the token).
+    pub open_paths: &'static [&'static str],
 }
 
 impl Default for ServeOptions {
-    /// No token, a 10 s budget, 10 s for headers, 1024 connections.
+    /// No token, a 10 s budget, 10 s for headers, 1024 connections, `/health` open.
     fn default() -> Self {
         ServeOptions {
             token: None,
             time_budget: Duration::from_secs(10),
             header_timeout: Duration::from_secs(10),
             max_connections: 1024,
+            open_paths: &["/health"],
         }
     }
 }
@@ -117,17 +121,22 @@ fn request_id(req: &Request) -> String {
         .unwrap_or_else(|| format!("r{}", NEXT_ID.fetch_add(1, Ordering::Relaxed)))
 }
 
+/// `router` behind [`guard`] with `options`: what every server of graspkit's answers
+/// through.
+pub fn guarded(router: axum::Router, options: ServeOptions) -> axum::Router {
+    router.layer(axum::middleware::from_fn_with_state(
+        Arc::new(options),
+        guard,
+    ))
+}
+
 /// The middleware: id, token, budget, log.
-pub(crate) async fn guard(
-    State(options): State<Arc<ServeOptions>>,
-    req: Request,
-    next: Next,
-) -> Response {
+async fn guard(State(options): State<Arc<ServeOptions>>, req: Request, next: Next) -> Response {
     let start = Instant::now();
     let id = request_id(&req);
     let method = req.method().clone();
     let path = req.uri().path().to_string();
-    let open = path == "/health";
+    let open = options.open_paths.contains(&path.as_str());
     let mut response = match &options.token {
         Some(t) if !open && !t.admits(req.headers().get(header::AUTHORIZATION)) => {
             let mut r = ApiError::new(

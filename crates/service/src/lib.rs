@@ -11,7 +11,7 @@
 
 mod guard;
 mod server;
-pub use guard::{MIN_TOKEN_BYTES, ServeOptions, Token, TokenError};
+pub use guard::{MIN_TOKEN_BYTES, ServeOptions, Token, TokenError, guarded};
 pub use server::{Listen, LogFormat, run, serve};
 
 use axum::extract::rejection::JsonRejection;
@@ -88,12 +88,8 @@ impl IntoResponse for ApiError {
     }
 }
 
-async fn health() -> Json<Health> {
-    Json(Health { status: "ok" })
-}
-
 /// Runs `f` on the blocking pool.
-async fn blocking<T: Send + 'static>(
+pub async fn blocking<T: Send + 'static>(
     f: impl FnOnce() -> Result<T, Error> + Send + 'static,
 ) -> Result<T, ApiError> {
     tokio::task::spawn_blocking(f)
@@ -117,10 +113,7 @@ async fn select(
     State(service): State<Arc<SelectionService>>,
     body: Result<Json<SelectRequest>, JsonRejection>,
 ) -> Result<Json<SelectionReport>, ApiError> {
-    let Json(req) = body.map_err(|e| ApiError {
-        status: e.status(),
-        message: e.body_text(),
-    })?;
+    let req = json_body(body)?;
     blocking(move || service.select(&req, None)).await.map(Json)
 }
 
@@ -140,18 +133,28 @@ async fn not_found() -> ApiError {
     }
 }
 
-/// The router (for tests and for [`serve`]).
+/// `GET /health`: the server is up.
+pub async fn health() -> Json<Health> {
+    Json(Health { status: "ok" })
+}
+
+/// A JSON body, or the extractor's refusal as an [`ApiError`] with its status.
+pub fn json_body<T>(body: Result<Json<T>, JsonRejection>) -> Result<T, ApiError> {
+    body.map(|Json(t)| t).map_err(|e| ApiError {
+        status: e.status(),
+        message: e.body_text(),
+    })
+}
+
+/// The selection service's router, guarded (for tests and for [`serve`]).
 pub fn router(service: Arc<SelectionService>, options: ServeOptions) -> Router {
-    Router::new()
+    let app = Router::new()
         .route("/health", get(health))
         .route("/objects", get(objects))
         .route("/select", post(select))
         .method_not_allowed_fallback(method_not_allowed)
         .fallback(not_found)
         .layer(DefaultBodyLimit::max(MAX_BODY))
-        .with_state(service)
-        .layer(axum::middleware::from_fn_with_state(
-            Arc::new(options),
-            guard::guard,
-        ))
+        .with_state(service);
+    guarded(app, options)
 }

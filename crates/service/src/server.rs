@@ -3,8 +3,8 @@
 //! Written out (rather than `axum::serve`) because axum's loop sets no timer, so a client
 //! that connects and sends nothing held its connection forever.
 
-use crate::{ServeOptions, router};
-use graspkit::select::SelectionService;
+use crate::ServeOptions;
+use axum::Router;
 use graspkit::{Error, ErrorKind};
 use hyper_util::rt::{TokioIo, TokioTimer};
 use hyper_util::server::graceful::GracefulShutdown;
@@ -41,15 +41,11 @@ pub struct Listen {
     pub logs: LogFormat,
 }
 
-/// Starts a runtime, binds `listen.address` and serves until SIGINT or SIGTERM (blocking).
-/// Prints the bound address to stderr, and a warning when it is reachable from other
-/// hosts without a token. A bad address is bad input; a runtime or socket failure is
-/// internal.
-pub fn run(
-    listen: &Listen,
-    service: Arc<SelectionService>,
-    options: ServeOptions,
-) -> Result<(), Error> {
+/// Starts a runtime, binds `listen.address` and serves `app` (a [`crate::guarded`]
+/// router) until SIGINT or SIGTERM (blocking). Prints, as `who`, the bound address to
+/// stderr and a warning when it is reachable from other hosts without a token. A bad
+/// address is bad input; a runtime or socket failure is internal.
+pub fn run(listen: &Listen, who: &str, app: Router, options: &ServeOptions) -> Result<(), Error> {
     let internal =
         |what: &str, e: std::io::Error| Error::new(ErrorKind::Internal, format!("{what}: {e}"));
     let mut rt = tokio::runtime::Builder::new_multi_thread();
@@ -67,17 +63,17 @@ pub fn run(
         let addr = listener
             .local_addr()
             .map_err(|e| internal("the listening socket", e))?;
-        eprintln!("graspkit serve: listening on http://{addr}");
+        eprintln!("{who}: listening on http://{addr}");
         if !addr.ip().is_loopback() && options.token.is_none() {
             eprintln!(
-                "graspkit serve: warning: listening beyond this machine without --token-file; any host that reaches {addr} can query the database"
+                "{who}: warning: listening beyond this machine without --token-file; any host that reaches {addr} can query the database"
             );
         }
         init_logs(listen.logs);
-        serve(listener, service, options)
+        serve(listener, app, options)
             .await
             .map_err(|e| internal("the server failed", e))?;
-        eprintln!("graspkit serve: stopped");
+        eprintln!("{who}: stopped");
         Ok(())
     })
 }
@@ -95,16 +91,15 @@ fn init_logs(format: LogFormat) {
     };
 }
 
-/// Serves on `listener` until SIGINT or SIGTERM, then finishes in-flight requests (up to
-/// 30 s).
+/// Serves `app` on `listener` until SIGINT or SIGTERM, then finishes in-flight requests
+/// (up to 30 s), with the connection limits of `options`.
 pub async fn serve(
     listener: tokio::net::TcpListener,
-    service: Arc<SelectionService>,
-    options: ServeOptions,
+    app: Router,
+    options: &ServeOptions,
 ) -> std::io::Result<()> {
     let header_timeout = options.header_timeout;
     let permits = Arc::new(Semaphore::new(options.max_connections.max(1)));
-    let app = router(service, options);
     let graceful = GracefulShutdown::new();
     let mut stop = std::pin::pin!(shutdown_signal());
     loop {
