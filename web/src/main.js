@@ -405,6 +405,8 @@ async function boot() {
   window.addEventListener('resize', () => view.requestRender());
   requestAnimationFrame(frame);
   performance.mark('boot');
+  view.warmUp();
+  performance.mark('compiled');
   state.info = await infoRequest;
   performance.mark('info');
   const objects = state.info.objects.map((o) => o.name);

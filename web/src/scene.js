@@ -138,6 +138,30 @@ export class GraspScene {
     this.needsRender = true;
   }
 
+  // Compiles the shader programs the view will need (object, arrows, gripper, cones) on
+  // stand-ins, while the grasps are still on their way: in software WebGL that compile
+  // took a sixth of the time to the first frame.
+  warmUp() {
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute([0, 0, 0, 1, 0, 0, 0, 1, 0], 3));
+    g.setAttribute('color', new THREE.Float32BufferAttribute([1, 1, 1, 1, 1, 1, 1, 1, 1], 3));
+    g.setAttribute('normal', new THREE.Float32BufferAttribute([0, 0, 1, 0, 0, 1, 0, 0, 1], 3));
+    const stand = new THREE.Group();
+    stand.add(
+      new THREE.Mesh(g, new THREE.MeshLambertMaterial({ color: OBJECT_COLOR })),
+      new THREE.Mesh(g, new THREE.MeshLambertMaterial({ transparent: true, opacity: 0.5, depthWrite: false })),
+      new THREE.LineSegments(g, new THREE.LineBasicMaterial({ vertexColors: true })),
+      new THREE.Mesh(g, new THREE.MeshBasicMaterial({ vertexColors: true, side: THREE.DoubleSide })),
+      new THREE.Mesh(g, new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.25, side: THREE.DoubleSide, depthWrite: false })),
+      new THREE.InstancedMesh(g, new THREE.MeshBasicMaterial(), 1),
+    );
+    this.scene.add(stand);
+    this.renderer.compile(this.scene, this.camera);
+    this.scene.remove(stand);
+    stand.traverse((o) => o.material?.dispose());
+    g.dispose();
+  }
+
   resize() {
     const w = this.canvas.clientWidth;
     const h = this.canvas.clientHeight;

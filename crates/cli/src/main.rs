@@ -5,6 +5,7 @@
 mod db_cmd;
 mod design_cmd;
 mod error;
+mod frog_cmd;
 mod gripper_cmd;
 mod inhand_cmd;
 mod mesh_cmd;
@@ -71,6 +72,9 @@ enum Command {
     /// In-hand manipulation with belt fingers (BOP): primitives, capability, planning.
     #[command(subcommand)]
     Inhand(inhand_cmd::InhandCommand),
+    /// The FROG soft gripper: flexure torsion data and its viscoelastic model.
+    #[command(subcommand)]
+    Frog(frog_cmd::FrogCommand),
 }
 
 impl Command {
@@ -98,6 +102,7 @@ impl Command {
             Command::Design(args) => design_cmd::run(args),
             Command::Simulate(cmd) => simulate_cmd::run(cmd),
             Command::Inhand(cmd) => inhand_cmd::run(cmd),
+            Command::Frog(cmd) => frog_cmd::run(cmd),
         }
     }
 }

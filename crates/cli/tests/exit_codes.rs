@@ -28,6 +28,8 @@ impl Fixture {
             "bad.stl",
             "solid x\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 zz\n",
         );
+        f.write("chirp_gap.csv", "t,angle,torque\n0,0,0\n0.1,0,0\n0.3,0,0\n");
+        f.write("chirp_nan.csv", "t,angle,torque\n0,0,0\n0.1,NaN,0\n");
         f.write("unit.json", r#"{"position": {"x": 0, "y": 0, "z": 0.1}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}"#);
         f.write("long.json", r#"{"position": {"x": 0, "y": 0, "z": 0.1}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 3}}"#);
         f.write("huge.json", r#"{"position": {"x": 1e999, "y": 0, "z": 0}, "orientation": {"x": 0, "y": 0, "z": 0, "w": 1}}"#);
@@ -296,6 +298,36 @@ const CASES: &[(&str, &str, i32, &str)] = &[
         "simulate pull-in --object @box.stl --gripper robotiq-2f85 --pose @unit.json",
         2,
         "belts",
+    ),
+    (
+        "a torsion record with a gap",
+        "frog flexure-fit --data @chirp_gap.csv",
+        2,
+        "chirp_gap.csv:4",
+    ),
+    (
+        "a torsion record with NaN",
+        "frog flexure-fit --data @chirp_nan.csv",
+        2,
+        "chirp_nan.csv:3",
+    ),
+    (
+        "a torsion record that is a device",
+        "frog flexure-fit --data /dev/zero",
+        2,
+        "/dev/zero",
+    ),
+    (
+        "a fit of order 0",
+        "frog flexure-fit --data @chirp_gap.csv --order 0",
+        2,
+        "--order",
+    ),
+    (
+        "a chirp of 10^12 samples",
+        "frog flexure-data -o @big.csv --dt 1e-9",
+        2,
+        "4,000,000 samples",
     ),
     ("unknown command", "frobnicate", 2, "frobnicate"),
 ];

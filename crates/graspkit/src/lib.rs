@@ -18,6 +18,7 @@
 //! | design a modular gripper | [`design::design`] | [`design::DesignRequest`] → [`design::DesignReport`] |
 //! | lift-test grasps | [`simulate::lift`] | [`simulate::LiftRequest`] → [`simulate::LiftReport`] |
 //! | belt pull-in | [`simulate::pull_in`] | [`simulate::PullInRequest`] → [`simulate::PullInReport`] |
+//! | FROG flexure data and fit | [`frog::flexure_data`], [`frog::flexure_fit`] | [`frog::FlexureDataRequest`] → [`frog::TorqueRecord`]; [`frog::FlexureFitRequest`] → [`frog::FlexureFitReport`] |
 //! | look at and review grasps | [`view::Viewer`] | [`view::ViewerOptions`] → [`view::ViewerInfo`], [`view::ObjectGrasps`], [`view::GripperView`], [`view::ReviewChange`], [`view::ReplayView`] |
 //!
 //! Parallel use cases (plan, design, lift) run on the caller's rayon pool: install one
@@ -38,6 +39,7 @@ pub mod access;
 pub mod db;
 pub mod design;
 pub mod error;
+pub mod frog;
 pub mod grasp;
 mod grasp_cache;
 pub mod gripper;

@@ -427,3 +427,60 @@ fn paper_table_text(paper: &[graspkit_design::paper::PaperTrial]) -> String {
     }
     s
 }
+
+impl Display for crate::frog::FlexureFitReport {
+    fn fmt(&self, f: &mut Formatter) -> fmt::Result {
+        let r = self;
+        writeln!(
+            f,
+            "Generalized Maxwell fit of {} samples: {} branches, {} iterations, mse {:.3e} N²m²",
+            r.samples,
+            r.model.branches.len(),
+            r.iterations,
+            r.mse
+        )?;
+        writeln!(f, "  k_inf {:.5} N·m/rad", r.model.k_inf)?;
+        writeln!(f, "  branch   k (N·m/rad)   T (s)")?;
+        for (i, b) in r.model.branches.iter().enumerate() {
+            writeln!(
+                f,
+                "  {i:>6}   {:>11.5}   {:>9.3}",
+                b.stiffness, b.time_constant
+            )?;
+        }
+        let list = |v: &[f64]| {
+            v.iter()
+                .map(|x| format!("{x:.4}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        writeln!(f, "  poles (1/s)  {}", list(&r.poles))?;
+        writeln!(f, "  zeros (1/s)  {}", list(&r.zeros))?;
+        writeln!(
+            f,
+            "relaxation 500 s after a 1.5 s ramp to 40°: {:.3} of the torque at the ramp's end (thesis ≈ 0.6)",
+            r.relaxation
+        )?;
+        writeln!(
+            f,
+            "soft grasp force after 500 s: {:+.0} % (thesis ≈ +120 % at ε = 0.1 N)",
+            100.0 * r.soft_force_increase
+        )?;
+        if let Some(c) = &r.reference {
+            let within = |e: Option<f64>| match e {
+                Some(e) => format!("within {:.2} %", 100.0 * e),
+                None => format!("{} of {}", r.poles.len(), c.poles.len()),
+            };
+            writeln!(
+                f,
+                "against the reference: poles {}, zeros {}; step to 45° (500 s) mse {:.3e} N²m², peak {:+.2} %; reference relaxation {:.3}",
+                within(c.pole_error),
+                within(c.zero_error),
+                c.step.mse,
+                100.0 * c.step.peak_error,
+                c.relaxation
+            )?;
+        }
+        Ok(())
+    }
+}
