@@ -23,8 +23,7 @@ export const api = {
   info: () => get('/api/info'),
   grasps: (object) => get(`/api/objects/${encodeURIComponent(object)}/grasps`),
   mesh: (object) => get(`/api/objects/${encodeURIComponent(object)}/mesh`),
-  gripper: (object, id) =>
-    get(`/api/objects/${encodeURIComponent(object)}/grasps/${id}/gripper`),
+  grasp: (object, id) => get(`/api/objects/${encodeURIComponent(object)}/grasps/${id}`),
   replay: (index) => get(`/api/replays/${index}`),
   review: async (id, review) =>
     answer(

@@ -71,13 +71,29 @@ function rowHtml(g) {
 function refreshList() {
   state.shown = state.grasps.filter(visible).sort(SORTS[$('sort').value]);
   const list = $('grasp-list');
-  list.replaceChildren(...state.shown.map((g) => {
+  const row = (g) => {
     const li = document.createElement('li');
     li.dataset.id = g.id;
     li.innerHTML = rowHtml(g);
     li.addEventListener('click', () => select(g));
     return li;
-  }));
+  };
+  // The first screenful now, the rest after the first frame: laying out a thousand rows
+  // before it delayed the first paint by a tenth of a second.
+  const first = 60;
+  list.replaceChildren(...state.shown.slice(0, first).map(row));
+  const rest = state.shown.slice(first);
+  const generation = (state.listGeneration = (state.listGeneration ?? 0) + 1);
+  if (rest.length) {
+    state.pending += 1;
+    requestAnimationFrame(() => setTimeout(() => {
+      if (generation === state.listGeneration) {
+        list.append(...rest.map(row));
+        markRows();
+      }
+      state.pending -= 1;
+    }, 0));
+  }
   $('grasp-count').textContent = `${state.shown.length} of ${state.grasps.length}`;
   markRows();
   view.updateArrows(visible, colorOf);
@@ -110,26 +126,26 @@ function detailHtml(g) {
     <dt>energy</dt><dd id="detail-energy">${fmt(g.energy)}</dd>
     <dt>gripper</dt><dd>${g.gripper}</dd>
     <dt>planner</dt><dd id="detail-planner">${g.planner.name} (seed ${g.planner.seed}, restart ${g.planner.restart})</dd>
-    <dt>contacts</dt><dd>${g.contacts.length}</dd>
+    <dt>contacts</dt><dd>${g.contacts}</dd>
     <dt>p_OG</dt><dd>${fmt(p.x, 3)}, ${fmt(p.y, 3)}, ${fmt(p.z, 3)} m</dd>
     <dt>lift test</dt><dd id="detail-lift">${lift}</dd>
     <dt>review</dt><dd id="detail-review" class="review-${g.review}">${g.review}</dd>
   </dl>`;
 }
 
-// The posed gripper of `g`, fetched once per grasp.
-const grippers = new Map();
-async function gripperOf(g) {
+// The grasp in full (contacts, joints) with its posed gripper, fetched once per grasp.
+const details = new Map();
+async function detailOf(g) {
   const key = `${state.object}/${g.id}`;
-  if (!grippers.has(key)) {
+  if (!details.has(key)) {
     try {
-      grippers.set(key, await api.gripper(state.object, g.id));
+      details.set(key, await api.grasp(state.object, g.id));
     } catch (e) {
       showError(e);
       return null;
     }
   }
-  return grippers.get(key);
+  return details.get(key);
 }
 
 // Shows `g` (slot A, or B beside the pinned grasp in compare mode).
@@ -143,10 +159,11 @@ async function select(g) {
   }
   const slot = state.pinned ? 'B' : 'A';
   state.pending += 1;
-  const gripper = await gripperOf(g);
+  const detail = await detailOf(g);
   state.pending -= 1;
   if (state.current !== g) return;
-  view.showGrasp(slot, g, gripper, state.mu);
+  if (detail?.gripper_note) showError(new Error(detail.gripper_note));
+  view.showGrasp(slot, g, detail, state.mu);
   if (state.pinned) $('label-b').textContent = `#${g.id} ε ${fmt(g.quality.epsilon, 3)}`;
   view.updateArrows(visible, colorOf);
 }

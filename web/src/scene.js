@@ -299,10 +299,10 @@ export class GraspScene {
     return line ? this.grasps[Math.floor(line.index / 2)] : null;
   }
 
-  // Shows grasp `g` in slot A or B: its gripper (`gripperView`, in O) half transparent,
-  // each contact a dot and its friction cone (half-angle atan mu) opening out of the
-  // surface against the inward normal.
-  showGrasp(slot, g, gripperView, mu) {
+  // Shows grasp `g` in slot A or B: its gripper (`detail.links`, in O) half transparent,
+  // each contact of `detail.grasp` a dot and its friction cone (half-angle atan mu)
+  // opening out of the surface against the inward normal.
+  showGrasp(slot, g, detail, mu) {
     const old = this.selected[slot];
     if (old?.group) {
       this.content.remove(old.group);
@@ -314,8 +314,9 @@ export class GraspScene {
       return;
     }
     const group = new THREE.Group();
-    if (gripperView) group.add(mergedParts(gripperView.links, 0.55));
-    if (g.contacts.length) group.add(...contactMeshes(g.contacts, this.radius, mu));
+    if (detail?.links.length) group.add(mergedParts(detail.links, 0.55));
+    const contacts = detail?.grasp.contacts ?? [];
+    if (contacts.length) group.add(...contactMeshes(contacts, this.radius, mu));
     this.content.add(group);
     this.selected[slot] = { id: g.id, group };
     this.requestRender();

@@ -11,7 +11,7 @@
 //! | `GET /api/info` | [`graspkit::view::ViewerInfo`] |
 //! | `GET /api/objects/{object}/grasps` | [`graspkit::view::ObjectGrasps`] |
 //! | `GET /api/objects/{object}/mesh` | [`graspkit::view::ObjectMesh`] |
-//! | `GET /api/objects/{object}/grasps/{id}/gripper` | [`graspkit::view::GripperView`] |
+//! | `GET /api/objects/{object}/grasps/{id}` | [`graspkit::view::GraspDetail`] |
 //! | `POST /api/grasps/{id}/review` `{"review": "accepted"}` | [`graspkit::view::ReviewChange`] |
 //! | `GET /api/replays/{index}` | [`graspkit::view::ReplayView`] |
 //!
@@ -29,7 +29,7 @@ use axum::response::{IntoResponse, Response};
 use axum::routing::{get, post};
 use axum::{Json, Router};
 use graspkit::view::{
-    GripperView, ObjectGrasps, ObjectMesh, ReplayView, Review, ReviewChange, Viewer, ViewerInfo,
+    GraspDetail, ObjectGrasps, ObjectMesh, ReplayView, Review, ReviewChange, Viewer, ViewerInfo,
 };
 use graspkit_service::{ApiError, ServeOptions, blocking, guarded, health, json_body};
 use serde::Deserialize;
@@ -104,12 +104,12 @@ async fn mesh(
     blocking(move || v.mesh(&object)).await.map(Json)
 }
 
-async fn gripper(
+async fn grasp(
     State(v): Shared,
     at: Result<Path<(String, i64)>, PathRejection>,
-) -> Result<Json<GripperView>, ApiError> {
+) -> Result<Json<GraspDetail>, ApiError> {
     let (object, id) = param(at)?;
-    blocking(move || v.gripper(&object, id)).await.map(Json)
+    blocking(move || v.grasp(&object, id)).await.map(Json)
 }
 
 async fn review(
@@ -164,7 +164,7 @@ pub fn router(viewer: Arc<Viewer>, options: ServeOptions, loopback_only: bool) -
         .route("/api/info", get(info))
         .route("/api/objects/{object}/grasps", get(grasps))
         .route("/api/objects/{object}/mesh", get(mesh))
-        .route("/api/objects/{object}/grasps/{id}/gripper", get(gripper))
+        .route("/api/objects/{object}/grasps/{id}", get(grasp))
         .route("/api/grasps/{id}/review", post(review))
         .route("/api/replays/{index}", get(replay))
         .method_not_allowed_fallback(method_not_allowed)

@@ -125,10 +125,15 @@ async fn the_page_reads_the_database_and_reviews_land_in_it() {
 
     // The posed gripper: every vertex within reach of the grasp frame's origin.
     let id = list[0]["id"].as_i64().unwrap();
-    let (s, gripper) = call(&app, get(&format!("/api/objects/box/grasps/{id}/gripper"))).await;
-    assert_eq!(s, StatusCode::OK, "{gripper}");
-    assert_eq!(gripper["gripper"], "robotiq-2f85");
-    let links = gripper["links"].as_array().unwrap();
+    let (s, detail) = call(&app, get(&format!("/api/objects/box/grasps/{id}"))).await;
+    assert_eq!(s, StatusCode::OK, "{detail}");
+    assert_eq!(detail["grasp"]["gripper"], "robotiq-2f85");
+    assert_eq!(detail["grasp"]["id"], id);
+    let contacts = detail["grasp"]["contacts"].as_array().unwrap();
+    assert_eq!(contacts.len() as u64, list[0]["contacts"].as_u64().unwrap());
+    assert!(contacts[0]["normal"]["x"].is_number());
+    assert!(detail.get("gripper_note").is_none());
+    let links = detail["links"].as_array().unwrap();
     assert!(links.len() >= 3, "{} links", links.len());
     let p = &list[0]["pose"]["position"];
     let origin = ["x", "y", "z"].map(|k| p[k].as_f64().unwrap());
@@ -166,14 +171,8 @@ async fn unknown_names_bad_bodies_and_foreign_hosts_are_refused() {
     let app = app(viewer(ViewSource::Database(db.clone()), None));
     let cases = [
         (get("/api/objects/nothing/grasps"), StatusCode::NOT_FOUND),
-        (
-            get("/api/objects/box/grasps/999999/gripper"),
-            StatusCode::NOT_FOUND,
-        ),
-        (
-            get("/api/objects/box/grasps/x/gripper"),
-            StatusCode::BAD_REQUEST,
-        ),
+        (get("/api/objects/box/grasps/999999"), StatusCode::NOT_FOUND),
+        (get("/api/objects/box/grasps/x"), StatusCode::BAD_REQUEST),
         (get("/api/replays/0"), StatusCode::NOT_FOUND),
         (
             get("/api/replays/18446744073709551616"),
@@ -352,4 +351,22 @@ fn a_missing_database_or_an_empty_start_is_bad_input() {
         .err()
         .unwrap();
     assert_eq!(e.kind(), graspkit::ErrorKind::BadInput, "{e}");
+}
+
+#[tokio::test]
+async fn a_grasp_of_an_unknown_gripper_comes_without_links_and_says_why() {
+    let (_dir, db) = database();
+    graspkit_database::testing::execute(&db, "UPDATE grippers SET name = 'my-hand'").unwrap();
+    let app = app(viewer(ViewSource::Database(db), None));
+    let (_, grasps) = call(&app, get("/api/objects/box/grasps")).await;
+    let id = grasps["grasps"][0]["id"].as_i64().unwrap();
+    let (s, detail) = call(&app, get(&format!("/api/objects/box/grasps/{id}"))).await;
+    assert_eq!(s, StatusCode::OK, "{detail}");
+    assert_eq!(detail["links"].as_array().unwrap().len(), 0);
+    assert!(!detail["grasp"]["contacts"].as_array().unwrap().is_empty());
+    let note = detail["gripper_note"].as_str().unwrap();
+    assert!(
+        note.contains("my-hand") && note.contains("--gripper-urdf"),
+        "{note}"
+    );
 }

@@ -23,9 +23,13 @@ use crate::mesh::load_mesh;
 use crate::object::locate_object_properties;
 use graspkit_database::GraspDb;
 use graspkit_geometry::Mesh;
-use graspkit_grasp_file::{GraspFile, GraspRecord, QualityModelRecord};
+use graspkit_grasp_file::{
+    GraspFile, GraspRecord, LiftRecord, PlannerRecord, QualityModelRecord, QualityRecord,
+};
+use graspkit_gripper::Gripper;
 use graspkit_gripper::kinematics::link_poses_in_object;
 use graspkit_spatial::Pose;
+use graspkit_spatial::PoseJson;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
@@ -64,8 +68,45 @@ pub struct ViewerInfo {
     pub replays: Vec<ReplayListing>,
 }
 
-/// A stored grasp as the page lists it: the grasp file's record (its `id` the database
-/// id; pose `X_OG`, contacts in O) with its gripper and review.
+/// A stored grasp as the page lists it: what the arrows, the list and its filters need
+/// (`id` the database id, `pose` `X_OG`); the contacts and joints come with
+/// [`GraspDetail`]. A thousand full records were 2.3 MB of JSON, a third of the page's
+/// first paint.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GraspSummary {
+    pub id: i64,
+    pub gripper: String,
+    pub review: Review,
+    pub pose: PoseJson,
+    pub quality: QualityRecord,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub energy: Option<f64>,
+    pub planner: PlannerRecord,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lift: Option<LiftRecord>,
+    /// How many contacts.
+    pub contacts: usize,
+}
+
+impl From<&GraspView> for GraspSummary {
+    fn from(g: &GraspView) -> GraspSummary {
+        let r = &g.record;
+        GraspSummary {
+            id: r.id as i64,
+            gripper: g.gripper.clone(),
+            review: g.review,
+            pose: r.pose,
+            quality: r.quality,
+            energy: r.energy,
+            planner: r.planner.clone(),
+            lift: r.lift.clone(),
+            contacts: r.contacts.len(),
+        }
+    }
+}
+
+/// A stored grasp in full: the grasp file's record (its `id` the database id; pose
+/// `X_OG`, contacts in O) with its gripper and review.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct GraspView {
     pub gripper: String,
@@ -85,7 +126,7 @@ pub struct ObjectGrasps {
     pub total: usize,
     /// The friction model the grasps were scored with (for the friction cones drawn).
     pub quality_model: Option<QualityModelRecord>,
-    pub grasps: Vec<GraspView>,
+    pub grasps: Vec<GraspSummary>,
 }
 
 /// `GET /api/objects/{object}/mesh`: the object's triangles in O (metres, at the stored
@@ -98,13 +139,15 @@ pub struct ObjectMesh {
     pub changed_since_import: bool,
 }
 
-/// `GET /api/objects/{object}/grasps/{id}/gripper`: the gripper's links at the grasp's
-/// joints, posed by `X_OG`, in O.
+/// `GET /api/objects/{object}/grasps/{id}`: the grasp in full and its gripper's links at
+/// the grasp's joints, posed by `X_OG`, in O (empty, with `gripper_note`, when the viewer
+/// does not know the gripper).
 #[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct GripperView {
-    pub id: i64,
-    pub gripper: String,
+pub struct GraspDetail {
+    pub grasp: GraspView,
     pub links: Vec<PartView>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gripper_note: Option<String>,
 }
 
 /// `POST /api/grasps/{id}/review`: what a review changed (the previous state, for undo).
@@ -226,12 +269,7 @@ impl Viewer {
             let (stored, total) = db.best_grasps(object, MAX_GRASPS_SHOWN)?;
             let grasps = stored
                 .into_iter()
-                .map(|s| GraspView {
-                    gripper: s.gripper,
-                    review: s.review,
-                    review_reason: s.review_reason,
-                    record: s.record,
-                })
+                .map(|s| GraspSummary::from(&GraspView::from(s)))
                 .collect();
             Ok(ObjectGrasps {
                 object: object.to_string(),
@@ -272,32 +310,22 @@ impl Viewer {
         Ok((Arc::new(mesh), changed))
     }
 
-    /// Grasp `id` of `object` with its gripper posed in O.
-    pub fn gripper(&self, object: &str, id: i64) -> Result<GripperView> {
+    /// Grasp `id` of `object` in full, with its gripper posed in O.
+    pub fn grasp(&self, object: &str, id: i64) -> Result<GraspDetail> {
         let stored = self.with_db(|db| Ok(db.grasp(object, id)?))?;
-        let g = self.grippers.gripper(&stored.gripper).map_err(|e| {
-            Error::new(
-                ErrorKind::NotFound,
-                format!("{e} (start the viewer with --gripper-urdf to show it)"),
-            )
-        })?;
-        let what = format!("grasp {id}");
-        let X_OG = Pose::try_from(stored.record.pose)
-            .map_err(|e| Error::new(ErrorKind::CorruptData, format!("{what}: pose: {e}")))?;
-        let q = joint_values(&what, &g, &stored.record.joints)?;
-        let links = link_poses_in_object(&g, &X_OG, &q)
-            .iter()
-            .enumerate()
-            .filter_map(|(l, X_OL)| {
-                let mut part = graspkit_scene::link_part(&g, l);
-                part.vertices.iter_mut().for_each(|v| *v = *X_OL * *v);
-                (!part.triangles.is_empty()).then(|| PartView::from(&part))
-            })
-            .collect();
-        Ok(GripperView {
-            id,
-            gripper: stored.gripper,
+        let (links, gripper_note) = match self.grippers.gripper(&stored.gripper) {
+            Ok(g) => (posed_links(&g, &stored.record)?, None),
+            Err(e) => (
+                Vec::new(),
+                Some(format!(
+                    "{e} (start the viewer with --gripper-urdf to show it)"
+                )),
+            ),
+        };
+        Ok(GraspDetail {
+            grasp: GraspView::from(stored),
             links,
+            gripper_note,
         })
     }
 
@@ -332,5 +360,33 @@ impl Viewer {
                 ),
             )
         })
+    }
+}
+
+/// The links of `g` at `record`'s joints, posed by its `X_OG`, in O.
+fn posed_links(g: &Gripper, record: &GraspRecord) -> Result<Vec<PartView>> {
+    let what = format!("grasp {}", record.id);
+    let X_OG = Pose::try_from(record.pose)
+        .map_err(|e| Error::new(ErrorKind::CorruptData, format!("{what}: pose: {e}")))?;
+    let q = joint_values(&what, g, &record.joints)?;
+    Ok(link_poses_in_object(g, &X_OG, &q)
+        .iter()
+        .enumerate()
+        .filter_map(|(l, X_OL)| {
+            let mut part = graspkit_scene::link_part(g, l);
+            part.vertices.iter_mut().for_each(|v| *v = *X_OL * *v);
+            (!part.triangles.is_empty()).then(|| PartView::from(&part))
+        })
+        .collect())
+}
+
+impl From<graspkit_database::StoredGrasp> for GraspView {
+    fn from(s: graspkit_database::StoredGrasp) -> GraspView {
+        GraspView {
+            gripper: s.gripper,
+            review: s.review,
+            review_reason: s.review_reason,
+            record: s.record,
+        }
     }
 }
