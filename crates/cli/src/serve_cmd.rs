@@ -4,7 +4,6 @@
 use crate::error::{CliResult, usage};
 use crate::values::{at_least_one, byte_size, named, positive, threads};
 use clap::Args;
-use graspkit::Error;
 use graspkit::access::{Access, RequestLimits, ServicePolicy};
 use graspkit::select::SelectionService;
 use graspkit_service::{Listen, LogFormat, ServeOptions, Token};
@@ -85,12 +84,7 @@ pub fn serve(a: ServeArgs) -> CliResult {
     };
     let time_budget = seconds("time-budget", a.time_budget)?;
     let header_timeout = seconds("header-timeout", a.header_timeout)?;
-    let token = a
-        .token_file
-        .as_deref()
-        .map(Token::from_file)
-        .transpose()
-        .map_err(|e| Error::bad_input(format!("--token-file {e}")))?;
+    let token = Token::from_flag(a.token_file.as_deref())?;
     let limits = RequestLimits {
         max_top: a.max_top,
         max_scene_objects: a.max_scene_objects,

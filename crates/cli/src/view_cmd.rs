@@ -4,7 +4,6 @@
 use crate::error::CliResult;
 use crate::values::named;
 use clap::Args;
-use graspkit::Error;
 use graspkit::view::{ViewSource, Viewer, ViewerOptions};
 use graspkit_service::{Listen, LogFormat, ServeOptions, Token};
 use std::path::PathBuf;
@@ -55,12 +54,7 @@ pub struct ViewArgs {
 }
 
 pub fn run(a: ViewArgs) -> CliResult {
-    let token = a
-        .token_file
-        .as_deref()
-        .map(Token::from_file)
-        .transpose()
-        .map_err(|e| Error::bad_input(format!("--token-file {e}")))?;
+    let token = Token::from_flag(a.token_file.as_deref())?;
     let source = match (a.db, a.object, a.grasps) {
         (Some(db), _, _) => ViewSource::Database(db),
         (None, Some(object), Some(grasps)) => ViewSource::GraspFile { object, grasps },

@@ -60,20 +60,7 @@ impl ServicePolicy {
         urdfs: &[PathBuf],
         limits: RequestLimits,
     ) -> Result<ServicePolicy> {
-        let mesh_dir = mesh_dir
-            .map(|d| {
-                let canonical = d
-                    .canonicalize()
-                    .map_err(|e| Error::bad_input(format!("--mesh-dir {}: {e}", d.display())))?;
-                if !canonical.is_dir() {
-                    return Err(Error::bad_input(format!(
-                        "--mesh-dir {}: not a folder",
-                        d.display()
-                    )));
-                }
-                Ok(canonical)
-            })
-            .transpose()?;
+        let mesh_dir = mesh_dir.map(mesh_folder).transpose()?;
         let mut grippers = BTreeMap::new();
         for path in urdfs {
             let r = GripperRef::named(&path.display().to_string());
@@ -149,6 +136,20 @@ impl ServicePolicy {
         budget.set(budget.get().saturating_sub(size));
         graspkit_geometry::io::load_mesh_named(&file, path, self.limits.max_mesh_bytes)
     }
+}
+
+/// The operator's `--mesh-dir`, canonical, checked to be a folder.
+pub(crate) fn mesh_folder(d: &Path) -> Result<PathBuf> {
+    let canonical = d
+        .canonicalize()
+        .map_err(|e| Error::bad_input(format!("--mesh-dir {}: {e}", d.display())))?;
+    if !canonical.is_dir() {
+        return Err(Error::bad_input(format!(
+            "--mesh-dir {}: not a folder",
+            d.display()
+        )));
+    }
+    Ok(canonical)
 }
 
 /// `root/rel`, if it is a regular file inside `root` once every symlink is resolved; `rel`

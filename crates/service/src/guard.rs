@@ -90,6 +90,13 @@ impl Token {
         })
     }
 
+    /// The token of `--token-file FILE` when given (the error names the flag and file).
+    pub fn from_flag(path: Option<&Path>) -> Result<Option<Token>, graspkit::Error> {
+        path.map(Token::from_file)
+            .transpose()
+            .map_err(|e| graspkit::Error::bad_input(format!("--token-file {e}")))
+    }
+
     /// Whether an `Authorization` header value carries this token. The comparison takes
     /// the same time wherever the first difference lies.
     fn admits(&self, authorization: Option<&HeaderValue>) -> bool {

@@ -1,6 +1,6 @@
 //! Triangle meshes as the viewer page draws them, and where an object's mesh is found.
 
-use crate::access::confined;
+use crate::access::{confined, mesh_folder};
 use crate::error::{Error, ErrorKind, Result};
 use crate::mesh::builtin_object;
 use graspkit_geometry::Mesh;
@@ -75,16 +75,7 @@ impl MeshLookup {
             let folder = beside.parent().unwrap_or(Path::new("."));
             return Ok(MeshLookup::Beside(folder.to_path_buf()));
         };
-        let canonical = d
-            .canonicalize()
-            .map_err(|e| Error::bad_input(format!("--mesh-dir {}: {e}", d.display())))?;
-        if !canonical.is_dir() {
-            return Err(Error::bad_input(format!(
-                "--mesh-dir {}: not a folder",
-                d.display()
-            )));
-        }
-        Ok(MeshLookup::Folder(canonical))
+        Ok(MeshLookup::Folder(mesh_folder(d)?))
     }
 
     /// The file `written` names, if one is found (see [`MeshLookup`]).
