@@ -65,7 +65,13 @@ export async function openPage(browser, url) {
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(url);
-  await page.waitForFunction(() => window.graspkitViewer && window.graspkitViewer.stats.firstPaintMs !== null, null, { timeout: 15000 });
+  try {
+    await page.waitForFunction(() => window.graspkitViewer && window.graspkitViewer.stats.firstPaintMs !== null, null, { timeout: 15000 });
+  } catch (e) {
+    // Say what the page shows: a timeout alone does not tell a slow machine from an error.
+    const shown = await page.evaluate(() => `status '${document.getElementById('status')?.textContent}', error '${document.getElementById('error')?.textContent}'`);
+    throw new Error(`${url}: the page did not draw its grasps (${shown}; script errors: ${errors.join('; ') || 'none'}): ${e.message}`);
+  }
   await idle(page);
   return { page, errors };
 }
