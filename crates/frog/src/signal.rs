@@ -102,6 +102,42 @@ pub fn decimate(values: &[f64], factor: usize) -> Vec<f64> {
 }
 
 impl TorqueRecord {
+    /// A record from arrays: `dt` positive, `angle` (rad) and `torque` (N·m) of one length
+    /// between 16 and [`MAX_SAMPLES`], every value finite; `source` names it in errors.
+    pub fn new(
+        dt: f64,
+        angle: Vec<f64>,
+        torque: Vec<f64>,
+        source: &str,
+    ) -> Result<TorqueRecord, FrogError> {
+        let bad = |m: String| FrogError::Option(format!("{source}: {m}"));
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(bad(format!("dt {dt}: give a positive sample period (s)")));
+        }
+        if angle.len() != torque.len() {
+            return Err(bad(format!(
+                "{} angles but {} torques",
+                angle.len(),
+                torque.len()
+            )));
+        }
+        if angle.len() > MAX_SAMPLES {
+            return Err(bad(format!("more than {MAX_SAMPLES} samples")));
+        }
+        if angle.len() < 16 {
+            return Err(FrogError::TooShort {
+                file: source.to_string(),
+                samples: angle.len(),
+            });
+        }
+        if let Some(k) =
+            (0..angle.len()).find(|&k| !(angle[k].is_finite() && torque[k].is_finite()))
+        {
+            return Err(bad(format!("sample {k} is not finite")));
+        }
+        Ok(TorqueRecord { dt, angle, torque })
+    }
+
     /// Samples' times, s.
     pub fn times(&self) -> impl Iterator<Item = f64> + '_ {
         (0..self.angle.len()).map(|k| k as f64 * self.dt)
@@ -245,6 +281,25 @@ mod tests {
                 .to_string();
             assert!(e.contains(what), "{text:?}: {e}");
         }
+    }
+
+    #[test]
+    fn records_from_arrays_are_checked() {
+        let ok = TorqueRecord::new(0.1, vec![0.0; 16], vec![0.0; 16], "a").unwrap();
+        assert_eq!(ok.angle.len(), 16);
+        for (dt, a, t, what) in [
+            (0.0, 16, 16, "positive sample period"),
+            (f64::NAN, 16, 16, "positive sample period"),
+            (0.1, 16, 17, "16 angles but 17 torques"),
+            (0.1, 15, 15, "only 15 samples"),
+        ] {
+            let e = TorqueRecord::new(dt, vec![0.0; a], vec![0.0; t], "a").unwrap_err();
+            assert!(e.to_string().contains(what), "{e}");
+        }
+        let mut angle = vec![0.0; 20];
+        angle[7] = f64::INFINITY;
+        let e = TorqueRecord::new(0.1, angle, vec![0.0; 20], "a").unwrap_err();
+        assert!(e.to_string().contains("sample 7 is not finite"), "{e}");
     }
 
     #[test]

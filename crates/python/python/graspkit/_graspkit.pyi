@@ -396,3 +396,30 @@ def simulate_pull_in(
     ``options``: belt_speed (0.05 m/s), duration (2 s), record (.json or .glb path),
     target={mu 0.8, mass kg, density kg/m^3, collision}. Reports contacts_before/after
     (links), travel toward the palm (m), pull_out_before/after (N)."""
+
+def frog_flexure_data(
+    *,
+    noise: float = 3.5e-3,
+    seed: int = 1,
+    duration: float = 3600.0,
+    dt: float = 0.05,
+) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+    """The FROG thesis's chirp torsion test on graspkit's reference flexure
+    (``graspkit frog flexure-data``): ``(t, angle, torque)`` in s, rad and N m, sampled
+    every ``dt`` s, with seeded Gaussian torque noise of ``noise`` N m."""
+
+def frog_flexure_fit(
+    angle: npt.ArrayLike,
+    torque: npt.ArrayLike,
+    dt: float,
+    *,
+    order: int = 5,
+    compare_reference: bool = False,
+    epsilon: float = 0.1,
+) -> Report:
+    """Fits a Generalized Maxwell flexure model of ``order`` branches to 1-D ``angle``
+    (rad) and ``torque`` (N m) arrays sampled every ``dt`` s (``graspkit frog
+    flexure-fit``): model (k_inf, branches of stiffness and time_constant), poles, zeros,
+    mse, relaxation after a ramp to 40 degrees, relaxation_curve, soft_force_increase at
+    tension margin ``epsilon`` N, and with ``compare_reference`` the errors against the
+    flexure ``frog_flexure_data`` simulates."""
