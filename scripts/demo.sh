@@ -42,3 +42,7 @@ $gk mesh make cylinder --radius 0.02 --height 0.08 -o "$out/can.stl"
 $gk simulate pull-in --object "$out/can.stl" --gripper velvet --pose examples/velvet_pinch_pose.json --mass 0.1
 # In hand: the BOP's belts turn the 35 mm ball half a turn about x of the grasp frame.
 $gk inhand primitive --object "$out/ball.stl" --mass 0.05 --mu 0.5 --primitive pitch --amount 3.14159 --record "$out/ball_pitch.glb"
+# FROG: the thesis's torsion test on a flexure, and the viscoelastic model fitted to it.
+$gk frog flexure-data -o "$out/flexure_chirp.csv"
+$gk frog flexure-fit --data "$out/flexure_chirp.csv" --compare-reference
+echo "demo: look at the stored grasps and review them: $gk view --db $out/grasps.db (then open http://127.0.0.1:8090/)"

@@ -127,7 +127,7 @@ function detailHtml(g) {
     <dt>gripper</dt><dd>${g.gripper}</dd>
     <dt>planner</dt><dd id="detail-planner">${g.planner.name} (seed ${g.planner.seed}, restart ${g.planner.restart})</dd>
     <dt>contacts</dt><dd>${g.contacts}</dd>
-    <dt>p_OG</dt><dd>${fmt(p.x, 3)}, ${fmt(p.y, 3)}, ${fmt(p.z, 3)} m</dd>
+    <dt>p_OG</dt><dd>${p.x.toFixed(4)}, ${p.y.toFixed(4)}, ${p.z.toFixed(4)} m</dd>
     <dt>lift test</dt><dd id="detail-lift">${lift}</dd>
     <dt>review</dt><dd id="detail-review" class="review-${g.review}">${g.review}</dd>
   </dl>`;
