@@ -25,12 +25,12 @@ export const api = {
   mesh: (object) => get(`/api/objects/${encodeURIComponent(object)}/mesh`),
   grasp: (object, id) => get(`/api/objects/${encodeURIComponent(object)}/grasps/${id}`),
   replay: (index) => get(`/api/replays/${index}`),
-  review: async (id, review) =>
+  review: async (id, review, reason) =>
     answer(
       await fetch(`/api/grasps/${id}/review`, {
         method: 'POST',
         headers: headers({ 'Content-Type': 'application/json' }),
-        body: JSON.stringify({ review }),
+        body: JSON.stringify(reason ? { review, reason } : { review }),
       }),
     ),
 };

@@ -32,6 +32,11 @@ function fmt(x, digits = 4) {
   return x === null || x === undefined ? '—' : Number(x).toPrecision(digits);
 }
 
+// Names from the database (grippers, planners) as HTML text.
+function esc(text) {
+  return String(text).replace(/[&<>"']/g, (c) => `&#${c.charCodeAt(0)};`);
+}
+
 function status(text) {
   $('status').textContent = text;
 }
@@ -116,7 +121,7 @@ function updateRow(g) {
 
 function detailHtml(g) {
   const lift = g.lift
-    ? `${g.lift.verdict} (slip ${fmt(g.lift.slip * 1000, 3)} mm, ${fmt(g.lift.force, 3)} N, μ ${g.lift.mu})`
+    ? `${esc(g.lift.verdict)} (slip ${fmt(g.lift.slip * 1000, 3)} mm, ${fmt(g.lift.force, 3)} N, μ ${g.lift.mu})`
     : 'not tested';
   const p = g.pose.position;
   return `<h3>grasp <span id="detail-id">${g.id}</span></h3><dl>
@@ -124,12 +129,13 @@ function detailHtml(g) {
     <dt>volume</dt><dd id="detail-volume">${fmt(g.quality.volume)}</dd>
     <dt>force closure</dt><dd>${g.quality.force_closure ? 'yes' : 'no'}</dd>
     <dt>energy</dt><dd id="detail-energy">${fmt(g.energy)}</dd>
-    <dt>gripper</dt><dd>${g.gripper}</dd>
-    <dt>planner</dt><dd id="detail-planner">${g.planner.name} (seed ${g.planner.seed}, restart ${g.planner.restart})</dd>
+    <dt>gripper</dt><dd>${esc(g.gripper)}</dd>
+    <dt>planner</dt><dd id="detail-planner">${esc(g.planner.name)} (seed ${g.planner.seed}, restart ${g.planner.restart})</dd>
     <dt>contacts</dt><dd>${g.contacts}</dd>
     <dt>p_OG</dt><dd>${p.x.toFixed(4)}, ${p.y.toFixed(4)}, ${p.z.toFixed(4)} m</dd>
     <dt>lift test</dt><dd id="detail-lift">${lift}</dd>
     <dt>review</dt><dd id="detail-review" class="review-${g.review}">${g.review}</dd>
+    <dt>reason</dt><dd id="detail-reason"></dd>
   </dl>`;
 }
 
@@ -152,6 +158,8 @@ async function detailOf(g) {
 async function select(g) {
   state.current = g;
   $('detail').innerHTML = g ? detailHtml(g) : '';
+  // Set as text: a reason is what a person typed.
+  if (g) $('detail-reason').textContent = g.review_reason ?? '—';
   markRows();
   if (!g) {
     view.showGrasp('A', null);
@@ -186,9 +194,10 @@ async function review(decision) {
   const i = state.shown.indexOf(g);
   state.pending += 1;
   try {
-    const change = await api.review(g.id, decision);
+    const change = await api.review(g.id, decision, $('reason').value.trim());
     g.review = change.review;
-    state.undo.push({ grasp: g, previous: change.previous });
+    g.review_reason = change.reason;
+    state.undo.push({ grasp: g, previous: change.previous, reason: change.previous_reason });
     showError(null);
   } catch (e) {
     showError(e);
@@ -216,8 +225,9 @@ async function undo() {
   if (!last) return;
   state.pending += 1;
   try {
-    await api.review(last.grasp.id, last.previous);
+    const change = await api.review(last.grasp.id, last.previous, last.reason);
     last.grasp.review = last.previous;
+    last.grasp.review_reason = change.reason;
   } catch (e) {
     state.undo.push(last);
     showError(e);

@@ -124,9 +124,15 @@ test('reject by button writes the database, undo restores it', async () => {
   const selectedShot = await canvasShot('selected.png');
   const d = pixelDifference(selectedShot, path.join(reference, 'selected.png'));
   assert.ok(d <= TOLERANCE, `selected grasp differs from its reference in ${(d * 100).toFixed(2)} % of pixels`);
+  await page.fill('#reason', 'fingers hit the neck');
   await page.click('#reject');
   await idle(page);
   assert.equal(counts('bottle').rejected, 1);
+  // The reason went with the review: shown when the grasp is shown again.
+  await page.click(`#grasp-list li[data-id="${id}"]`);
+  await idle(page);
+  assert.equal(await page.textContent('#detail-reason'), 'fingers hit the neck');
+  await page.fill('#reason', '');
   assert.ok(!notRejected('bottle').has(id), 'the rejected grasp is no longer exported');
   assert.match(await page.locator(`#grasp-list li[data-id="${id}"]`).textContent(), /rejected/);
   await page.click('#undo');

@@ -151,17 +151,19 @@ impl GraspDb {
         })
     }
 
-    /// The review of grasp `id`.
-    pub fn review_of(&self, id: i64) -> Result<Review, DbError> {
-        let state: Option<String> = self
+    /// The review of grasp `id` and its reason.
+    pub fn review_of(&self, id: i64) -> Result<(Review, Option<String>), DbError> {
+        let state: Option<(String, Option<String>)> = self
             .conn
-            .query_row("SELECT review FROM grasps WHERE id = ?1", [id], |r| {
-                r.get(0)
-            })
+            .query_row(
+                "SELECT review, review_reason FROM grasps WHERE id = ?1",
+                [id],
+                |r| Ok((r.get(0)?, r.get(1)?)),
+            )
             .optional()
             .map_err(self.err())?;
         state
-            .map(|s| Review::parse(&s))
+            .map(|(s, reason)| (Review::parse(&s), reason))
             .ok_or_else(|| DbError::NoGrasp {
                 path: self.path.clone(),
                 id,

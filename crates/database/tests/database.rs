@@ -192,9 +192,13 @@ fn one_grasp_its_review_and_the_best_few_are_read_alone() {
     let (best, total) = db.best_grasps("box", 4).unwrap();
     assert_eq!(total, 12);
     assert_eq!(best, all[..4].to_vec(), "the first four of the full list");
-    db.review(&[all[5].id], Review::Rejected, None).unwrap();
-    assert_eq!(db.review_of(all[5].id).unwrap(), Review::Rejected);
-    assert_eq!(db.review_of(all[4].id).unwrap(), Review::Pending);
+    db.review(&[all[5].id], Review::Rejected, Some("hits the lid"))
+        .unwrap();
+    assert_eq!(
+        db.review_of(all[5].id).unwrap(),
+        (Review::Rejected, Some("hits the lid".to_string()))
+    );
+    assert_eq!(db.review_of(all[4].id).unwrap(), (Review::Pending, None));
     // Rejected grasps still count and are still listed by id.
     assert_eq!(db.best_grasps("box", 100).unwrap().0.len(), 12);
     let one = db.grasp("box", all[5].id).unwrap();

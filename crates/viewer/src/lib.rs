@@ -12,7 +12,7 @@
 //! | `GET /api/objects/{object}/grasps` | [`graspkit::view::ObjectGrasps`] |
 //! | `GET /api/objects/{object}/mesh` | [`graspkit::view::ObjectMesh`] |
 //! | `GET /api/objects/{object}/grasps/{id}` | [`graspkit::view::GraspDetail`] |
-//! | `POST /api/grasps/{id}/review` `{"review": "accepted"}` | [`graspkit::view::ReviewChange`] |
+//! | `POST /api/grasps/{id}/review` `{"review": "accepted", "reason": "…"}` | [`graspkit::view::ReviewChange`] |
 //! | `GET /api/replays/{index}` | [`graspkit::view::ReplayView`] |
 //!
 //! A page on another web site cannot use a viewer on loopback: requests must name a
@@ -50,6 +50,9 @@ const MAX_BODY: usize = 4 << 10;
 #[serde(deny_unknown_fields)]
 pub struct ReviewBody {
     pub review: Review,
+    /// Why (at most 200 characters on one line).
+    #[serde(default)]
+    pub reason: Option<String>,
 }
 
 type Shared = State<Arc<Viewer>>;
@@ -119,7 +122,9 @@ async fn review(
 ) -> Result<Json<ReviewChange>, ApiError> {
     let id = param(id)?;
     let body = json_body(body)?;
-    blocking(move || v.review(id, body.review)).await.map(Json)
+    blocking(move || v.review(id, body.review, body.reason.as_deref()))
+        .await
+        .map(Json)
 }
 
 async fn replay(

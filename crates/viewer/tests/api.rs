@@ -163,6 +163,33 @@ async fn the_page_reads_the_database_and_reviews_land_in_it() {
     let (s, _) = call(&app, post(&format!("/api/grasps/{id}/review"), &undo)).await;
     assert_eq!(s, StatusCode::OK);
     assert!(reviews(&db).iter().all(|(_, r)| *r == Review::Pending));
+
+    // A reason is stored with the review, and undo gives back the reason before.
+    let body = r#"{"review": "rejected", "reason": "  fingers hit the lid "}"#;
+    let (s, change) = call(&app, post(&format!("/api/grasps/{id}/review"), body)).await;
+    assert_eq!(s, StatusCode::OK, "{change}");
+    assert_eq!(change["reason"], "fingers hit the lid");
+    assert!(change["previous_reason"].is_null());
+    let d = graspkit_database::GraspDb::open(&db).unwrap();
+    let stored = d.grasp("box", id).unwrap();
+    assert_eq!(stored.review_reason.as_deref(), Some("fingers hit the lid"));
+    let (_, listed) = call(&app, get("/api/objects/box/grasps")).await;
+    assert_eq!(listed["grasps"][0]["review_reason"], "fingers hit the lid");
+    let undo = format!(
+        r#"{{"review": {}, "reason": {}}}"#,
+        change["previous"], change["previous_reason"]
+    );
+    call(&app, post(&format!("/api/grasps/{id}/review"), &undo)).await;
+    let stored = d.grasp("box", id).unwrap();
+    assert_eq!(
+        (stored.review, stored.review_reason),
+        (Review::Pending, None)
+    );
+    for bad in ["x".repeat(201), "two\nlines".to_string()] {
+        let body = format!(r#"{{"review": "accepted", "reason": "{bad}"}}"#);
+        let (s, e) = call(&app, post(&format!("/api/grasps/{id}/review"), &body)).await;
+        assert_eq!(s, StatusCode::BAD_REQUEST, "{e}");
+    }
 }
 
 #[tokio::test]

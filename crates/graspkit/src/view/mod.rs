@@ -77,6 +77,8 @@ pub struct GraspSummary {
     pub id: i64,
     pub gripper: String,
     pub review: Review,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub review_reason: Option<String>,
     pub pose: PoseJson,
     pub quality: QualityRecord,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -95,6 +97,7 @@ impl From<&GraspView> for GraspSummary {
             id: r.id as i64,
             gripper: g.gripper.clone(),
             review: g.review,
+            review_reason: g.review_reason.clone(),
             pose: r.pose,
             quality: r.quality,
             energy: r.energy,
@@ -150,13 +153,19 @@ pub struct GraspDetail {
     pub gripper_note: Option<String>,
 }
 
-/// `POST /api/grasps/{id}/review`: what a review changed (the previous state, for undo).
+/// `POST /api/grasps/{id}/review`: what a review changed (the previous state and reason,
+/// for undo).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ReviewChange {
     pub id: i64,
     pub review: Review,
+    pub reason: Option<String>,
     pub previous: Review,
+    pub previous_reason: Option<String>,
 }
+
+/// Longest review reason kept (characters).
+pub const MAX_REASON_CHARS: usize = 200;
 
 /// Most grasps of one object the page lists (best ε first): 20,000 grasps are 46 MB of
 /// JSON and more arrows than one can look at.
@@ -329,9 +338,17 @@ impl Viewer {
         })
     }
 
-    /// Sets grasp `id`'s review (a database viewer only); returns the state before, so
-    /// the page can undo.
-    pub fn review(&self, id: i64, review: Review) -> Result<ReviewChange> {
+    /// Sets grasp `id`'s review and reason (a database viewer only); returns the state and
+    /// reason before, so the page can undo exactly.
+    pub fn review(&self, id: i64, review: Review, reason: Option<&str>) -> Result<ReviewChange> {
+        let reason = reason.map(str::trim).filter(|r| !r.is_empty());
+        if let Some(r) = reason
+            && (r.chars().count() > MAX_REASON_CHARS || r.chars().any(char::is_control))
+        {
+            return Err(Error::bad_input(format!(
+                "reason: at most {MAX_REASON_CHARS} characters on one line"
+            )));
+        }
         if !self.writable {
             return Err(Error::bad_input(format!(
                 "{} is a grasp file: reviews are saved in a database (import it with graspkit db import and view the database)",
@@ -339,12 +356,14 @@ impl Viewer {
             )));
         }
         self.with_db(|db| {
-            let previous = db.review_of(id)?;
-            db.review(&[id], review, Some("graspkit view"))?;
+            let (previous, previous_reason) = db.review_of(id)?;
+            db.review(&[id], review, reason)?;
             Ok(ReviewChange {
                 id,
                 review,
+                reason: reason.map(str::to_string),
                 previous,
+                previous_reason,
             })
         })
     }
