@@ -179,6 +179,28 @@ impl GraspDb {
     /// file, best first, with database ids as grasp ids; rejected grasps left out.
     pub fn export(&self, object: &str, gripper: Option<&str>) -> Result<GraspFile, DbError> {
         let info = self.object_info(object)?;
+        let (gripper, quality_model) = self.gripper_and_quality_model(object, gripper)?;
+        let grasps = self
+            .grasps(object, Some(&gripper), false)?
+            .into_iter()
+            .map(|s| s.record)
+            .collect();
+        Ok(GraspFile {
+            format: FORMAT.to_string(),
+            object: info,
+            gripper: GripperInfo { name: gripper },
+            quality_model,
+            grasps,
+        })
+    }
+
+    /// The gripper an export of `object` takes (`gripper`, or the one with most grasps) and
+    /// the quality model its grasps were scored with, without reading the grasps.
+    pub fn gripper_and_quality_model(
+        &self,
+        object: &str,
+        gripper: Option<&str>,
+    ) -> Result<(String, Option<QualityModelRecord>), DbError> {
         let id = self.object_id(object)?;
         let gripper = match gripper {
             Some(g) => g.to_string(),
@@ -210,18 +232,7 @@ impl GraspDb {
             )
             .optional()
             .map_err(self.err())?;
-        let grasps = self
-            .grasps(object, Some(&gripper), false)?
-            .into_iter()
-            .map(|s| s.record)
-            .collect();
-        Ok(GraspFile {
-            format: FORMAT.to_string(),
-            object: info,
-            gripper: GripperInfo { name: gripper },
-            quality_model,
-            grasps,
-        })
+        Ok((gripper, quality_model))
     }
 
     /// The object as its grasp file named it: mesh path (as written there), scale and

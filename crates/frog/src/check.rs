@@ -34,7 +34,31 @@ pub fn step_check(model: &MaxwellModel, dt: f64, angle: &[f64], measured: &[f64]
 /// The torque `hold` s after a ramp from 0 to `angle` (rad) over `ramp` s, over the torque
 /// at the ramp's end (the thesis: ≈ 0.6 after 500 s at 40°).
 pub fn relaxation(model: &MaxwellModel, angle: f64, ramp: f64, hold: f64) -> f64 {
+    relaxation_curve(model, angle, ramp, hold, hold)
+        .1
+        .last()
+        .map_or(1.0, |p| p.1)
+}
+
+/// The torque at the ramp's end (N·m) and that ratio every `every` s of the hold, from 0
+/// to `hold`.
+pub fn relaxation_curve(
+    model: &MaxwellModel,
+    angle: f64,
+    ramp: f64,
+    hold: f64,
+    every: f64,
+) -> (f64, Vec<(f64, f64)>) {
     let dt = (ramp / 100.0).min(0.05);
     let t = model.torque(dt, &ramp_and_hold(angle, ramp, ramp + hold, dt));
-    t[t.len() - 1] / t[(ramp / dt).round() as usize]
+    let end = (ramp / dt).round() as usize;
+    let steps = (hold / every).round() as usize;
+    let curve = (0..=steps)
+        .map(|i| {
+            let s = every * i as f64;
+            let k = (end + (s / dt).round() as usize).min(t.len() - 1);
+            (s, t[k] / t[end])
+        })
+        .collect();
+    (t[end], curve)
 }

@@ -8,7 +8,7 @@ pub mod fit;
 pub mod flexure;
 pub mod signal;
 
-pub use check::{StepCheck, relaxation, step_check};
+pub use check::{StepCheck, relaxation, relaxation_curve, step_check};
 pub use fit::{Fit, FitOptions, fit};
 pub use flexure::{Branch, MaxwellModel};
 pub use signal::{ChirpSpec, TorqueRecord};

@@ -9,7 +9,7 @@ use graspkit_frog::signal::{decimate, ramp_and_hold, with_noise};
 pub use graspkit_frog::{
     Branch, ChirpSpec, Fit, FitOptions, MaxwellModel, StepCheck, TorqueRecord,
 };
-use graspkit_frog::{FrogError, relaxation, step_check};
+use graspkit_frog::{FrogError, relaxation, relaxation_curve, step_check};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -181,19 +181,10 @@ pub fn flexure_fit(record: &TorqueRecord, req: &FlexureFitRequest) -> Result<Fle
     } = graspkit_frog::fit(record, &req.fit)?;
     let forty = 40f64.to_radians();
     let curve_dt = 0.05;
-    let ramp = ramp_and_hold(forty, RAMP, RAMP + HOLD, curve_dt);
-    let torque = model.torque(curve_dt, &ramp);
-    let end = (RAMP / curve_dt).round() as usize;
-    let relaxation_curve = (0..=20)
-        .map(|i| {
-            let t = 25.0 * i as f64;
-            (
-                t,
-                torque[end + (t / curve_dt).round() as usize] / torque[end],
-            )
-        })
-        .collect();
-    let relaxed = torque[end] - torque[torque.len() - 1];
+    let (at_ramp_end, relaxation_curve) = relaxation_curve(&model, forty, RAMP, HOLD, 25.0);
+    let relaxed_to = relaxation_curve.last().map_or(1.0, |p| p.1);
+    // The torque the proximal flexure gives up over the hold, N·m.
+    let relaxed = at_ramp_end * (1.0 - relaxed_to);
     let reference = req.reference.as_ref().map(|r| {
         let step = ramp_and_hold(45f64.to_radians(), 0.2, HOLD, curve_dt);
         ReferenceComparison {
@@ -209,7 +200,7 @@ pub fn flexure_fit(record: &TorqueRecord, req: &FlexureFitRequest) -> Result<Fle
         samples: record.angle.len(),
         poles: model.poles(),
         zeros: model.zeros(),
-        relaxation: relaxation(&model, forty, RAMP, HOLD),
+        relaxation: relaxed_to,
         relaxation_curve,
         soft_force_increase: relaxed / req.contact_distance / (4.7 * req.epsilon),
         model,

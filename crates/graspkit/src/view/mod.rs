@@ -283,7 +283,7 @@ impl Viewer {
             Ok(ObjectGrasps {
                 object: object.to_string(),
                 total,
-                quality_model: db.export(object, None)?.quality_model,
+                quality_model: db.gripper_and_quality_model(object, None)?.1,
                 grasps,
             })
         })
