@@ -218,10 +218,15 @@ test('with a token the API refuses requests without it and the page works with i
   fs.writeFileSync(path.join(dir, 'token'), `${token}\n`);
   const guarded = await startViewer(['--db', 'grasps.db', '--token-file', 'token'], dir);
   try {
-    assert.equal((await fetch(`${guarded.url}/api/info`)).status, 401);
-    assert.equal((await fetch(`${guarded.url}/`)).status, 200);
     const { page: p, errors: e } = await openPage(browser, `${guarded.url}/#token=${token}`);
     assert.match(await p.textContent('#grasp-count'), /of 1000$/);
+    // Asked from the page (the browser goes straight to loopback; a Node client may be
+    // sent through the environment's proxy, whose refusal is not the viewer's answer).
+    const status = (url) => p.evaluate((u) => fetch(u).then((r) => r.status), url);
+    assert.equal(await status('/api/info'), 401);
+    assert.equal(await status('/api/objects/bottle/grasps'), 401);
+    assert.equal(await status('/health'), 200);
+    assert.equal(await status('/'), 200);
     assert.deepEqual(e, []);
     await p.close();
   } finally {
