@@ -1,17 +1,27 @@
-//! `graspkit frog`: the FROG soft gripper (docs/frog.md). So far its flexures: torsion-test
-//! data and the viscoelastic model's fit.
+//! `graspkit frog`: the FROG soft gripper (docs/frog.md): its cable-driven grasps in
+//! simulation (calibration, soft and hard mode) and its flexures (torsion-test data and
+//! the viscoelastic model's fit).
 
 use crate::error::{CliResult, emit, print_report};
-use crate::values::{non_negative, positive};
+use crate::simulate_cmd::SimObjectArgs;
+use crate::values::named;
+use crate::values::{non_negative, number, positive};
 use clap::{Args, Subcommand};
 use graspkit::frog::{
-    ChirpSpec, FitOptions, FlexureDataRequest, FlexureFitRequest, MaxwellModel, flexure_data,
-    flexure_fit, read_record, write_record,
+    CalibrateRequest, Calibration, ChirpSpec, FitOptions, FlexureDataRequest, FlexureFitRequest,
+    FrogGraspRequest, GraspMode, MaxwellModel, calibrate, flexure_data, flexure_fit, grasp,
+    read_record, write_record,
 };
 use std::path::PathBuf;
 
 #[derive(Subcommand)]
 pub enum FrogCommand {
+    /// Calibrate soft mode's f_nc(p): the cable tension that keeps the hand closing with
+    /// nothing in it, averaged over contact-free closes in simulation.
+    Calibrate(CalibrateArgs),
+    /// Close FROG on an object in simulation, in soft or hard mode: tension and cable
+    /// stiffness traces, the contacts and the grasp type.
+    Grasp(GraspArgs),
     /// Write a simulated torsion test of a flexure: the thesis's chirp on the reference
     /// flexure, with sensor noise, as CSV t,angle,torque (s, rad, N·m).
     FlexureData(FlexureDataArgs),
@@ -67,8 +77,128 @@ pub struct FlexureFitArgs {
     pub json: bool,
 }
 
+#[derive(Args)]
+#[command(after_help = "Examples:
+  graspkit frog calibrate -o frog.calibration.json
+  graspkit frog calibrate --trials 3 --json
+
+Each trial closes the hand with the fingers pointing down, tilted at random by up to
+--tilt, spooling at 3.1 rad/s with no tension limit until the fingers stop at their range;
+the tension (with the motor's current-sense noise) is averaged on a 1 mm grid of cable
+positions. Also reported: how much f_nc changes with the fingers sideways or up, which the
+soft mode's offset c = 0.3 N must cover.")]
+pub struct CalibrateArgs {
+    /// A tendon-driven gripper: built-in name or a .urdf file.
+    #[arg(long, default_value = "frog")]
+    pub gripper: String,
+    /// Grasp-metadata sidecar of a URDF gripper (default: the URDF path with .yaml).
+    #[arg(long)]
+    pub sidecar: Option<PathBuf>,
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(u16).range(1..=100))]
+    pub trials: u16,
+    /// Largest tilt of a trial's hand from pointing down, degrees.
+    #[arg(long, default_value_t = 5.0, value_parser = non_negative)]
+    pub tilt: f64,
+    /// Tension sensor noise (standard deviation), N.
+    #[arg(long, default_value_t = 0.02, value_parser = non_negative)]
+    pub noise: f64,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Write the calibration (JSON) for `frog grasp --calibration`.
+    #[arg(short, long, value_name = "FILE.json")]
+    pub output: Option<PathBuf>,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args)]
+#[command(after_help = "Examples:
+  graspkit mesh make sphere --radius 0.035 -o ball.stl
+  graspkit frog grasp --object ball.stl --mode hard --trace hard.csv
+  graspkit frog grasp --object ball.stl --mode soft --epsilon 0.2 --calibration frog.calibration.json
+  graspkit frog grasp --object ball.stl --depth 0.09 --record close.glb --json
+
+The hand comes from above: palm over the centre of the object's bounding box, --depth m
+above it, fingers down (gravity along -z of the mesh); the object is held still. The spool
+winds in at 3.1 rad/s with the tension capped at 10 N (hard) or at f_nc(p) + c + eps
+(soft; f_nc from --calibration or calibrated first). The close ends when the motor has
+been at its cap with the spool still for 0.3 s. The grasp type comes from the links that
+touch: proximal, distal or both.")]
+pub struct GraspArgs {
+    #[command(flatten)]
+    pub target: SimObjectArgs,
+    #[arg(long, default_value = "frog")]
+    pub gripper: String,
+    #[arg(long, value_parser = named(&GraspMode::ALL), default_value = "hard")]
+    pub mode: GraspMode,
+    /// Soft mode's tension over f_nc(p) + c, N.
+    #[arg(long, default_value_t = 0.1, value_parser = positive)]
+    pub epsilon: f64,
+    /// Soft mode's offset c, N.
+    #[arg(long, default_value_t = graspkit::frog::SOFT_OFFSET, value_parser = non_negative)]
+    pub offset: f64,
+    /// Hard mode's tension, N.
+    #[arg(long, default_value_t = graspkit::frog::HARD_TENSION, value_parser = positive)]
+    pub max_tension: f64,
+    /// A calibration from `frog calibrate` (soft mode).
+    #[arg(long, value_name = "FILE.json")]
+    pub calibration: Option<PathBuf>,
+    /// The palm's height above the object's centre, m (default: the grasp frame's, the
+    /// centre at mid-finger).
+    #[arg(long, value_parser = number)]
+    pub depth: Option<f64>,
+    /// Longest close, s.
+    #[arg(long, default_value_t = 30.0, value_parser = positive)]
+    pub duration: f64,
+    /// Write the traces as CSV time,position,tension,limit,stiffness.
+    #[arg(long, value_name = "FILE.csv")]
+    pub trace: Option<PathBuf>,
+    /// Write the run (JSON poses over time, or an animated .glb).
+    #[arg(long, value_name = "out.json|out.glb")]
+    pub record: Option<PathBuf>,
+    #[arg(long)]
+    pub json: bool,
+}
+
 pub fn run(cmd: FrogCommand) -> CliResult {
     match cmd {
+        FrogCommand::Calibrate(a) => {
+            let req = CalibrateRequest {
+                gripper: graspkit::GripperRef {
+                    name: a.gripper,
+                    sidecar: a.sidecar,
+                },
+                trials: a.trials.into(),
+                tilt_deg: a.tilt,
+                noise: a.noise,
+                seed: a.seed,
+                ..CalibrateRequest::default()
+            };
+            let c = calibrate(&req)?;
+            if let Some(path) = &a.output {
+                c.write(path)?;
+            }
+            print_report(a.json, &c)
+        }
+        FrogCommand::Grasp(a) => {
+            let mut req = FrogGraspRequest::new(&a.target.object);
+            req.object = a.target.spec();
+            req.gripper = a.target.gripper(&a.gripper);
+            req.mode = a.mode;
+            req.epsilon = a.epsilon;
+            req.offset = a.offset;
+            req.max_tension = a.max_tension;
+            req.depth = a.depth;
+            req.duration = a.duration;
+            req.calibration = a
+                .calibration
+                .as_deref()
+                .map(Calibration::read)
+                .transpose()?;
+            req.trace = a.trace;
+            req.record = a.record;
+            print_report(a.json, &grasp(&req)?)
+        }
         FrogCommand::FlexureData(a) => {
             let req = FlexureDataRequest {
                 chirp: ChirpSpec {

@@ -329,6 +329,36 @@ const CASES: &[(&str, &str, i32, &str)] = &[
         2,
         "4,000,000 samples",
     ),
+    (
+        "FROG's grasp on a jaw without a cable",
+        "frog grasp --object @box.stl --gripper robotiq-2f85",
+        2,
+        "no tendon",
+    ),
+    (
+        "a calibration file that is a pose",
+        "frog grasp --object @box.stl --mode soft --calibration @unit.json",
+        2,
+        "unit.json",
+    ),
+    (
+        "a calibration of no trials",
+        "frog calibrate --trials 0",
+        2,
+        "--trials",
+    ),
+    (
+        "a FROG run recorded as text",
+        "frog grasp --object @box.stl --record run.txt",
+        2,
+        ".json or .glb",
+    ),
+    (
+        "a FROG grasp at a NaN depth",
+        "frog grasp --object @box.stl --depth NaN",
+        2,
+        "--depth",
+    ),
     ("unknown command", "frobnicate", 2, "frobnicate"),
 ];
 

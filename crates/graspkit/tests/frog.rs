@@ -38,12 +38,20 @@ fn noise_free_data_round_trip_through_csv_and_fit_the_reference() {
     let last = report.relaxation_curve.last().unwrap();
     assert!(last.0 == 500.0 && (last.1 - report.relaxation).abs() < 1e-3);
     assert!(report.relaxation_curve.windows(2).all(|w| w[1].1 <= w[0].1));
-    // The thesis's ≈ +120 % soft-grasp force increase at ε = 0.1 N.
-    assert!(
-        (report.soft_force_increase - 1.2).abs() < 0.1,
-        "{}",
-        report.soft_force_increase
-    );
+    // The thesis's ≈ +120 % soft-grasp force increase at ε = 0.1 N for a contact 22.5 mm
+    // from the flexure (the middle of a 45 mm link, for which the reference flexure was
+    // chosen); the built-in FROG's 38 mm link (contact at 19 mm, the default) gets more.
+    let thesis_link = flexure_fit(
+        &back,
+        &FlexureFitRequest {
+            contact_distance: 0.0225,
+            ..FlexureFitRequest::default()
+        },
+    )
+    .unwrap();
+    let at_45mm = thesis_link.soft_force_increase;
+    assert!((at_45mm - 1.2).abs() < 0.1, "{at_45mm}");
+    assert!((report.soft_force_increase - at_45mm * 0.0225 / 0.019).abs() < 1e-9);
     // The same data with a margin ε twice as large: half the relative increase.
     let doubled = flexure_fit(
         &back,

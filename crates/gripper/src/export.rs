@@ -3,7 +3,10 @@
 
 use crate::error::GripperError;
 use crate::model::{Gripper, JointKind};
-use crate::urdf::{ActiveSurfaceSpec, ContactSpec, EigengraspSpec, Sidecar, SpringSpec};
+use crate::urdf::{
+    ActiveSurfaceSpec, BackstopSpec, ContactSpec, EigengraspSpec, FrictionSpec, RouteSpec, Sidecar,
+    SpringSpec, TendonSpec,
+};
 use graspkit_spatial::Vec3;
 use graspkit_spatial::{Pose, Rotation};
 use parry3d_f64::shape::TypedShape;
@@ -239,6 +242,22 @@ fn sidecar(g: &Gripper) -> Sidecar {
                 (a.name.clone(), spec)
             })
             .collect(),
+        tendon: g.tendon.as_ref().map(|t| TendonSpec {
+            spool_radius: t.spool_radius,
+            max_tension: t.max_tension,
+            friction: (t.friction_mu != 0.0 || t.friction_wrap != 0.0).then_some(FrictionSpec {
+                mu: t.friction_mu,
+                wrap: t.friction_wrap,
+            }),
+            route: t
+                .route
+                .iter()
+                .map(|r| RouteSpec {
+                    link: g.links[r.link].name.clone(),
+                    point: r.p_L.into(),
+                })
+                .collect(),
+        }),
         springs: g
             .joints
             .iter()
@@ -247,6 +266,10 @@ fn sidecar(g: &Gripper) -> Sidecar {
                 let spec = SpringSpec {
                     stiffness: sp.stiffness,
                     rest: sp.rest,
+                    backstop: sp.backstop.map(|b| BackstopSpec {
+                        angle: b.angle,
+                        stiffness: b.stiffness,
+                    }),
                 };
                 Some((j.name.clone(), spec))
             })

@@ -22,6 +22,7 @@ pub mod error;
 pub mod export;
 pub mod kinematics;
 pub mod model;
+pub mod tendon;
 pub mod urdf;
 mod validate;
 
@@ -30,3 +31,4 @@ pub use model::{
     ActiveSurface, ClosingMode, Collision, ContactSet, Eigengrasps, Gripper, Joint, JointKind,
     JointSpring, Link, Mimic, VirtualContact,
 };
+pub use tendon::{Backstop, RoutePoint, Tendon};

@@ -107,6 +107,8 @@ pub struct JointSpring {
     pub stiffness: f64,
     /// Joint value at which the spring is relaxed (metres or radians).
     pub rest: f64,
+    /// A stop that stiffens the joint below an angle (flexure backstops).
+    pub backstop: Option<crate::tendon::Backstop>,
 }
 
 /// A preset contact point on a link: `p_L` (metres) with outward unit normal `n_L`, in the
@@ -171,6 +173,8 @@ pub struct Gripper {
     pub(crate) planner: Option<String>,
     /// How the hand closes in a pick (the sidecar's `closing_mode`).
     pub(crate) closing_mode: ClosingMode,
+    /// The cable of a tendon-driven hand; set with [`Gripper::with_tendon`].
+    pub(crate) tendon: Option<crate::tendon::Tendon>,
     /// `parent_joint[l]`: the joint whose child is link l (None for the root).
     parent_joint: Vec<Option<usize>>,
 }
@@ -210,6 +214,7 @@ impl Gripper {
             active_surfaces: Vec::new(),
             planner: None,
             closing_mode: ClosingMode::Free,
+            tendon: None,
             parent_joint,
         })
     }

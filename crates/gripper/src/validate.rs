@@ -95,6 +95,14 @@ impl Check<'_> {
                 sp.stiffness, sp.rest
             ));
         }
+        if let Some(b) = joint.spring.and_then(|s| s.backstop)
+            && !(b.angle.is_finite() && b.stiffness.is_finite() && b.stiffness > 0.0)
+        {
+            return Err(format!(
+                "spring backstop needs a finite angle and a positive stiffness, got {} and {}",
+                b.angle, b.stiffness
+            ));
+        }
         Ok(())
     }
 

@@ -71,7 +71,8 @@ fn a_minimal_urdf_loads() {
         sprung.joints()[0].spring,
         Some(JointSpring {
             stiffness: 20.5,
-            rest: 0.01
+            rest: 0.01,
+            backstop: None,
         })
     );
     assert!((g.X_EG().translation.z - 0.1).abs() < 1e-15);

@@ -31,6 +31,62 @@ pub enum JointDrive {
     },
     /// Held at its starting value.
     Hold,
+    /// A flexure: a spring toward `rest` (N·m/rad) with damping (N·m·s/rad), stiffer by
+    /// the backstop's stiffness below the backstop's angle and above `closed` (its links
+    /// meet on the inside: the joint's upper limit). Moved only by what acts on its links
+    /// (a cable, contacts, gravity).
+    Flexure {
+        rest: f64,
+        stiffness: f64,
+        damping: f64,
+        backstop: Option<graspkit_gripper::Backstop>,
+        closed: f64,
+    },
+}
+
+impl JointDrive {
+    /// The flexure drive of `joint`'s spring (None when it has none), with `damping`.
+    pub fn flexure(joint: &graspkit_gripper::Joint, damping: f64) -> Option<JointDrive> {
+        let s = joint.spring?;
+        Some(JointDrive::Flexure {
+            rest: s.rest,
+            stiffness: s.stiffness,
+            damping,
+            backstop: s.backstop,
+            closed: joint.upper,
+        })
+    }
+}
+
+/// How much stiffer a flexure's closing stop is than its backstop. Why: the links
+/// meet face to face on the inside, and a hard-mode tension (10 N on FROG's 0.08 m lever)
+/// drove a backstop-stiff stop 19° past its angle, where the cable's pentagon folds.
+const CLOSED_STOP: f64 = 20.0;
+
+/// A flexure's spring at joint value `q` as rapier's position motor takes it: (target,
+/// stiffness). Past a stop the two springs act together, so the motor's target is their
+/// weighted rest. Why a motor: its implicit
+/// spring stays stable at a stop's stiffness on a gram-scale link, where an applied torque
+/// would need a smaller step (and rapier's own limits give way under a steady load).
+pub(crate) fn flexure_spring(
+    rest: f64,
+    stiffness: f64,
+    backstop: Option<graspkit_gripper::Backstop>,
+    closed: f64,
+    q: f64,
+) -> (f64, f64) {
+    let stop = match backstop {
+        Some(b) if q < b.angle => Some((b.angle, b.stiffness)),
+        Some(b) if q > closed => Some((closed, CLOSED_STOP * b.stiffness)),
+        _ => None,
+    };
+    match stop {
+        Some((at, kb)) => {
+            let k = stiffness + kb;
+            ((stiffness * rest + kb * at) / k, k)
+        }
+        None => (rest, stiffness),
+    }
 }
 
 /// The rapier axis a joint moves along.
@@ -68,6 +124,17 @@ pub(crate) fn set_drive(joint: &mut GenericJoint, kind: JointKind, drive: &Joint
             let k = max_effort.max(1e-3);
             joint.set_motor_position(axis, q0, FOLLOW_STIFFNESS * k, FOLLOW_DAMPING * k);
             joint.set_motor_max_force(axis, max_effort);
+        }
+        JointDrive::Flexure {
+            rest,
+            stiffness,
+            damping,
+            backstop,
+            closed,
+        } => {
+            let (target, k) = flexure_spring(rest, stiffness, backstop, closed, q0);
+            joint.set_motor_position(axis, target, k, damping);
+            joint.set_motor_max_force(axis, f64::MAX);
         }
         JointDrive::Hold => {
             joint.set_motor_position(axis, q0, FOLLOW_STIFFNESS, FOLLOW_DAMPING);

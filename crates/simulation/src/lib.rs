@@ -17,6 +17,7 @@
 
 pub mod belts;
 mod build;
+pub mod cable_close;
 mod drive;
 mod hooks;
 pub mod lift;
@@ -25,6 +26,7 @@ pub mod patch;
 pub mod pull_in;
 pub mod record;
 pub mod start;
+pub mod tendon;
 pub mod world;
 
 pub use belts::Belt;

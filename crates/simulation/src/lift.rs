@@ -330,8 +330,18 @@ impl Run {
 
     /// One step with the palm commanded to `X_WE`.
     pub fn advance(&mut self, gripper: &Gripper, X_WE: Pose) {
+        self.advance_with(gripper, X_WE, |_| {});
+    }
+
+    /// [`Run::advance`] with `loads` on the bodies ([`GraspWorld::step_with`]).
+    pub fn advance_with(
+        &mut self,
+        gripper: &Gripper,
+        X_WE: Pose,
+        loads: impl FnOnce(&mut rapier3d_f64::prelude::PhysicsWorld),
+    ) {
         self.world.move_palm(X_WE);
-        self.world.step(gripper);
+        self.world.step_with(gripper, loads);
         self.t += self.world.world.integration_parameters.dt;
         self.steps += 1;
         self.record();

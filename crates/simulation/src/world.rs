@@ -392,7 +392,15 @@ impl GraspWorld {
 
     /// Advances one step, first updating the targets of following joints.
     pub fn step(&mut self, gripper: &Gripper) {
+        self.step_with(gripper, |_| {});
+    }
+
+    /// [`GraspWorld::step`] with `loads` adding forces to the bodies before the physics
+    /// step (after the joint efforts; forces last one step).
+    pub fn step_with(&mut self, gripper: &Gripper, loads: impl FnOnce(&mut PhysicsWorld)) {
         self.apply_efforts();
+        self.update_flexures();
+        loads(&mut self.world);
         if self
             .drives
             .iter()
@@ -433,6 +441,27 @@ impl GraspWorld {
             self.belt_stall_force,
             dt,
         );
+    }
+
+    /// Flexure springs switch stiffness at their backstops.
+    fn update_flexures(&mut self) {
+        for j in 0..self.drives.len() {
+            if let JointDrive::Flexure {
+                rest,
+                stiffness,
+                damping,
+                backstop: backstop @ Some(_),
+                closed,
+            } = self.drives[j]
+            {
+                let q = self.joint_value(j);
+                let (target, k) =
+                    crate::drive::flexure_spring(rest, stiffness, backstop, closed, q);
+                if let Some(joint) = joint_data(&mut self.world, self.joints[j]) {
+                    joint.set_motor_position(joint_axis(self.kinds[j]), target, k, damping);
+                }
+            }
+        }
     }
 
     /// The gripper's belts: commands, speeds, loads and travel.

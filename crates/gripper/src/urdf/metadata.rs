@@ -1,9 +1,10 @@
 //! The sidecar's grasp metadata applied to the URDF's tree: closing velocities,
-//! underactuation, springs, eigengrasps, virtual contact sets and belts.
+//! underactuation, springs, eigengrasps, virtual contact sets, belts and the tendon.
 
 use super::Sidecar;
 use crate::error::GripperError;
 use crate::model::{ActiveSurface, ContactSet, Eigengrasps, Joint, JointSpring, VirtualContact};
+use crate::tendon::{Backstop, RoutePoint, Tendon};
 use graspkit_spatial::Vec3;
 use std::collections::HashMap;
 
@@ -69,9 +70,14 @@ pub(super) fn joint_metadata(
     }
     for (name, sp) in &side.springs {
         let j = n.joint(joints, name, &format!("springs.{name}"))?;
+        let backstop = sp.backstop.as_ref().map(|b| Backstop {
+            angle: b.angle,
+            stiffness: b.stiffness,
+        });
         joints[j].spring = Some(JointSpring {
             stiffness: sp.stiffness,
             rest: sp.rest,
+            backstop,
         });
     }
     Ok(())
@@ -166,4 +172,34 @@ pub(super) fn active_surfaces(
         });
     }
     Ok(surfaces)
+}
+
+/// The tendon's route by link name (checked further by [`crate::Gripper::with_tendon`]).
+pub(super) fn tendon(
+    side: &Sidecar,
+    index: &HashMap<String, usize>,
+    n: &Names,
+) -> Result<Option<Tendon>, GripperError> {
+    let Some(spec) = &side.tendon else {
+        return Ok(None);
+    };
+    let mut route = Vec::with_capacity(spec.route.len());
+    for (i, r) in spec.route.iter().enumerate() {
+        let link = n.link(index, &r.link, &format!("tendon.route[{i}].link"))?;
+        route.push(RoutePoint {
+            link,
+            p_L: r.point.into(),
+        });
+    }
+    let (friction_mu, friction_wrap) = spec
+        .friction
+        .as_ref()
+        .map_or((0.0, 0.0), |f| (f.mu, f.wrap));
+    Ok(Some(Tendon {
+        route,
+        spool_radius: spec.spool_radius,
+        max_tension: spec.max_tension,
+        friction_mu,
+        friction_wrap,
+    }))
 }

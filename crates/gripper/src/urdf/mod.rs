@@ -52,6 +52,48 @@ pub struct Sidecar {
     /// How the hand closes in a pick (`free` by default, or `on_support`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub closing_mode: Option<crate::model::ClosingMode>,
+    /// The cable of a tendon-driven hand (FROG).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tendon: Option<TendonSpec>,
+}
+
+#[derive(Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct TendonSpec {
+    /// Metres.
+    pub spool_radius: f64,
+    /// N.
+    pub max_tension: f64,
+    /// The sliding guide's capstan friction (default: none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub friction: Option<FrictionSpec>,
+    /// Anchor first, the exit toward the spool last.
+    pub route: Vec<RouteSpec>,
+}
+
+#[derive(Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct FrictionSpec {
+    pub mu: f64,
+    /// Wrap angle, radians.
+    pub wrap: f64,
+}
+
+#[derive(Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct RouteSpec {
+    pub link: String,
+    /// Link frame, metres.
+    pub point: Xyz,
+}
+
+#[derive(Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct BackstopSpec {
+    /// Below this joint value (rad) the stop engages.
+    pub angle: f64,
+    /// Added stiffness, N·m/rad.
+    pub stiffness: f64,
 }
 
 #[derive(Deserialize, Serialize)]
@@ -62,6 +104,8 @@ pub struct SpringSpec {
     /// Relaxed joint value, radians or metres (default 0).
     #[serde(default)]
     pub rest: f64,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub backstop: Option<BackstopSpec>,
 }
 
 #[derive(Deserialize, Serialize)]
@@ -201,6 +245,7 @@ pub fn gripper_from_urdf(
     let eigengrasps = metadata::eigengrasps(&side, &joints, &names)?;
     let contact_sets = metadata::contact_sets(&side, &tree.index, &names)?;
     let surfaces = metadata::active_surfaces(&side, &tree.index, &names)?;
+    let tendon = metadata::tendon(&side, &tree.index, &names)?;
     let X_EG = Pose::try_from(side.grasp_frame).map_err(|e| {
         GripperError::new(
             sidecar_name,
@@ -223,6 +268,10 @@ pub fn gripper_from_urdf(
         None => g,
     })
     .map(|g| g.with_closing_mode(side.closing_mode.unwrap_or_default()))
+    .and_then(|g| match tendon {
+        Some(t) => g.with_tendon(t),
+        None => Ok(g),
+    })
     .map_err(|e| GripperError::new(sidecar_name, e.element, e.message))
 }
 

@@ -1,23 +1,17 @@
-//! The FROG gripper's use cases (thesis `003`, chapter 4). So far the flexure
-//! characterisation of §4.1.4: torsion-test data from a viscoelastic reference flexure
-//! (`graspkit frog flexure-data`), and a Generalized Maxwell model identified from such a
-//! record with the thesis's checks (`graspkit frog flexure-fit`): a step to 45° over 500 s,
-//! the relaxation after a ramp to 40°, and the soft grasp's force increase it implies.
+//! The flexure characterisation of §4.1.4: torsion-test data from a viscoelastic
+//! reference flexure (`graspkit frog flexure-data`), and a Generalized Maxwell model
+//! identified from such a record with the thesis's checks (`graspkit frog flexure-fit`): a
+//! step to 45° over 500 s, the relaxation after a ramp to 40°, and the soft grasp's force
+//! increase it implies.
 
 use crate::error::{Error, ErrorKind, Result, read_text, write_file};
 use graspkit_frog::signal::{decimate, ramp_and_hold, with_noise};
-pub use graspkit_frog::{
-    Branch, ChirpSpec, Fit, FitOptions, MaxwellModel, StepCheck, TorqueRecord,
+use graspkit_frog::{
+    ChirpSpec, Fit, FitOptions, MaxwellModel, StepCheck, TorqueRecord, relaxation,
+    relaxation_curve, step_check,
 };
-use graspkit_frog::{FrogError, relaxation, relaxation_curve, step_check};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
-
-impl From<FrogError> for Error {
-    fn from(e: FrogError) -> Error {
-        Error::from_source(ErrorKind::BadInput, e)
-    }
-}
 
 /// `graspkit frog flexure-data`: a torsion test of a flexure.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -102,8 +96,8 @@ pub struct FlexureFitRequest {
     pub reference: Option<MaxwellModel>,
     /// Soft grasp mode's tension margin ε (N) for the force-increase estimate.
     pub epsilon: f64,
-    /// Where the proximal link touches the object, m from its flexure (an assumption: the
-    /// middle of a 45 mm link).
+    /// Where the proximal link touches the object, m from its flexure (the middle of the
+    /// built-in FROG's 38 mm proximal link).
     pub contact_distance: f64,
 }
 
@@ -113,7 +107,7 @@ impl Default for FlexureFitRequest {
             fit: FitOptions::default(),
             reference: None,
             epsilon: 0.1,
-            contact_distance: 0.0225,
+            contact_distance: 0.019,
         }
     }
 }

@@ -1,0 +1,72 @@
+//! `graspkit frog calibrate` and `frog grasp` as a user runs them: a calibration file,
+//! a soft grasp from it with its traces as CSV and the run as glTF, and the JSON report.
+
+mod common;
+use common::{graspkit, stderr, tmp_in};
+
+fn tmp(name: &str) -> std::path::PathBuf {
+    tmp_in("frog", name)
+}
+
+#[test]
+fn calibrate_then_grasp_softly_writes_the_calibration_traces_and_recording() {
+    let cal = tmp("cal.json");
+    let out = graspkit(&[
+        "frog",
+        "calibrate",
+        "--trials",
+        "2",
+        "-o",
+        cal.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("f_nc(p) of frog from 2 contact-free closes"),
+        "{text}"
+    );
+    let ball = tmp("ball.stl");
+    let made = graspkit(&[
+        "mesh",
+        "make",
+        "sphere",
+        "--radius",
+        "0.035",
+        "-o",
+        ball.to_str().unwrap(),
+    ]);
+    assert!(made.status.success());
+    let (trace, glb) = (tmp("trace.csv"), tmp("run.glb"));
+    let out = graspkit(&[
+        "frog",
+        "grasp",
+        "--object",
+        ball.to_str().unwrap(),
+        "--mode",
+        "soft",
+        "--epsilon",
+        "0.5",
+        "--calibration",
+        cal.to_str().unwrap(),
+        "--trace",
+        trace.to_str().unwrap(),
+        "--record",
+        glb.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(r["mode"], "soft");
+    assert_eq!(r["grasp_type"], "distal");
+    assert_eq!(r["settled"], true);
+    let total = r["total_force"].as_f64().unwrap();
+    assert!(total > 0.5 && total < 20.0, "{total}");
+    let csv = std::fs::read_to_string(&trace).unwrap();
+    assert!(csv.starts_with("time,position,tension,limit,stiffness\n"));
+    assert_eq!(
+        csv.lines().count(),
+        r["trace"].as_array().unwrap().len() + 1
+    );
+    let bytes = std::fs::read(&glb).unwrap();
+    assert_eq!(&bytes[..4], b"glTF");
+}
