@@ -107,7 +107,7 @@ def yaml():
            "# kinematic planner the first proximal flexure is the closing joint and every other\n",
            "# flexure follows it and keeps closing once blocked; the simulator instead pulls the\n",
            "# cable (tendon) against the flexure springs.\n",
-           "name: frog\nroot_link: palm\nplanner: sa\n"]
+           "name: frog\nroot_link: palm\n"]
     out.append("grasp_frame:\n  position:\n" + xyz(0, 0, BASE + PROX, 4)
                + "  orientation:\n    x: 0.0\n    \"y\": 0.0\n    z: 0.0\n    w: 1.0\n")
     out.append("closing:\n  f0_j1: 1.0\nkeeps_closing:\n")
@@ -115,7 +115,12 @@ def yaml():
         for i in range(FINGERS):
             if not (i == 0 and j == "j1"):
                 out.append(f"- f{i}_{j}\n")
-    out.append("eigengrasps:\n  mean: {}\n  basis:\n  - f0_j1: 1.0\n  bounds:\n"
+    # The approach posture: every flexure straight (the limits' middle would bend them).
+    out.append("eigengrasps:\n  mean:\n")
+    for i in range(FINGERS):
+        for j in ("j1", "j2"):
+            out.append(f"    f{i}_{j}: 0.0\n")
+    out.append("  basis:\n  - f0_j1: 1.0\n  bounds:\n"
                f"  - - 0.0\n    - {fmt(UPPER)}\n")
     out.append("contact_sets:\n  envelope:\n")
     for i in range(FINGERS):

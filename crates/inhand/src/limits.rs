@@ -42,7 +42,7 @@ pub fn clamped_reading(
     settings: &SimSettings,
 ) -> ClampedReading {
     let mut run = hold(gripper, object, X_OG, grasp_force / 2.0, false, settings);
-    run.world.fix_object();
+    run.world.fix_object(true);
     let X_GC = contact_frame(&run.world);
     let mut pattern = belt_speeds(&belt_geometry(&run.world, gripper, &X_GC), primitive.unit());
     let top = pattern.iter().fold(0.0f64, |m, s| m.max(s.abs()));

@@ -1,14 +1,17 @@
-//! The FROG flexure (thesis chapter 4, §4.1.4): `frog_flexure_data` simulates the
-//! chirp torsion test and `frog_flexure_fit` identifies a Generalized Maxwell model, as
-//! `graspkit frog flexure-data` and `flexure-fit` do.
+//! The FROG gripper (thesis chapter 4): `frog_calibrate` and `frog_grasp` close its cable
+//! in simulation (§4.1.2), `frog_flexure_data` simulates the chirp torsion test and
+//! `frog_flexure_fit` identifies a Generalized Maxwell model (§4.1.4), as `graspkit frog
+//! calibrate`, `grasp`, `flexure-data` and `flexure-fit` do.
 
 use crate::convert::{Report, released};
 use graspkit::frog::{
-    ChirpSpec, FitOptions, FlexureDataRequest, FlexureFitRequest, MaxwellModel, TorqueRecord,
-    flexure_data, flexure_fit,
+    CalibrateRequest, Calibration, ChirpSpec, FitOptions, FlexureDataRequest, FlexureFitRequest,
+    FrogGraspRequest, GraspMode, MaxwellModel, TorqueRecord, calibrate, flexure_data, flexure_fit,
+    grasp,
 };
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
+use std::path::PathBuf;
 
 /// The chirp torsion test on the reference flexure: `(t, angle, torque)` arrays (s, rad,
 /// N·m) sampled every `dt` s over the lead-in and `duration` s, with Gaussian torque noise
@@ -77,4 +80,65 @@ pub fn frog_flexure_fit(
         flexure_fit(&record, &req)
     })?;
     Report::of(py, "FlexureFitReport", &report)
+}
+
+/// f_nc(p) from `trials` contact-free closes of FROG (`graspkit frog calibrate`): the
+/// calibration as a report (position m, tension N, spread, by_orientation), written to
+/// `output` (JSON, for `frog_grasp`) when given.
+#[pyfunction]
+#[pyo3(signature = (*, trials = 10, seed = 1, output = None))]
+pub fn frog_calibrate(
+    py: Python<'_>,
+    trials: usize,
+    seed: u64,
+    output: Option<PathBuf>,
+) -> PyResult<Report> {
+    let req = CalibrateRequest {
+        trials,
+        seed,
+        ..CalibrateRequest::default()
+    };
+    let c = released(py, || {
+        let c = calibrate(&req)?;
+        if let Some(p) = &output {
+            c.write(p)?;
+        }
+        Ok(c)
+    })?;
+    Report::of(py, "Calibration", &c)
+}
+
+/// Closes FROG on the mesh at `object` in simulation (`graspkit frog grasp`): `mode`
+/// `hard` (10 N) or `soft` (f_nc(p) + 0.3 N + `epsilon`, f_nc from the `calibration`
+/// file or calibrated first); the palm `depth` m above the object's centre (None: the
+/// grasp frame's). The report as `frog grasp --json`: grasp_type, fingers (proximal and
+/// distal forces, N), contacts, tension, max_stiffness (N/m), trace.
+#[pyfunction]
+#[pyo3(signature = (object, *, mode = "hard", epsilon = 0.1, depth = None, calibration = None))]
+pub fn frog_grasp(
+    py: Python<'_>,
+    object: PathBuf,
+    mode: &str,
+    epsilon: f64,
+    depth: Option<f64>,
+    calibration: Option<PathBuf>,
+) -> PyResult<Report> {
+    let mode = match mode {
+        "hard" => GraspMode::Hard,
+        "soft" => GraspMode::Soft,
+        other => {
+            return Err(crate::errors::input(format!(
+                "mode must be 'hard' or 'soft', got '{other}'"
+            )));
+        }
+    };
+    let report = released(py, || {
+        let mut req = FrogGraspRequest::new(&object);
+        req.mode = mode;
+        req.epsilon = epsilon;
+        req.depth = depth;
+        req.calibration = calibration.as_deref().map(Calibration::read).transpose()?;
+        grasp(&req)
+    })?;
+    Report::of(py, "FrogGraspReport", &report)
 }

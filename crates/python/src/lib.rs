@@ -89,6 +89,8 @@ fn _graspkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(inhand::inhand_capability, m)?)?;
     m.add_function(wrap_pyfunction!(inhand::inhand_plan, m)?)?;
     m.add_function(wrap_pyfunction!(inhand::simulate_pull_in, m)?)?;
+    m.add_function(wrap_pyfunction!(frog::frog_calibrate, m)?)?;
+    m.add_function(wrap_pyfunction!(frog::frog_grasp, m)?)?;
     m.add_function(wrap_pyfunction!(frog::frog_flexure_data, m)?)?;
     m.add_function(wrap_pyfunction!(frog::frog_flexure_fit, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

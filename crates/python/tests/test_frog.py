@@ -37,3 +37,25 @@ def test_bad_arrays_are_input_errors() -> None:
         graspkit.frog_flexure_fit(np.zeros(20), np.zeros(20), 0.0)
     with pytest.raises(graspkit.InputError, match="16 samples"):
         graspkit.frog_flexure_fit(np.zeros(3), np.zeros(3), 0.05)
+
+
+def test_a_soft_grasp_from_a_calibration_file_touches_the_distal_links(cli) -> None:  # type: ignore[no-untyped-def]
+    cli.run("mesh", "make", "sphere", "--radius", "0.035", "-o", "ball.stl")
+    cal = graspkit.frog_calibrate(trials=2, output=str(cli.cwd / "cal.json"))
+    assert cal.trials == 2 and len(cal.position) == len(cal.tension)
+    report = graspkit.frog_grasp(
+        str(cli.cwd / "ball.stl"), mode="soft", epsilon=0.5, calibration=str(cli.cwd / "cal.json")
+    )
+    assert report.grasp_type == "distal"
+    assert report.settled
+    expected = cli.json(
+        "frog", "grasp", "--object", "ball.stl", "--mode", "soft", "--epsilon", "0.5",
+        "--calibration", "cal.json", "--json",
+    )
+    assert report.total_force == pytest.approx(expected["total_force"], rel=1e-9)
+
+
+def test_an_unknown_mode_is_an_input_error(cli) -> None:  # type: ignore[no-untyped-def]
+    cli.run("mesh", "make", "sphere", "--radius", "0.035", "-o", "ball.stl")
+    with pytest.raises(graspkit.InputError, match="'hard' or 'soft'"):
+        graspkit.frog_grasp(str(cli.cwd / "ball.stl"), mode="gentle")

@@ -36,6 +36,9 @@ fn main() {
         options.sample_every = (options.sample_every as f64 * hz / 960.0).max(1.0) as usize;
     }
     options.gravity = std::env::var("NOGRAV").is_err();
+    if let Ok(v) = std::env::var("CP") {
+        options.settings.chain_pgs_iterations = v.parse().unwrap();
+    }
     if let Ok(v) = std::env::var("CK") {
         options.cable_stiffness = v.parse().unwrap();
     }

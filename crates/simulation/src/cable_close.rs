@@ -58,11 +58,10 @@ pub fn interpolate(x: &[f64], y: &[f64], at: f64) -> f64 {
 pub struct CableCloseOptions {
     /// Spool speed, rad/s (the thesis: 3.1 rad/s in both modes).
     pub spool_speed: f64,
-    /// Longest the spool winds, s.
+    /// Longest the spool winds, s (the close ends earlier once the motor has held its
+    /// limit, within 10 %, with the spool still, within 1 mm, for [`SETTLE`] s: the grasp
+    /// is made and nothing more happens).
     pub duration: f64,
-    /// The close ends once the motor has been at its limit, the spool still, this long
-    /// (s): the grasp is made and nothing more happens.
-    pub settle: f64,
     pub limit: TensionLimit,
     /// Whether the object is there at all (false: a contact-free close, for calibration).
     pub with_object: bool,
@@ -101,11 +100,10 @@ impl Default for CableCloseOptions {
         CableCloseOptions {
             spool_speed: 3.1,
             duration: 12.0,
-            settle: 0.3,
             limit: TensionLimit::Constant(10.0),
             with_object: true,
             gravity: true,
-            flexure_damping: 2.0e-3,
+            flexure_damping: FLEXURE_DAMPING,
             cable_stiffness: crate::tendon::CABLE_STIFFNESS,
             cable_damping: crate::tendon::CABLE_DAMPING,
             sample_every: 4,
@@ -143,6 +141,100 @@ pub struct CableCloseOutcome {
     pub trajectory: Option<crate::record::Trajectory>,
 }
 
+/// Flexure damping of cable closes, N·m·s/rad: about critical for a FROG finger's
+/// proximal flexure and inertia (0.048 N·m/rad, 4.6·10⁻⁵ kg·m²).
+pub const FLEXURE_DAMPING: f64 = 2.0e-3;
+
+/// Every joint with a spring as a flexure (others held): how a tendon hand is driven.
+pub fn flexure_drives(gripper: &Gripper, damping: f64) -> Vec<JointDrive> {
+    gripper
+        .joints()
+        .iter()
+        .map(|j| JointDrive::flexure(j, damping).unwrap_or(JointDrive::Hold))
+        .collect()
+}
+
+/// A cable attached to a [`Run`]: its drive, the motor's cap, and what the close recorded.
+#[derive(Clone, Debug)]
+pub struct CableRun {
+    pub drive: CableDrive,
+    pub limit: TensionLimit,
+    /// The tendon's own cap, N.
+    max: f64,
+    pub samples: Vec<CableSample>,
+    sample_every: usize,
+    steps: usize,
+    /// Seconds the motor has held its limit with the spool still, and where it stood.
+    held: f64,
+    anchor: f64,
+}
+
+impl CableRun {
+    /// Pulls for one step of `dt` s: the spool's new state and the forces on the links.
+    pub(crate) fn pull(&mut self, world: &GraspWorld, dt: f64) -> Vec<(usize, Vec3, Vec3)> {
+        let limit = self.limit.at(self.drive.position).min(self.max);
+        self.drive.advance(world, dt, limit);
+        self.steps += 1;
+        if self.steps.is_multiple_of(self.sample_every) {
+            self.samples.push(CableSample {
+                time: self.steps as f64 * dt,
+                position: self.drive.position,
+                tension: self.drive.tension,
+                hand_tension: self.drive.hand_tension,
+            });
+        }
+        // Still: near the limit and within 1 mm of where the spool stood when it got there.
+        // Why so loose: a spool held at its limit follows the fingers' jitter, and on flat
+        // faces pads stick and slip in a slow cycle (±0.4 mm and tension dips of 5.5 % over
+        // 4 s, measured on a cube) that never ends but changes nothing.
+        let d = &self.drive;
+        if d.tension >= 0.9 * limit && (d.position - self.anchor).abs() < 1e-3 {
+            self.held += dt;
+        } else {
+            self.held = 0.0;
+            self.anchor = d.position;
+        }
+        self.drive.forces(world)
+    }
+}
+
+impl Run {
+    /// Attaches `tendon`'s cable, slack, the spool at 0 winding in at FROG's 3.1 rad/s,
+    /// capped at `limit`.
+    pub fn attach_cable(&mut self, tendon: &graspkit_gripper::Tendon, limit: TensionLimit) {
+        let mut drive = CableDrive::new(tendon, &self.world);
+        drive.speed = SPOOL_SPEED * tendon.spool_radius;
+        self.cable = Some(CableRun {
+            drive,
+            limit,
+            max: tendon.max_tension,
+            samples: Vec::new(),
+            sample_every: 4,
+            steps: 0,
+            held: 0.0,
+            anchor: 0.0,
+        });
+    }
+
+    /// Winds the cable in until the motor has held its limit for [`SETTLE`] s or `duration`
+    /// s passed; true when it settled.
+    pub fn close_cable(&mut self, gripper: &Gripper, duration: f64) -> bool {
+        let dt = self.world.world.integration_parameters.dt;
+        for _ in 0..(duration / dt).round() as usize {
+            self.advance(gripper, self.X_WE0);
+            if self.cable.as_ref().is_some_and(|c| c.held >= SETTLE) {
+                return true;
+            }
+        }
+        false
+    }
+}
+
+/// How long the motor must hold its limit with the spool still for a close to end, s.
+pub const SETTLE: f64 = 0.3;
+/// FROG's spool speed, rad/s (the thesis: 3.1 rad/s in both modes).
+pub const SPOOL_SPEED: f64 = 3.1;
+
 /// Closes `gripper` (which must have a tendon) at `X_OG` on `object`, held fixed, from its
 /// relaxed posture, gravity along −z of the object frame.
 pub fn cable_close(
@@ -157,13 +249,13 @@ pub fn cable_close(
             gripper.name()
         ))
     })?;
-    let finite = [options.spool_speed, options.duration, options.settle];
+    let finite = [options.spool_speed, options.duration];
     if !(finite.iter().all(|x| x.is_finite())
-        && options.duration >= 0.0
-        && options.duration <= MAX_DURATION)
+        && options.spool_speed > 0.0
+        && (0.0..=MAX_DURATION).contains(&options.duration))
     {
         return Err(SimError::Input(format!(
-            "spool speed, duration and settle time must be finite, the duration within 0..{MAX_DURATION} s"
+            "the spool speed must be positive, the duration within 0..{MAX_DURATION} s"
         )));
     }
     let q0: Vec<f64> = gripper
@@ -171,11 +263,7 @@ pub fn cable_close(
         .iter()
         .map(|j| j.spring.map_or(0.0, |s| s.rest).clamp(j.lower, j.upper))
         .collect();
-    let drives: Vec<JointDrive> = gripper
-        .joints()
-        .iter()
-        .map(|j| JointDrive::flexure(j, options.flexure_damping).unwrap_or(JointDrive::Hold))
-        .collect();
+    let drives = flexure_drives(gripper, options.flexure_damping);
     // Without an object the hand closes 10 m away from it.
     let X_OG = if options.with_object {
         *X_OG
@@ -183,54 +271,23 @@ pub fn cable_close(
         Pose::from_parts(X_OG.translation + Vec3::new(10.0, 0.0, 0.0), X_OG.rotation)
     };
     let mut world = GraspWorld::new(gripper, object, &X_OG, &q0, &drives, &options.settings);
-    world.fix_object();
+    world.fix_object(true);
     world.set_gravity(options.gravity);
-    let mut cable = CableDrive::new(tendon, &world);
-    cable.speed = options.spool_speed * tendon.spool_radius;
-    cable.stiffness = options.cable_stiffness;
-    cable.damping = options.cable_damping;
-    let dt = options.settings.dt;
     let mut run = Run::new(world, gripper, options.record_every);
-    let X_WE = run.X_WE0;
-    let every = options.sample_every.max(1);
-    let (mut steps, mut held, mut anchor) = (0usize, 0.0, 0.0);
-    let mut samples = Vec::new();
-    let settled = loop {
-        if steps as f64 * dt >= options.duration {
-            break false;
-        }
-        let limit = options.limit.at(cable.position).min(tendon.max_tension);
-        cable.advance(&run.world, dt, limit);
-        let forces = cable.forces(&run.world);
-        let links = run.world.links.clone();
-        run.advance_with(gripper, X_WE, |w| CableDrive::apply(&forces, &links, w));
-        steps += 1;
-        if steps % every == 0 {
-            samples.push(CableSample {
-                time: steps as f64 * dt,
-                position: cable.position,
-                tension: cable.tension,
-                hand_tension: cable.hand_tension,
-            });
-        }
-        // Still: at the limit and within 0.1 mm of where the spool stood when it got there
-        // (a spool held at its limit follows the fingers' µm jitter).
-        let at_limit = cable.tension >= 0.99 * limit && (cable.position - anchor).abs() < 1e-4;
-        if !at_limit {
-            held = 0.0;
-            anchor = cable.position;
-        } else {
-            held += dt;
-        }
-        if held >= options.settle {
-            break true;
-        }
-    };
+    run.attach_cable(tendon, options.limit.clone());
+    if let Some(c) = run.cable.as_mut() {
+        c.drive.speed = options.spool_speed * tendon.spool_radius;
+        c.drive.stiffness = options.cable_stiffness;
+        c.drive.damping = options.cable_damping;
+        c.sample_every = options.sample_every.max(1);
+    }
+    let settled = run.close_cable(gripper, options.duration);
+    let cable = run.cable.take().expect("attached above");
     Ok(CableCloseOutcome {
-        samples,
+        samples: cable.samples,
         contacts: run.world.contacts(),
         q: run.world.joint_values(gripper),
-        steps,
+        steps: cable.steps,
         settled,
         trajectory: run.trajectory.take(),
     })

@@ -89,6 +89,27 @@ pub(crate) fn flexure_spring(
     }
 }
 
+/// The motor of a flexure with stops at its joint value (`q()`): (target, stiffness,
+/// damping); None for other drives and flexures without stops (their motor never changes).
+pub(crate) fn flexure_motor(
+    drive: &JointDrive,
+    q: impl FnOnce() -> f64,
+) -> Option<(f64, f64, f64)> {
+    match *drive {
+        JointDrive::Flexure {
+            rest,
+            stiffness,
+            damping,
+            backstop: backstop @ Some(_),
+            closed,
+        } => {
+            let (target, k) = flexure_spring(rest, stiffness, backstop, closed, q());
+            Some((target, k, damping))
+        }
+        _ => None,
+    }
+}
+
 /// The rapier axis a joint moves along.
 pub(crate) fn joint_axis(kind: JointKind) -> JointAxis {
     match kind {

@@ -146,6 +146,8 @@ pub struct LiftOutcome {
 /// Closing speed of driven prismatic joints (m/s) and revolute joints (rad/s).
 const CLOSE_SPEED_PRISMATIC: f64 = 0.1;
 const CLOSE_SPEED_REVOLUTE: f64 = 1.5;
+/// Longest a tendon hand's cable close may take, s (FROG's smallest objects: 12 s).
+const CABLE_CLOSE_TIME: f64 = 30.0;
 /// Torque of a driven revolute joint without an effort limit, N·m (an assumption).
 pub const DEFAULT_TORQUE: f64 = 2.0;
 
@@ -289,6 +291,9 @@ pub struct Run {
     /// The palm's pose at the start, `X_WE0`.
     pub X_WE0: Pose,
     squeeze_contacts: Vec<(usize, f64)>,
+    /// A tendon hand's cable, pulled every step once attached
+    /// ([`Run::attach_cable`]).
+    pub cable: Option<crate::cable_close::CableRun>,
 }
 
 impl Run {
@@ -308,6 +313,7 @@ impl Run {
             }),
             X_WE0,
             squeeze_contacts: Vec::new(),
+            cable: None,
         };
         run.record();
         run
@@ -341,7 +347,15 @@ impl Run {
         loads: impl FnOnce(&mut rapier3d_f64::prelude::PhysicsWorld),
     ) {
         self.world.move_palm(X_WE);
-        self.world.step_with(gripper, loads);
+        let dt = self.world.world.integration_parameters.dt;
+        let pulled = self.cable.as_mut().map(|c| c.pull(&self.world, dt));
+        let links = &self.world.links.clone();
+        self.world.step_with(gripper, |w| {
+            if let Some(forces) = &pulled {
+                crate::tendon::CableDrive::apply(forces, links, w);
+            }
+            loads(w)
+        });
         self.t += self.world.world.integration_parameters.dt;
         self.steps += 1;
         self.record();
@@ -362,6 +376,11 @@ impl Run {
             .collect();
         let mut still = 0;
         let mut q_prev = self.world.joint_values(gripper);
+        if self.cable.is_some() {
+            // A tendon hand closes by its cable: wind in until the motor holds its limit.
+            self.close_cable(gripper, close_time.max(CABLE_CLOSE_TIME));
+            return self.squeeze_and_measure(gripper, squeeze_time);
+        }
         for _ in 0..(close_time / dt).ceil() as usize {
             self.advance(gripper, self.X_WE0);
             let q = self.world.joint_values(gripper);
@@ -376,6 +395,12 @@ impl Run {
             }
         }
         self.world.squeeze();
+        self.squeeze_and_measure(gripper, squeeze_time);
+    }
+
+    /// Squeezes for `squeeze_time` s and keeps the mean contact forces of its last steps.
+    fn squeeze_and_measure(&mut self, gripper: &Gripper, squeeze_time: f64) {
+        let dt = self.world.world.integration_parameters.dt;
         let steps = (squeeze_time / dt).ceil() as usize;
         // The contact forces of one step jitter by about a percent; average the last 12.
         let averaged = steps.min(12);
@@ -403,6 +428,19 @@ impl Run {
     pub fn squeeze_contacts(&self) -> &[(usize, f64)] {
         &self.squeeze_contacts
     }
+}
+
+/// A tendon hand's cable on `run` in hard mode (the motor's largest tension through the
+/// close and the lift). The object is held still while the cable closes (seconds, where a
+/// free-floating object drifts away from the first touch): true when it must be let go
+/// before the lift.
+fn attach_tendon(run: &mut Run, gripper: &Gripper, on_support: bool) -> bool {
+    let Some(t) = gripper.tendon() else {
+        return false;
+    };
+    run.attach_cable(t, crate::cable_close::TensionLimit::Constant(t.max_tension));
+    run.world.fix_object(!on_support);
+    !on_support
 }
 
 /// Runs the lift test of `gripper` holding `object` at `X_OG`, starting from joints `q0`.
@@ -448,7 +486,10 @@ pub fn lift_test(
             return outcome;
         }
     }
-    let drives = closing_drives(gripper, options.jaw_force);
+    let drives = match gripper.tendon() {
+        Some(_) => crate::cable_close::flexure_drives(gripper, crate::cable_close::FLEXURE_DAMPING),
+        None => closing_drives(gripper, options.jaw_force),
+    };
     let mut w = GraspWorld::new(gripper, object, X_OG, q0, &drives, &options.settings);
     if on_support {
         // The object stands on the table and feels its weight while the hand closes.
@@ -456,7 +497,11 @@ pub fn lift_test(
         w.set_gravity(true);
     }
     let mut run = Run::new(w, gripper, options.record_every);
+    let cabled = attach_tendon(&mut run, gripper, on_support);
     run.close(gripper, options.close_time, 0.1);
+    if cabled {
+        run.world.fix_object(false);
+    }
     outcome.closing_shift = run.world.object_pose().translation.length();
     outcome.q_closed = run.world.joint_values(gripper);
     let closed = run.squeeze_contacts().to_vec();

@@ -7,7 +7,7 @@
 
 use crate::belts::{Belt, belt_contacts, update_belts};
 use crate::build::{add_joints, add_links, add_object, physics_world};
-use crate::drive::{FOLLOW_DAMPING, FOLLOW_STIFFNESS, joint_axis};
+use crate::drive::{FOLLOW_DAMPING, FOLLOW_STIFFNESS, flexure_motor, joint_axis};
 pub use crate::drive::{JointDrive, Wrap};
 use crate::hooks::ContactHooks;
 use crate::object::SimObject;
@@ -446,20 +446,10 @@ impl GraspWorld {
     /// Flexure springs switch stiffness at their backstops.
     fn update_flexures(&mut self) {
         for j in 0..self.drives.len() {
-            if let JointDrive::Flexure {
-                rest,
-                stiffness,
-                damping,
-                backstop: backstop @ Some(_),
-                closed,
-            } = self.drives[j]
+            if let Some((target, k, c)) = flexure_motor(&self.drives[j], || self.joint_value(j))
+                && let Some(joint) = joint_data(&mut self.world, self.joints[j])
             {
-                let q = self.joint_value(j);
-                let (target, k) =
-                    crate::drive::flexure_spring(rest, stiffness, backstop, closed, q);
-                if let Some(joint) = joint_data(&mut self.world, self.joints[j]) {
-                    joint.set_motor_position(joint_axis(self.kinds[j]), target, k, damping);
-                }
+                joint.set_motor_position(joint_axis(self.kinds[j]), target, k, c);
             }
         }
     }
@@ -499,10 +489,15 @@ impl GraspWorld {
         }
     }
 
-    /// Makes the object a fixed body (clamped where it is now).
-    pub fn fix_object(&mut self) {
+    /// Makes the object a fixed body (clamped where it is now), or (false) dynamic again.
+    pub fn fix_object(&mut self, fixed: bool) {
         if let Some(b) = self.world.bodies.get_mut(self.object) {
-            b.set_body_type(RigidBodyType::Fixed, true);
+            let kind = if fixed {
+                RigidBodyType::Fixed
+            } else {
+                RigidBodyType::Dynamic
+            };
+            b.set_body_type(kind, true);
         }
     }
 

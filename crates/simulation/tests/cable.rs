@@ -199,3 +199,27 @@ fn a_hand_without_a_tendon_or_a_bad_duration_is_refused() {
         stiffness: 1.0,
     };
 }
+
+#[test]
+fn the_lift_test_closes_a_tendon_hand_by_its_cable_and_holds() {
+    // The ball just under the palm. It is held while the cable winds in and let go for
+    // the lift; the motor
+    // keeps its 10 N through the lift and shake.
+    let g = frog();
+    let object = SimObject::new(&shapes::sphere(0.035, 32, 16), Some(0.05), 1000.0, 200).unwrap();
+    let q0 = vec![0.0; g.joints().len()];
+    let r = graspkit_simulation::lift_test(
+        &g,
+        &object,
+        &from_above(&g, 0.04),
+        &q0,
+        &Default::default(),
+    );
+    assert!(r.success, "{r:?}");
+    assert_eq!(r.contacts_closed.len(), 5, "{:?}", r.contacts_closed);
+    assert!(
+        r.simulated > 6.0,
+        "the cable close takes seconds: {}",
+        r.simulated
+    );
+}

@@ -5,7 +5,6 @@
 # cable (tendon) against the flexure springs.
 name: frog
 root_link: palm
-planner: sa
 grasp_frame:
   position:
     x: 0
@@ -29,7 +28,17 @@ keeps_closing:
 - f3_j2
 - f4_j2
 eigengrasps:
-  mean: {}
+  mean:
+    f0_j1: 0.0
+    f0_j2: 0.0
+    f1_j1: 0.0
+    f1_j2: 0.0
+    f2_j1: 0.0
+    f2_j2: 0.0
+    f3_j1: 0.0
+    f3_j2: 0.0
+    f4_j1: 0.0
+    f4_j2: 0.0
   basis:
   - f0_j1: 1.0
   bounds:

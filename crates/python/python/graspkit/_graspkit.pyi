@@ -397,6 +397,30 @@ def simulate_pull_in(
     target={mu 0.8, mass kg, density kg/m^3, collision}. Reports contacts_before/after
     (links), travel toward the palm (m), pull_out_before/after (N)."""
 
+def frog_calibrate(
+    *,
+    trials: int = 10,
+    seed: int = 1,
+    output: Optional[PathArg] = None,
+) -> Report:
+    """f_nc(p), the cable tension that keeps FROG closing with nothing in it, from
+    ``trials`` contact-free closes in simulation (``graspkit frog calibrate``): position
+    (m) and tension (N) arrays, spread, by_orientation; written to ``output`` (JSON)
+    when given."""
+
+def frog_grasp(
+    object: PathArg,
+    *,
+    mode: str = "hard",
+    epsilon: float = 0.1,
+    depth: Optional[float] = None,
+    calibration: Optional[PathArg] = None,
+) -> Report:
+    """Closes FROG's cable on the mesh ``object`` in simulation (``graspkit frog
+    grasp``): ``mode`` "hard" (10 N) or "soft" (f_nc(p) + 0.3 N + ``epsilon``); the palm
+    ``depth`` m above the object's centre. Report: grasp_type, fingers, contacts,
+    tension, max_stiffness (N/m), trace."""
+
 def frog_flexure_data(
     *,
     noise: float = 3.5e-3,
