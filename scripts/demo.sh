@@ -5,7 +5,8 @@
 # grasps in a database and select one for a Panda arm on a table (and, with its arm
 # motion, in clutter); design a modular
 # gripper for the ball; lift-test grasps of the bottle in physics and pull a can into the
-# Velvet hand with its belts; turn the ball in the BOP belt gripper.
+# Velvet hand with its belts; turn the ball in the BOP belt gripper; close FROG's cable
+# on the ball in soft and hard mode.
 # Writes into ./demo-output (or $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -42,7 +43,11 @@ $gk mesh make cylinder --radius 0.02 --height 0.08 -o "$out/can.stl"
 $gk simulate pull-in --object "$out/can.stl" --gripper velvet --pose examples/velvet_pinch_pose.json --mass 0.1
 # In hand: the BOP's belts turn the 35 mm ball half a turn about x of the grasp frame.
 $gk inhand primitive --object "$out/ball.stl" --mass 0.05 --mu 0.5 --primitive pitch --amount 3.14159 --record "$out/ball_pitch.glb"
-# FROG: the thesis's torsion test on a flexure, and the viscoelastic model fitted to it.
+# FROG: soft mode's calibration by contact-free closes, a soft and a hard grasp of the
+# ball by the cable; the thesis's torsion test on a flexure and the model fitted to it.
+$gk frog calibrate --trials 3 -o "$out/frog.calibration.json"
+$gk frog grasp --object "$out/ball.stl" --mode soft --epsilon 0.2 --calibration "$out/frog.calibration.json"
+$gk frog grasp --object "$out/ball.stl" --mode hard --trace "$out/frog_hard.csv" --record "$out/frog_hard.glb"
 $gk frog flexure-data -o "$out/flexure_chirp.csv"
 $gk frog flexure-fit --data "$out/flexure_chirp.csv" --compare-reference
 echo "demo: look at the stored grasps and review them: $gk view --db $out/grasps.db (then open http://127.0.0.1:8090/)"

@@ -359,6 +359,18 @@ const CASES: &[(&str, &str, i32, &str)] = &[
         2,
         "--depth",
     ),
+    (
+        "a FROG tension above its motor's",
+        "frog grasp --object @box.stl --max-tension 50",
+        2,
+        "motor limit of 10 N",
+    ),
+    (
+        "a soft FROG grasp with an epsilon above the motor's limit",
+        "frog grasp --object @box.stl --mode soft --epsilon 1e300",
+        2,
+        "below frog's motor limit",
+    ),
     ("unknown command", "frobnicate", 2, "frobnicate"),
 ];
 

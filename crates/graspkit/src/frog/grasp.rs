@@ -192,6 +192,37 @@ pub fn grasp(req: &FrogGraspRequest) -> Result<FrogGraspReport> {
     }
     crate::simulate::check_record(req.record.as_deref())?;
     let g = resolve_gripper(&req.gripper)?;
+    if let Some(t) = g.tendon()
+        && req.mode == GraspMode::Hard
+        && req.max_tension > t.max_tension
+    {
+        return Err(Error::bad_input(format!(
+            "max tension {} N is above {}'s motor limit of {} N",
+            req.max_tension,
+            g.name(),
+            t.max_tension
+        )));
+    }
+    if let Some(t) = g.tendon()
+        && req.mode == GraspMode::Soft
+        && req.offset + req.epsilon >= t.max_tension
+    {
+        return Err(Error::bad_input(format!(
+            "soft mode's c + epsilon ({} N) must stay below {}'s motor limit of {} N (use --mode hard)",
+            req.offset + req.epsilon,
+            g.name(),
+            t.max_tension
+        )));
+    }
+    if let Some(c) = &req.calibration
+        && c.gripper != g.name()
+    {
+        return Err(Error::bad_input(format!(
+            "the calibration is {}'s, not {}'s: calibrate this gripper (graspkit frog calibrate --gripper …)",
+            c.gripper,
+            g.name()
+        )));
+    }
     let (mesh, body) = sim_object(&req.object)?;
     let X_OG = match (&req.pose, req.depth) {
         (Some(p), _) => Pose::try_from(*p).map_err(|e| Error::bad_input(format!("pose: {e}")))?,
