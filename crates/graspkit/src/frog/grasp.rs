@@ -174,9 +174,8 @@ pub struct FrogGraspReport {
     pub seconds: f64,
 }
 
-/// `graspkit frog grasp`.
-pub fn grasp(req: &FrogGraspRequest) -> Result<FrogGraspReport> {
-    let start = std::time::Instant::now();
+/// The request's numbers, and its tensions and calibration against the gripper `g`.
+fn check(req: &FrogGraspRequest, g: &Gripper) -> Result<()> {
     let positive = |x: f64| x.is_finite() && x > 0.0;
     if !(positive(req.epsilon) || req.mode == GraspMode::Hard) {
         return Err(Error::bad_input("epsilon must be a positive tension (N)"));
@@ -190,8 +189,6 @@ pub fn grasp(req: &FrogGraspRequest) -> Result<FrogGraspReport> {
             "max tension and spool speed must be positive, the offset not negative",
         ));
     }
-    crate::simulate::check_record(req.record.as_deref())?;
-    let g = resolve_gripper(&req.gripper)?;
     if let Some(t) = g.tendon()
         && req.mode == GraspMode::Hard
         && req.max_tension > t.max_tension
@@ -223,6 +220,15 @@ pub fn grasp(req: &FrogGraspRequest) -> Result<FrogGraspReport> {
             g.name()
         )));
     }
+    Ok(())
+}
+
+/// `graspkit frog grasp`.
+pub fn grasp(req: &FrogGraspRequest) -> Result<FrogGraspReport> {
+    let start = std::time::Instant::now();
+    crate::simulate::check_record(req.record.as_deref())?;
+    let g = resolve_gripper(&req.gripper)?;
+    check(req, &g)?;
     let (mesh, body) = sim_object(&req.object)?;
     let X_OG = match (&req.pose, req.depth) {
         (Some(p), _) => Pose::try_from(*p).map_err(|e| Error::bad_input(format!("pose: {e}")))?,
