@@ -17,12 +17,14 @@ use graspkit_gripper::Tendon;
 use graspkit_spatial::Vec3;
 use rapier3d_f64::prelude::*;
 
-/// Stiffness of the cable between spool and hand, N/m. An assumption: a 0.6 m run of
-/// 0.5 mm braided line (≈ 40 kN/m) in series with its guides, the spool's wraps and the
-/// motor's current loop; stiffer would need a smaller time step for the same stability.
+/// Stiffness of the cable between spool and hand, N/m: far softer than a real braided
+/// line (≈ 40 kN/m for 0.6 m of 0.5 mm Dyneema) because the force is applied explicitly:
+/// on FROG at 1/600 s, 800 N/m already chattered slack against the light distal links
+/// (their coupled mode near 1,400 rad/s, past the 2/Δt an explicit force integrates).
+/// What this costs: the largest stiffness a close shows is the cable's (docs/frog.md).
 pub const CABLE_STIFFNESS: f64 = 400.0;
-/// Damping of that run, N·s/m: about critical for the five fingers' inertia seen at the
-/// cable (≈ 25 g), so a taut cable does not bounce the fingers slack.
+/// Damping of that run, N·s/m (about 0.6 of critical for that mode): so a taut cable does
+/// not bounce the fingers slack; at 1 N·s/m the explicit damping itself went unstable.
 pub const CABLE_DAMPING: f64 = 0.5;
 
 /// Cable speed (m/s) below which the bowden tube's friction is static: 3 % of FROG's
