@@ -7,7 +7,7 @@
 use crate::SimError;
 use crate::lift::Run;
 use crate::object::SimObject;
-use crate::tendon::CableDrive;
+use crate::tendon::{CableDrive, CableForce};
 use crate::world::{GraspWorld, JointDrive, SimSettings};
 use graspkit_gripper::Gripper;
 use graspkit_spatial::{Pose, Vec3};
@@ -171,9 +171,9 @@ pub struct CableRun {
 
 impl CableRun {
     /// Pulls for one step of `dt` s: the spool's new state and the forces on the links.
-    pub(crate) fn pull(&mut self, world: &GraspWorld, dt: f64) -> Vec<(usize, Vec3, Vec3)> {
+    pub(crate) fn pull(&mut self, world: &GraspWorld, dt: f64) -> Vec<CableForce> {
         let limit = self.limit.at(self.drive.position).min(self.max);
-        self.drive.advance(world, dt, limit);
+        let forces = self.drive.advance(world, dt, limit);
         self.steps += 1;
         if self.steps.is_multiple_of(self.sample_every) {
             self.samples.push(CableSample {
@@ -194,7 +194,7 @@ impl CableRun {
             self.held = 0.0;
             self.anchor = d.position;
         }
-        self.drive.forces(world)
+        forces
     }
 }
 

@@ -349,10 +349,9 @@ impl Run {
         self.world.move_palm(X_WE);
         let dt = self.world.world.integration_parameters.dt;
         let pulled = self.cable.as_mut().map(|c| c.pull(&self.world, dt));
-        let links = &self.world.links.clone();
         self.world.step_with(gripper, |w| {
             if let Some(forces) = &pulled {
-                crate::tendon::CableDrive::apply(forces, links, w);
+                crate::tendon::CableDrive::apply(forces, w);
             }
             loads(w)
         });
@@ -374,13 +373,13 @@ impl Run {
             .filter(|(_, d)| matches!(d, JointDrive::Velocity { .. }))
             .map(|(j, _)| j)
             .collect();
-        let mut still = 0;
-        let mut q_prev = self.world.joint_values(gripper);
         if self.cable.is_some() {
             // A tendon hand closes by its cable: wind in until the motor holds its limit.
             self.close_cable(gripper, close_time.max(CABLE_CLOSE_TIME));
             return self.squeeze_and_measure(gripper, squeeze_time);
         }
+        let mut still = 0;
+        let mut q_prev = self.world.joint_values(gripper);
         for _ in 0..(close_time / dt).ceil() as usize {
             self.advance(gripper, self.X_WE0);
             let q = self.world.joint_values(gripper);

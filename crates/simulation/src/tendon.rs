@@ -79,11 +79,13 @@ impl CableDrive {
         }
     }
 
-    /// Advances the spool by one step of `dt` s with the tension capped at `limit` N and
-    /// updates the tensions from the hand's pose in `world` (call before the physics step,
-    /// then apply [`CableDrive::forces`]).
-    pub fn advance(&mut self, world: &GraspWorld, dt: f64, limit: f64) {
-        let excursion = self.length0 - path_length(&points_W(&self.route, world));
+    /// Advances the spool by one step of `dt` s with the tension capped at `limit` N,
+    /// updates the tensions from the hand's pose in `world`, and returns the forces of the
+    /// hand's tension on the link bodies (apply them with [`CableDrive::apply`] before the
+    /// physics step).
+    pub fn advance(&mut self, world: &GraspWorld, dt: f64, limit: f64) -> Vec<CableForce> {
+        let p = points_W(&self.route, world);
+        let excursion = self.length0 - path_length(&p);
         let rate = (excursion - self.excursion) / dt;
         self.excursion = excursion;
         let before = self.position;
@@ -115,12 +117,12 @@ impl CableDrive {
         } else {
             self.hand_tension.clamp(low, high)
         };
+        self.forces(world, &p)
     }
 
-    /// The forces of the hand's tension on the links, W: (link, force N, point m). The
-    /// anchor pulls along its one run; the exit (on the mount) carries none.
-    pub fn forces(&self, world: &GraspWorld) -> Vec<(usize, Vec3, Vec3)> {
-        let p = points_W(&self.route, world);
+    /// The forces of the hand's tension at the route points `p` (W). The anchor pulls
+    /// along its one run; the exit (on the mount) carries none.
+    fn forces(&self, world: &GraspWorld, p: &[Vec3]) -> Vec<CableForce> {
         let f = self.hand_tension;
         let mut out = Vec::with_capacity(p.len());
         if f <= 0.0 {
@@ -132,26 +134,35 @@ impl CableDrive {
             if i > 0 {
                 pull += toward(p[i], p[i - 1]);
             }
-            out.push((self.route[i].0, pull * f, p[i]));
+            if let Some(&body) = world.links.get(self.route[i].0) {
+                out.push(CableForce {
+                    body,
+                    force: pull * f,
+                    at: p[i],
+                });
+            }
         }
         out
     }
 
-    /// Applies [`CableDrive::forces`] to the link bodies of `world` (for
-    /// [`GraspWorld::step_with`]).
-    pub fn apply(
-        forces: &[(usize, Vec3, Vec3)],
-        links: &[RigidBodyHandle],
-        physics: &mut PhysicsWorld,
-    ) {
-        for &(link, force, at) in forces {
-            if let Some(b) = links.get(link).and_then(|h| physics.bodies.get_mut(*h))
+    /// Applies `forces` to their bodies (for [`GraspWorld::step_with`]).
+    pub fn apply(forces: &[CableForce], physics: &mut PhysicsWorld) {
+        for c in forces {
+            if let Some(b) = physics.bodies.get_mut(c.body)
                 && b.is_dynamic()
             {
-                b.add_force_at_point(force, at, true);
+                b.add_force_at_point(c.force, c.at, true);
             }
         }
     }
+}
+
+/// The cable's pull on one link's body: `force` (N) at `at` (m), both in W.
+#[derive(Clone, Copy, Debug)]
+pub struct CableForce {
+    pub body: RigidBodyHandle,
+    pub force: Vec3,
+    pub at: Vec3,
 }
 
 /// The route points in W.
