@@ -48,6 +48,7 @@ $gk inhand primitive --object "$out/ball.stl" --mass 0.05 --mu 0.5 --primitive p
 $gk frog calibrate --trials 3 -o "$out/frog.calibration.json"
 $gk frog grasp --object "$out/ball.stl" --mode soft --epsilon 0.2 --calibration "$out/frog.calibration.json"
 $gk frog grasp --object "$out/ball.stl" --mode hard --trace "$out/frog_hard.csv" --record "$out/frog_hard.glb"
+$gk frog pull --object "$out/ball.stl" --mode hard --speed 0.01 --csv "$out/frog_pull.csv" --plot "$out/frog_pull.svg"
 $gk frog flexure-data -o "$out/flexure_chirp.csv"
 $gk frog flexure-fit --data "$out/flexure_chirp.csv" --compare-reference
 echo "demo: look at the stored grasps and review them: $gk view --db $out/grasps.db (then open http://127.0.0.1:8090/)"

@@ -9,8 +9,8 @@ use crate::values::{non_negative, number, positive};
 use clap::{Args, Subcommand};
 use graspkit::frog::{
     CalibrateRequest, Calibration, ChirpSpec, FitOptions, FlexureDataRequest, FlexureFitRequest,
-    FrogGraspRequest, GraspMode, MaxwellModel, calibrate, flexure_data, flexure_fit, grasp,
-    read_record, write_record,
+    FrogGraspRequest, FrogPullRequest, GraspMode, MaxwellModel, calibrate, flexure_data,
+    flexure_fit, grasp, pull, read_record, write_record,
 };
 use std::path::PathBuf;
 
@@ -22,6 +22,9 @@ pub enum FrogCommand {
     /// Close FROG on an object in simulation, in soft or hard mode: tension and cable
     /// stiffness traces, the contacts and the grasp type.
     Grasp(GraspArgs),
+    /// Grasp an object in simulation, then pull it out at 1 mm/s as the thesis's tension
+    /// tester did: holding force against extension per mode, as CSV and an SVG plot.
+    Pull(PullArgs),
     /// Write a simulated torsion test of a flexure: the thesis's chirp on the reference
     /// flexure, with sensor noise, as CSV t,angle,torque (s, rad, N·m).
     FlexureData(FlexureDataArgs),
@@ -126,11 +129,30 @@ been at its cap with the spool still for 0.3 s. The grasp type comes from the li
 touch: proximal, distal or both.")]
 pub struct GraspArgs {
     #[command(flatten)]
+    pub close: CloseArgs,
+    #[arg(long, value_parser = named(&GraspMode::ALL), default_value = "hard")]
+    pub mode: GraspMode,
+    /// The palm's height above the object's centre, m (default: the grasp frame's, the
+    /// centre at mid-finger).
+    #[arg(long, value_parser = number)]
+    pub depth: Option<f64>,
+    /// Write the traces as CSV time,position,excursion,tension,limit,stiffness,finger_stiffness.
+    #[arg(long, value_name = "FILE.csv")]
+    pub trace: Option<PathBuf>,
+    /// Write the run (JSON poses over time, or an animated .glb).
+    #[arg(long, value_name = "out.json|out.glb")]
+    pub record: Option<PathBuf>,
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// How FROG closes: the object, the gripper and the motor's tensions.
+#[derive(Args)]
+pub struct CloseArgs {
+    #[command(flatten)]
     pub target: SimObjectArgs,
     #[arg(long, default_value = "frog")]
     pub gripper: String,
-    #[arg(long, value_parser = named(&GraspMode::ALL), default_value = "hard")]
-    pub mode: GraspMode,
     /// Soft mode's tension over f_nc(p) + c, N.
     #[arg(long, default_value_t = 0.1, value_parser = positive)]
     pub epsilon: f64,
@@ -143,19 +165,67 @@ pub struct GraspArgs {
     /// A calibration from `frog calibrate` (soft mode).
     #[arg(long, value_name = "FILE.json")]
     pub calibration: Option<PathBuf>,
-    /// The palm's height above the object's centre, m (default: the grasp frame's, the
-    /// centre at mid-finger).
-    #[arg(long, value_parser = number)]
-    pub depth: Option<f64>,
     /// Longest close, s.
     #[arg(long, default_value_t = 30.0, value_parser = positive)]
     pub duration: f64,
-    /// Write the traces as CSV time,position,tension,limit,stiffness.
+}
+
+impl CloseArgs {
+    fn request(&self) -> CliResult<FrogGraspRequest> {
+        let mut req = FrogGraspRequest::new(&self.target.object);
+        req.object = self.target.spec();
+        req.gripper = self.target.gripper(&self.gripper);
+        req.epsilon = self.epsilon;
+        req.offset = self.offset;
+        req.max_tension = self.max_tension;
+        req.duration = self.duration;
+        req.calibration = self
+            .calibration
+            .as_deref()
+            .map(Calibration::read)
+            .transpose()?;
+        Ok(req)
+    }
+}
+
+#[derive(Args)]
+#[command(after_help = "Examples:
+  graspkit mesh make sphere --radius 0.035 -o ball.stl
+  graspkit frog pull --object ball.stl --csv ball.csv --plot ball.svg
+  graspkit frog pull --object ball.stl --mode soft --epsilon 0.1 --speed 0.005 --json
+
+Each mode grasps the object held still, its top --gap under the palm (or the palm --depth
+above its centre), then a tension tester pulls it out along the approach axis at --speed
+while the motor keeps its cap (10 N hard, f_nc(p) + c + eps soft); the force is recorded
+against the object's travel until it leaves the hand or passes --max-force. The object's
+weight is carried by the tester; friction is --mu (the thesis assumes 1.0).")]
+pub struct PullArgs {
+    #[command(flatten)]
+    pub close: CloseArgs,
+    /// Modes to pull in, in order (repeat or comma-separate).
+    #[arg(long = "mode", value_parser = named(&GraspMode::ALL), value_delimiter = ',', default_value = "hard,soft")]
+    pub modes: Vec<GraspMode>,
+    /// The object's top under the palm before the close, m.
+    #[arg(long, default_value_t = graspkit::frog::DEFAULT_GAP, value_parser = non_negative)]
+    pub gap: f64,
+    /// The palm's height above the object's centre, m (instead of --gap).
+    #[arg(long, value_parser = number, conflicts_with = "gap")]
+    pub depth: Option<f64>,
+    /// Pull speed, m/s.
+    #[arg(long, default_value_t = 1.0e-3, value_parser = positive)]
+    pub speed: f64,
+    /// Stop once the force passes this, N.
+    #[arg(long, default_value_t = 250.0, value_parser = positive)]
+    pub max_force: f64,
+    /// Longest pull, m.
+    #[arg(long, default_value_t = 0.2, value_parser = positive)]
+    pub max_extension: f64,
+    /// Write the curves as CSV mode,time,extension,force,tension,links.
     #[arg(long, value_name = "FILE.csv")]
-    pub trace: Option<PathBuf>,
-    /// Write the run (JSON poses over time, or an animated .glb).
-    #[arg(long, value_name = "out.json|out.glb")]
-    pub record: Option<PathBuf>,
+    pub csv: Option<PathBuf>,
+    /// Plot the curves as SVG.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
     #[arg(long)]
     pub json: bool,
 }
@@ -181,23 +251,25 @@ pub fn run(cmd: FrogCommand) -> CliResult {
             print_report(a.json, &c)
         }
         FrogCommand::Grasp(a) => {
-            let mut req = FrogGraspRequest::new(&a.target.object);
-            req.object = a.target.spec();
-            req.gripper = a.target.gripper(&a.gripper);
+            let mut req = a.close.request()?;
             req.mode = a.mode;
-            req.epsilon = a.epsilon;
-            req.offset = a.offset;
-            req.max_tension = a.max_tension;
             req.depth = a.depth;
-            req.duration = a.duration;
-            req.calibration = a
-                .calibration
-                .as_deref()
-                .map(Calibration::read)
-                .transpose()?;
             req.trace = a.trace;
             req.record = a.record;
             print_report(a.json, &grasp(&req)?)
+        }
+        FrogCommand::Pull(a) => {
+            let mut req = FrogPullRequest::new(&a.close.target.object);
+            req.grasp = a.close.request()?;
+            req.grasp.depth = a.depth;
+            req.modes = a.modes;
+            req.gap = a.gap;
+            req.speed = a.speed;
+            req.max_force = a.max_force;
+            req.max_extension = a.max_extension;
+            req.csv = a.csv;
+            req.plot = a.plot;
+            print_report(a.json, &pull(&req)?)
         }
         FrogCommand::FlexureData(a) => {
             let req = FlexureDataRequest {

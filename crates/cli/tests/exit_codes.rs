@@ -371,6 +371,30 @@ const CASES: &[(&str, &str, i32, &str)] = &[
         2,
         "below frog's motor limit",
     ),
+    (
+        "a FROG pull plotted as PNG",
+        "frog pull --object @box.stl --plot pull.png",
+        2,
+        "name it .svg",
+    ),
+    (
+        "a FROG pull longer than allowed",
+        "frog pull --object @box.stl --speed 1e-6",
+        2,
+        "takes longer than",
+    ),
+    (
+        "a FROG pull at no speed",
+        "frog pull --object @box.stl --speed 0",
+        2,
+        "--speed",
+    ),
+    (
+        "a FROG pull on a jaw without a cable",
+        "frog pull --object @box.stl --gripper robotiq-2f85 --mode hard",
+        2,
+        "no tendon",
+    ),
     ("unknown command", "frobnicate", 2, "frobnicate"),
 ];
 

@@ -1,13 +1,13 @@
 //! The FROG gripper (thesis chapter 4): `frog_calibrate` and `frog_grasp` close its cable
-//! in simulation (§4.1.2), `frog_flexure_data` simulates the chirp torsion test and
+//! in simulation (§4.1.2), `frog_pull` measures the holding force (§4.2.1), `frog_flexure_data` simulates the chirp torsion test and
 //! `frog_flexure_fit` identifies a Generalized Maxwell model (§4.1.4), as `graspkit frog
 //! calibrate`, `grasp`, `flexure-data` and `flexure-fit` do.
 
 use crate::convert::{Report, released};
 use graspkit::frog::{
     CalibrateRequest, Calibration, ChirpSpec, FitOptions, FlexureDataRequest, FlexureFitRequest,
-    FrogGraspRequest, GraspMode, MaxwellModel, TorqueRecord, calibrate, flexure_data, flexure_fit,
-    grasp,
+    FrogGraspRequest, FrogPullRequest, GraspMode, MaxwellModel, TorqueRecord, calibrate,
+    flexure_data, flexure_fit, grasp, pull,
 };
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
@@ -123,15 +123,7 @@ pub fn frog_grasp(
     depth: Option<f64>,
     calibration: Option<PathBuf>,
 ) -> PyResult<Report> {
-    let mode = match mode {
-        "hard" => GraspMode::Hard,
-        "soft" => GraspMode::Soft,
-        other => {
-            return Err(crate::errors::input(format!(
-                "mode must be 'hard' or 'soft', got '{other}'"
-            )));
-        }
-    };
+    let mode = grasp_mode(mode)?;
     let report = released(py, || {
         let mut req = FrogGraspRequest::new(&object);
         req.mode = mode;
@@ -141,4 +133,50 @@ pub fn frog_grasp(
         grasp(&req)
     })?;
     Report::of(py, "FrogGraspReport", &report)
+}
+
+fn grasp_mode(mode: &str) -> PyResult<GraspMode> {
+    match mode {
+        "hard" => Ok(GraspMode::Hard),
+        "soft" => Ok(GraspMode::Soft),
+        other => Err(crate::errors::input(format!(
+            "mode must be 'hard' or 'soft', got '{other}'"
+        ))),
+    }
+}
+
+/// Grasps the mesh at `object` with FROG in each of `modes` and pulls it out at `speed`
+/// m/s until it leaves or `max_force` N (`graspkit frog pull`); `mu` the friction, the
+/// object's top `gap` m under the palm. The report as `frog pull --json`: pulls (mode,
+/// grasp_type, grip_force N, peak N, peak_at m, end, samples of extension m and force N).
+#[pyfunction]
+#[pyo3(signature = (object, *, modes = vec!["hard".to_string(), "soft".to_string()], speed = 1.0e-3, max_force = 250.0, mu = 1.0, gap = 0.005, epsilon = 0.1, calibration = None))]
+#[allow(clippy::too_many_arguments)] // Keyword arguments, as Python users pass them.
+pub fn frog_pull(
+    py: Python<'_>,
+    object: PathBuf,
+    modes: Vec<String>,
+    speed: f64,
+    max_force: f64,
+    mu: f64,
+    gap: f64,
+    epsilon: f64,
+    calibration: Option<PathBuf>,
+) -> PyResult<Report> {
+    let modes = modes
+        .iter()
+        .map(|m| grasp_mode(m))
+        .collect::<PyResult<Vec<_>>>()?;
+    let report = released(py, || {
+        let mut req = FrogPullRequest::new(&object);
+        req.modes = modes;
+        req.speed = speed;
+        req.max_force = max_force;
+        req.gap = gap;
+        req.grasp.object.mu = mu;
+        req.grasp.epsilon = epsilon;
+        req.grasp.calibration = calibration.as_deref().map(Calibration::read).transpose()?;
+        pull(&req)
+    })?;
+    Report::of(py, "FrogPullReport", &report)
 }

@@ -91,6 +91,7 @@ fn _graspkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(inhand::simulate_pull_in, m)?)?;
     m.add_function(wrap_pyfunction!(frog::frog_calibrate, m)?)?;
     m.add_function(wrap_pyfunction!(frog::frog_grasp, m)?)?;
+    m.add_function(wrap_pyfunction!(frog::frog_pull, m)?)?;
     m.add_function(wrap_pyfunction!(frog::frog_flexure_data, m)?)?;
     m.add_function(wrap_pyfunction!(frog::frog_flexure_fit, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;

@@ -59,3 +59,17 @@ def test_an_unknown_mode_is_an_input_error(cli) -> None:  # type: ignore[no-unty
     cli.run("mesh", "make", "sphere", "--radius", "0.035", "-o", "ball.stl")
     with pytest.raises(graspkit.InputError, match="'hard' or 'soft'"):
         graspkit.frog_grasp(str(cli.cwd / "ball.stl"), mode="gentle")
+
+
+def test_pull_matches_the_cli(cli) -> None:  # type: ignore[no-untyped-def]
+    cli.run("mesh", "make", "cylinder", "--radius", "0.035", "--height", "0.1", "-o", "can.stl")
+    report = graspkit.frog_pull(str(cli.cwd / "can.stl"), modes=["hard"], speed=0.02)
+    assert [p["mode"] for p in report.pulls] == ["hard"]
+    assert report.pulls[0]["end"] == "left"
+    expected = cli.json(
+        "frog", "pull", "--object", "can.stl", "--mode", "hard", "--speed", "0.02",
+        "--mu", "1.0", "--json",
+    )
+    assert report.pulls[0]["peak"] == pytest.approx(expected["pulls"][0]["peak"], rel=1e-9)
+    with pytest.raises(graspkit.InputError, match="'hard' or 'soft'"):
+        graspkit.frog_pull(str(cli.cwd / "can.stl"), modes=["firm"])

@@ -124,6 +124,10 @@ pub struct CableSample {
     pub tension: f64,
     /// Tension at the hand, N.
     pub hand_tension: f64,
+    /// Cable the hand has taken in, m: the route's shortening L(q0) − L(q). What an
+    /// inextensible cable's position would be; the spool's runs ahead of it by the
+    /// simulated cable's stretch.
+    pub excursion: f64,
 }
 
 /// What a cable close did.
@@ -181,6 +185,7 @@ impl CableRun {
                 position: self.drive.position,
                 tension: self.drive.tension,
                 hand_tension: self.drive.hand_tension,
+                excursion: self.drive.excursion,
             });
         }
         // Still: near the limit and within 1 mm of where the spool stood when it got there.
@@ -243,6 +248,27 @@ pub fn cable_close(
     X_OG: &Pose,
     options: &CableCloseOptions,
 ) -> Result<CableCloseOutcome, SimError> {
+    let mut run = cable_run(gripper, object, X_OG, options)?;
+    let settled = run.close_cable(gripper, options.duration);
+    let cable = run.cable.take().expect("attached by cable_run");
+    Ok(CableCloseOutcome {
+        samples: cable.samples,
+        contacts: run.world.contacts(),
+        q: run.world.joint_values(gripper),
+        steps: cable.steps,
+        settled,
+        trajectory: run.trajectory.take(),
+    })
+}
+
+/// The run a cable close starts from: the hand relaxed at `X_OG` (10 m away without an
+/// object), the object fixed, the cable attached slack with `options`' spool and cap.
+pub(crate) fn cable_run(
+    gripper: &Gripper,
+    object: &SimObject,
+    X_OG: &Pose,
+    options: &CableCloseOptions,
+) -> Result<Run, SimError> {
     let tendon = gripper.tendon().ok_or_else(|| {
         SimError::Input(format!(
             "gripper '{}' has no tendon to pull",
@@ -281,16 +307,7 @@ pub fn cable_close(
         c.drive.damping = options.cable_damping;
         c.sample_every = options.sample_every.max(1);
     }
-    let settled = run.close_cable(gripper, options.duration);
-    let cable = run.cable.take().expect("attached above");
-    Ok(CableCloseOutcome {
-        samples: cable.samples,
-        contacts: run.world.contacts(),
-        q: run.world.joint_values(gripper),
-        steps: cable.steps,
-        settled,
-        trajectory: run.trajectory.take(),
-    })
+    Ok(run)
 }
 
 /// Longest close simulated, s: a minute of spooling winds 2 m of cable on FROG's spool.

@@ -19,6 +19,7 @@ pub mod belts;
 mod build;
 pub mod cable_close;
 mod drive;
+pub mod holding;
 mod hooks;
 pub mod lift;
 pub mod object;

@@ -130,14 +130,19 @@ pub struct FingerContacts {
 pub struct TracePoint {
     /// s.
     pub time: f64,
-    /// Cable wound in, m.
+    /// Cable wound in at the spool, m.
     pub position: f64,
+    /// Cable taken in by the hand, m (the spool's position less the cable's stretch).
+    pub excursion: f64,
     /// Spool tension, N.
     pub tension: f64,
     /// Tension limit f(p), N.
     pub limit: f64,
-    /// Cable stiffness δf/δp, N/m (None while the spool stands).
+    /// Cable stiffness at the spool δf/δp, N/m (None while the spool stands).
     pub stiffness: Option<f64>,
+    /// The fingers' stiffness at the cable δf/δe, N/m: what the spool would measure with
+    /// an inextensible cable (None while the spool stands).
+    pub finger_stiffness: Option<f64>,
 }
 
 /// What `graspkit frog grasp` did.
@@ -160,6 +165,10 @@ pub struct FrogGraspReport {
     /// The largest cable stiffness of the close, N/m, and the position it was seen at.
     pub max_stiffness: f64,
     pub max_stiffness_at: f64,
+    /// The largest finger stiffness δf/δe of the close (see [`traces`]), N/m, and the
+    /// spool position it was seen at: what the grasp-type classifier reads.
+    pub max_finger_stiffness: f64,
+    pub max_finger_stiffness_at: f64,
     /// The type the contacts make: the fingers' most common (ties: the stiffer type).
     pub grasp_type: GraspType,
     pub fingers: Vec<FingerContacts>,
@@ -223,9 +232,23 @@ fn check(req: &FrogGraspRequest, g: &Gripper) -> Result<()> {
     Ok(())
 }
 
-/// `graspkit frog grasp`.
-pub fn grasp(req: &FrogGraspRequest) -> Result<FrogGraspReport> {
-    let start = std::time::Instant::now();
+/// What a close of a [`FrogGraspRequest`] starts from: the gripper, the object, the
+/// hand's pose, the motor's cap and the simulator's options.
+pub(crate) struct CloseSetup {
+    pub g: Gripper,
+    pub mesh: graspkit_geometry::Mesh,
+    pub body: graspkit_simulation::SimObject,
+    pub X_OG: Pose,
+    pub limit: TensionLimit,
+    pub options: CableCloseOptions,
+}
+
+/// Checks `req` and sets its close up; without a pose or depth the palm is
+/// `default_depth(g, half height of the object's box)` above the box's centre.
+pub(crate) fn close_setup(
+    req: &FrogGraspRequest,
+    default_depth: &dyn Fn(&Gripper, f64) -> f64,
+) -> Result<CloseSetup> {
     crate::simulate::check_record(req.record.as_deref())?;
     let g = resolve_gripper(&req.gripper)?;
     check(req, &g)?;
@@ -233,11 +256,11 @@ pub fn grasp(req: &FrogGraspRequest) -> Result<FrogGraspReport> {
     let X_OG = match (&req.pose, req.depth) {
         (Some(p), _) => Pose::try_from(*p).map_err(|e| Error::bad_input(format!("pose: {e}")))?,
         (None, depth) => {
-            let depth = depth.unwrap_or(g.X_EG().translation.z);
+            let (lo, hi) = mesh.bounding_box();
+            let depth = depth.unwrap_or_else(|| default_depth(&g, 0.5 * (hi.z - lo.z)));
             if !depth.is_finite() || depth.abs() > 10.0 {
                 return Err(Error::bad_input("depth must be finite, within 10 m"));
             }
-            let (lo, hi) = mesh.bounding_box();
             from_above(&g, (lo + hi) * 0.5, depth, graspkit_spatial::Vec3::ZERO)
         }
     };
@@ -267,16 +290,41 @@ pub fn grasp(req: &FrogGraspRequest) -> Result<FrogGraspReport> {
         ..super::calibrate::close_options()
     };
     options.settings.mu = req.object.mu;
+    Ok(CloseSetup {
+        g,
+        mesh,
+        body,
+        X_OG,
+        limit,
+        options,
+    })
+}
+
+/// `graspkit frog grasp`.
+pub fn grasp(req: &FrogGraspRequest) -> Result<FrogGraspReport> {
+    let start = std::time::Instant::now();
+    let CloseSetup {
+        g,
+        mesh,
+        body,
+        X_OG,
+        limit,
+        options,
+    } = close_setup(req, &|g, _| g.X_EG().translation.z)?;
     let out = cable_close(&g, &body, &X_OG, &options)?;
     let trace = traces(
         &out.samples,
         &limit,
         req.spool_speed * g.tendon().map_or(0.0, |t| t.spool_radius),
     );
-    let (max_stiffness, max_stiffness_at) = trace
-        .iter()
-        .filter_map(|t| t.stiffness.map(|k| (k, t.position)))
-        .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
+    let largest = |k: fn(&TracePoint) -> Option<f64>| {
+        trace
+            .iter()
+            .filter_map(|t| k(t).map(|k| (k, t.position)))
+            .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a })
+    };
+    let (max_stiffness, max_stiffness_at) = largest(|t| t.stiffness);
+    let (max_finger_stiffness, max_finger_stiffness_at) = largest(|t| t.finger_stiffness);
     let contacts = link_contacts(&g, &out.contacts);
     let fingers = finger_contacts(&contacts);
     let last = out.samples.last().copied();
@@ -298,6 +346,8 @@ pub fn grasp(req: &FrogGraspRequest) -> Result<FrogGraspReport> {
         tension: last.map_or(0.0, |s| s.tension),
         max_stiffness,
         max_stiffness_at,
+        max_finger_stiffness,
+        max_finger_stiffness_at,
         grasp_type: grasp_type(&fingers),
         total_force: contacts.iter().map(|c| c.force).fold(0.0, |a, b| a + b),
         fingers,
@@ -309,15 +359,23 @@ pub fn grasp(req: &FrogGraspRequest) -> Result<FrogGraspReport> {
     })
 }
 
-/// Writes the traces as CSV `time,position,tension,limit,stiffness` (s, m, N, N, N/m;
-/// the stiffness empty where the spool stood), atomically.
+/// Writes the traces as CSV `time,position,excursion,tension,limit,stiffness,
+/// finger_stiffness` (s, m, m, N, N, N/m, N/m; the stiffnesses empty where the spool
+/// stood), atomically.
 pub fn write_trace(trace: &[TracePoint], path: &Path) -> Result<()> {
-    let mut csv = String::from("time,position,tension,limit,stiffness\n");
+    let mut csv =
+        String::from("time,position,excursion,tension,limit,stiffness,finger_stiffness\n");
+    let opt = |k: Option<f64>| k.map(|k| format!("{k:.6}")).unwrap_or_default();
     for t in trace {
-        let k = t.stiffness.map(|k| format!("{k:.6}")).unwrap_or_default();
         csv += &format!(
-            "{:.6},{:.7},{:.6},{:.6},{k}\n",
-            t.time, t.position, t.tension, t.limit
+            "{:.6},{:.7},{:.7},{:.6},{:.6},{},{}\n",
+            t.time,
+            t.position,
+            t.excursion,
+            t.tension,
+            t.limit,
+            opt(t.stiffness),
+            opt(t.finger_stiffness)
         );
     }
     crate::error::write_file(path, csv.as_bytes())
@@ -329,43 +387,75 @@ const STIFFNESS_BASE: f64 = 5.0e-4;
 /// Time constant of the low-pass filter on the tension before it is differentiated, s.
 const TENSION_FILTER: f64 = 0.05;
 
-/// The samples with their limit and the stiffness δf/δp: the slope of the low-passed
-/// tension over the last [`STIFFNESS_BASE`] of cable wound in, while the spool winds at
-/// least half its `speed` (m/s of cable; None else: a spool held at its limit has no
-/// stiffness to measure).
+/// The samples with their limit and two stiffnesses: δf/δp over the spool's position, as
+/// the motor sees it, and δf/δe over the hand's excursion e (the cable the fingers took
+/// in), which is what δf/δp would be with an inextensible cable: the simulated cable is a
+/// 400 N/m spring for numerical reasons (see `graspkit_simulation::tendon`), a real
+/// braided line ≈ 40 kN/m, so only the second tells how stiff the fingers are. Each is
+/// the slope of the low-passed tension over the last [`STIFFNESS_BASE`] of travel, while
+/// the spool winds at least half its `speed` (m/s of cable; None else: a spool held at
+/// its limit has no stiffness to measure).
 pub fn traces(samples: &[CableSample], limit: &TensionLimit, speed: f64) -> Vec<TracePoint> {
-    let mut out: Vec<TracePoint> = Vec::with_capacity(samples.len());
-    let mut filtered: Vec<f64> = Vec::with_capacity(samples.len());
-    let mut back = 0;
+    let filtered = low_pass(samples);
+    let spool = slopes(samples, &filtered, speed, |s| s.position);
+    let fingers = slopes(samples, &filtered, speed, |s| s.excursion);
+    samples
+        .iter()
+        .zip(spool.into_iter().zip(fingers))
+        .map(|(s, (stiffness, finger_stiffness))| TracePoint {
+            time: s.time,
+            position: s.position,
+            excursion: s.excursion,
+            tension: s.tension,
+            limit: limit.at(s.position),
+            stiffness,
+            finger_stiffness,
+        })
+        .collect()
+}
+
+/// The spool tension through a first-order low-pass of [`TENSION_FILTER`].
+fn low_pass(samples: &[CableSample]) -> Vec<f64> {
+    let mut out: Vec<f64> = Vec::with_capacity(samples.len());
     for (i, s) in samples.iter().enumerate() {
-        let f = match (filtered.last(), i.checked_sub(1).map(|j| samples[j].time)) {
+        let f = match (out.last(), i.checked_sub(1).map(|j| samples[j].time)) {
             (Some(&prev), Some(t0)) => {
                 let a = (s.time - t0) / (TENSION_FILTER + s.time - t0);
                 prev + a * (s.tension - prev)
             }
             _ => s.tension,
         };
-        filtered.push(f);
-        while back + 1 < i && s.position - samples[back + 1].position >= STIFFNESS_BASE {
-            back += 1;
-        }
-        let dp = s.position - samples[back].position;
-        let winding = dp >= 0.5 * speed * (s.time - samples[back].time);
-        let stiffness = (dp >= STIFFNESS_BASE && winding).then(|| (f - filtered[back]) / dp);
-        out.push(TracePoint {
-            time: s.time,
-            position: s.position,
-            tension: s.tension,
-            limit: limit.at(s.position),
-            stiffness,
-        });
+        out.push(f);
     }
     out
 }
 
+/// δf/δx of the `filtered` tension over the travel `x` (m) of each sample, while the
+/// spool winds (see [`traces`]).
+fn slopes(
+    samples: &[CableSample],
+    filtered: &[f64],
+    speed: f64,
+    x: impl Fn(&CableSample) -> f64,
+) -> Vec<Option<f64>> {
+    let mut back = 0;
+    (0..samples.len())
+        .map(|i| {
+            let s = &samples[i];
+            while back + 1 < i && x(s) - x(&samples[back + 1]) >= STIFFNESS_BASE {
+                back += 1;
+            }
+            let dx = x(s) - x(&samples[back]);
+            let dp = s.position - samples[back].position;
+            let winding = dp >= 0.5 * speed * (s.time - samples[back].time);
+            (dx >= STIFFNESS_BASE && winding).then(|| (filtered[i] - filtered[back]) / dx)
+        })
+        .collect()
+}
+
 /// Each touching link with its finger and segment: a finger is a chain off the palm, the
 /// segment the number of moving joints between the palm and the link.
-fn link_contacts(g: &Gripper, contacts: &[(usize, f64)]) -> Vec<LinkContact> {
+pub(crate) fn link_contacts(g: &Gripper, contacts: &[(usize, f64)]) -> Vec<LinkContact> {
     let fingers: Vec<usize> = g
         .joints()
         .iter()
@@ -397,7 +487,7 @@ fn link_contacts(g: &Gripper, contacts: &[(usize, f64)]) -> Vec<LinkContact> {
         .collect()
 }
 
-fn finger_contacts(contacts: &[LinkContact]) -> Vec<FingerContacts> {
+pub(crate) fn finger_contacts(contacts: &[LinkContact]) -> Vec<FingerContacts> {
     let n = contacts.iter().map(|c| c.finger + 1).max().unwrap_or(0);
     (0..n)
         .map(|finger| {
@@ -428,7 +518,7 @@ fn finger_contacts(contacts: &[LinkContact]) -> Vec<FingerContacts> {
 }
 
 /// The most common type among the touching fingers; ties go to the stiffer type.
-fn grasp_type(fingers: &[FingerContacts]) -> GraspType {
+pub(crate) fn grasp_type(fingers: &[FingerContacts]) -> GraspType {
     let count = |t: GraspType| fingers.iter().filter(|f| f.kind == t).count();
     [GraspType::Both, GraspType::Distal, GraspType::Proximal]
         .into_iter()

@@ -6,6 +6,8 @@
 pub mod calibrate;
 pub mod flexure;
 pub mod grasp;
+pub mod plot;
+pub mod pull;
 mod text;
 
 use crate::error::{Error, ErrorKind};
@@ -15,6 +17,7 @@ pub use grasp::*;
 pub use graspkit_frog::{
     Branch, ChirpSpec, Fit, FitOptions, MaxwellModel, StepCheck, TorqueRecord,
 };
+pub use pull::*;
 
 impl From<graspkit_frog::FrogError> for Error {
     fn from(e: graspkit_frog::FrogError) -> Error {

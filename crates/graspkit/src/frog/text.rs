@@ -72,11 +72,12 @@ impl Display for FrogGraspReport {
         )?;
         writeln!(
             f,
-            "  cable {:.1} mm at {:.2} N; largest stiffness {:.0} N/m at {:.1} mm",
+            "  cable {:.1} mm at {:.2} N; largest stiffness {:.0} N/m at {:.1} mm (fingers {:.0} N/m)",
             r.position * 1e3,
             r.tension,
             r.max_stiffness,
-            r.max_stiffness_at * 1e3
+            r.max_stiffness_at * 1e3,
+            r.max_finger_stiffness
         )?;
         writeln!(
             f,
@@ -96,6 +97,52 @@ impl Display for FrogGraspReport {
         }
         if let Some(p) = &r.recorded {
             writeln!(f, "  run recorded in {p}")?;
+        }
+        Ok(())
+    }
+}
+
+impl Display for super::pull::FrogPullReport {
+    fn fmt(&self, f: &mut Formatter) -> fmt::Result {
+        writeln!(
+            f,
+            "{} holding {}, pulled out at {} mm/s (stop above {} N); {:.1} s",
+            self.gripper,
+            self.object,
+            self.speed * 1e3,
+            self.max_force,
+            self.seconds
+        )?;
+        for p in &self.pulls {
+            let mode = match (p.mode, p.epsilon) {
+                (GraspMode::Soft, Some(e)) => format!("soft (epsilon {e} N)"),
+                (GraspMode::Soft, None) => "soft".to_string(),
+                (GraspMode::Hard, _) => "hard".to_string(),
+            };
+            let end = match p.end {
+                super::pull::HoldingEnd::Left => "the object left the hand",
+                super::pull::HoldingEnd::ForceLimit => "stopped at the force limit",
+                super::pull::HoldingEnd::Extension => "still held at the longest pull",
+            };
+            writeln!(
+                f,
+                "  {mode}: {} grasp, {:.1} N gripping{}; holding force {:.1} N at {:.1} mm; {end}",
+                p.grasp_type,
+                p.grip_force,
+                if p.settled {
+                    ""
+                } else {
+                    " (close not settled)"
+                },
+                p.peak,
+                p.peak_at * 1e3
+            )?;
+        }
+        if let Some(c) = &self.csv {
+            writeln!(f, "  curves: {c}")?;
+        }
+        if let Some(p) = &self.plot {
+            writeln!(f, "  plot: {p}")?;
         }
         Ok(())
     }

@@ -421,6 +421,21 @@ def frog_grasp(
     ``depth`` m above the object's centre. Report: grasp_type, fingers, contacts,
     tension, max_stiffness (N/m), trace."""
 
+def frog_pull(
+    object: PathArg,
+    *,
+    modes: Sequence[str] = ("hard", "soft"),
+    speed: float = 1.0e-3,
+    max_force: float = 250.0,
+    mu: float = 1.0,
+    gap: float = 0.005,
+    epsilon: float = 0.1,
+    calibration: Optional[PathArg] = None,
+) -> Report:
+    """Grasps the mesh ``object`` with FROG in each of ``modes`` and pulls it out at
+    ``speed`` m/s until it leaves or ``max_force`` N (``graspkit frog pull``). Report:
+    pulls (mode, grasp_type, grip_force, peak N, peak_at m, end, samples)."""
+
 def frog_flexure_data(
     *,
     noise: float = 3.5e-3,
