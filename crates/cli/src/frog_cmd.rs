@@ -10,7 +10,7 @@ use clap::{Args, Subcommand};
 use graspkit::frog::{
     CalibrateRequest, Calibration, ChirpSpec, FitOptions, FlexureDataRequest, FlexureFitRequest,
     FrogGraspRequest, FrogPullRequest, GraspMode, MaxwellModel, calibrate, flexure_data,
-    flexure_fit, grasp, pull, read_record, write_record,
+    flexure_fit, grasp, pull, read_model, read_record, write_record,
 };
 use std::path::PathBuf;
 
@@ -107,6 +107,9 @@ pub struct CalibrateArgs {
     pub noise: f64,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// Viscoelastic flexures: a model from `frog flexure-fit --model-out`, or `reference`.
+    #[arg(long, value_name = "FILE.json|reference")]
+    pub flexure_model: Option<PathBuf>,
     /// Write the calibration (JSON) for `frog grasp --calibration`.
     #[arg(short, long, value_name = "FILE.json")]
     pub output: Option<PathBuf>,
@@ -120,6 +123,7 @@ pub struct CalibrateArgs {
   graspkit frog grasp --object ball.stl --mode hard --trace hard.csv
   graspkit frog grasp --object ball.stl --mode soft --epsilon 0.2 --calibration frog.calibration.json
   graspkit frog grasp --object ball.stl --depth 0.09 --record close.glb --json
+  graspkit frog grasp --object ball.stl --mode soft --flexure-model reference --hold 100
 
 The hand comes from above: palm over the centre of the object's bounding box, --depth m
 above it, fingers down (gravity along -z of the mesh); the object is held still. The spool
@@ -136,6 +140,10 @@ pub struct GraspArgs {
     /// centre at mid-finger).
     #[arg(long, value_parser = number)]
     pub depth: Option<f64>,
+    /// Hold the grasp this many seconds at the motor's cap before reading the contacts
+    /// (with --flexure-model: the flexures relax meanwhile).
+    #[arg(long, default_value_t = 0.0, value_parser = non_negative)]
+    pub hold: f64,
     /// Write the traces as CSV time,position,excursion,tension,limit,stiffness,finger_stiffness.
     #[arg(long, value_name = "FILE.csv")]
     pub trace: Option<PathBuf>,
@@ -168,6 +176,10 @@ pub struct CloseArgs {
     /// Longest close, s.
     #[arg(long, default_value_t = 30.0, value_parser = positive)]
     pub duration: f64,
+    /// Viscoelastic flexures: a model from `frog flexure-fit --model-out`, or `reference`
+    /// (default: linear springs).
+    #[arg(long, value_name = "FILE.json|reference")]
+    pub flexure_model: Option<PathBuf>,
 }
 
 impl CloseArgs {
@@ -184,6 +196,7 @@ impl CloseArgs {
             .as_deref()
             .map(Calibration::read)
             .transpose()?;
+        req.flexures = self.flexure_model.as_deref().map(read_model).transpose()?;
         Ok(req)
     }
 }
@@ -242,6 +255,7 @@ pub fn run(cmd: FrogCommand) -> CliResult {
                 tilt_deg: a.tilt,
                 noise: a.noise,
                 seed: a.seed,
+                flexures: a.flexure_model.as_deref().map(read_model).transpose()?,
                 ..CalibrateRequest::default()
             };
             let c = calibrate(&req)?;
@@ -254,6 +268,7 @@ pub fn run(cmd: FrogCommand) -> CliResult {
             let mut req = a.close.request()?;
             req.mode = a.mode;
             req.depth = a.depth;
+            req.hold = a.hold;
             req.trace = a.trace;
             req.record = a.record;
             print_report(a.json, &grasp(&req)?)

@@ -395,6 +395,18 @@ const CASES: &[(&str, &str, i32, &str)] = &[
         2,
         "no tendon",
     ),
+    (
+        "a flexure model file that is a pose",
+        "frog grasp --object @box.stl --flexure-model @unit.json",
+        2,
+        "not a flexure model",
+    ),
+    (
+        "a FROG grasp held for a week",
+        "frog grasp --object @box.stl --hold 604800",
+        2,
+        "hold within",
+    ),
     ("unknown command", "frobnicate", 2, "frobnicate"),
 ];
 

@@ -122,3 +122,40 @@ fn pull_writes_the_holding_curve_as_csv_and_svg() {
     let plot = std::fs::read_to_string(&svg).unwrap();
     assert!(plot.starts_with("<svg") && plot.contains("holding force (N)"));
 }
+
+#[test]
+fn a_grasp_with_viscoelastic_flexures_reports_its_force_before_and_after_the_hold() {
+    let ball = tmp("visco_ball.stl");
+    let made = graspkit(&[
+        "mesh",
+        "make",
+        "sphere",
+        "--radius",
+        "0.035",
+        "-o",
+        ball.to_str().unwrap(),
+    ]);
+    assert!(made.status.success());
+    let out = graspkit(&[
+        "frog",
+        "grasp",
+        "--object",
+        ball.to_str().unwrap(),
+        "--flexure-model",
+        "reference",
+        "--hold",
+        "1",
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(r["hold"], 1.0);
+    let (closed, held) = (
+        r["closed_force"].as_f64().unwrap(),
+        r["total_force"].as_f64().unwrap(),
+    );
+    assert!(
+        closed > 10.0 && (held - closed).abs() < 0.2 * closed,
+        "{closed} -> {held}"
+    );
+}

@@ -7,7 +7,7 @@ use crate::convert::{Report, released};
 use graspkit::frog::{
     CalibrateRequest, Calibration, ChirpSpec, FitOptions, FlexureDataRequest, FlexureFitRequest,
     FrogGraspRequest, FrogPullRequest, GraspMode, MaxwellModel, TorqueRecord, calibrate,
-    flexure_data, flexure_fit, grasp, pull,
+    flexure_data, flexure_fit, grasp, pull, read_model,
 };
 use numpy::{IntoPyArray, PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
@@ -111,10 +111,13 @@ pub fn frog_calibrate(
 /// Closes FROG on the mesh at `object` in simulation (`graspkit frog grasp`): `mode`
 /// `hard` (10 N) or `soft` (f_nc(p) + 0.3 N + `epsilon`, f_nc from the `calibration`
 /// file or calibrated first); the palm `depth` m above the object's centre (None: the
-/// grasp frame's). The report as `frog grasp --json`: grasp_type, fingers (proximal and
-/// distal forces, N), contacts, tension, max_stiffness (N/m), trace.
+/// grasp frame's); `flexure_model` a model file or "reference" for viscoelastic flexures,
+/// held `hold` s after the close. The report as `frog grasp --json`: grasp_type, fingers
+/// (proximal and distal forces, N), contacts, tension, max_stiffness (N/m), closed_force
+/// and total_force (N, before and after the hold), trace.
 #[pyfunction]
-#[pyo3(signature = (object, *, mode = "hard", epsilon = 0.1, depth = None, calibration = None))]
+#[pyo3(signature = (object, *, mode = "hard", epsilon = 0.1, depth = None, calibration = None, flexure_model = None, hold = 0.0))]
+#[allow(clippy::too_many_arguments)] // Keyword arguments, as Python users pass them.
 pub fn frog_grasp(
     py: Python<'_>,
     object: PathBuf,
@@ -122,6 +125,8 @@ pub fn frog_grasp(
     epsilon: f64,
     depth: Option<f64>,
     calibration: Option<PathBuf>,
+    flexure_model: Option<PathBuf>,
+    hold: f64,
 ) -> PyResult<Report> {
     let mode = grasp_mode(mode)?;
     let report = released(py, || {
@@ -130,6 +135,8 @@ pub fn frog_grasp(
         req.epsilon = epsilon;
         req.depth = depth;
         req.calibration = calibration.as_deref().map(Calibration::read).transpose()?;
+        req.flexures = flexure_model.as_deref().map(read_model).transpose()?;
+        req.hold = hold;
         grasp(&req)
     })?;
     Report::of(py, "FrogGraspReport", &report)

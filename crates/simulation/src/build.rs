@@ -89,17 +89,14 @@ pub(crate) fn add_links(
     settings: &SimSettings,
 ) -> (Vec<RigidBodyHandle>, Vec<Belt>) {
     let poses = link_poses(gripper, q0);
-    let mut is_child = vec![false; gripper.links().len()];
-    for j in gripper.joints() {
-        is_child[j.child] = true;
-    }
+    let rigid = rigid_to_root(gripper);
     let mut links = Vec::with_capacity(gripper.links().len());
     let mut carried = Vec::new();
     for (l, link) in gripper.links().iter().enumerate() {
-        let builder = if is_child[l] {
-            RigidBodyBuilder::dynamic()
-        } else {
+        let builder = if rigid[l] {
             RigidBodyBuilder::kinematic_position_based()
+        } else {
+            RigidBodyBuilder::dynamic()
         };
         let mut builder = builder.pose(*X_OE * poses[l]).can_sleep(false);
         if link.collision.is_empty() {
@@ -146,6 +143,31 @@ pub(crate) fn add_links(
     (links, belts)
 }
 
+/// Per link: whether it is a root or held to one by fixed joints only. Such links are
+/// kinematic bodies moved with the palm rather than bodies held by fixed joints. Why:
+/// FROG's five glued finger bases were a third of the joint constraints, and rapier's
+/// joint solver is 70 % of a cable close (perf); a kinematic link is exactly rigid.
+pub(crate) fn rigid_to_root(gripper: &Gripper) -> Vec<bool> {
+    let n = gripper.links().len();
+    let mut parent = vec![None; n];
+    for j in gripper.joints() {
+        parent[j.child] = Some((j.parent, j.kind));
+    }
+    let mut rigid = vec![false; n];
+    // Parents come before their children in a gripper's link order? Not assumed: walk up.
+    for (l, r) in rigid.iter_mut().enumerate() {
+        let mut at = l;
+        *r = loop {
+            match parent[at] {
+                None => break true,
+                Some((p, JointKind::Fixed)) => at = p,
+                Some(_) => break false,
+            }
+        };
+    }
+    rigid
+}
+
 /// Round of a belt's edges, metres: belts run over pulleys and bend around their edges.
 pub(crate) const BELT_EDGE_RADIUS: f64 = 0.002;
 
@@ -179,7 +201,12 @@ pub(crate) fn add_joints(
     settings: &SimSettings,
 ) -> Vec<JointHandle> {
     let mut joints = Vec::with_capacity(gripper.joints().len());
+    let rigid = rigid_to_root(gripper);
     for (j, joint) in gripper.joints().iter().enumerate() {
+        if rigid[joint.child] {
+            joints.push(JointHandle::Rigid);
+            continue;
+        }
         let align = Pose::from_rotation(Rotation::from_rotation_arc(
             Vec3::X,
             joint.axis.normalize_or(Vec3::X),

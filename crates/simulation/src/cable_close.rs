@@ -72,6 +72,11 @@ pub struct CableCloseOptions {
     /// The cable's stiffness (N/m) and damping (N·s/m) between spool and hand.
     pub cable_stiffness: f64,
     pub cable_damping: f64,
+    /// Viscoelastic flexures of this shape (None: linear springs).
+    pub viscoelastic: Option<crate::viscoelastic::Viscoelastic>,
+    /// Seconds the grasp is held after the close (the motor at its cap) before the
+    /// contacts are read.
+    pub hold: f64,
     /// A sample every this many steps.
     pub sample_every: usize,
     /// Record the bodies' poses every this many steps (None: no trajectory).
@@ -106,6 +111,8 @@ impl Default for CableCloseOptions {
             flexure_damping: FLEXURE_DAMPING,
             cable_stiffness: crate::tendon::CABLE_STIFFNESS,
             cable_damping: crate::tendon::CABLE_DAMPING,
+            viscoelastic: None,
+            hold: 0.0,
             sample_every: 4,
             record_every: None,
             settings: CableCloseOptions::fast_settings(),
@@ -136,6 +143,8 @@ pub struct CableCloseOutcome {
     pub samples: Vec<CableSample>,
     /// The links touching the object at the end, with their normal force (N).
     pub contacts: Vec<(usize, f64)>,
+    /// The same when the close ended, before the hold.
+    pub closed_contacts: Vec<(usize, f64)>,
     /// Joint values at the end, rad.
     pub q: Vec<f64>,
     /// Steps simulated.
@@ -250,10 +259,16 @@ pub fn cable_close(
 ) -> Result<CableCloseOutcome, SimError> {
     let mut run = cable_run(gripper, object, X_OG, options)?;
     let settled = run.close_cable(gripper, options.duration);
+    let closed_contacts = run.world.contacts();
+    let dt = run.world.world.integration_parameters.dt;
+    for _ in 0..(options.hold / dt).round() as usize {
+        run.advance(gripper, run.X_WE0);
+    }
     let cable = run.cable.take().expect("attached by cable_run");
     Ok(CableCloseOutcome {
         samples: cable.samples,
         contacts: run.world.contacts(),
+        closed_contacts,
         q: run.world.joint_values(gripper),
         steps: cable.steps,
         settled,
@@ -275,13 +290,14 @@ pub(crate) fn cable_run(
             gripper.name()
         ))
     })?;
-    let finite = [options.spool_speed, options.duration];
+    let finite = [options.spool_speed, options.duration, options.hold];
     if !(finite.iter().all(|x| x.is_finite())
         && options.spool_speed > 0.0
-        && (0.0..=MAX_DURATION).contains(&options.duration))
+        && (0.0..=MAX_DURATION).contains(&options.duration)
+        && (0.0..=MAX_HOLD).contains(&options.hold))
     {
         return Err(SimError::Input(format!(
-            "the spool speed must be positive, the duration within 0..{MAX_DURATION} s"
+            "the spool speed must be positive, the duration within 0..{MAX_DURATION} s, the hold within 0..{MAX_HOLD} s"
         )));
     }
     let q0: Vec<f64> = gripper
@@ -297,6 +313,9 @@ pub(crate) fn cable_run(
         Pose::from_parts(X_OG.translation + Vec3::new(10.0, 0.0, 0.0), X_OG.rotation)
     };
     let mut world = GraspWorld::new(gripper, object, &X_OG, &q0, &drives, &options.settings);
+    if let Some(model) = &options.viscoelastic {
+        world.set_viscoelastic(model);
+    }
     world.fix_object(true);
     world.set_gravity(options.gravity);
     let mut run = Run::new(world, gripper, options.record_every);
@@ -312,3 +331,5 @@ pub(crate) fn cable_run(
 
 /// Longest close simulated, s: a minute of spooling winds 2 m of cable on FROG's spool.
 pub const MAX_DURATION: f64 = 60.0;
+/// Longest hold after a close, s (the thesis's relaxation test: 500 s).
+pub const MAX_HOLD: f64 = 600.0;

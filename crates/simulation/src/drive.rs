@@ -75,6 +75,17 @@ pub(crate) fn flexure_spring(
     closed: f64,
     q: f64,
 ) -> (f64, f64) {
+    with_stop((rest, stiffness), backstop, closed, q)
+}
+
+/// A flexure's `spring` (target, stiffness) with the stop it is past at `q` acting
+/// beside it (the motor's target their weighted rest).
+pub(crate) fn with_stop(
+    (rest, stiffness): (f64, f64),
+    backstop: Option<graspkit_gripper::Backstop>,
+    closed: f64,
+    q: f64,
+) -> (f64, f64) {
     let stop = match backstop {
         Some(b) if q < b.angle => Some((b.angle, b.stiffness)),
         Some(b) if q > closed => Some((closed, CLOSED_STOP * b.stiffness)),

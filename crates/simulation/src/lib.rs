@@ -18,6 +18,7 @@
 pub mod belts;
 mod build;
 pub mod cable_close;
+mod contacts;
 mod drive;
 pub mod holding;
 mod hooks;
@@ -28,6 +29,7 @@ pub mod pull_in;
 pub mod record;
 pub mod start;
 pub mod tendon;
+pub mod viscoelastic;
 pub mod world;
 
 pub use belts::Belt;

@@ -6,11 +6,12 @@
 //! the URDF joint frame, driven by a force-based motor whose force or torque is capped.
 
 use crate::belts::{Belt, belt_contacts, update_belts};
-use crate::build::{add_joints, add_links, add_object, physics_world};
-use crate::drive::{FOLLOW_DAMPING, FOLLOW_STIFFNESS, flexure_motor, joint_axis};
+use crate::build::{add_joints, add_links, add_object, physics_world, rigid_to_root};
+use crate::drive::{FOLLOW_DAMPING, FOLLOW_STIFFNESS, flexure_motor, joint_axis, with_stop};
 pub use crate::drive::{JointDrive, Wrap};
 use crate::hooks::ContactHooks;
 use crate::object::SimObject;
+use crate::viscoelastic::{FlexureState, Viscoelastic};
 use graspkit_gripper::{Gripper, JointKind};
 use graspkit_spatial::Pose;
 use graspkit_spatial::Vec3;
@@ -103,6 +104,8 @@ impl Default for SimSettings {
 pub(crate) enum JointHandle {
     Multibody(MultibodyJointHandle),
     Impulse(ImpulseJointHandle),
+    /// A fixed joint between links moved together with the palm (no rapier joint).
+    Rigid,
 }
 
 /// The joint data of `h` in `world`, to change its motor.
@@ -113,6 +116,7 @@ fn joint_data(world: &mut PhysicsWorld, h: JointHandle) -> Option<&mut GenericJo
             let (mb, link) = world.multibody_joints.get_mut(h)?;
             mb.link_mut(link).map(|l| &mut l.joint.data)
         }
+        JointHandle::Rigid => None,
     }
 }
 
@@ -155,7 +159,12 @@ pub struct GraspWorld {
     /// Force at which a belt's motor stalls, N.
     belt_stall_force: f64,
     /// The table under the object, once added.
-    support: Option<ColliderHandle>,
+    pub(crate) support: Option<ColliderHandle>,
+    /// Links other than the palm held to it by fixed joints (kinematic, moved with it),
+    /// with their pose in the palm's frame E.
+    fixed_to_palm: Vec<(usize, Pose)>,
+    /// Per joint: its viscoelastic flexure's state, once set ([`GraspWorld::set_viscoelastic`]).
+    viscoelastic: Vec<Option<FlexureState>>,
 }
 
 impl GraspWorld {
@@ -174,6 +183,11 @@ impl GraspWorld {
         let X_OE = *X_OG * gripper.X_EG().inverse();
         let (links, belts) = add_links(&mut world, gripper, &X_OE, q0, settings);
         let joints = add_joints(&mut world, gripper, &links, q0, drives, settings);
+        let X_EW = world.bodies[links[0]].position().inverse();
+        let fixed_to_palm = (1..links.len())
+            .filter(|&l| rigid_to_root(gripper)[l])
+            .map(|l| (l, X_EW * *world.bodies[links[l]].position()))
+            .collect();
         GraspWorld {
             world,
             object: object_body,
@@ -204,7 +218,29 @@ impl GraspWorld {
             belts,
             belt_stall_force: settings.belt_stall_force,
             support: None,
+            viscoelastic: Vec::new(),
+            fixed_to_palm,
         }
+    }
+
+    /// Makes every flexure viscoelastic with `model`'s shape scaled by its stiffness,
+    /// relaxed where its joint is now.
+    pub fn set_viscoelastic(&mut self, model: &Viscoelastic) {
+        let dt = self.world.integration_parameters.dt;
+        self.viscoelastic = (0..self.drives.len())
+            .map(|j| match self.drives[j] {
+                JointDrive::Flexure {
+                    rest, stiffness, ..
+                } => Some(FlexureState::new(
+                    model,
+                    rest,
+                    stiffness,
+                    self.joint_value(j),
+                    dt,
+                )),
+                _ => None,
+            })
+            .collect();
     }
 
     /// The support's pose in W when its top face is at height `top` (metres).
@@ -277,9 +313,12 @@ impl GraspWorld {
             .collect()
     }
 
-    /// Commands the palm to `X_WE` at the end of the next step.
+    /// Commands the palm, and the links fixed to it, to `X_WE` at the end of the next step.
     pub fn move_palm(&mut self, X_WE: Pose) {
         self.world.bodies[self.links[0]].set_next_kinematic_position(X_WE);
+        for &(l, X_EL) in &self.fixed_to_palm {
+            self.world.bodies[self.links[l]].set_next_kinematic_position(X_WE * X_EL);
+        }
     }
 
     /// Switches rapier's contact recycling.
@@ -443,10 +482,27 @@ impl GraspWorld {
         );
     }
 
-    /// Flexure springs switch stiffness at their backstops.
+    /// Flexure springs switch stiffness at their backstops; viscoelastic ones relax.
     fn update_flexures(&mut self) {
         for j in 0..self.drives.len() {
-            if let Some((target, k, c)) = flexure_motor(&self.drives[j], || self.joint_value(j))
+            let q = self.joint_value(j);
+            let motor = match (self.viscoelastic.get_mut(j), self.drives[j]) {
+                (
+                    Some(Some(state)),
+                    JointDrive::Flexure {
+                        damping,
+                        backstop,
+                        closed,
+                        ..
+                    },
+                ) => {
+                    state.advance(q);
+                    let (target, k) = with_stop(state.motor(), backstop, closed, q);
+                    Some((target, k, damping))
+                }
+                _ => flexure_motor(&self.drives[j], || q),
+            };
+            if let Some((target, k, c)) = motor
                 && let Some(joint) = joint_data(&mut self.world, self.joints[j])
             {
                 joint.set_motor_position(joint_axis(self.kinds[j]), target, k, c);
@@ -499,97 +555,5 @@ impl GraspWorld {
             };
             b.set_body_type(kind, true);
         }
-    }
-
-    /// The force (N) and the torque about `p_W` (N·m) the hand's contacts put on the
-    /// object over the last step, in W: each point's normal impulse over the step and each
-    /// manifold's friction impulse of the last substep (applied at its points' centroid).
-    pub fn object_wrench(&self, p_W: Vec3) -> (Vec3, Vec3) {
-        let dt = self.world.integration_parameters.dt;
-        let substep = dt
-            / self
-                .world
-                .integration_parameters
-                .num_solver_iterations
-                .max(1) as f64;
-        let (mut force, mut torque) = (Vec3::ZERO, Vec3::ZERO);
-        for pair in self
-            .world
-            .narrow_phase
-            .contact_pairs_with(self.object_collider)
-        {
-            if self
-                .support
-                .is_some_and(|t| pair.collider1 == t || pair.collider2 == t)
-            {
-                continue;
-            }
-            // Impulses are those on collider1's body; the normal points from 1 to 2.
-            let sign = if pair.collider1 == self.object_collider {
-                1.0
-            } else {
-                -1.0
-            };
-            let Some(X_W1) = self
-                .world
-                .colliders
-                .get(pair.collider1)
-                .map(|c| *c.position())
-            else {
-                continue;
-            };
-            for m in pair.manifolds() {
-                let active: Vec<_> = m.points.iter().filter(|p| p.data.impulse > 0.0).collect();
-                let Some(first) = active.first() else {
-                    continue;
-                };
-                let mut centroid = Vec3::ZERO;
-                for p in &active {
-                    let at = X_W1 * p.local_p1;
-                    let f = -m.data.normal * (p.data.impulse / dt) * sign;
-                    force += f;
-                    torque += (at - p_W).cross(f);
-                    centroid += at / active.len() as f64;
-                }
-                let friction = first.data.warmstart_tangent_world / substep * sign;
-                force += friction;
-                torque += (centroid - p_W).cross(friction);
-            }
-        }
-        (force, torque)
-    }
-
-    /// The links touching the object now, with the normal force each pushes with (N).
-    pub fn contacts(&self) -> Vec<(usize, f64)> {
-        let dt = self.world.integration_parameters.dt;
-        let mut out: Vec<(usize, f64)> = Vec::new();
-        for pair in self
-            .world
-            .narrow_phase
-            .contact_pairs_with(self.object_collider)
-        {
-            if !pair.has_any_active_contact() {
-                continue;
-            }
-            let other = if pair.collider1 == self.object_collider {
-                pair.collider2
-            } else {
-                pair.collider1
-            };
-            if Some(other) == self.support {
-                continue;
-            }
-            let Some(c) = self.world.colliders.get(other) else {
-                continue;
-            };
-            let link = c.user_data as usize;
-            let force = pair.total_impulse_magnitude() / dt;
-            match out.iter_mut().find(|(l, _)| *l == link) {
-                Some(e) => e.1 += force,
-                None => out.push((link, force)),
-            }
-        }
-        out.sort_by_key(|e| e.0);
-        out
     }
 }

@@ -7,11 +7,13 @@
 
 use crate::error::{Error, ErrorKind, Result, read_text, write_file};
 use crate::gripper::{GripperRef, resolve_gripper};
+use graspkit_frog::MaxwellModel;
 use graspkit_gripper::Gripper;
 use graspkit_simulation::SimObject;
 use graspkit_simulation::cable_close::{
     CableCloseOptions, CableCloseOutcome, CableSample, TensionLimit, cable_close, interpolate,
 };
+use graspkit_simulation::viscoelastic::Viscoelastic;
 use graspkit_spatial::{Pose, Rotation, Vec3};
 use rand::{Rng, SeedableRng};
 use serde::{Deserialize, Serialize};
@@ -40,6 +42,9 @@ pub struct CalibrateRequest {
     pub spool_speed: f64,
     /// Longest close, s.
     pub duration: f64,
+    /// Viscoelastic flexures of this model's shape (None: linear springs).
+    #[serde(default)]
+    pub flexures: Option<MaxwellModel>,
 }
 
 impl Default for CalibrateRequest {
@@ -52,6 +57,7 @@ impl Default for CalibrateRequest {
             seed: 1,
             spool_speed: SPOOL_SPEED,
             duration: 30.0,
+            flexures: None,
         }
     }
 }
@@ -158,6 +164,24 @@ pub(crate) fn from_above(g: &Gripper, centre: Vec3, depth: f64, tilt: Vec3) -> P
 /// datasheet gives 1.02 g/cm³); the simulator weighs each link's collision volume.
 pub const FINGER_DENSITY: f64 = 1020.0;
 
+/// The simulator's shape of a flexure model (None: linear flexures).
+pub(crate) fn viscoelastic(model: Option<&MaxwellModel>) -> Result<Option<Viscoelastic>> {
+    model
+        .map(|m| {
+            let branches: Vec<(f64, f64)> = m
+                .branches
+                .iter()
+                .map(|b| (b.stiffness, b.time_constant))
+                .collect();
+            Viscoelastic::normalised(m.k_inf, &branches).ok_or_else(|| {
+                Error::bad_input(
+                    "flexure model: stiffnesses must be finite and not negative, time constants positive, the sum positive",
+                )
+            })
+        })
+        .transpose()
+}
+
 /// The cable closes' options for FROG's fingers.
 pub(crate) fn close_options() -> CableCloseOptions {
     let mut o = CableCloseOptions::default();
@@ -177,6 +201,7 @@ fn free_close(
         duration: req.duration,
         limit: TensionLimit::Constant(g.tendon().map_or(0.0, |t| t.max_tension)),
         with_object: false,
+        viscoelastic: viscoelastic(req.flexures.as_ref())?,
         ..close_options()
     };
     let X_OG = from_above(g, Vec3::ZERO, 0.5, tilt);

@@ -78,6 +78,29 @@ pub fn write_model(model: &MaxwellModel, path: &Path) -> Result<()> {
     write_file(path, &text)
 }
 
+/// Reads a flexure model written by [`write_model`] (`frog flexure-fit --model-out`), or
+/// `reference` for [`MaxwellModel::frog_reference`]; errors name the file.
+pub fn read_model(path: &Path) -> Result<MaxwellModel> {
+    if path == Path::new("reference") {
+        return Ok(MaxwellModel::frog_reference());
+    }
+    let model: MaxwellModel = serde_json::from_str(&read_text(path)?)
+        .map_err(|e| Error::bad_input(format!("{}: not a flexure model: {e}", path.display())))?;
+    super::calibrate::viscoelastic(Some(&model))
+        .map_err(|e| Error::bad_input(format!("{}: {e}", path.display())))?;
+    if model.branches.len() > MAX_BRANCHES {
+        return Err(Error::bad_input(format!(
+            "{}: {} branches, at most {MAX_BRANCHES}",
+            path.display(),
+            model.branches.len()
+        )));
+    }
+    Ok(model)
+}
+
+/// Most Maxwell branches a model file may have (the fit's own limit is 12).
+const MAX_BRANCHES: usize = 64;
+
 /// Reads a CSV record; errors name the file and line.
 pub fn read_record(path: &Path) -> Result<TorqueRecord> {
     Ok(TorqueRecord::from_csv(

@@ -62,6 +62,12 @@ pub struct FrogGraspRequest {
     pub calibration: Option<Calibration>,
     /// Longest close, s.
     pub duration: f64,
+    /// Seconds the grasp is held at the motor's cap after the close before the contacts
+    /// are read.
+    pub hold: f64,
+    /// Viscoelastic flexures of this model's shape, scaled to each flexure's stiffness
+    /// (None: linear springs; §4.1.4).
+    pub flexures: Option<graspkit_frog::MaxwellModel>,
     /// Write the run here: object and link poses over time, `.json` or `.glb`.
     pub record: Option<PathBuf>,
     /// Write the traces here as CSV `time,position,tension,limit,stiffness`.
@@ -83,6 +89,8 @@ impl FrogGraspRequest {
             pose: None,
             calibration: None,
             duration: 30.0,
+            hold: 0.0,
+            flexures: None,
             record: None,
             trace: None,
         }
@@ -173,8 +181,12 @@ pub struct FrogGraspReport {
     pub grasp_type: GraspType,
     pub fingers: Vec<FingerContacts>,
     pub contacts: Vec<LinkContact>,
-    /// Sum of the normal forces, N.
+    /// Sum of the normal forces, N (after the hold).
     pub total_force: f64,
+    /// The same when the close ended, before the hold, N.
+    pub closed_force: f64,
+    /// Seconds held after the close.
+    pub hold: f64,
     pub trace: Vec<TracePoint>,
     /// Where the run and the traces were written.
     pub recorded: Option<String>,
@@ -272,6 +284,7 @@ pub(crate) fn close_setup(
                 None => calibrate(&CalibrateRequest {
                     gripper: req.gripper.clone(),
                     spool_speed: req.spool_speed,
+                    flexures: req.flexures.clone(),
                     ..CalibrateRequest::default()
                 })?,
             };
@@ -287,6 +300,8 @@ pub(crate) fn close_setup(
         duration: req.duration,
         limit: limit.clone(),
         record_every: req.record.is_some().then_some(8),
+        hold: req.hold,
+        viscoelastic: super::calibrate::viscoelastic(req.flexures.as_ref())?,
         ..super::calibrate::close_options()
     };
     options.settings.mu = req.object.mu;
@@ -350,6 +365,8 @@ pub fn grasp(req: &FrogGraspRequest) -> Result<FrogGraspReport> {
         max_finger_stiffness_at,
         grasp_type: grasp_type(&fingers),
         total_force: contacts.iter().map(|c| c.force).fold(0.0, |a, b| a + b),
+        closed_force: out.closed_contacts.iter().map(|c| c.1.max(0.0)).sum(),
+        hold: req.hold,
         fingers,
         contacts,
         trace,

@@ -5,11 +5,20 @@ use crate::error::{Error, ErrorKind, Result};
 use plotters::prelude::*;
 use std::path::Path;
 
-/// One named curve.
+/// One named curve or set of points.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Series {
     pub name: String,
     pub points: Vec<(f64, f64)>,
+    pub style: Style,
+}
+
+/// How a series is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    Line,
+    /// A dot per point.
+    Points,
 }
 
 /// A plot's axes and title.
@@ -30,14 +39,19 @@ const COLOURS: [RGBColor; 6] = [
     RGBColor(86, 180, 233),
 ];
 
-/// Renders `series` as lines on `axes` into an SVG document of 800 × 480 px.
+/// Renders `series` on `axes` into an SVG document of 800 × 480 px.
 pub fn line_svg(axes: &Axes, series: &[Series]) -> Result<String> {
     let finite = |v: f64| v.is_finite();
     let points = || series.iter().flat_map(|s| s.points.iter().copied());
-    let (mut x0, mut x1, mut y0, mut y1) = (0.0f64, 1e-9f64, 0.0f64, 1e-9f64);
+    // The data's extent (an empty plot spans 0..1).
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
     for (x, y) in points().filter(|(x, y)| finite(*x) && finite(*y)) {
         (x0, x1, y0, y1) = (x0.min(x), x1.max(x), y0.min(y), y1.max(y));
     }
+    if x0 > x1 {
+        (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
+    }
+    let (x1, y1) = (x1.max(x0 + 1e-9), y1.max(y0 + 1e-9));
     let pad = 0.05 * (y1 - y0);
     let mut svg = String::new();
     {
@@ -56,16 +70,26 @@ pub fn line_svg(axes: &Axes, series: &[Series]) -> Result<String> {
             .y_desc(axes.y)
             .draw()
             .map_err(plot_error)?;
-        for (i, s) in series.iter().enumerate() {
+        for (i, s) in series
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| !s.points.is_empty())
+        {
             let colour = COLOURS[i % COLOURS.len()];
             let line = s
                 .points
                 .iter()
                 .copied()
                 .filter(|(x, y)| finite(*x) && finite(*y));
-            chart
-                .draw_series(LineSeries::new(line, colour.stroke_width(2)))
-                .map_err(plot_error)?
+            let drawn = match s.style {
+                Style::Line => chart
+                    .draw_series(LineSeries::new(line, colour.stroke_width(2)))
+                    .map_err(plot_error)?,
+                Style::Points => chart
+                    .draw_series(line.map(|p| Circle::new(p, 3, colour.filled())))
+                    .map_err(plot_error)?,
+            };
+            drawn
                 .label(s.name.clone())
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
         }
@@ -102,10 +126,12 @@ mod tests {
             Series {
                 name: "hard".into(),
                 points: vec![(0.0, 0.0), (1.0, 2.0), (2.0, f64::NAN), (3.0, 1.0)],
+                style: Style::Line,
             },
             Series {
                 name: "soft".into(),
                 points: vec![(0.0, 0.0), (3.0, 0.5)],
+                style: Style::Points,
             },
         ];
         let axes = Axes {
@@ -124,6 +150,7 @@ mod tests {
         ] {
             assert!(svg.contains(label), "{label} missing");
         }
-        assert!(svg.matches("<polyline").count() >= 2, "{svg}");
+        assert!(svg.matches("<polyline").count() >= 1, "{svg}");
+        assert!(svg.matches("<circle").count() >= 2, "{svg}");
     }
 }

@@ -234,6 +234,7 @@ pub fn series(pulls: &[PullCurve], prefix: &str) -> Vec<Series> {
                 .iter()
                 .map(|s| (s.extension * 1e3, s.force))
                 .collect(),
+            style: super::plot::Style::Line,
         })
         .collect()
 }

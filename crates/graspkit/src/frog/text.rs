@@ -84,6 +84,16 @@ impl Display for FrogGraspReport {
             "  grasp type {} (total normal force {:.2} N)",
             r.grasp_type, r.total_force
         )?;
+        if r.hold > 0.0 {
+            writeln!(
+                f,
+                "  held {:.0} s: total normal force {:.2} N when closed, {:.2} N after ({:+.0} %)",
+                r.hold,
+                r.closed_force,
+                r.total_force,
+                100.0 * (r.total_force / r.closed_force.max(1e-12) - 1.0)
+            )?;
+        }
         writeln!(f, "  finger  proximal (N)  distal (N)  type")?;
         for c in &r.fingers {
             writeln!(

@@ -415,11 +415,14 @@ def frog_grasp(
     epsilon: float = 0.1,
     depth: Optional[float] = None,
     calibration: Optional[PathArg] = None,
+    flexure_model: Optional[PathArg] = None,
+    hold: float = 0.0,
 ) -> Report:
     """Closes FROG's cable on the mesh ``object`` in simulation (``graspkit frog
     grasp``): ``mode`` "hard" (10 N) or "soft" (f_nc(p) + 0.3 N + ``epsilon``); the palm
-    ``depth`` m above the object's centre. Report: grasp_type, fingers, contacts,
-    tension, max_stiffness (N/m), trace."""
+    ``depth`` m above the object's centre; ``flexure_model`` a model file or "reference"
+    for viscoelastic flexures, held ``hold`` s. Report: grasp_type, fingers, contacts,
+    tension, max_stiffness (N/m), closed_force and total_force (N), trace."""
 
 def frog_pull(
     object: PathArg,
