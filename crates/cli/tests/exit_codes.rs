@@ -407,6 +407,12 @@ const CASES: &[(&str, &str, i32, &str)] = &[
         2,
         "hold within",
     ),
+    (
+        "a FROG grasp with the palm inside the object",
+        "frog grasp --object @box.stl --depth 0",
+        2,
+        "overlaps the object",
+    ),
     ("unknown command", "frobnicate", 2, "frobnicate"),
 ];
 

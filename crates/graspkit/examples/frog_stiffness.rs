@@ -111,7 +111,8 @@ fn collect(training: bool, dir: &std::path::Path) -> Vec<Sample> {
         .filter_map(|(name, path, half, gap)| {
             let mut req = FrogGraspRequest::new(path);
             req.depth = Some(half + gap);
-            let r = grasp(&req).unwrap();
+            // A start that overlaps the object is refused (a wide box at the palm).
+            let r = grasp(&req).ok()?;
             // The thesis's assumption: every finger touches the same way (one odd finger
             // allowed here, as one cable closes all).
             let agree = r.fingers.iter().filter(|f| f.kind == r.grasp_type).count();

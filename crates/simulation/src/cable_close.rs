@@ -305,6 +305,17 @@ pub(crate) fn cable_run(
         .iter()
         .map(|j| j.spring.map_or(0.0, |s| s.rest).clamp(j.lower, j.upper))
         .collect();
+    // The open hand must start clear of the object (or of its finer shape, then used).
+    let object = match options.with_object {
+        true => crate::start::clear_start(gripper, object, X_OG, &q0, MAX_START_OVERLAP)
+            .map_err(|depth| {
+                SimError::Input(format!(
+                    "the open hand overlaps the object by {:.1} mm at the start: place the palm further from it",
+                    depth * 1e3
+                ))
+            })?,
+        false => object,
+    };
     let drives = flexure_drives(gripper, options.flexure_damping);
     // Without an object the hand closes 10 m away from it.
     let X_OG = if options.with_object {
@@ -331,5 +342,8 @@ pub(crate) fn cable_run(
 
 /// Longest close simulated, s: a minute of spooling winds 2 m of cable on FROG's spool.
 pub const MAX_DURATION: f64 = 60.0;
+/// How far the open hand may overlap the object at the start of a close, m (the lift
+/// test's tolerance).
+pub const MAX_START_OVERLAP: f64 = 1e-3;
 /// Longest hold after a close, s (the thesis's relaxation test: 500 s).
 pub const MAX_HOLD: f64 = 600.0;
