@@ -157,7 +157,7 @@ fn grasp_mode(mode: &str) -> PyResult<GraspMode> {
 /// object's top `gap` m under the palm. The report as `frog pull --json`: pulls (mode,
 /// grasp_type, grip_force N, peak N, peak_at m, end, samples of extension m and force N).
 #[pyfunction]
-#[pyo3(signature = (object, *, modes = vec!["hard".to_string(), "soft".to_string()], speed = 1.0e-3, max_force = 250.0, mu = 1.0, gap = 0.005, epsilon = 0.1, calibration = None))]
+#[pyo3(signature = (object, *, modes = vec!["hard".to_string(), "soft".to_string()], speed = 1.0e-3, max_force = 250.0, mu = 0.8, gap = 0.005, epsilon = 0.1, calibration = None))]
 #[allow(clippy::too_many_arguments)] // Keyword arguments, as Python users pass them.
 pub fn frog_pull(
     py: Python<'_>,

@@ -63,7 +63,7 @@ def test_an_unknown_mode_is_an_input_error(cli) -> None:  # type: ignore[no-unty
 
 def test_pull_matches_the_cli(cli) -> None:  # type: ignore[no-untyped-def]
     cli.run("mesh", "make", "cylinder", "--radius", "0.035", "--height", "0.1", "-o", "can.stl")
-    report = graspkit.frog_pull(str(cli.cwd / "can.stl"), modes=["hard"], speed=0.02)
+    report = graspkit.frog_pull(str(cli.cwd / "can.stl"), modes=["hard"], speed=0.02, mu=1.0)
     assert [p["mode"] for p in report.pulls] == ["hard"]
     assert report.pulls[0]["end"] == "left"
     expected = cli.json(

@@ -430,7 +430,7 @@ def frog_pull(
     modes: Sequence[str] = ("hard", "soft"),
     speed: float = 1.0e-3,
     max_force: float = 250.0,
-    mu: float = 1.0,
+    mu: float = 0.8,
     gap: float = 0.005,
     epsilon: float = 0.1,
     calibration: Optional[PathArg] = None,
