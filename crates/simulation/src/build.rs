@@ -79,17 +79,17 @@ pub(crate) fn add_object(
     (object_body, object_collider)
 }
 
-/// The links as bodies at `X_OE` and joints `q0` (the root kinematic, the others
-/// dynamic), their colliders, and the gripper's belts with the colliders carrying each.
+/// The links as bodies at `X_OE` and joints `q0` (the `rigid` ones, [`rigid_to_root`],
+/// kinematic, the others dynamic), their colliders, and the gripper's belts with the colliders carrying each.
 pub(crate) fn add_links(
     world: &mut PhysicsWorld,
     gripper: &Gripper,
     X_OE: &Pose,
     q0: &[f64],
+    rigid: &[bool],
     settings: &SimSettings,
 ) -> (Vec<RigidBodyHandle>, Vec<Belt>) {
     let poses = link_poses(gripper, q0);
-    let rigid = rigid_to_root(gripper);
     let mut links = Vec::with_capacity(gripper.links().len());
     let mut carried = Vec::new();
     for (l, link) in gripper.links().iter().enumerate() {
@@ -198,10 +198,10 @@ pub(crate) fn add_joints(
     links: &[RigidBodyHandle],
     q0: &[f64],
     drives: &[JointDrive],
+    rigid: &[bool],
     settings: &SimSettings,
 ) -> Vec<JointHandle> {
     let mut joints = Vec::with_capacity(gripper.joints().len());
-    let rigid = rigid_to_root(gripper);
     for (j, joint) in gripper.joints().iter().enumerate() {
         if rigid[joint.child] {
             joints.push(JointHandle::Rigid);

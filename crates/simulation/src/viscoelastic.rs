@@ -44,6 +44,8 @@ pub(crate) struct FlexureState {
     k_inf: f64,
     /// Per branch: (a_i, e^{−h/T_i}), N·m/rad and 1.
     steps: Vec<(f64, f64)>,
+    /// Σ a_i, N·m/rad.
+    a: f64,
     /// Branch stresses σ_i, N·m.
     sigma: Vec<f64>,
     /// The angle the stresses were last brought to, rad.
@@ -66,6 +68,7 @@ impl FlexureState {
         FlexureState {
             rest,
             k_inf: model.relaxed * stiffness,
+            a: steps.iter().map(|s| s.0).sum(),
             sigma: vec![0.0; steps.len()],
             steps,
             q: q0,
@@ -84,8 +87,7 @@ impl FlexureState {
     /// The motor for the next step: (target, stiffness) such that the motor's torque
     /// K (target − θ) is minus the restoring torque at the step's end angle θ.
     pub(crate) fn motor(&self) -> (f64, f64) {
-        let a: f64 = self.steps.iter().map(|s| s.0).sum();
-        let k = self.k_inf + a;
+        let (a, k) = (self.a, self.k_inf + self.a);
         let decayed: f64 = self
             .sigma
             .iter()

@@ -181,11 +181,12 @@ impl GraspWorld {
         let mut world = physics_world(gripper, settings);
         let (object_body, object_collider) = add_object(&mut world, object, settings);
         let X_OE = *X_OG * gripper.X_EG().inverse();
-        let (links, belts) = add_links(&mut world, gripper, &X_OE, q0, settings);
-        let joints = add_joints(&mut world, gripper, &links, q0, drives, settings);
+        let rigid = rigid_to_root(gripper);
+        let (links, belts) = add_links(&mut world, gripper, &X_OE, q0, &rigid, settings);
+        let joints = add_joints(&mut world, gripper, &links, q0, drives, &rigid, settings);
         let X_EW = world.bodies[links[0]].position().inverse();
         let fixed_to_palm = (1..links.len())
-            .filter(|&l| rigid_to_root(gripper)[l])
+            .filter(|&l| rigid[l])
             .map(|l| (l, X_EW * *world.bodies[links[l]].position()))
             .collect();
         GraspWorld {
