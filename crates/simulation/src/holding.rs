@@ -132,7 +132,7 @@ pub fn holding_test(
     }
     if o.max_extension / o.speed > MAX_PULL {
         return Err(SimError::Input(format!(
-            "a pull of {} m at {} m/s takes longer than {MAX_PULL} s",
+            "a pull of {:.3e} m at {:.3e} m/s takes longer than {MAX_PULL} s",
             o.max_extension, o.speed
         )));
     }

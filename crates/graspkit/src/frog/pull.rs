@@ -110,7 +110,7 @@ fn check(req: &FrogPullRequest) -> Result<()> {
     }
     if req.max_extension / req.speed > MAX_PULL {
         return Err(Error::bad_input(format!(
-            "a pull of {} m at {} m/s takes longer than the {MAX_PULL} s allowed",
+            "a pull of {:.3e} m at {:.3e} m/s takes longer than the {MAX_PULL} s allowed",
             req.max_extension, req.speed
         )));
     }
