@@ -6,8 +6,8 @@ use crate::values::{named, non_negative, number, positive};
 use clap::{Args, Subcommand};
 use graspkit::GripperRef;
 use graspkit::inhand::{
-    CapabilityRequest, ExecuteOptions, InHandPlanRequest, Primitive, PrimitiveRequest, capability,
-    plan, primitive,
+    CapabilityRequest, ExecuteOptions, InHandModesRequest, InHandPlanRequest, MAX_MODE_GRASPS,
+    MAX_MODE_PLANS, Primitive, PrimitiveRequest, capability, modes, plan, primitive,
 };
 use std::path::PathBuf;
 
@@ -19,6 +19,47 @@ pub enum InhandCommand {
     Capability(CapabilityArgs),
     /// Plan belt primitives from one grasp to another (RRT-Connect, quasi-static model).
     Plan(PlanArgs),
+    /// An object's grasp modes: which surface each finger is on; no primitive sequence
+    /// leads from one mode to another.
+    Modes(ModesArgs),
+}
+
+#[derive(Args)]
+#[command(after_help = "Examples:
+  graspkit mesh make box --size 0.05,0.05,0.05 -o cube.stl
+  graspkit inhand modes --object cube.stl
+  graspkit inhand modes --object bottle.stl --grasps 1000 --connect 0 --json
+
+Grasps are sampled as the planner samples them (a surface point, a ray along its normal
+to the far side, the normals within 20 deg of opposite) and grouped by the smooth patch of
+the object's hull under each finger; patches split at edges bending more than 40 deg,
+which the planner's model cannot roll a finger over (each belt must stay within 20 deg of
+a face). A mode is written low|high: the patch under the -y finger, then the +y one.
+Each mode's first grasp is planned to up to --connect others to check they connect.")]
+pub struct ModesArgs {
+    /// Object mesh (.stl, .obj, .ply), metres.
+    #[arg(long)]
+    pub object: PathBuf,
+    #[arg(long, default_value_t = 1.0, value_parser = positive)]
+    pub scale: f64,
+    #[arg(long, default_value = "bop")]
+    pub gripper: String,
+    /// Grasp-metadata sidecar of a URDF gripper.
+    #[arg(long)]
+    pub sidecar: Option<PathBuf>,
+    /// Valid grasps to sample.
+    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=MAX_MODE_GRASPS as i64))]
+    pub grasps: u32,
+    /// Plans per mode to check its grasps connect (0: none).
+    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(0..=MAX_MODE_PLANS as i64))]
+    pub connect: u32,
+    /// Budget of each plan, seconds.
+    #[arg(long, default_value_t = 2.0, value_parser = positive)]
+    pub plan_time: f64,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Args)]
@@ -31,7 +72,8 @@ grasp frame G in the object's frame. The planner (the BOP thesis's bidirectional
 RRT-Connect: antipodal samples, every primitive +-0.25, 1 and 3 steps of 5 mm or 0.2 rad
 from the nearest grasp) steps a quasi-static model: the object's hull between two belt
 planes, turned about the contacts' midpoint, valid while both contacts are on the belts,
-the grasp fits the jaws and the object clears the palm. Grasps in the plan are X_GO (the
+each within 20 deg of a face of the object, the grasp fits the jaws and the object clears
+the palm. A goal in another mode than the start (see `inhand modes`) is refused at once. Grasps in the plan are X_GO (the
 object in G, centred between the jaws); it is solved when its last grasp is within 5 mm
 of the goal (10 cm counts as pi rad).")]
 pub struct PlanArgs {
@@ -166,6 +208,21 @@ pub fn run(cmd: InhandCommand) -> CliResult {
         InhandCommand::Primitive(a) => run_primitive(a),
         InhandCommand::Capability(a) => run_capability(a),
         InhandCommand::Plan(a) => run_plan(a),
+        InhandCommand::Modes(a) => {
+            let r = modes(&InHandModesRequest {
+                object: a.object,
+                scale: a.scale,
+                gripper: GripperRef {
+                    name: a.gripper,
+                    sidecar: a.sidecar,
+                },
+                grasps: a.grasps as usize,
+                connect: a.connect as usize,
+                plan_time: a.plan_time,
+                seed: a.seed,
+            })?;
+            print_report(a.json, &r)
+        }
     }
 }
 

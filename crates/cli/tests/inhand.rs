@@ -262,3 +262,80 @@ fn a_plan_is_written_and_its_run_recorded() {
         ".json or .glb",
     );
 }
+
+#[test]
+fn a_cubes_modes_are_listed_and_a_plan_between_two_is_refused() {
+    let cube = make_box(tmp_in("inhand", "cube.stl"), "0.05,0.05,0.05");
+    let cube = cube.to_str().unwrap();
+    let out = graspkit(&[
+        "inhand",
+        "modes",
+        "--object",
+        cube,
+        "--grasps",
+        "60",
+        "--connect",
+        "1",
+        "--json",
+    ]);
+    let r = json(&out);
+    let modes = r["modes"].as_array().unwrap();
+    assert_eq!(modes.len(), 6, "{r}");
+    assert_eq!(r["patches"], 6);
+    assert_eq!(r["cross_mode"]["refused"], true);
+    let total: u64 = modes.iter().map(|m| m["grasps"].as_u64().unwrap()).sum();
+    assert_eq!(total, r["grasps"].as_u64().unwrap());
+    // Each mode names the opposite faces it holds.
+    for m in modes {
+        let [a, b] = [&m["normals_O"][0], &m["normals_O"][1]];
+        for k in ["x", "y", "z"] {
+            assert_eq!(a[k].as_f64().unwrap(), -b[k].as_f64().unwrap(), "{m}");
+        }
+    }
+    let text = graspkit(&[
+        "inhand",
+        "modes",
+        "--object",
+        cube,
+        "--grasps",
+        "60",
+        "--connect",
+        "0",
+    ]);
+    assert!(text.status.success());
+    let text = String::from_utf8_lossy(&text.stdout);
+    assert!(text.contains("6 modes among 60 valid grasps"), "{text}");
+    assert!(text.contains("-x | +x"), "{text}");
+    // The cube gripped on its x faces, then on its y faces: refused as unreachable.
+    let a = pose_file("ma.json", [0.0, 0.0, 0.0, 1.0], 0.0);
+    let b = pose_file(
+        "mb.json",
+        [
+            0.0,
+            0.0,
+            std::f64::consts::FRAC_1_SQRT_2,
+            std::f64::consts::FRAC_1_SQRT_2,
+        ],
+        0.0,
+    );
+    let out = graspkit(&["inhand", "plan", "--object", cube, "--from", &a, "--to", &b]);
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.starts_with("unreachable: the start is in mode"),
+        "{text}"
+    );
+    for (extra, what) in [
+        (vec!["--grasps", "0"], "grasps"),
+        (vec!["--plan-time", "1e308"], "plan time"),
+        (vec!["--connect", "101"], "connect"),
+    ] {
+        let mut args = vec!["inhand", "modes", "--object", cube];
+        args.extend(extra);
+        assert_user_error(&graspkit(&args), what);
+    }
+    assert_user_error(
+        &graspkit(&["inhand", "modes", "--object", "/dev/zero"]),
+        "/dev/zero",
+    );
+}

@@ -11,6 +11,8 @@
 //!   inside/outside and signed distance; [`OrientedBox`] overlap and time of impact
 //!   ([`box_query`]).
 //! - [`sample_surface`]: seeded area-weighted surface samples.
+//! - [`Patches`]: the smooth surfaces of a mesh, split where it bends by more than a
+//!   crease angle.
 //! - [`shapes`]: box, sphere, cylinder, capsule and bottle meshes.
 //!
 //! ```
@@ -31,6 +33,7 @@ pub mod io;
 pub mod mass;
 pub mod mesh;
 pub mod parts;
+pub mod patches;
 pub mod query;
 pub mod sample;
 pub mod shapes;
@@ -42,6 +45,7 @@ pub use error::MeshError;
 pub use io::{MeshFormat, load_mesh, parse_mesh, write_mesh};
 pub use mass::{MassProperties, MassSource, PrincipalAxes};
 pub use mesh::Mesh;
+pub use patches::Patches;
 pub use query::{ClosestPoint, MeshQuery, RayHit};
 pub use sample::{SurfaceSample, SurfaceSampler, sample_surface};
 pub use validate::{MeshReport, validate};

@@ -160,6 +160,12 @@ impl MeshQuery {
     /// Outward unit normals of every triangle within `tol` (metres) of `p_O`: one at a face
     /// point, the faces meeting at an edge or a vertex.
     pub fn face_normals_at(&self, p_O: Vec3, tol: f64) -> Vec<Vec3> {
+        self.faces_at(p_O, tol).into_iter().map(|f| f.1).collect()
+    }
+
+    /// Every triangle within `tol` (metres) of `p_O`: its index in [`Mesh::triangles`] and
+    /// its outward unit normal in O.
+    pub fn faces_at(&self, p_O: Vec3, tol: f64) -> Vec<(usize, Vec3)> {
         use parry3d_f64::bounding_volume::BoundingVolume;
         let probe =
             parry3d_f64::bounding_volume::Aabb::new(p_O - Vec3::splat(tol), p_O + Vec3::splat(tol));
@@ -170,7 +176,7 @@ impl MeshQuery {
                 let tri = self.shape.triangle(leaf);
                 tri.distance_to_local_point(p_O, true) <= tol
             })
-            .map(|leaf| self.normals[leaf as usize])
+            .map(|leaf| (self.original[leaf as usize], self.normals[leaf as usize]))
             .collect()
     }
 

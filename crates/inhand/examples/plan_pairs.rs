@@ -1,6 +1,8 @@
-//! Grasp-to-grasp planning on random pairs (issue 15's planning figure):
+//! Grasp-to-grasp planning on random pairs within one mode (issue 15's planning figure):
 //! `cargo run --release -p graspkit-inhand --example plan_pairs [PAIRS [EXECUTE]]`, the
-//! first EXECUTE solved plans per object also run in physics (20 g, μ 0.5, 20 N).
+//! first EXECUTE solved plans per object also run in physics (20 g, μ 0.5, 20 N). Each
+//! pair's start is a sampled grasp, its goal the next sampled grasp in the start's mode;
+//! a third sample, when in another mode, times the planner's refusal.
 use graspkit_geometry::shapes;
 use graspkit_gripper::builtin::builtin;
 use graspkit_inhand::plan::{InHandSpace, PlanSettings, plan};
@@ -31,20 +33,36 @@ fn main() {
         ),
     ];
     println!(
-        "| object | pairs | trees met | solved | median s | p90 s | median steps | median error mm |"
+        "| object | pairs | trees met | solved | median s | p90 s | median steps | median error mm | cross-mode pairs refused | slowest refusal ms |"
     );
-    println!("|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
     for (name, mesh) in objects {
         let mut space = InHandSpace::new(&mesh, &g, PlanSettings::default()).expect("space");
         let (mut times, mut steps, mut errors, mut solved, mut met) =
             (Vec::new(), Vec::new(), Vec::new(), 0, 0);
+        let (mut cross, mut refused, mut slowest) = (0, 0, 0.0f64);
         for k in 0..pairs {
             let mut rng = ChaCha8Rng::seed_from_u64(1000 + k);
             let draw = |rng: &mut ChaCha8Rng| (0..10_000).find_map(|_| space.sample_grasp(rng));
-            let (Some(a), Some(b)) = (draw(&mut rng), draw(&mut rng)) else {
+            let Some(a) = draw(&mut rng) else {
                 println!("| {name} | no valid grasp in 10,000 samples |");
                 break;
             };
+            let mode = space.mode_of(&a);
+            let Some(b) = (0..10_000).find_map(|_| {
+                space
+                    .sample_grasp(&mut rng)
+                    .filter(|b| space.mode_of(b) == mode)
+            }) else {
+                println!("| {name} | no second grasp in the start's mode in 10,000 samples |");
+                break;
+            };
+            if let Some(c) = draw(&mut rng).filter(|c| space.mode_of(c) != mode) {
+                cross += 1;
+                let p = plan(&mut space, &a, &c, k).expect("valid");
+                refused += usize::from(p.unreachable);
+                slowest = slowest.max(p.seconds);
+            }
             let p = plan(&mut space, &a, &b, k).expect("valid");
             times.push(p.seconds);
             met += usize::from(p.connected);
@@ -74,11 +92,12 @@ fn main() {
                 .unwrap_or(f64::NAN)
         };
         println!(
-            "| {name} | {pairs} | {met} | {solved} | {:.3} | {:.3} | {:.0} | {:.1} |",
+            "| {name} | {pairs} | {met} | {solved} | {:.3} | {:.3} | {:.0} | {:.1} | {refused} of {cross} | {:.3} |",
             med(&mut times, 0.5),
             med(&mut times, 0.9),
             med(&mut steps, 0.5),
-            med(&mut errors, 0.5)
+            med(&mut errors, 0.5),
+            slowest * 1e3
         );
     }
     if execute > 0 {

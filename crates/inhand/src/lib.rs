@@ -23,6 +23,8 @@
 //! - [`limits`]: the force and torques of the primitives on a clamped plate and
 //!   cylinder (§3.3.1).
 //! - [`model`]: the fast quasi-static primitive model (rigid hull between two belt planes).
+//! - [`modes`]: an object's grasp modes — which smooth surface each finger touches —
+//!   between which no primitive sequence leads (§3.2.3).
 //! - [`plan`]: grasp-to-grasp RRT-Connect (Algorithms 1–2) on [`graspkit_rrt`].
 //! - [`execute`]: a plan run step by step in physics with the closed-loop controllers.
 //! - [`metric`]: the planner's distance between two grasps (10 cm ≡ π rad, §3.1.4).
@@ -33,8 +35,10 @@ pub mod execute;
 pub mod limits;
 pub mod metric;
 pub mod model;
+pub mod modes;
 pub mod plan;
 pub mod primitive;
+mod replay;
 pub mod trials;
 
 pub use control::{ControlSettings, LoopKind, PrimitiveRun, run_primitive};

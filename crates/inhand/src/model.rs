@@ -8,7 +8,10 @@
 //! contacts (translation along z; pitch about the x axis through C; roll about the y axis
 //! through C), re-centres it, and checks that the grasp is still valid: both contacts on
 //! the belts (within their x and z extent), the width within the jaws' opening, and the
-//! object clear of the palm.
+//! object clear of the palm, and each contact's belt normal within an angle of the object's
+//! surface normal there (`IsGraspValid`'s normal alignment, thesis §3.2.2): a flat face
+//! cannot be turned over its edge onto the next face, which is what splits an object's
+//! grasps into modes (§3.2.3, [`crate::modes`]).
 
 use crate::primitive::Primitive;
 use graspkit_gripper::Gripper;
@@ -71,11 +74,30 @@ impl HandBox {
 /// metres.
 pub const CONTACT_BAND: f64 = 5e-4;
 
-/// An object between the belts: its hull vertices in O.
+/// An object between the belts: its hull in O.
 #[derive(Clone, Debug)]
 pub struct HeldObject {
     pub hull_O: Vec<Vec3>,
+    /// The hull faces around each vertex of `hull_O`.
+    faces_at: Vec<Vec<u32>>,
+    /// Each hull face's outward unit normal in O, and its smooth patch.
+    normals_O: Vec<Vec3>,
+    patch_of_face: Vec<usize>,
+    patches: usize,
     pub hand: HandBox,
+    /// Cosine of the largest angle between a contact's belt normal and the nearest
+    /// normal of a hull face at the contact.
+    cos_aligned: f64,
+}
+
+/// One pass over the hull at a grasp.
+struct Scan {
+    contacts: Option<Contacts>,
+    /// The lowest z (toward the palm), metres in G.
+    z_min: f64,
+    /// Per side (−y, +y): the cosine between the belt's normal and the nearest normal of a
+    /// hull face at the contact, and that face.
+    aligned: [(f64, u32); 2],
 }
 
 /// The two contacts of a grasp: the extreme points along −y and +y, in G.
@@ -96,16 +118,116 @@ impl Contacts {
 }
 
 impl HeldObject {
+    /// The hull with its `faces` (outward unit normal in O, its vertices' indices into
+    /// `hull_O` in order around it); a contact is valid while some face at it has a
+    /// normal within `max_misalignment` (α) radians of the belt's. The faces are grouped
+    /// into smooth patches joined across edges that bend by at most 2α: such an edge can
+    /// be rolled over with the belt within α of a face on either side, a sharper one
+    /// cannot, so a grasp never changes patch under a finger ([`crate::modes`]).
+    pub fn new<'a>(
+        hull_O: Vec<Vec3>,
+        faces: impl IntoIterator<Item = (Vec3, &'a [u32])>,
+        hand: HandBox,
+        max_misalignment: f64,
+    ) -> HeldObject {
+        let mut faces_at = vec![Vec::new(); hull_O.len()];
+        let mut normals_O = Vec::new();
+        let mut edges: std::collections::HashMap<(u32, u32), Vec<usize>> = Default::default();
+        for (f, (n, vertices)) in faces.into_iter().enumerate() {
+            normals_O.push(n);
+            for (k, &v) in vertices.iter().enumerate() {
+                if let Some(list) = faces_at.get_mut(v as usize) {
+                    list.push(f as u32);
+                }
+                let w = vertices[(k + 1) % vertices.len()];
+                edges.entry((v.min(w), v.max(w))).or_default().push(f);
+            }
+        }
+        let cos_crease = (2.0 * max_misalignment).cos();
+        let mut parent: Vec<usize> = (0..normals_O.len()).collect();
+        fn root(parent: &mut [usize], mut i: usize) -> usize {
+            while parent[i] != i {
+                parent[i] = parent[parent[i]];
+                i = parent[i];
+            }
+            i
+        }
+        let mut pairs: Vec<(usize, usize)> = edges
+            .into_values()
+            .filter(|f| f.len() == 2)
+            .map(|f| (f[0].min(f[1]), f[0].max(f[1])))
+            .collect();
+        // Sorted so that the patch numbering does not depend on the map's order.
+        pairs.sort_unstable();
+        for (a, b) in pairs {
+            if normals_O[a].dot(normals_O[b]) >= cos_crease {
+                let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
+                parent[ra.max(rb)] = ra.min(rb);
+            }
+        }
+        let mut index = vec![usize::MAX; normals_O.len()];
+        let mut patch_of_face = Vec::with_capacity(normals_O.len());
+        let mut patches = 0;
+        for f in 0..normals_O.len() {
+            let r = root(&mut parent, f);
+            if index[r] == usize::MAX {
+                index[r] = patches;
+                patches += 1;
+            }
+            patch_of_face.push(index[r]);
+        }
+        HeldObject {
+            hull_O,
+            faces_at,
+            normals_O,
+            patch_of_face,
+            patches,
+            hand,
+            cos_aligned: max_misalignment.cos(),
+        }
+    }
+
+    /// How many smooth patches the hull has (see [`HeldObject::new`]).
+    pub fn patch_count(&self) -> usize {
+        self.patches
+    }
+
+    /// The hull patches under the −y and the +y finger at grasp `X_GO` (the patch of the
+    /// face best aligned with each belt), or None when a side does not reach the belts.
+    pub fn patches_at(&self, X_GO: &Pose) -> Option<[usize; 2]> {
+        Some(self.contact_faces(X_GO)?.map(|f| f.0))
+    }
+
+    /// Per finger (−y, +y) at grasp `X_GO`: the patch of the hull face best aligned with
+    /// the belt, and that face's outward normal in O; None when a side does not reach the
+    /// belts.
+    pub fn contact_faces(&self, X_GO: &Pose) -> Option<[(usize, Vec3); 2]> {
+        let s = self.scan(X_GO);
+        s.contacts?;
+        Some(
+            s.aligned
+                .map(|(_, f)| (self.patch_of_face[f as usize], self.normals_O[f as usize])),
+        )
+    }
+
     /// The contacts at grasp `X_GO`: on each side, the hull's extreme face, edge or
     /// vertex along ±y (the vertices within [`CONTACT_BAND`] of the extreme), clipped to
     /// the belts' extent in x and z; its centre (area centroid of the clipped patch).
     /// None on a side whose extreme does not reach the belts.
     pub fn contacts(&self, X_GO: &Pose) -> Option<Contacts> {
-        self.scan(X_GO).0
+        self.scan(X_GO).contacts
     }
 
-    /// One pass over the hull at `X_GO`: the contacts and the lowest z (toward the palm).
-    fn scan(&self, X_GO: &Pose) -> (Option<Contacts>, f64) {
+    /// The contacts at grasp `X_GO` in O (`p_OC` of the low and the high contact), or
+    /// None when a side does not reach the belts.
+    pub fn contacts_O(&self, X_GO: &Pose) -> Option<[Vec3; 2]> {
+        let c = self.contacts(X_GO)?;
+        let X_OG = X_GO.inverse();
+        Some([X_OG * c.low, X_OG * c.high])
+    }
+
+    /// One pass over the hull at `X_GO`.
+    fn scan(&self, X_GO: &Pose) -> Scan {
         let points: Vec<Vec3> = self.hull_O.iter().map(|&v| *X_GO * v).collect();
         let (mut lo, mut hi, mut z_min) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY);
         for p in &points {
@@ -113,13 +235,27 @@ impl HeldObject {
             hi = hi.max(p.y);
             z_min = z_min.min(p.z);
         }
+        // The belts' outward normals seen from the object (−y on the low side), in O.
+        let R_OG = X_GO.rotation.inverse();
+        let (out_low, out_high) = (R_OG * -Vec3::Y, R_OG * Vec3::Y);
         let (mut low, mut high) = (Vec::new(), Vec::new());
-        for p in &points {
+        let mut aligned = [(f64::NEG_INFINITY, 0u32); 2];
+        let mut best = |side: usize, i: usize, out: Vec3| {
+            for &f in &self.faces_at[i] {
+                let c = self.normals_O[f as usize].dot(out);
+                if c > aligned[side].0 {
+                    aligned[side] = (c, f);
+                }
+            }
+        };
+        for (i, p) in points.iter().enumerate() {
             if p.y <= lo + CONTACT_BAND {
                 low.push([p.x, p.z]);
+                best(0, i, out_low);
             }
             if p.y >= hi - CONTACT_BAND {
                 high.push([p.x, p.z]);
+                best(1, i, out_high);
             }
         }
         let h = &self.hand;
@@ -129,16 +265,21 @@ impl HeldObject {
         let contacts = at(&low, lo)
             .zip(at(&high, hi))
             .map(|(low, high)| Contacts { low, high });
-        (contacts, z_min)
+        Scan {
+            contacts,
+            z_min,
+            aligned,
+        }
     }
 
     /// `X_GO` moved along y so that the contacts' midpoint is at y = 0 (the jaws centre
     /// on the object), with its contacts; None when the grasp is not valid.
     fn settled(&self, X_GO: &Pose) -> Option<(Pose, Contacts)> {
-        let (c, z_min) = self.scan(X_GO);
-        let c = c?;
+        let s = self.scan(X_GO);
+        let c = s.contacts?;
         let shift = Vec3::new(0.0, -c.midpoint().y, 0.0);
-        let valid = c.width() <= self.hand.max_width && z_min > self.hand.palm_z;
+        let aligned = s.aligned.iter().all(|a| a.0 >= self.cos_aligned);
+        let valid = aligned && c.width() <= self.hand.max_width && s.z_min > self.hand.palm_z;
         let moved = Contacts {
             low: c.low + shift,
             high: c.high + shift,

@@ -6,8 +6,10 @@
 
 use crate::metric::grasp_distance;
 use crate::model::{HandBox, HeldObject};
+use crate::modes::ModeLabel;
 use crate::primitive::Primitive;
-use graspkit_geometry::{Mesh, MeshQuery, SurfaceSample, SurfaceSampler, validate};
+use crate::replay;
+use graspkit_geometry::{Mesh, MeshQuery, Patches, SurfaceSample, SurfaceSampler, validate};
 use graspkit_gripper::Gripper;
 use graspkit_rrt::{Outcome, Settings, Space, rrt_connect, rrt_forward, shortcut};
 use graspkit_simulation::{SimObject, object::DEFAULT_HULL_DIRECTIONS};
@@ -48,7 +50,7 @@ impl Default for PlanSettings {
             check_every: 0.002,
             tolerance: 0.005,
             antipodal_angle: 20f64.to_radians(),
-            max_iterations: 3000,
+            max_iterations: 10_000,
             time_limit: Some(Duration::from_secs(5)),
             shortcuts: 50,
         }
@@ -80,6 +82,12 @@ pub struct InHandPlan {
     pub steps: Vec<PlanStep>,
     /// Distance of the last grasp from the goal, metres.
     pub error: f64,
+    /// The start's and the goal's modes ([`crate::modes`]); None where a contact is off
+    /// the mesh's faces.
+    pub start_mode: Option<ModeLabel>,
+    pub goal_mode: Option<ModeLabel>,
+    /// Start and goal are in different modes: refused without searching (§3.2.3).
+    pub unreachable: bool,
     pub iterations: usize,
     pub nodes: usize,
     pub seconds: f64,
@@ -88,20 +96,76 @@ pub struct InHandPlan {
 /// The in-hand planning problem of one object in one hand.
 pub struct InHandSpace {
     pub object: HeldObject,
-    query: MeshQuery,
+    pub(crate) query: MeshQuery,
+    /// The mesh's smooth surfaces, split at [`InHandSpace::crease`].
+    pub(crate) patches: Patches,
     /// Surface points with their smooth normals, drawn once (seeded) for `Sample`.
     pool: Vec<SurfaceSample>,
-    settings: PlanSettings,
+    pub(crate) settings: PlanSettings,
     /// Each grasp's candidates (by its pose's bits): Extend asks the nearest node again
     /// and again, and the thesis caches the primitive simulations alike.
-    cache: HashMap<[u64; 7], Vec<(Primitive, f64, Pose)>>,
+    cache: HashMap<[u64; 7], Vec<Candidate>>,
+    /// The same with the slides, used while `focus` is set.
+    slide_cache: HashMap<[u64; 7], Vec<Candidate>>,
+    /// While not empty, `Sample` draws grasps near one of these instead of antipodal
+    /// grasps anywhere (see [`InHandSpace::sample_near`]) and `Extend` offers the slides
+    /// too.
+    pub(crate) focus: Vec<Pose>,
 }
+
+/// A step from a grasp: the move, the grasp it reaches, and whether it runs back to where
+/// it began (see [`REVERSIBLE`]).
+pub(crate) type Candidate = (Move, Pose, bool);
+
+/// What takes a tree's node to the next: one primitive step, or a short sequence of
+/// them (the slides of [`InHandSpace::slides`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Move {
+    steps: [(Primitive, f64); 3],
+    len: usize,
+}
+
+impl Move {
+    pub fn one(primitive: Primitive, amount: f64) -> Move {
+        Move {
+            steps: [(primitive, amount); 3],
+            len: 1,
+        }
+    }
+
+    fn of(steps: &[(Primitive, f64)]) -> Move {
+        let mut m = Move::one(steps[0].0, steps[0].1);
+        m.steps[..steps.len()].copy_from_slice(steps);
+        m.len = steps.len();
+        m
+    }
+
+    /// The primitive steps in order (metres or radians each).
+    pub fn steps(&self) -> &[(Primitive, f64)] {
+        &self.steps[..self.len]
+    }
+
+    /// The steps undone: in reverse order, each negated.
+    fn reversed(&self) -> Move {
+        let mut r: Vec<(Primitive, f64)> = self.steps().iter().map(|&(p, a)| (p, -a)).collect();
+        r.reverse();
+        Move::of(&r)
+    }
+}
+
+/// Turns of the slides, radians, and their translations in steps of
+/// [`PlanSettings::translation_step`].
+const SLIDE_TURNS: [f64; 2] = [std::f64::consts::FRAC_PI_4, std::f64::consts::FRAC_PI_2];
+const SLIDE_STEPS: [f64; 3] = [0.0, 1.0, 3.0];
 
 /// How close a step run backwards must come back to its start, metres (10 cm ≡ π rad).
 const REVERSIBLE: f64 = 5e-4;
 
 /// Surface points drawn for `Sample`.
 const POOL: usize = 4096;
+
+/// Most primitive steps of a walk in [`InHandSpace::sample_near`].
+const NEAR_WALK: u32 = 4;
 
 fn key(X: &Pose) -> [u64; 7] {
     let (t, r) = (X.translation, X.rotation);
@@ -115,26 +179,56 @@ impl InHandSpace {
     pub fn new(mesh: &Mesh, gripper: &Gripper, settings: PlanSettings) -> Option<InHandSpace> {
         let hand = HandBox::of(gripper)?;
         let body = SimObject::new(mesh, Some(1.0), 1000.0, DEFAULT_HULL_DIRECTIONS).ok()?;
-        let hull_O = body.shape.as_convex_polyhedron()?.points().to_vec();
+        let hull = body.shape.as_convex_polyhedron()?;
+        let adjacent = hull.vertices_adj_to_face();
+        let faces = hull.faces().iter().map(|f| {
+            let first = f.first_vertex_or_edge as usize;
+            (
+                f.normal,
+                &adjacent[first..first + f.num_vertices_or_edges as usize],
+            )
+        });
+        let object = HeldObject::new(
+            hull.points().to_vec(),
+            faces,
+            hand,
+            settings.antipodal_angle,
+        );
         let query = MeshQuery::new(mesh, &validate(mesh));
         let sampler = SurfaceSampler::smooth(mesh, 30f64.to_radians());
         let mut rng = ChaCha8Rng::seed_from_u64(0x5A3_91E);
         let pool = (0..POOL).map(|_| sampler.sample(&mut rng)).collect();
         Some(InHandSpace {
-            object: HeldObject { hull_O, hand },
+            object,
             query,
+            patches: Patches::of(mesh, 2.0 * settings.antipodal_angle),
             pool,
             settings,
             cache: HashMap::new(),
+            slide_cache: HashMap::new(),
+            focus: Vec::new(),
         })
     }
 
-    /// Every primitive ± k steps from `X` that stays valid.
-    fn candidates(&mut self, X: &Pose) -> &[(Primitive, f64, Pose)] {
+    /// The crease angle between surface patches, radians: twice the normal-alignment
+    /// angle (see [`crate::modes`]).
+    pub fn crease(&self) -> f64 {
+        2.0 * self.settings.antipodal_angle
+    }
+
+    /// Every primitive ± k steps from `X` that stays valid; around a focus (the repair
+    /// near the goal) also the [`InHandSpace::slides`].
+    pub(crate) fn candidates(&mut self, X: &Pose) -> &[Candidate] {
         let s = self.settings;
+        let slides = !self.focus.is_empty();
         let object = &self.object;
-        self.cache.entry(key(X)).or_insert_with(|| {
-            let mut out = Vec::new();
+        let cache = if slides {
+            &mut self.slide_cache
+        } else {
+            &mut self.cache
+        };
+        cache.entry(key(X)).or_insert_with(|| {
+            let mut moves = Vec::new();
             for p in Primitive::ALL {
                 let step = if p == Primitive::Translate {
                     s.translation_step
@@ -143,21 +237,86 @@ impl InHandSpace {
                 };
                 for k in s.multiples {
                     for sign in [1.0, -1.0] {
-                        let amount = sign * k * step;
-                        // Only steps that run back to where they began: the goal tree's edges
-                        // are replayed backwards.
-                        if let Some(Y) = object.apply(X, p, amount, s.check_every)
-                            && object
-                                .apply(&Y, p, -amount, s.check_every)
-                                .is_some_and(|Z| grasp_distance(&Z, X) < REVERSIBLE)
-                        {
-                            out.push((p, amount, Y));
-                        }
+                        moves.push(Move::one(p, sign * k * step));
                     }
                 }
             }
-            out
+            if slides {
+                moves.extend(Self::slides(&s));
+            }
+            moves
+                .into_iter()
+                .filter_map(|m| {
+                    let Y = object.run(X, &m, s.check_every)?;
+                    // Whether the move runs back to where it began: the goal tree's edges
+                    // are replayed backwards, so it grows by those alone.
+                    let back = object
+                        .run(&Y, &m.reversed(), s.check_every)
+                        .is_some_and(|Z| grasp_distance(&Z, X) < REVERSIBLE);
+                    Some((m, Y, back))
+                })
+                .collect()
         })
+    }
+
+    /// Moves that shift the object along the belts' width (x of G), which no primitive
+    /// does alone: a roll about the contacts' midpoint, a translation, a roll back about
+    /// the midpoint it has moved to. Rolling about a point off the object's centre turns
+    /// its offset from that point, so even with no translation the pair changes the
+    /// offset (a cube's by the cosine of the turn); irreversible by nature.
+    fn slides(s: &PlanSettings) -> Vec<Move> {
+        let mut out = Vec::new();
+        for turn in SLIDE_TURNS {
+            for sign in [1.0, -1.0] {
+                for k in SLIDE_STEPS {
+                    for dir in [1.0, -1.0] {
+                        if k == 0.0 && dir < 0.0 {
+                            continue;
+                        }
+                        let d = dir * k * s.translation_step;
+                        out.push(if k == 0.0 {
+                            Move::of(&[
+                                (Primitive::Roll, sign * turn),
+                                (Primitive::Roll, -sign * turn),
+                            ])
+                        } else {
+                            Move::of(&[
+                                (Primitive::Roll, sign * turn),
+                                (Primitive::Translate, d),
+                                (Primitive::Roll, -sign * turn),
+                            ])
+                        });
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// A grasp a few random primitive steps from `X` (each up to three steps of
+    /// [`PlanSettings`] either way), so in the part of the grasp set the primitives reach
+    /// from it; None when the first step is not valid.
+    pub fn sample_near(&self, X: &Pose, rng: &mut ChaCha8Rng) -> Option<Pose> {
+        let s = self.settings;
+        let mut at = None;
+        let mut from = *X;
+        for _ in 0..rng.random_range(1..=NEAR_WALK) {
+            let p = Primitive::ALL[rng.random_range(0..Primitive::ALL.len())];
+            let step = if p == Primitive::Translate {
+                s.translation_step
+            } else {
+                s.angle_step
+            };
+            let amount = step * 3.0 * (2.0 * rng.random::<f64>() - 1.0);
+            match self.object.apply(&from, p, amount, s.check_every) {
+                Some(Y) => {
+                    from = Y;
+                    at = Some(Y);
+                }
+                None => break,
+            }
+        }
+        at
     }
 
     /// An antipodal grasp (Algorithm 1), its frame turned at random about the closing
@@ -185,15 +344,42 @@ impl InHandSpace {
     }
 }
 
+impl HeldObject {
+    /// The grasp after move `m` from `X_GO` (see [`HeldObject::apply`]).
+    pub(crate) fn run(&self, X_GO: &Pose, m: &Move, check_every: f64) -> Option<Pose> {
+        m.steps().iter().try_fold(*X_GO, |X, &(p, amount)| {
+            self.apply(&X, p, amount, check_every)
+        })
+    }
+}
+
+impl InHandSpace {
+    /// `Extend` (Algorithm 2): the candidate step from `from` that lands nearest `to`, if
+    /// nearer than `from` is; only reversible ones for the goal tree.
+    fn step_toward(&mut self, from: &Node, to: &Node, reversible: bool) -> Option<Node> {
+        let now = grasp_distance(&from.X_GO, &to.X_GO);
+        let (d, &(m, X_GO, _)) = self
+            .candidates(&from.X_GO)
+            .iter()
+            .filter(|c| c.2 || !reversible)
+            .map(|c| (grasp_distance(&c.1, &to.X_GO), c))
+            .min_by(|a, b| a.0.total_cmp(&b.0))?;
+        (d < now - 1e-9).then_some(Node {
+            X_GO,
+            action: Some(m),
+        })
+    }
+}
+
 /// A grasp in a planning tree, with the primitive step that reached it from its parent.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Node {
     pub X_GO: Pose,
-    pub action: Option<(Primitive, f64)>,
+    pub action: Option<Move>,
 }
 
 impl Node {
-    fn at(X_GO: Pose) -> Node {
+    pub(crate) fn at(X_GO: Pose) -> Node {
         Node { X_GO, action: None }
     }
 }
@@ -202,20 +388,21 @@ impl Space for InHandSpace {
     type State = Node;
 
     fn sample(&mut self, rng: &mut ChaCha8Rng) -> Option<Node> {
-        self.sample_grasp(rng).map(Node::at)
+        if self.focus.is_empty() {
+            self.sample_grasp(rng)
+        } else {
+            let X = self.focus[rng.random_range(0..self.focus.len())];
+            self.sample_near(&X, rng)
+        }
+        .map(Node::at)
     }
 
     fn extend(&mut self, from: &Node, to: &Node) -> Option<Node> {
-        let now = grasp_distance(&from.X_GO, &to.X_GO);
-        let (d, &(p, amount, X_GO)) = self
-            .candidates(&from.X_GO)
-            .iter()
-            .map(|c| (grasp_distance(&c.2, &to.X_GO), c))
-            .min_by(|a, b| a.0.total_cmp(&b.0))?;
-        (d < now - 1e-9).then_some(Node {
-            X_GO,
-            action: Some((p, amount)),
-        })
+        self.step_toward(from, to, false)
+    }
+
+    fn extend_reverse(&mut self, from: &Node, to: &Node) -> Option<Node> {
+        self.step_toward(from, to, true)
     }
 
     fn distance(&self, a: &Node, b: &Node) -> f64 {
@@ -224,7 +411,8 @@ impl Space for InHandSpace {
 }
 
 /// Plans from grasp `start` to `goal` (both `X_GO`, centred between the jaws on the way
-/// in); `Err` names which is not a valid grasp.
+/// in); `Err` names which is not a valid grasp. A goal in another mode than the start is
+/// answered at once as unreachable.
 pub fn plan(
     space: &mut InHandSpace,
     start: &Pose,
@@ -234,6 +422,28 @@ pub fn plan(
     let began = Instant::now();
     let start = space.object.settle(start).ok_or("start")?;
     let goal = space.object.settle(goal).ok_or("goal")?;
+    let (start_mode, goal_mode) = (space.mode_of(&start), space.mode_of(&goal));
+    let unreachable = start_mode.zip(goal_mode).is_some_and(|(a, b)| a != b);
+    let unsolved = InHandPlan {
+        solved: false,
+        connected: false,
+        start,
+        goal,
+        steps: Vec::new(),
+        error: grasp_distance(&start, &goal),
+        start_mode,
+        goal_mode,
+        unreachable,
+        iterations: 0,
+        nodes: 0,
+        seconds: 0.0,
+    };
+    if unreachable {
+        return Ok(InHandPlan {
+            seconds: began.elapsed().as_secs_f64(),
+            ..unsolved
+        });
+    }
     let s = space.settings;
     let settings = Settings {
         tolerance: s.tolerance,
@@ -247,24 +457,23 @@ pub fn plan(
     let mut error = grasp_distance(&start, &goal);
     if let (Outcome::Solved, Some(path)) = (found.outcome, found.path.clone()) {
         let path = shortcut(space, path, s.tolerance, 200, s.shortcuts, &mut rng);
-        steps = actions(space, &path, s.tolerance, &mut rng);
+        steps = replay::actions(space, &path, s.tolerance, &mut rng);
         let end = steps.last().map_or(start, |last| last.X_GO);
         if grasp_distance(&end, &goal) >= s.tolerance {
-            // The greedy replay of the goal tree's part fell short: finish with a forward
-            // tree from where it ended.
+            // The trees met within the tolerance and the goal tree's steps run backwards,
+            // so the replay ends off the goal: a forward tree from there, sampled by short
+            // primitive walks around the path the trees found (the corridor to the goal)
+            // and around the goal, and stepping with the slides too, closes the gap.
+            // Half the samples around the goal itself.
+            space.focus = path.iter().map(|n| n.X_GO).collect();
+            space.focus.extend(std::iter::repeat_n(goal, path.len()));
             let repair = rrt_forward(space, Node::at(end), &Node::at(goal), &settings, &mut rng);
+            space.focus.clear();
             if let Some(p) = repair.path {
-                steps.extend(p[1..].iter().map(|n| {
-                    let (primitive, amount) = n.action.expect("forward nodes carry their step");
-                    PlanStep {
-                        primitive,
-                        amount,
-                        X_GO: n.X_GO,
-                    }
-                }));
+                replay::emit_path(space, &p, &mut steps);
             }
         }
-        steps = merged(space, start, steps);
+        steps = replay::merged(space, start, steps);
         error = steps
             .last()
             .map_or(error, |last| grasp_distance(&last.X_GO, &goal));
@@ -272,130 +481,13 @@ pub fn plan(
     Ok(InHandPlan {
         solved: found.outcome == Outcome::Solved && error < s.tolerance,
         connected: found.outcome == Outcome::Solved,
-        start,
-        goal,
         steps,
         error,
         iterations: found.iterations,
         nodes: found.nodes,
         seconds: began.elapsed().as_secs_f64(),
+        ..unsolved
     })
-}
-
-/// `steps` from `start` with each run of one primitive merged into one step (and a run
-/// that cancels out dropped) where the merged step lands within a tenth of the
-/// tolerance of where the run did (the turning axis moves with the contacts, so a long
-/// turn is not exactly two short ones): a roll +0.2 then −0.2 is no step, and every step
-/// costs a controller's settling in physics. The unmerged steps when the merged ones end
-/// farther than half the tolerance from where they did.
-fn merged(space: &InHandSpace, start: Pose, steps: Vec<PlanStep>) -> Vec<PlanStep> {
-    let check = space.settings.check_every;
-    let near = 0.1 * space.settings.tolerance;
-    let original = steps.clone();
-    let mut out: Vec<PlanStep> = Vec::new();
-    for s in steps {
-        if let Some(last) = out.last()
-            && last.primitive == s.primitive
-        {
-            let before = out.len().checked_sub(2).map_or(start, |i| out[i].X_GO);
-            let amount = last.amount + s.amount;
-            if amount.abs() < 1e-12 && grasp_distance(&before, &s.X_GO) < near {
-                out.pop();
-                continue;
-            }
-            if let Some(X) = space.object.apply(&before, s.primitive, amount, check)
-                && grasp_distance(&X, &s.X_GO) < near
-            {
-                let last = out.last_mut().expect("a last step");
-                last.amount = amount;
-                last.X_GO = X;
-                continue;
-            }
-        }
-        out.push(s);
-    }
-    // Replayed from the start so every grasp is exactly what its step reaches.
-    let mut at = start;
-    for s in &mut out {
-        match space.object.apply(&at, s.primitive, s.amount, check) {
-            Some(X) => {
-                s.X_GO = X;
-                at = X;
-            }
-            None => return original,
-        }
-    }
-    let end = original.last().map_or(start, |s| s.X_GO);
-    if grasp_distance(&at, &end) > 0.5 * space.settings.tolerance {
-        return original;
-    }
-    out
-}
-
-/// The primitive steps through `path`, replayed in the model from its start so that the
-/// reported grasps are the ones the steps reach. The start tree's nodes carry the step
-/// from their predecessor; the goal tree's carry the step from their successor, which
-/// runs here reversed (candidates are kept only when they reverse, see
-/// [`REVERSIBLE`]). Toward each next node the replay takes whichever of the two lands
-/// nearer, and grows a small forward tree to the node when neither gets closer.
-fn actions(
-    space: &mut InHandSpace,
-    path: &[Node],
-    tolerance: f64,
-    rng: &mut ChaCha8Rng,
-) -> Vec<PlanStep> {
-    let mut out = Vec::new();
-    let mut at = Node::at(path[0].X_GO);
-    let check = space.settings.check_every;
-    for w in path.windows(2) {
-        let (here, next) = (&w[0], &w[1]);
-        // The next node's own step (start tree), or this node's step reversed (goal tree).
-        let tries = [next.action, here.action.map(|(p, amount)| (p, -amount))];
-        let best = tries
-            .iter()
-            .flatten()
-            .filter_map(|&(p, amount)| {
-                let X = space.object.apply(&at.X_GO, p, amount, check)?;
-                Some((grasp_distance(&X, &next.X_GO), p, amount, X))
-            })
-            .min_by(|a, b| a.0.total_cmp(&b.0));
-        // The right one of the two lands where the tree's edge did, up to the drift the
-        // replay has gathered; take it unless it lands farther than the node is now.
-        if let Some((d, primitive, amount, X)) = best
-            && d <= grasp_distance(&at.X_GO, &next.X_GO).max(tolerance)
-        {
-            out.push(PlanStep {
-                primitive,
-                amount,
-                X_GO: X,
-            });
-            at = Node::at(X);
-            continue;
-        }
-        if grasp_distance(&at.X_GO, &next.X_GO) < tolerance {
-            continue;
-        }
-        // Neither lands nearer: a small forward tree from here to the node (every edge a
-        // forward step); on failure the replay goes on toward the node after.
-        let local = Settings {
-            tolerance,
-            max_iterations: 150,
-            max_connect_steps: 60,
-            time_limit: None,
-        };
-        if let Some(p) = rrt_forward(space, Node::at(at.X_GO), next, &local, rng).path {
-            for n in &p[1..] {
-                let (primitive, amount) = n.action.expect("forward nodes carry their step");
-                out.push(PlanStep {
-                    primitive,
-                    amount,
-                    X_GO: n.X_GO,
-                });
-            }
-            at = Node::at(p.last().expect("a path").X_GO);
-        }
-    }
-    out
 }
 
 #[cfg(test)]
@@ -426,7 +518,7 @@ mod tests {
                 X_GO: at,
             });
         }
-        let m = merged(&space, start, steps);
+        let m = replay::merged(&space, start, steps);
         let kinds: Vec<_> = m.iter().map(|s| (s.primitive, s.amount)).collect();
         assert_eq!(kinds.len(), 2, "{kinds:?}");
         assert_eq!(kinds[0].0, Primitive::Pitch);

@@ -1,5 +1,5 @@
 //! In-hand manipulation with belt fingers (the BOP gripper): `inhand_primitive`,
-//! `inhand_capability`, `inhand_plan`; and the belts pulling a fingertip grasp in,
+//! `inhand_capability`, `inhand_plan`, `inhand_modes`; and the belts pulling a fingertip grasp in,
 //! `simulate_pull_in`.
 
 use crate::convert::{Report, detached, merged_request, pose_arg, released};
@@ -8,8 +8,8 @@ use crate::gripper::gripper_arg;
 use crate::mesh::PyMesh;
 use graspkit::grasp::{GraspPoseFile, GraspPoseSource};
 use graspkit::inhand::{
-    CapabilityRequest, InHandPlanRequest, Primitive, PrimitiveRequest, capability_on, plan_on,
-    primitive_on,
+    CapabilityRequest, InHandModesRequest, InHandPlanRequest, Primitive, PrimitiveRequest,
+    capability_on, modes_on, plan_on, primitive_on,
 };
 use graspkit::simulate::{PullInRequest, pull_in_on};
 use graspkit::{Mesh, PoseJson};
@@ -159,6 +159,26 @@ pub fn inhand_plan(
     };
     let r = released(py, || plan_on(&req, &mesh))?;
     Report::of(py, "InHandPlanReport", &r)
+}
+
+/// An object's grasp modes for belt fingers (`graspkit inhand modes`, BOP thesis §3.2.3):
+/// sampled grasps grouped by the smooth surface of the object's hull under each finger,
+/// between which no primitive sequence leads. Keyword arguments: `gripper` `{"name":
+/// "bop"}`, `grasps` 200, `connect` 3 (plans per mode checking its grasps connect),
+/// `plan_time` 2 s, `seed` 0. Each mode's `X_GO` is its first sampled grasp.
+#[pyfunction]
+#[pyo3(signature = (object, **options))]
+pub fn inhand_modes(
+    py: Python<'_>,
+    object: &Bound<'_, PyAny>,
+    options: Option<&Bound<'_, PyDict>>,
+) -> PyResult<Report> {
+    let (path, scale, mesh) = sim_mesh(py, object)?;
+    let mut defaults = InHandModesRequest::new(path);
+    defaults.scale = scale;
+    let req: InHandModesRequest = merged_request(py, "inhand_modes", &defaults, options)?;
+    let r = released(py, || modes_on(&req, &mesh))?;
+    Report::of(py, "InHandModesReport", &r)
 }
 
 /// The belts pull a fingertip grasp into the hand (`graspkit simulate pull-in`; gravity

@@ -88,6 +88,7 @@ fn _graspkit(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(inhand::inhand_primitive, m)?)?;
     m.add_function(wrap_pyfunction!(inhand::inhand_capability, m)?)?;
     m.add_function(wrap_pyfunction!(inhand::inhand_plan, m)?)?;
+    m.add_function(wrap_pyfunction!(inhand::inhand_modes, m)?)?;
     m.add_function(wrap_pyfunction!(inhand::simulate_pull_in, m)?)?;
     m.add_function(wrap_pyfunction!(frog::frog_calibrate, m)?)?;
     m.add_function(wrap_pyfunction!(frog::frog_grasp, m)?)?;

@@ -185,3 +185,17 @@ def test_bad_recordings_are_refused(work):
                    "trajectory": {"dt": 0.01, "links": [], "frames": [frame]}}, f)
     with pytest.raises(gk.InputError, match=r"zero.json: frames\[0\]"):
         gk.Trajectory.load("zero.json")
+
+
+def test_modes_match_the_cli(cli):
+    cli.run("mesh", "make", "box", "--size", "0.05,0.05,0.05", "-o", "cube50.stl")
+    expected = cli.json("inhand", "modes", "--object", "cube50.stl", "--grasps", "60",
+                        "--connect", "0", "--json")
+    got = gk.inhand_modes("cube50.stl", grasps=60, connect=0)
+    # The report's seconds differ run to run; everything else is the same.
+    drop = lambda r: {k: v for k, v in r.items() if k not in ("seconds", "cross_mode")}
+    assert drop(got.to_dict()) == drop(expected)
+    assert len(got.modes) == 6
+    assert got.cross_mode["refused"]
+    with pytest.raises(gk.InputError, match="grasps must be 1 to"):
+        gk.inhand_modes("cube50.stl", grasps=0)

@@ -20,6 +20,12 @@ pub trait Space {
     /// One step from `from` toward `to`: the state reached, or None when no step brings it
     /// closer (blocked).
     fn extend(&mut self, from: &Self::State, to: &Self::State) -> Option<Self::State>;
+    /// One step of the goal tree from `from` toward `to`: its edges are run from the
+    /// new state back to `from` in the plan, so where steps cannot all be reversed this
+    /// offers only those that can. The same as [`Space::extend`] unless overridden.
+    fn extend_reverse(&mut self, from: &Self::State, to: &Self::State) -> Option<Self::State> {
+        self.extend(from, to)
+    }
     /// A distance between states (the planner's nearest-neighbour metric).
     fn distance(&self, a: &Self::State, b: &Self::State) -> f64;
 }
@@ -116,16 +122,23 @@ enum Reach {
     Trapped,
 }
 
-/// Extends `tree` from its nearest node toward `target` by one step.
+/// Extends `tree` from its nearest node toward `target` by one step; `forward` for the
+/// start's tree, not for the goal's.
 fn extend<P: Space>(
     space: &mut P,
     tree: &mut Tree<P::State>,
     target: &P::State,
     tol: f64,
+    forward: bool,
 ) -> Reach {
     let near = tree.nearest(space, target);
     let from = tree.states[near].clone();
-    match space.extend(&from, target) {
+    let step = if forward {
+        space.extend(&from, target)
+    } else {
+        space.extend_reverse(&from, target)
+    };
+    match step {
         Some(s) => {
             let close = space.distance(&s, target) < tol;
             let i = tree.add(s, near);
@@ -177,12 +190,12 @@ pub fn rrt_connect<P: Space>(
         };
         if let Some(target) = target
             && let Reach::Advanced(i) | Reach::Reached(i) =
-                extend(space, &mut a, &target, settings.tolerance)
+                extend(space, &mut a, &target, settings.tolerance, a_is_start)
         {
             let new = a.states[i].clone();
             // Connect: grow `b` toward the new state until it arrives or is trapped.
             for _ in 0..settings.max_connect_steps {
-                match extend(space, &mut b, &new, settings.tolerance) {
+                match extend(space, &mut b, &new, settings.tolerance, !a_is_start) {
                     Reach::Reached(j) => {
                         let (mut from_a, from_b) = (a.branch(i), b.branch(j));
                         from_a.extend(from_b.into_iter().rev());
@@ -252,7 +265,7 @@ pub fn rrt_forward<P: Space>(
             1
         };
         for _ in 0..steps {
-            match extend(space, &mut tree, &target, settings.tolerance) {
+            match extend(space, &mut tree, &target, settings.tolerance, true) {
                 Reach::Trapped => break,
                 Reach::Reached(i) | Reach::Advanced(i) => {
                     if space.distance(&tree.states[i], goal) < settings.tolerance {
@@ -418,5 +431,57 @@ mod tests {
         assert_eq!(p.outcome, Outcome::Iterations);
         assert!(p.path.is_none());
         assert_eq!(p.iterations, 200);
+    }
+
+    /// The walled square, recording which tree each step grew: the goal tree's states
+    /// (reached backwards) and the start tree's.
+    #[derive(Default)]
+    struct Recorded {
+        forward: Vec<[f64; 2]>,
+        backward: Vec<[f64; 2]>,
+        wrong_tree: usize,
+    }
+
+    impl Space for Recorded {
+        type State = [f64; 2];
+        fn sample(&mut self, rng: &mut ChaCha8Rng) -> Option<[f64; 2]> {
+            Walled.sample(rng)
+        }
+        fn extend(&mut self, from: &[f64; 2], to: &[f64; 2]) -> Option<[f64; 2]> {
+            self.wrong_tree += usize::from(self.backward.contains(from));
+            let p = Walled.extend(from, to)?;
+            self.forward.push(p);
+            Some(p)
+        }
+        fn extend_reverse(&mut self, from: &[f64; 2], to: &[f64; 2]) -> Option<[f64; 2]> {
+            self.wrong_tree += usize::from(self.forward.contains(from));
+            let p = Walled.extend(from, to)?;
+            self.backward.push(p);
+            Some(p)
+        }
+        fn distance(&self, a: &[f64; 2], b: &[f64; 2]) -> f64 {
+            Walled.distance(a, b)
+        }
+    }
+
+    #[test]
+    fn the_goal_tree_grows_backwards_and_the_start_tree_forwards() {
+        let mut space = Recorded::default();
+        space.forward.push([0.1, 0.1]);
+        space.backward.push([0.9, 0.1]);
+        let settings = Settings {
+            tolerance: 0.06,
+            max_iterations: 5000,
+            ..Settings::default()
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let plan = rrt_connect(&mut space, [0.1, 0.1], [0.9, 0.1], &settings, &mut rng);
+        assert_eq!(plan.outcome, Outcome::Solved);
+        assert!(space.forward.len() > 1 && space.backward.len() > 1);
+        assert_eq!(space.wrong_tree, 0);
+        // The forward single tree steps forwards only.
+        let backward = space.backward.len();
+        rrt_forward(&mut space, [0.1, 0.1], &[0.9, 0.1], &settings, &mut rng);
+        assert_eq!(space.backward.len(), backward);
     }
 }

@@ -23,7 +23,11 @@ use std::path::PathBuf;
 /// Most trials one request runs.
 pub const MAX_TRIALS: usize = 1000;
 
+mod modes;
 mod plan;
+pub use modes::{
+    InHandModesReport, InHandModesRequest, MAX_MODE_GRASPS, MAX_MODE_PLANS, modes, modes_on,
+};
 pub use plan::{ExecuteOptions, InHandPlanReport, InHandPlanRequest, plan, plan_on};
 
 /// `graspkit inhand primitive`.

@@ -219,6 +219,12 @@ fn report_text(path: &Path, report: &InHandPlanReport) -> Result<String> {
 impl Display for InHandPlanReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let p = &self.plan;
+        if let (true, Some(a), Some(b)) = (p.unreachable, p.start_mode, p.goal_mode) {
+            return writeln!(
+                f,
+                "unreachable: the start is in mode {a}, the goal in mode {b} (which hull surface each finger is on); no primitive sequence carries a finger over the edge between them (see `graspkit inhand modes`)"
+            );
+        }
         writeln!(
             f,
             "{} in {:.3} s ({} samples, {} nodes): {} steps, {:.1} mm from the goal (10 cm ≡ π rad)",

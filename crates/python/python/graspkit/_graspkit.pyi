@@ -383,6 +383,12 @@ def inhand_plan(
     physics. The report's poses (``plan.start``, ``plan.goal``, each step's ``X_GO``) are
     ``X_GO``, the object in the hand frame G."""
 
+def inhand_modes(object: Union[Mesh, PathArg], **options: Any) -> Report:
+    """An object's grasp modes for belt fingers (``graspkit inhand modes``): sampled
+    grasps grouped by the smooth hull surface under each finger (``label`` ``{low,
+    high}``), between which no primitive sequence leads. ``options``: gripper ({"name":
+    "bop"}), grasps (200), connect (3 plans per mode), plan_time (2 s), seed (0)."""
+
 def simulate_pull_in(
     object: Union[Mesh, PathArg],
     gripper: GripperLike,
