@@ -103,18 +103,7 @@ mod tests {
     #[test]
     fn a_rounded_rim_joins_side_and_caps() {
         // Side and caps joined by a quarter circle of 4 steps (22.5° each).
-        let (r, h, f) = (0.025, 0.05, 0.006);
-        let mut profile = vec![(0.0, 0.0)];
-        for k in 0..=4 {
-            let a = std::f64::consts::FRAC_PI_2 * k as f64 / 4.0;
-            profile.push((r - f + f * a.sin(), f - f * a.cos()));
-        }
-        for k in 0..=4 {
-            let a = std::f64::consts::FRAC_PI_2 * k as f64 / 4.0;
-            profile.push((r - f + f * a.cos(), h - f + f * a.sin()));
-        }
-        profile.push((0.0, h));
-        let mesh = shapes::revolve("rounded", &profile, 48);
+        let mesh = shapes::rounded_cylinder(0.025, 0.05, 0.006, 4, 48);
         assert_eq!(Patches::of(&mesh, 40f64.to_radians()).len(), 1);
         // At 15° the rim's 22.5° steps split it into bands.
         assert_eq!(Patches::of(&mesh, 15f64.to_radians()).len(), 7);

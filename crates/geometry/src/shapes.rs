@@ -117,6 +117,35 @@ pub fn cylinder(r: f64, h: f64, segments: usize) -> Mesh {
     )
 }
 
+/// A cylinder of radius `r` and height `h` along z from z = 0, its rims rounded by
+/// quarter circles of radius `fillet` in `steps` facets each (the BOP thesis's
+/// lower-curvature object, Fig. 3-6). `fillet` must be below `r` and `h / 2`.
+pub fn rounded_cylinder(r: f64, h: f64, fillet: f64, steps: usize, segments: usize) -> Mesh {
+    let arc = |k: usize| std::f64::consts::FRAC_PI_2 * k as f64 / steps as f64;
+    let f = fillet;
+    let mut profile = vec![(0.0, 0.0)];
+    profile.extend((0..=steps).map(|k| (r - f + f * arc(k).sin(), f - f * arc(k).cos())));
+    profile.extend((0..=steps).map(|k| (r - f + f * arc(k).cos(), h - f + f * arc(k).sin())));
+    profile.push((0.0, h));
+    revolve("rounded cylinder", &profile, segments)
+}
+
+/// A cylinder of radius `r` and height `h` along z from z = 0 with a groove `depth` deep
+/// all round between heights `z0` and `z1` (the BOP thesis's indented cylinder, Fig. 3-7).
+pub fn grooved_cylinder(r: f64, h: f64, z0: f64, z1: f64, depth: f64, segments: usize) -> Mesh {
+    let profile = [
+        (0.0, 0.0),
+        (r, 0.0),
+        (r, z0),
+        (r - depth, z0),
+        (r - depth, z1),
+        (r, z1),
+        (r, h),
+        (0.0, h),
+    ];
+    revolve("grooved cylinder", &profile, segments)
+}
+
 /// A capsule along z: a cylinder of radius `r` whose flat ends, `length` apart, are capped
 /// by hemispheres (total height `length + 2 r`). `rings` per hemisphere.
 pub fn capsule(r: f64, length: f64, segments: usize, rings: usize) -> Mesh {

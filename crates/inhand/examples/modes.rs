@@ -93,34 +93,9 @@ fn t_shape() -> Mesh {
 }
 
 fn indented() -> Mesh {
-    let (r, h, d) = (0.025, 0.08, 0.004);
-    shapes::revolve(
-        "indented",
-        &[
-            (0.0, 0.0),
-            (r, 0.0),
-            (r, 0.035),
-            (r - d, 0.035),
-            (r - d, 0.045),
-            (r, 0.045),
-            (r, h),
-            (0.0, h),
-        ],
-        48,
-    )
+    shapes::grooved_cylinder(0.025, 0.08, 0.035, 0.045, 0.004, 48)
 }
 
 fn rounded() -> Mesh {
-    let (r, h, f) = (0.025, 0.05, 0.008);
-    let mut profile = vec![(0.0, 0.0)];
-    for k in 0..=4 {
-        let a = std::f64::consts::FRAC_PI_2 * k as f64 / 4.0;
-        profile.push((r - f + f * a.sin(), f - f * a.cos()));
-    }
-    for k in 0..=4 {
-        let a = std::f64::consts::FRAC_PI_2 * k as f64 / 4.0;
-        profile.push((r - f + f * a.cos(), h - f + f * a.sin()));
-    }
-    profile.push((0.0, h));
-    shapes::revolve("rounded", &profile, 48)
+    shapes::rounded_cylinder(0.025, 0.05, 0.008, 4, 48)
 }

@@ -27,13 +27,7 @@ fn modes_only(grasps: usize) -> ModeOptions {
 /// A cylinder of radius 25 mm, 50 mm long, its rims rounded by quarter circles of `f` in
 /// four steps (22.5° each, below the 40° crease).
 fn rounded_cylinder(f: f64) -> Mesh {
-    let (r, h) = (0.025, 0.05);
-    let arc = |k: usize| FRAC_PI_2 * k as f64 / 4.0;
-    let mut profile = vec![(0.0, 0.0)];
-    profile.extend((0..=4).map(|k| (r - f + f * arc(k).sin(), f - f * arc(k).cos())));
-    profile.extend((0..=4).map(|k| (r - f + f * arc(k).cos(), h - f + f * arc(k).sin())));
-    profile.push((0.0, h));
-    shapes::revolve("rounded", &profile, 48)
+    shapes::rounded_cylinder(0.025, 0.05, f, 4, 48)
 }
 
 #[test]
@@ -96,21 +90,7 @@ fn a_square_pyramid_has_no_valid_grasp_as_the_thesis_found() {
 
 #[test]
 fn the_hull_bridges_an_indentation_that_splits_the_meshs_side_as_in_fig_3_7() {
-    let (r, d) = (0.025, 0.004);
-    let indented = shapes::revolve(
-        "indented",
-        &[
-            (0.0, 0.0),
-            (r, 0.0),
-            (r, 0.035),
-            (r - d, 0.035),
-            (r - d, 0.045),
-            (r, 0.045),
-            (r, 0.08),
-            (0.0, 0.08),
-        ],
-        48,
-    );
+    let indented = shapes::grooved_cylinder(0.025, 0.08, 0.035, 0.045, 0.004, 48);
     let mut s = space(&indented);
     let report = grasp_modes(&mut s, &modes_only(120));
     assert_eq!(report.patches, 3);
