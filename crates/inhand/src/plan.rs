@@ -114,8 +114,8 @@ pub struct InHandSpace {
 }
 
 /// A step from a grasp: the move, the grasp it reaches, and whether it runs back to where
-/// it began (see [`REVERSIBLE`]).
-pub(crate) type Candidate = (Move, Pose, bool);
+/// it began (see [`REVERSIBLE`]; None until the goal tree asks).
+pub(crate) type Candidate = (Move, Pose, Option<bool>);
 
 /// What takes a tree's node to the next: one primitive step, or a short sequence of
 /// them (the slides of [`InHandSpace::slides`]).
@@ -217,8 +217,9 @@ impl InHandSpace {
     }
 
     /// Every primitive ± k steps from `X` that stays valid; around a focus (the repair
-    /// near the goal) also the [`InHandSpace::slides`].
-    pub(crate) fn candidates(&mut self, X: &Pose) -> &[Candidate] {
+    /// near the goal) also the [`InHandSpace::slides`]. With `reversibility`, each says
+    /// whether it runs back to where it began (twice the work, so only the goal tree asks).
+    pub(crate) fn candidates(&mut self, X: &Pose, reversibility: bool) -> &[Candidate] {
         let s = self.settings;
         let slides = !self.focus.is_empty();
         let object = &self.object;
@@ -227,7 +228,7 @@ impl InHandSpace {
         } else {
             &mut self.cache
         };
-        cache.entry(key(X)).or_insert_with(|| {
+        let list = cache.entry(key(X)).or_insert_with(|| {
             let mut moves = Vec::new();
             for p in Primitive::ALL {
                 let step = if p == Primitive::Translate {
@@ -246,17 +247,20 @@ impl InHandSpace {
             }
             moves
                 .into_iter()
-                .filter_map(|m| {
-                    let Y = object.run(X, &m, s.check_every)?;
-                    // Whether the move runs back to where it began: the goal tree's edges
-                    // are replayed backwards, so it grows by those alone.
-                    let back = object
-                        .run(&Y, &m.reversed(), s.check_every)
-                        .is_some_and(|Z| grasp_distance(&Z, X) < REVERSIBLE);
-                    Some((m, Y, back))
-                })
+                .filter_map(|m| Some((m, object.run(X, &m, s.check_every)?, None)))
                 .collect()
-        })
+        });
+        if reversibility {
+            // The goal tree's edges are replayed backwards, so it grows by these alone.
+            for (m, Y, back) in list.iter_mut().filter(|c| c.2.is_none()) {
+                *back = Some(
+                    object
+                        .run(Y, &m.reversed(), s.check_every)
+                        .is_some_and(|Z| grasp_distance(&Z, X) < REVERSIBLE),
+                );
+            }
+        }
+        list
     }
 
     /// Moves that shift the object along the belts' width (x of G), which no primitive
@@ -359,9 +363,9 @@ impl InHandSpace {
     fn step_toward(&mut self, from: &Node, to: &Node, reversible: bool) -> Option<Node> {
         let now = grasp_distance(&from.X_GO, &to.X_GO);
         let (d, &(m, X_GO, _)) = self
-            .candidates(&from.X_GO)
+            .candidates(&from.X_GO, reversible)
             .iter()
-            .filter(|c| c.2 || !reversible)
+            .filter(|c| c.2 == Some(true) || !reversible)
             .map(|c| (grasp_distance(&c.1, &to.X_GO), c))
             .min_by(|a, b| a.0.total_cmp(&b.0))?;
         (d < now - 1e-9).then_some(Node {

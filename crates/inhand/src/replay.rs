@@ -84,7 +84,7 @@ pub(crate) fn actions(
                 break;
             }
             let best = space
-                .candidates(&at)
+                .candidates(&at, false)
                 .iter()
                 .map(|c| (grasp_distance(&c.1, &next.X_GO), *c))
                 .min_by(|a, b| a.0.total_cmp(&b.0));
