@@ -228,12 +228,17 @@ impl HeldObject {
 
     /// One pass over the hull at `X_GO`.
     fn scan(&self, X_GO: &Pose) -> Scan {
-        let points: Vec<Vec3> = self.hull_O.iter().map(|&v| *X_GO * v).collect();
+        // The hot loop of planning: rows of the rotation matrix rather than the
+        // quaternion, and the y and z of every vertex first, x only for the contacts.
+        let R = graspkit_spatial::Mat3::from_quat(X_GO.rotation).transpose();
+        let t = X_GO.translation;
+        let y_of = |v: Vec3| R.y_axis.dot(v) + t.y;
         let (mut lo, mut hi, mut z_min) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY);
-        for p in &points {
-            lo = lo.min(p.y);
-            hi = hi.max(p.y);
-            z_min = z_min.min(p.z);
+        for &v in &self.hull_O {
+            let y = y_of(v);
+            lo = lo.min(y);
+            hi = hi.max(y);
+            z_min = z_min.min(R.z_axis.dot(v) + t.z);
         }
         // The belts' outward normals seen from the object (−y on the low side), in O.
         let R_OG = X_GO.rotation.inverse();
@@ -248,13 +253,15 @@ impl HeldObject {
                 }
             }
         };
-        for (i, p) in points.iter().enumerate() {
-            if p.y <= lo + CONTACT_BAND {
-                low.push([p.x, p.z]);
+        let xz = |v: Vec3| [R.x_axis.dot(v) + t.x, R.z_axis.dot(v) + t.z];
+        for (i, &v) in self.hull_O.iter().enumerate() {
+            let y = y_of(v);
+            if y <= lo + CONTACT_BAND {
+                low.push(xz(v));
                 best(0, i, out_low);
             }
-            if p.y >= hi - CONTACT_BAND {
-                high.push([p.x, p.z]);
+            if y >= hi - CONTACT_BAND {
+                high.push(xz(v));
                 best(1, i, out_high);
             }
         }
@@ -342,20 +349,17 @@ fn cross(o: P2, a: P2, b: P2) -> f64 {
 /// points dropped.
 fn hull_2d(points: &[P2]) -> Vec<P2> {
     let mut p = points.to_vec();
-    p.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    p.sort_unstable_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
     p.dedup_by(|a, b| (a[0] - b[0]).abs() < 1e-12 && (a[1] - b[1]).abs() < 1e-12);
     if p.len() < 3 {
         return p;
     }
     let mut h: Vec<P2> = Vec::with_capacity(2 * p.len());
+    let n = p.len();
     for pass in 0..2 {
         let start = h.len();
-        let iter: Box<dyn Iterator<Item = &P2>> = if pass == 0 {
-            Box::new(p.iter())
-        } else {
-            Box::new(p.iter().rev())
-        };
-        for &q in iter {
+        for k in 0..n {
+            let q = if pass == 0 { p[k] } else { p[n - 1 - k] };
             while h.len() >= start + 2 && cross(h[h.len() - 2], h[h.len() - 1], q) <= 1e-18 {
                 h.pop();
             }
@@ -370,6 +374,15 @@ fn hull_2d(points: &[P2]) -> Vec<P2> {
 /// the centre of what is left: the area centroid, the clipped segment's middle, or the
 /// point; None when nothing is left.
 fn patch_centre(points: &[P2], lo: P2, hi: P2) -> Option<P2> {
+    let inside = |p: &P2| p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1];
+    // The common contacts of a round object, a vertex or one edge, without the hull.
+    match points {
+        [p] => return inside(p).then_some(*p),
+        [a, b] if inside(a) && inside(b) => {
+            return Some([(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0]);
+        }
+        _ => {}
+    }
     let mut poly = hull_2d(points);
     // Sutherland–Hodgman against the four sides (a segment or point clips the same way).
     for (axis, bound, keep_above) in [
@@ -385,6 +398,9 @@ fn patch_centre(points: &[P2], lo: P2, hi: P2) -> Option<P2> {
                 p[axis] <= bound
             }
         };
+        if poly.iter().all(inside) {
+            continue;
+        }
         let n = poly.len();
         let mut out = Vec::with_capacity(n + 2);
         for i in 0..n {
