@@ -413,6 +413,18 @@ const CASES: &[(&str, &str, i32, &str)] = &[
         2,
         "overlaps the object",
     ),
+    (
+        "grasp modes for a gripper without belts",
+        "inhand modes --object @box.stl --gripper robotiq-2f85",
+        2,
+        "belts",
+    ),
+    (
+        "grasp modes with an endless plan budget",
+        "inhand modes --object @box.stl --plan-time 1e308",
+        2,
+        "plan time",
+    ),
     ("unknown command", "frobnicate", 2, "frobnicate"),
 ];
 
