@@ -43,6 +43,9 @@ $gk mesh make cylinder --radius 0.02 --height 0.08 -o "$out/can.stl"
 $gk simulate pull-in --object "$out/can.stl" --gripper velvet --pose examples/velvet_pinch_pose.json --mass 0.1
 # In hand: the BOP's belts turn the 35 mm ball half a turn about x of the grasp frame.
 $gk inhand primitive --object "$out/ball.stl" --mass 0.05 --mu 0.5 --primitive pitch --amount 3.14159 --record "$out/ball_pitch.glb"
+# ...and a cube's grasp modes: which faces the fingers hold; no belt motion leaves a mode.
+$gk mesh make box --size 0.05,0.05,0.05 -o "$out/cube.stl"
+$gk inhand modes --object "$out/cube.stl" --grasps 100 --connect 1
 # FROG: soft mode's calibration by contact-free closes, a soft and a hard grasp of the
 # ball by the cable; the thesis's torsion test on a flexure and the model fitted to it.
 $gk frog calibrate --trials 3 -o "$out/frog.calibration.json"
