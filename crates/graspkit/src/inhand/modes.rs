@@ -116,9 +116,10 @@ impl Display for InHandModesReport {
         let r = &self.modes;
         writeln!(
             f,
-            "{}: {} modes among {} valid grasps of {} draws ({} hull patches, {} mesh surfaces; edges sharper than {:.0}° split them) in {:.2} s",
+            "{}: {} mode{} among {} valid grasps of {} draws ({} hull patches, {} mesh surfaces; edges sharper than {:.0}° split them) in {:.2} s",
             self.object.display(),
             r.modes.len(),
+            if r.modes.len() == 1 { "" } else { "s" },
             r.grasps,
             r.draws,
             r.patches,
