@@ -3,12 +3,15 @@
 //! - `model_step_*`: one quasi-static primitive step (rotate about the contacts, re-centre,
 //!   check the grasp) on a 50 mm sphere's simplified hull (400 vertices) and a cube's (8);
 //! - `plan_sphere`: one grasp-to-grasp plan on the sphere (a fixed pair);
+//! - `modes_cylinder`: the grasp modes of a 50 × 50 mm cylinder from 200 sampled grasps,
+//!   without the connection plans (`inhand modes --connect 0`), the space built each time;
 //! - `primitive_sim_translate`: a 20 mm closed-loop translation in the physics simulator,
 //!   the baseline the quasi-static model replaces inside the planner.
 
 use graspkit_geometry::shapes;
 use graspkit_gripper::builtin::builtin;
 use graspkit_inhand::control::{ControlSettings, LoopKind, hold};
+use graspkit_inhand::modes::{ModeOptions, grasp_modes};
 use graspkit_inhand::plan::{InHandSpace, PlanSettings, plan};
 use graspkit_inhand::{PoseSensor, Primitive, run_primitive};
 use graspkit_simulation::{SimObject, SimSettings, object};
@@ -56,6 +59,16 @@ fn plan_sphere(b: divan::Bencher) {
         let mut s = space(&mesh);
         plan(&mut s, &a, &goal, 0).unwrap()
     });
+}
+
+#[divan::bench(sample_count = 20)]
+fn modes_cylinder(b: divan::Bencher) {
+    let mesh = shapes::cylinder(0.025, 0.05, 48);
+    let options = ModeOptions {
+        connect: 0,
+        ..ModeOptions::default()
+    };
+    b.bench_local(|| grasp_modes(&mut space(&mesh), &options).modes.len());
 }
 
 #[divan::bench(sample_count = 5)]
