@@ -449,29 +449,73 @@ pub fn plan(
         });
     }
     let s = space.settings;
+    let deadline = s.time_limit.map(|t| began + t);
+    let mut best = unsolved;
+    // Restarts with new seeds while the budget lasts: a search whose replay fell short
+    // often succeeds from a different tree. A fixed number, so the answer does not depend
+    // on the machine's speed unless the time limit cuts it.
+    for attempt in 0..ATTEMPTS {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed ^ attempt.wrapping_mul(0x9E37_79B9_7F4A_7C15));
+        let tried = search(space, &start, &goal, deadline, &mut rng);
+        let (iterations, nodes) = (best.iterations + tried.iterations, best.nodes + tried.nodes);
+        if tried.solved || (tried.connected && (!best.connected || tried.error < best.error)) {
+            best = InHandPlan {
+                start_mode,
+                goal_mode,
+                ..tried
+            };
+        }
+        best.iterations = iterations;
+        best.nodes = nodes;
+        if best.solved || deadline.is_some_and(|d| Instant::now() >= d) {
+            break;
+        }
+    }
+    best.seconds = began.elapsed().as_secs_f64();
+    Ok(best)
+}
+
+/// Restarts of [`plan`]'s search.
+const ATTEMPTS: u64 = 3;
+
+/// One RRT-Connect search from `start` to `goal` (settled, in one mode) until `deadline`:
+/// the trees, the path shortcut and replayed, the gap to the goal closed by a forward
+/// tree.
+fn search(
+    space: &mut InHandSpace,
+    start: &Pose,
+    goal: &Pose,
+    deadline: Option<Instant>,
+    rng: &mut ChaCha8Rng,
+) -> InHandPlan {
+    let s = space.settings;
+    let left = || deadline.map(|d| d.saturating_duration_since(Instant::now()));
     let settings = Settings {
         tolerance: s.tolerance,
         max_iterations: s.max_iterations,
         max_connect_steps: 200,
-        time_limit: s.time_limit,
+        time_limit: left(),
     };
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let found = rrt_connect(space, Node::at(start), Node::at(goal), &settings, &mut rng);
+    let (start, goal) = (*start, *goal);
+    let found = rrt_connect(space, Node::at(start), Node::at(goal), &settings, rng);
     let mut steps = Vec::new();
     let mut error = grasp_distance(&start, &goal);
     if let (Outcome::Solved, Some(path)) = (found.outcome, found.path.clone()) {
-        let path = shortcut(space, path, s.tolerance, 200, s.shortcuts, &mut rng);
-        steps = replay::actions(space, &path, s.tolerance, &mut rng);
+        let path = shortcut(space, path, s.tolerance, 200, s.shortcuts, rng);
+        steps = replay::actions(space, &path, s.tolerance, rng);
         let end = steps.last().map_or(start, |last| last.X_GO);
         if grasp_distance(&end, &goal) >= s.tolerance {
             // The trees met within the tolerance and the goal tree's steps run backwards,
             // so the replay ends off the goal: a forward tree from there, sampled by short
             // primitive walks around the path the trees found (the corridor to the goal)
-            // and around the goal, and stepping with the slides too, closes the gap.
-            // Half the samples around the goal itself.
+            // and, half the samples, around the goal, stepping with the slides too.
             space.focus = path.iter().map(|n| n.X_GO).collect();
             space.focus.extend(std::iter::repeat_n(goal, path.len()));
-            let repair = rrt_forward(space, Node::at(end), &Node::at(goal), &settings, &mut rng);
+            let repair_settings = Settings {
+                time_limit: left(),
+                ..settings
+            };
+            let repair = rrt_forward(space, Node::at(end), &Node::at(goal), &repair_settings, rng);
             space.focus.clear();
             if let Some(p) = repair.path {
                 replay::emit_path(space, &p, &mut steps);
@@ -482,16 +526,20 @@ pub fn plan(
             .last()
             .map_or(error, |last| grasp_distance(&last.X_GO, &goal));
     }
-    Ok(InHandPlan {
+    InHandPlan {
         solved: found.outcome == Outcome::Solved && error < s.tolerance,
         connected: found.outcome == Outcome::Solved,
+        start,
+        goal,
         steps,
         error,
+        start_mode: None,
+        goal_mode: None,
+        unreachable: false,
         iterations: found.iterations,
         nodes: found.nodes,
-        seconds: began.elapsed().as_secs_f64(),
-        ..unsolved
-    })
+        seconds: 0.0,
+    }
 }
 
 #[cfg(test)]
