@@ -5,6 +5,7 @@
 
 use crate::mesh::Mesh;
 use crate::weld::weld_vertices;
+use graspkit_spatial::Vec3;
 use std::collections::HashMap;
 
 /// Each triangle's patch, and each patch's area.
@@ -23,46 +24,11 @@ impl Patches {
     pub fn of(mesh: &Mesh, crease: f64) -> Patches {
         let (_, triangles) = weld_vertices(mesh.vertices(), mesh.triangles());
         let normals = mesh.face_normals();
-        let mut edges: HashMap<(u32, u32), Vec<usize>> = HashMap::new();
-        for (t, tri) in triangles.iter().enumerate() {
-            for k in 0..3 {
-                let (a, b) = (tri[k], tri[(k + 1) % 3]);
-                edges.entry((a.min(b), a.max(b))).or_default().push(t);
-            }
-        }
-        let mut parent: Vec<usize> = (0..triangles.len()).collect();
-        fn root(parent: &mut [usize], mut i: usize) -> usize {
-            while parent[i] != i {
-                parent[i] = parent[parent[i]];
-                i = parent[i];
-            }
-            i
-        }
-        let cos_crease = crease.cos();
-        // Sorted so that the union order, and so the patch numbering, is the mesh's own.
-        let mut shared: Vec<[usize; 2]> = edges
-            .into_values()
-            .filter_map(|t| (t.len() == 2).then(|| [t[0].min(t[1]), t[0].max(t[1])]))
-            .collect();
-        shared.sort_unstable();
-        for [a, b] in shared {
-            let (na, nb) = (normals[a], normals[b]);
-            if na != graspkit_spatial::Vec3::ZERO && na.dot(nb) >= cos_crease {
-                let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
-                parent[ra.max(rb)] = ra.min(rb);
-            }
-        }
-        let mut index = vec![usize::MAX; triangles.len()];
-        let mut of_triangle = Vec::with_capacity(triangles.len());
-        let mut areas = Vec::new();
-        for t in 0..triangles.len() {
-            let r = root(&mut parent, t);
-            if index[r] == usize::MAX {
-                index[r] = areas.len();
-                areas.push(0.0);
-            }
-            of_triangle.push(index[r]);
-            areas[index[r]] += 0.5 * mesh.scaled_normal(t).length();
+        let (of_triangle, count) =
+            smooth_groups(&normals, triangles.iter().map(|t| &t[..]), crease);
+        let mut areas = vec![0.0; count];
+        for (t, &p) in of_triangle.iter().enumerate() {
+            areas[p] += 0.5 * mesh.scaled_normal(t).length();
         }
         Patches { of_triangle, areas }
     }
@@ -77,11 +43,64 @@ impl Patches {
     }
 }
 
+/// Groups polygons (each its outward unit normal and its vertex indices in order around
+/// it) joined across shared edges whose two polygons' normals differ by at most `crease`
+/// radians; an edge of one polygon or of more than two is a boundary, and so is one of a
+/// polygon with a zero normal (degenerate). Returns each polygon's group, numbered in
+/// the order of the groups' first polygons, and how many groups. Used for a mesh's
+/// triangles ([`Patches::of`]) and a convex hull's faces (the in-hand planner's model).
+pub fn smooth_groups<'a>(
+    normals: &[Vec3],
+    polygons: impl IntoIterator<Item = &'a [u32]>,
+    crease: f64,
+) -> (Vec<usize>, usize) {
+    let mut edges: HashMap<(u32, u32), Vec<usize>> = HashMap::new();
+    for (f, vertices) in polygons.into_iter().enumerate() {
+        for (k, &v) in vertices.iter().enumerate() {
+            let w = vertices[(k + 1) % vertices.len()];
+            edges.entry((v.min(w), v.max(w))).or_default().push(f);
+        }
+    }
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    let mut parent: Vec<usize> = (0..normals.len()).collect();
+    // Sorted so that the union order, and so the numbering, does not depend on the map's.
+    let mut shared: Vec<[usize; 2]> = edges
+        .into_values()
+        .filter_map(|f| (f.len() == 2).then(|| [f[0].min(f[1]), f[0].max(f[1])]))
+        .collect();
+    shared.sort_unstable();
+    let cos_crease = crease.cos();
+    for [a, b] in shared {
+        let (na, nb) = (normals[a], normals[b]);
+        if na != Vec3::ZERO && na.dot(nb) >= cos_crease {
+            let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
+            parent[ra.max(rb)] = ra.min(rb);
+        }
+    }
+    let mut index = vec![usize::MAX; normals.len()];
+    let mut group = Vec::with_capacity(normals.len());
+    let mut count = 0;
+    for f in 0..normals.len() {
+        let r = root(&mut parent, f);
+        if index[r] == usize::MAX {
+            index[r] = count;
+            count += 1;
+        }
+        group.push(index[r]);
+    }
+    (group, count)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::shapes;
-    use graspkit_spatial::Vec3;
 
     #[test]
     fn boxes_cylinders_and_spheres_split_at_their_edges_only() {

@@ -14,6 +14,7 @@
 //! grasps into modes (§3.2.3, [`crate::modes`]).
 
 use crate::primitive::Primitive;
+use graspkit_geometry::patches::smooth_groups;
 use graspkit_gripper::Gripper;
 use graspkit_gripper::kinematics::link_poses;
 use graspkit_spatial::{Pose, Rotation, Vec3};
@@ -131,51 +132,15 @@ impl HeldObject {
         max_misalignment: f64,
     ) -> HeldObject {
         let mut faces_at = vec![Vec::new(); hull_O.len()];
-        let mut normals_O = Vec::new();
-        let mut edges: std::collections::HashMap<(u32, u32), Vec<usize>> = Default::default();
-        for (f, (n, vertices)) in faces.into_iter().enumerate() {
-            normals_O.push(n);
-            for (k, &v) in vertices.iter().enumerate() {
+        let (normals_O, polygons): (Vec<Vec3>, Vec<&[u32]>) = faces.into_iter().unzip();
+        for (f, vertices) in polygons.iter().enumerate() {
+            for &v in *vertices {
                 if let Some(list) = faces_at.get_mut(v as usize) {
                     list.push(f as u32);
                 }
-                let w = vertices[(k + 1) % vertices.len()];
-                edges.entry((v.min(w), v.max(w))).or_default().push(f);
             }
         }
-        let cos_crease = (2.0 * max_misalignment).cos();
-        let mut parent: Vec<usize> = (0..normals_O.len()).collect();
-        fn root(parent: &mut [usize], mut i: usize) -> usize {
-            while parent[i] != i {
-                parent[i] = parent[parent[i]];
-                i = parent[i];
-            }
-            i
-        }
-        let mut pairs: Vec<(usize, usize)> = edges
-            .into_values()
-            .filter(|f| f.len() == 2)
-            .map(|f| (f[0].min(f[1]), f[0].max(f[1])))
-            .collect();
-        // Sorted so that the patch numbering does not depend on the map's order.
-        pairs.sort_unstable();
-        for (a, b) in pairs {
-            if normals_O[a].dot(normals_O[b]) >= cos_crease {
-                let (ra, rb) = (root(&mut parent, a), root(&mut parent, b));
-                parent[ra.max(rb)] = ra.min(rb);
-            }
-        }
-        let mut index = vec![usize::MAX; normals_O.len()];
-        let mut patch_of_face = Vec::with_capacity(normals_O.len());
-        let mut patches = 0;
-        for f in 0..normals_O.len() {
-            let r = root(&mut parent, f);
-            if index[r] == usize::MAX {
-                index[r] = patches;
-                patches += 1;
-            }
-            patch_of_face.push(index[r]);
-        }
+        let (patch_of_face, patches) = smooth_groups(&normals_O, polygons, 2.0 * max_misalignment);
         HeldObject {
             hull_O,
             faces_at,
