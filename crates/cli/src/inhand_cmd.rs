@@ -37,26 +37,18 @@ which the planner's model cannot roll a finger over (each belt must stay within 
 a face). A mode is written low|high: the patch under the -y finger, then the +y one.
 Each mode's first grasp is planned to up to --connect others to check they connect.")]
 pub struct ModesArgs {
-    /// Object mesh (.stl, .obj, .ply), metres.
-    #[arg(long)]
-    pub object: PathBuf,
-    #[arg(long, default_value_t = 1.0, value_parser = positive)]
-    pub scale: f64,
-    #[arg(long, default_value = "bop")]
-    pub gripper: String,
-    /// Grasp-metadata sidecar of a URDF gripper.
-    #[arg(long)]
-    pub sidecar: Option<PathBuf>,
+    #[command(flatten)]
+    pub held: HeldArgs,
     /// Valid grasps to sample.
-    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=MAX_MODE_GRASPS as i64))]
+    #[arg(long, default_value_t = modes_defaults().grasps as u32, value_parser = clap::value_parser!(u32).range(1..=MAX_MODE_GRASPS as i64))]
     pub grasps: u32,
     /// Plans per mode to check its grasps connect (0: none).
-    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(0..=MAX_MODE_PLANS as i64))]
+    #[arg(long, default_value_t = modes_defaults().connect as u32, value_parser = clap::value_parser!(u32).range(0..=MAX_MODE_PLANS as i64))]
     pub connect: u32,
     /// Budget of each plan, seconds.
-    #[arg(long, default_value_t = 2.0, value_parser = positive)]
+    #[arg(long, default_value_t = modes_defaults().plan_time, value_parser = positive)]
     pub plan_time: f64,
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = modes_defaults().seed)]
     pub seed: u64,
     #[arg(long)]
     pub json: bool,
@@ -77,13 +69,8 @@ the palm. A goal in another mode than the start (see `inhand modes`) is refused 
 object in G, centred between the jaws); it is solved when its last grasp is within 5 mm
 of the goal (10 cm counts as pi rad).")]
 pub struct PlanArgs {
-    /// Object mesh (.stl, .obj, .ply), metres.
-    #[arg(long)]
-    pub object: PathBuf,
-    #[arg(long, default_value_t = 1.0, value_parser = positive)]
-    pub scale: f64,
-    #[arg(long, default_value = "bop")]
-    pub gripper: String,
+    #[command(flatten)]
+    pub held: HeldArgs,
     #[arg(long, value_name = "POSE.json")]
     pub from: PathBuf,
     #[arg(long, value_name = "POSE.json")]
@@ -93,9 +80,6 @@ pub struct PlanArgs {
     /// Seconds.
     #[arg(long, default_value_t = 5.0, value_parser = positive)]
     pub time_limit: f64,
-    /// Grasp-metadata sidecar of a URDF gripper.
-    #[arg(long)]
-    pub sidecar: Option<PathBuf>,
     /// Run the plan in physics with the closed-loop controllers (gravity along the
     /// approach) and report how far each step lands from the plan.
     #[arg(long)]
@@ -117,6 +101,36 @@ pub struct PlanArgs {
     pub record: Option<PathBuf>,
     #[arg(long)]
     pub json: bool,
+}
+
+/// The object held between the belts and the gripper holding it.
+#[derive(Args)]
+pub struct HeldArgs {
+    /// Object mesh (.stl, .obj, .ply), metres.
+    #[arg(long)]
+    pub object: PathBuf,
+    #[arg(long, default_value_t = 1.0, value_parser = positive)]
+    pub scale: f64,
+    /// A gripper with two belts on each finger: built-in name or a .urdf file.
+    #[arg(long, default_value = "bop")]
+    pub gripper: String,
+    /// Grasp-metadata sidecar of a URDF gripper.
+    #[arg(long)]
+    pub sidecar: Option<PathBuf>,
+}
+
+impl HeldArgs {
+    fn gripper(&self) -> GripperRef {
+        GripperRef {
+            name: self.gripper.clone(),
+            sidecar: self.sidecar.clone(),
+        }
+    }
+}
+
+/// `inhand modes`' defaults, the library's.
+fn modes_defaults() -> InHandModesRequest {
+    InHandModesRequest::new("")
 }
 
 #[derive(Args)]
@@ -210,12 +224,9 @@ pub fn run(cmd: InhandCommand) -> CliResult {
         InhandCommand::Plan(a) => run_plan(a),
         InhandCommand::Modes(a) => {
             let r = modes(&InHandModesRequest {
-                object: a.object,
-                scale: a.scale,
-                gripper: GripperRef {
-                    name: a.gripper,
-                    sidecar: a.sidecar,
-                },
+                gripper: a.held.gripper(),
+                object: a.held.object,
+                scale: a.held.scale,
                 grasps: a.grasps as usize,
                 connect: a.connect as usize,
                 plan_time: a.plan_time,
@@ -228,12 +239,9 @@ pub fn run(cmd: InhandCommand) -> CliResult {
 
 fn run_plan(a: PlanArgs) -> CliResult {
     let r = plan(&InHandPlanRequest {
-        object: a.object,
-        scale: a.scale,
-        gripper: GripperRef {
-            name: a.gripper,
-            sidecar: a.sidecar,
-        },
+        gripper: a.held.gripper(),
+        object: a.held.object,
+        scale: a.held.scale,
         from: a.from.into(),
         to: a.to.into(),
         seed: a.seed,
