@@ -8,6 +8,22 @@
 //! flexure stays an implicit rapier position motor, of stiffness K = k_∞ + Σ a_i and a
 //! target that carries the branches' decayed stress. Units: N·m/rad, s, rad.
 
+/// Equilibrium stiffness k_∞ of graspkit's reference FROG flexure, N·m/rad (an
+/// assumption, the thesis gives no parameters; docs/frog.md): with
+/// [`FROG_REFERENCE_BRANCHES`], 0.048 N·m/rad instantaneous, relaxing to ≈ 60 % in 500 s
+/// after a 1.5 s ramp to 40°, as the thesis's fitted model predicts.
+pub const FROG_REFERENCE_K_INF: f64 = 0.024;
+
+/// The reference flexure's Maxwell branches: (k_i N·m/rad, T_i s), five from 0.7 s to
+/// 100 s (the thesis's step test ran "roughly 5x the longest time constant", 500 s).
+pub const FROG_REFERENCE_BRANCHES: [(f64, f64); 5] = [
+    (0.008, 0.7),
+    (0.005, 3.5),
+    (0.004, 12.0),
+    (0.004, 35.0),
+    (0.003, 100.0),
+];
+
 /// A flexure's Maxwell model as fractions of the joint's stiffness, so one shape serves
 /// flexures of different stiffness: each joint's k_∞ and k_i are these times its spring's
 /// stiffness (which is then the flexure's instantaneous stiffness when they sum to 1).
@@ -34,6 +50,13 @@ impl Viscoelastic {
             relaxed: k_inf / k0,
             branches: branches.iter().map(|&(k, t)| (k / k0, t)).collect(),
         })
+    }
+
+    /// The shape of graspkit's reference FROG flexure ([`FROG_REFERENCE_K_INF`],
+    /// [`FROG_REFERENCE_BRANCHES`]).
+    pub fn frog_reference() -> Viscoelastic {
+        Viscoelastic::normalised(FROG_REFERENCE_K_INF, &FROG_REFERENCE_BRANCHES)
+            .expect("the reference flexure is a valid model")
     }
 }
 
@@ -108,26 +131,11 @@ impl FlexureState {
 mod tests {
     use super::*;
 
-    fn reference() -> Viscoelastic {
-        // graspkit's reference FROG flexure (crates/frog's MaxwellModel::frog_reference).
-        Viscoelastic::normalised(
-            0.024,
-            &[
-                (0.008, 0.7),
-                (0.005, 3.5),
-                (0.004, 12.0),
-                (0.004, 35.0),
-                (0.003, 100.0),
-            ],
-        )
-        .unwrap()
-    }
-
     #[test]
     fn a_held_step_relaxes_as_the_maxwell_model_says() {
         // Step to 0.5 rad in one step, then hold: τ(t) = 0.5 (k_inf + Σ k_i e^{−t/T_i}).
         let (h, k) = (1.0 / 600.0, 0.048);
-        let m = reference();
+        let m = Viscoelastic::frog_reference();
         let mut f = FlexureState::new(&m, 0.0, k, 0.0, h);
         let mut t = 0.0;
         f.advance(0.5);
@@ -158,7 +166,7 @@ mod tests {
     #[test]
     fn the_motor_is_as_stiff_as_the_flexure_at_first_and_a_bad_model_is_refused() {
         let (h, k) = (1.0 / 600.0, 0.048);
-        let f = FlexureState::new(&reference(), 0.0, k, 0.0, h);
+        let f = FlexureState::new(&Viscoelastic::frog_reference(), 0.0, k, 0.0, h);
         let (target, stiffness) = f.motor();
         assert!(target.abs() < 1e-15);
         // Over one step the branches barely relax: the step stiffness is ≈ k.

@@ -10,21 +10,6 @@ use graspkit_simulation::cable_close::{CableCloseOptions, TensionLimit, cable_cl
 use graspkit_simulation::viscoelastic::Viscoelastic;
 use graspkit_spatial::{Pose, Rotation, Vec3};
 
-/// graspkit's reference FROG flexure (crates/frog's `MaxwellModel::frog_reference`).
-fn reference() -> Viscoelastic {
-    Viscoelastic::normalised(
-        0.024,
-        &[
-            (0.008, 0.7),
-            (0.005, 3.5),
-            (0.004, 12.0),
-            (0.004, 35.0),
-            (0.003, 100.0),
-        ],
-    )
-    .unwrap()
-}
-
 /// The total normal force when the close ended and after a 60 s hold, N.
 fn soft_grasp(viscoelastic: Option<Viscoelastic>) -> (f64, f64) {
     let g = builtin("frog").unwrap();
@@ -51,7 +36,7 @@ fn soft_grasp(viscoelastic: Option<Viscoelastic>) -> (f64, f64) {
 #[test]
 fn relaxing_flexures_tighten_a_held_soft_grasp_and_linear_ones_do_not() {
     let (linear_closed, linear_held) = soft_grasp(None);
-    let (visco_closed, visco_held) = soft_grasp(Some(reference()));
+    let (visco_closed, visco_held) = soft_grasp(Some(Viscoelastic::frog_reference()));
     assert!(linear_closed > 0.0 && visco_closed > 0.0);
     // Measured: +4.7 % (linear: the hand settling on the ball), +15.2 % (viscoelastic).
     let (linear, visco) = (linear_held / linear_closed, visco_held / visco_closed);

@@ -351,3 +351,15 @@ pub(crate) fn far_object() -> Result<SimObject> {
     let mesh = graspkit_geometry::shapes::cuboid(Vec3::splat(0.01));
     SimObject::new(&mesh, Some(0.01), 1000.0, 8).map_err(Error::from)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_fit_crate_and_the_simulator_hold_the_same_reference_flexure() {
+        // The simulator's tests use its own copy; the app converts frog's model.
+        let converted = viscoelastic(Some(&MaxwellModel::frog_reference())).unwrap();
+        assert_eq!(converted, Some(Viscoelastic::frog_reference()));
+    }
+}
