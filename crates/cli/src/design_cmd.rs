@@ -50,6 +50,10 @@ pub struct DesignArgs {
     /// Wrist poses and pre-shapes per configuration and object (sampled planner).
     #[arg(long, default_value_t = 50, value_parser = at_least_one)]
     pub poses: usize,
+    /// Also approach along the object's principal axes (72 poses more, the same for every
+    /// seed; sampled planner).
+    #[arg(long)]
+    pub axis_rays: bool,
     /// Give up beyond this many modules in all.
     #[arg(long, default_value_t = 12, value_parser = at_least_one)]
     pub max_modules: usize,
@@ -107,6 +111,7 @@ impl DesignArgs {
             q_desired: self.q_desired,
             max_modules_per_finger: self.max_modules_per_finger,
             poses: self.poses,
+            axis_rays: self.axis_rays,
             max_modules: self.max_modules,
             planner: match self.planner {
                 PlannerKind::Sampled => DesignPlannerSpec::Sampled,

@@ -270,6 +270,12 @@ const CASES: &[(&str, &str, i32, &str)] = &[
         "torque_limit",
     ),
     (
+        "axis rays with the SA design planner",
+        "design --object ketchup --planner sa --axis-rays",
+        2,
+        "axis rays are approaches of the sampled planner",
+    ),
+    (
         "record format",
         "simulate lift --object @box.stl --gripper robotiq-2f85 --grasps @box.yaml --record x.txt",
         2,

@@ -15,6 +15,6 @@ pub mod search;
 pub use bounds::{modules_per_finger, modules_per_finger_max, modules_per_finger_min};
 pub use enumerate::{Configuration, configurations, configurations_among, partitions};
 pub use search::{
-    DesignOptions, DesignPlanner, DesignProgress, DesignResult, Trial, design, design_until,
-    design_with_progress, gripper_of,
+    ApproachRay, DesignOptions, DesignPlanner, DesignProgress, DesignResult, Trial, axis_rays,
+    best_sampled_grasp, design, design_until, design_with_progress, gripper_of,
 };

@@ -54,6 +54,10 @@ pub struct DesignOptions {
     pub max_modules_per_finger: Option<usize>,
     /// Wrist poses and pre-shapes tried per configuration and object (50).
     pub poses: usize,
+    /// Also approach along the object's principal axes ([`axis_rays`]: 72 more poses per
+    /// configuration and object, the same for every seed). Off by default: the paper's
+    /// planner draws every ray at random.
+    pub axis_rays: bool,
     /// Give up after this many modules in all.
     pub max_modules: usize,
     pub mu: f64,
@@ -75,6 +79,7 @@ impl Default for DesignOptions {
             module: ModuleSpec::Y1,
             max_modules_per_finger: None,
             poses: 50,
+            axis_rays: false,
             max_modules: 12,
             mu: 0.5,
             edges: 8,
@@ -178,17 +183,29 @@ pub fn best_sampled_grasp(
     // Rays along the smooth surface's normal: a faceted sphere's facet normals miss its
     // centre by up to half a facet angle, which costs a power grasp most of its epsilon.
     let surface = SurfaceSampler::smooth(&object.mesh, SMOOTHING_CREASE);
-    for pose in 0..options.poses {
+    let fixed = if options.axis_rays {
+        axis_rays(object)
+    } else {
+        Vec::new()
+    };
+    for pose in 0..fixed.len() + options.poses {
         // OpenRAVE's grasp planner (the paper's) approaches along rays into the surface:
         // a point drawn by area, the palm normal along its inward normal, a random roll
-        // about it, and a pre-shape between fully open and half closed.
-        let s = surface.sample(&mut rng);
-        let dir = -s.smooth_normal;
-        let roll: f64 = rng.random::<f64>() * std::f64::consts::TAU;
-        let closing: f64 = rng.random::<f64>() * 0.5;
-        let rotation =
-            Rotation::from_rotation_arc(Vec3::Z, dir) * Rotation::from_axis_angle(Vec3::Z, roll);
-        let X_OG = Pose::from_parts(s.point - dir * start, rotation);
+        // about it, and a pre-shape between fully open and half closed. The axis rays
+        // come first, so the random ones draw the same numbers with or without them.
+        let ray = fixed.get(pose).copied().unwrap_or_else(|| {
+            let s = surface.sample(&mut rng);
+            ApproachRay {
+                aim: s.point,
+                dir: -s.smooth_normal,
+                roll: rng.random::<f64>() * std::f64::consts::TAU,
+                closing: rng.random::<f64>() * 0.5,
+            }
+        });
+        let (dir, closing) = (ray.dir, ray.closing);
+        let rotation = Rotation::from_rotation_arc(Vec3::Z, dir)
+            * Rotation::from_axis_angle(Vec3::Z, ray.roll);
+        let X_OG = Pose::from_parts(ray.aim - dir * start, rotation);
         let mut q0: Vec<f64> = g
             .joints()
             .iter()
@@ -215,6 +232,59 @@ pub fn best_sampled_grasp(
         }
     }
     best
+}
+
+/// One approach: the palm normal (+z of G) along the unit `dir` (in O) on the line through
+/// `aim` (in O, metres), rolled by `roll` (radians) about it, the fingers closed by
+/// `closing` (a fraction of their range) before the approach.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ApproachRay {
+    pub aim: Vec3,
+    pub dir: Vec3,
+    pub roll: f64,
+    pub closing: f64,
+}
+
+/// Approaches along the object's principal axes, as GraspIt!'s primitive-based planner
+/// aligns its pre-grasps with a shape's axes: for each axis a, both ways, and each other
+/// axis b, the ray along a through the centroid and ½ of the object's half extent to
+/// either side along b, with G's x axis along b and across it; the hand open. 72 rays
+/// (3 · 2 · 2 · 3 · 2), the same for every seed. A single finger wrapping a bottle
+/// against the palm needs the bottle across the finger's bending plane and beside its
+/// root, a narrow set of random rays (docs/benchmarks.md, Table I).
+pub fn axis_rays(object: &PlanObject) -> Vec<ApproachRay> {
+    let a = &object.axes;
+    let half_extent = |u: Vec3| {
+        object
+            .mesh
+            .vertices()
+            .iter()
+            .map(|v| (*v - a.centroid).dot(u).abs())
+            .fold(0.0, f64::max)
+    };
+    let mut out = Vec::with_capacity(72);
+    for i in 0..3 {
+        for sign in [-1.0, 1.0] {
+            let dir = sign * a.axes[i];
+            let r0 = Rotation::from_rotation_arc(Vec3::Z, dir);
+            for b in [a.axes[(i + 1) % 3], a.axes[(i + 2) % 3]] {
+                let h = half_extent(b);
+                // The roll that puts G's x axis along b.
+                let along = b.dot(r0 * Vec3::Y).atan2(b.dot(r0 * Vec3::X));
+                for offset in [-0.5, 0.0, 0.5] {
+                    for turn in [0.0, std::f64::consts::FRAC_PI_2] {
+                        out.push(ApproachRay {
+                            aim: a.centroid + offset * h * b,
+                            dir,
+                            roll: along + turn,
+                            closing: 0.0,
+                        });
+                    }
+                }
+            }
+        }
+    }
+    out
 }
 
 /// The best grasp of `restarts` simulated-annealing runs of `steps` steps each.

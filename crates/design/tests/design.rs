@@ -465,3 +465,57 @@ fn a_stopped_search_returns_what_it_evaluated() {
         assert_eq!(a.epsilon, b.epsilon);
     }
 }
+
+/// With the rays along the principal axes, one finger wraps the bottle against the plate
+/// whatever the seed: Table I's {3} (the paper's 0.127) reached every time, where the
+/// random rays alone give 0.0655 at seed 1 and spread between seeds.
+#[test]
+fn axis_rays_find_the_single_finger_wrap_for_every_seed() {
+    // The built-in bottle (`graspkit design --object ketchup`), shoulder and neck included.
+    let object = graspkit_planner::PlanObject::new(
+        "ketchup",
+        graspkit_geometry::household::Household::Ketchup.mesh(),
+    );
+    let three = Configuration {
+        fingers: vec![3],
+        base: BaseType::Linear,
+        orientations: vec![vec![0.0, 0.0]],
+    };
+    let g = gripper_of(&three, &ModuleSpec::Y1).unwrap();
+    let with = |seed: u64, axis_rays: bool| {
+        let options = DesignOptions {
+            axis_rays,
+            ..DesignOptions::default()
+        };
+        best_sampled_grasp(&g, &object, &options, seed).map_or(0.0, |b| b.epsilon)
+    };
+    let q: Vec<f64> = (1..=3).map(|seed| with(seed, true)).collect();
+    assert!(q.iter().all(|&e| e == q[0] && e >= 0.1), "{q:?}");
+    // Within 5 % of the paper's 0.127 (the module's 80 mm and the plate's size are read off
+    // its figures; its exact geometry is not given).
+    assert!((q[0] - 0.127).abs() < 0.05 * 0.127, "{q:?}");
+    // The random rays alone, at the default 50 poses, do not enter the wrap.
+    assert!(with(1, false) < 0.1);
+}
+
+#[test]
+fn the_axis_rays_run_along_the_principal_axes() {
+    let object = ketchup();
+    let rays = axis_rays(&object);
+    assert_eq!(rays.len(), 72);
+    let axes = object.axes.axes;
+    for r in &rays {
+        assert!((r.dir.length() - 1.0).abs() < 1e-12);
+        assert!(
+            axes.iter().any(|a| r.dir.dot(*a).abs() > 1.0 - 1e-12),
+            "{r:?}"
+        );
+        // Aimed through the centroid or half the half extent (at most 100 mm) beside it.
+        let off = r.aim - object.axes.centroid;
+        assert!(
+            off.dot(r.dir).abs() < 1e-12 && off.length() <= 0.05 + 1e-12,
+            "{r:?}"
+        );
+        assert_eq!(r.closing, 0.0);
+    }
+}

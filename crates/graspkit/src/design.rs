@@ -26,6 +26,10 @@ pub struct DesignRequest {
     pub max_modules_per_finger: Option<usize>,
     /// Sampled planner: wrist poses and pre-shapes per configuration and object.
     pub poses: usize,
+    /// Sampled planner: also approach along the object's principal axes (72 poses more,
+    /// the same for every seed; `graspkit_design::search::axis_rays`).
+    #[serde(default)]
+    pub axis_rays: bool,
     pub max_modules: usize,
     pub planner: DesignPlannerSpec,
     pub bases: Vec<BaseName>,
@@ -47,6 +51,7 @@ impl DesignRequest {
             q_desired: 0.1,
             max_modules_per_finger: None,
             poses: 50,
+            axis_rays: false,
             max_modules: 12,
             planner: DesignPlannerSpec::Sampled,
             bases: BaseName::ALL.to_vec(),
@@ -236,6 +241,11 @@ fn options(req: &DesignRequest) -> Result<DesignOptions> {
             "poses, max modules, modules per finger, SA restarts and SA steps must be at least 1",
         ));
     }
+    if req.axis_rays && req.planner != DesignPlannerSpec::Sampled {
+        return Err(Error::bad_input(
+            "axis rays are approaches of the sampled planner; the SA planner has none",
+        ));
+    }
     if let Some(t) = req.twists.iter().find(|t| !t.is_finite()) {
         return Err(Error::bad_input(format!(
             "twists: {t} is not an angle in degrees"
@@ -262,6 +272,7 @@ fn options(req: &DesignRequest) -> Result<DesignOptions> {
         q_desired: req.q_desired,
         max_modules_per_finger: req.max_modules_per_finger,
         poses: req.poses,
+        axis_rays: req.axis_rays,
         max_modules: req.max_modules,
         mu: req.mu,
         seed: req.seed,

@@ -43,7 +43,7 @@ fn design_object(
 /// Grows a modular gripper module by module until a grasp of every object reaches
 /// `q_desired` (the modular-grasping paper's Algorithm 1), as `graspkit design` does.
 /// Keyword arguments are the request's fields with the CLI's defaults: `q_desired` 0.1,
-/// `max_modules_per_finger` None, `poses` 50, `max_modules` 12, `planner`
+/// `max_modules_per_finger` None, `poses` 50, `axis_rays` False, `max_modules` 12, `planner`
 /// `{"name": "sampled"}` or `{"name": "sa", "restarts": 4, "steps": 1500}`, `bases`
 /// `["linear", "circular", "opposable", "thumb"]`, `twists` `[0.0]` (degrees), `mu` 0.5,
 /// `seed` 1, `module` (a module YAML), `scale` 1.0, `out` (a folder for the URDF, sidecar

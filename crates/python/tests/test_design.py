@@ -57,3 +57,11 @@ def test_ctrl_c_stops_a_design_within_a_batch(ball):
                   threads=1)
     # One batch at most (two configurations per thread) ran after the interrupt.
     assert 1 <= len(calls) <= 2
+
+def test_axis_rays_match_the_cli(cli):
+    """The rays along the principal axes: one finger of two modules wraps the bottle."""
+    expected = cli.json("design", "--object", "ketchup", "--max-modules-per-finger", "3",
+                        "--axis-rays", "--json", "--quiet")
+    got = gk.design(["ketchup"], max_modules_per_finger=3, axis_rays=True)
+    assert untimed(got.to_dict()) == untimed(expected)
+    assert got.found["fingers"] == [2]
