@@ -267,17 +267,12 @@ fn a_plan_is_written_and_its_run_recorded() {
 fn a_cubes_modes_are_listed_and_a_plan_between_two_is_refused() {
     let cube = make_box(tmp_in("inhand", "cube.stl"), "0.05,0.05,0.05");
     let cube = cube.to_str().unwrap();
-    let out = graspkit(&[
-        "inhand",
-        "modes",
-        "--object",
-        cube,
-        "--grasps",
-        "60",
-        "--connect",
-        "1",
-        "--json",
-    ]);
+    let modes_of = |extra: &[&str]| {
+        let mut args = vec!["inhand", "modes", "--object", cube, "--grasps", "60"];
+        args.extend_from_slice(extra);
+        graspkit(&args)
+    };
+    let out = modes_of(&["--connect", "1", "--json"]);
     let r = json(&out);
     let modes = r["modes"].as_array().unwrap();
     assert_eq!(modes.len(), 6, "{r}");
@@ -292,16 +287,7 @@ fn a_cubes_modes_are_listed_and_a_plan_between_two_is_refused() {
             assert_eq!(a[k].as_f64().unwrap(), -b[k].as_f64().unwrap(), "{m}");
         }
     }
-    let text = graspkit(&[
-        "inhand",
-        "modes",
-        "--object",
-        cube,
-        "--grasps",
-        "60",
-        "--connect",
-        "0",
-    ]);
+    let text = modes_of(&["--connect", "0"]);
     assert!(text.status.success());
     let text = String::from_utf8_lossy(&text.stdout);
     assert!(text.contains("6 modes among 60 valid grasps"), "{text}");
