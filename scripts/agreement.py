@@ -27,8 +27,26 @@ import numpy as np
 MU = 0.8
 FORCE = 40.0
 DT = 0.001
-# Torsional friction, metres: μ times the pad's mean lever arm r̄ (12 mm for 22 × 38 mm).
-TORSION = MU * 0.012
+# Contact stiffness as MuJoCo's time constant, s: 4 steps, the stiffest that stays stable at
+# dt 1 ms (MuJoCo's default 0.02 lets the pads sink into the object and its soft friction
+# creep; see docs/benchmarks.md, "Agreement with MuJoCo").
+CONTACT_TIMECONST = 0.004
+# graspkit's `SimSettings::jaw_damping`: a jaw's drive resists being back-driven with up to
+# this fraction of its effort (a gear train is not freely back-drivable), as joint friction.
+JAW_DAMPING = 0.1
+# Reflected drive inertia of a jaw, kg. Without it the 40 g jaw's force-limited velocity
+# servo is unstable at dt 1 ms (a clamped actuator loses MuJoCo's implicit damping): the
+# force flipped between ±40 N every step and the jaws closed at 0.46 m/s, not 0.1 m/s,
+# knocking light objects away. 40 N · dt / 1 kg = 0.04 m/s per step keeps it tracking.
+JAW_ARMATURE = 1.0
+
+
+def contact_attrs():
+    """Sliding friction only (condim 3): MuJoCo's multi-point convex collision gives a pad
+    several contact points whose lever arms already resist spin — 1.85 times the pads'
+    limit surface on the torsion test of docs/benchmarks.md — and a torsional coefficient
+    (condim 4) adds to it at every point (2.0–2.2 times)."""
+    return f'friction="{MU}" condim="3"'
 
 
 def gripper_xml():
@@ -37,11 +55,12 @@ def gripper_xml():
     for name, side in (("left", 1), ("right", -1)):
         fingers += f"""
       <body name="{name}" gravcomp="1">
-        <joint name="{name}" type="slide" axis="0 {side} 0" range="0 0.0425" damping="0"/>
+        <joint name="{name}" type="slide" axis="0 {side} 0" range="0 0.0425" damping="0"
+               frictionloss="{JAW_DAMPING * FORCE}" armature="{JAW_ARMATURE}"/>
         <geom name="{name}_pad" type="box" size="0.011 0.003 0.019" pos="0 {0.003 * side} 0.15"
-              density="1500" friction="{MU} {TORSION} 0.0001" condim="4"/>
+              density="1500" {contact_attrs()}/>
         <geom name="{name}_body" type="box" size="0.011 0.007 0.0345" pos="0 {0.013 * side} 0.1345"
-              density="1500" friction="{MU} {TORSION} 0.0001" condim="4"/>
+              density="1500" {contact_attrs()}/>
       </body>"""
     # The palm is a free body welded to a mocap target: a teleported mocap body has no
     # velocity, so friction (velocity-level in MuJoCo) would let the pads slide past.
@@ -50,25 +69,47 @@ def gripper_xml():
     <body name="palm" gravcomp="1">
       <freejoint/>
       <geom name="housing" type="box" size="0.0375 0.045 0.05" pos="0 0 0.05"
-            friction="{MU} {TORSION} 0.0001" condim="4"/>{fingers}
+            {contact_attrs()}/>{fingers}
     </body>"""
 
 
-def model_xml(mesh_file, scale, mass):
+def object_xml(mesh_file, scale, props, parts):
+    """The object body: graspkit's mass properties (`mesh info`: the mesh's own centre of
+    mass and inertia, not its hull's, which MuJoCo would compute for a concave mesh), and
+    as collision geometry the mesh (MuJoCo collides with its convex hull) or, for a grasp
+    graspkit tested against its V-HACD decomposition, the same convex parts."""
+    friction = f'{contact_attrs()}'
+    if parts is None:
+        assets = f'<mesh name="object" file="{os.path.abspath(mesh_file)}" scale="{scale} {scale} {scale}"/>'
+        geoms = f'<geom name="object" type="mesh" mesh="object" {friction}/>'
+    else:
+        assets = "".join(
+            f'<mesh name="part{k}" vertex="{" ".join(f"{c:.9g}" for v in part for c in v)}"/>'
+            for k, part in enumerate(parts)
+        )
+        geoms = "".join(f'<geom type="mesh" mesh="part{k}" {friction}/>' for k in range(len(parts)))
+    c, i = props["center_of_mass"], props["inertia"]
+    inertial = (
+        f'<inertial pos="{c["x"]} {c["y"]} {c["z"]}" mass="{props["mass"]}" '
+        f'fullinertia="{i[0][0]} {i[1][1]} {i[2][2]} {i[0][1]} {i[0][2]} {i[1][2]}"/>'
+    )
+    return assets, f'<body name="object"><freejoint/>{inertial}{geoms}</body>'
+
+
+def model_xml(mesh_file, scale, props, parts):
+    assets, body = object_xml(mesh_file, scale, props, parts)
     actuators = "".join(
         f'<velocity name="{n}" joint="{n}" kv="2000" forcerange="-{FORCE} {FORCE}" forcelimited="true"/>'
         for n in ("left", "right")
     )
     return f"""
 <mujoco>
-  <compiler inertiafromgeom="true"/>
+  <compiler inertiafromgeom="auto"/>
   <option timestep="{DT}" gravity="0 0 0" cone="elliptic" impratio="10" noslip_iterations="5" integrator="implicitfast"/>
-  <asset><mesh name="object" file="{os.path.abspath(mesh_file)}" scale="{scale} {scale} {scale}"/></asset>
+  <default><geom solref="{CONTACT_TIMECONST} 1"/></default>
+  <asset>{assets}</asset>
   <worldbody>
-    <body name="object">
-      <freejoint/>
-      <geom name="object" type="mesh" mesh="object" mass="{mass}" friction="{MU} {TORSION} 0.0001" condim="4"/>
-    </body>
+    {body}
     {gripper_xml()}
   </worldbody>
   <contact>
@@ -124,8 +165,8 @@ def wrist_motion(t):
 
 
 class Sim:
-    def __init__(self, mesh_file, scale, mass):
-        self.model = mujoco.MjModel.from_xml_string(model_xml(mesh_file, scale, mass))
+    def __init__(self, mesh_file, scale, props, parts=None):
+        self.model = mujoco.MjModel.from_xml_string(model_xml(mesh_file, scale, props, parts))
         self.data = mujoco.MjData(self.model)
         m = self.model
         self.obj = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "object")
@@ -206,8 +247,29 @@ class Sim:
         return "slipped" if slip >= 0.02 else "held"
 
 
-def run(cmd):
-    return subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+def run(cmd, env=None):
+    return subprocess.run(cmd, check=True, capture_output=True, text=True, env=env).stdout
+
+
+def mass_properties(gk, path, scale, mass):
+    """graspkit's mass properties of the mesh (centre of mass and inertia about it, in the
+    mesh frame), scaled to the lift test's mass."""
+    info = json.loads(run([gk, "mesh", "info", path, "--scale", scale, "--json"]))
+    k = mass / info["mass"]
+    return {"mass": mass, "center_of_mass": info["center_of_mass"],
+            "inertia": [[k * x for x in row] for row in info["inertia"]]}
+
+
+def decomposition(cache):
+    """The V-HACD parts graspkit computed into its cache folder (one object per folder), or
+    None when no grasp needed them."""
+    folder = os.path.join(cache, "graspkit", "vhacd")
+    files = sorted(os.listdir(folder)) if os.path.isdir(folder) else []
+    if not files:
+        return None
+    assert len(files) == 1, f"one decomposition expected in {folder}"
+    with open(os.path.join(folder, files[0])) as f:
+        return json.load(f)
 
 
 def perturbed(records):
@@ -239,35 +301,48 @@ def main():
         file["grasps"] = file["grasps"] + perturbed(file["grasps"])
         with open(grasps, "w") as f:
             json.dump(file, f)
+        # A cache folder of this object's own, so that its decomposition is the one file in it.
+        cache = os.path.join(work, f"{name}.cache")
         ours = json.loads(run([gk, "simulate", "lift", "--object", path, "--scale", scale,
-                               "--gripper", "robotiq-2f85", "--grasps", grasps, "--json"]))
-        sim = Sim(path, float(scale), ours["mass"])
+                               "--gripper", "robotiq-2f85", "--grasps", grasps, "--json"],
+                              env={**os.environ, "XDG_CACHE_HOME": cache}))
+        props = mass_properties(gk, path, scale, ours["mass"])
+        sims = {False: Sim(path, float(scale), props)}
+        parts = decomposition(cache)
+        if parts is not None:
+            sims[True] = Sim(path, float(scale), props, parts)
         matrix = Counter()
+        # Planned grasps (not the perturbed ones) that start inside the object, per engine.
+        planned_inside = [0, 0]
         for rec, v in zip(file["grasps"], ours["grasps"]):
             q = quat_wxyz(rec["pose"]["orientation"])
             p = np.array([rec["pose"]["position"][a] for a in "xyz"])
-            theirs = sim.lift((p, q))
+            # The collision shape graspkit tested this grasp against: hull or decomposition.
+            theirs = sims[v["collision_parts"] > 1].lift((p, q))
             mine = v["failure"] or "held"
             matrix[(mine, theirs)] += 1
+            if rec["id"] < 10_000:
+                planned_inside[0] += mine == "penetrates at start"
+                planned_inside[1] += theirs == "penetrates at start"
             if (mine == "held") != (theirs == "held"):
                 disagreements[name][(mine, theirs)] += 1
         total = sum(matrix.values())
         if total == 0:
             print(f"{name}: no grasp planned", flush=True)
             continue
-        table[name] = (matrix, ours["mass"])
+        table[name] = (matrix, ours["mass"], planned_inside)
         agree = sum(n for (a, b), n in matrix.items() if (a == "held") == (b == "held"))
         print(f"{name}: {agree}/{total} agree on held ({100 * agree / total:.0f} %): {dict(matrix)}", flush=True)
-    print("\n| object | mass kg | grasps | agree | graspkit held / MuJoCo held | disagreements (graspkit, MuJoCo) |")
-    print("|---|---|---|---|---|---|")
+    print("\n| object | mass kg | grasps | agree | graspkit held / MuJoCo held | planned grasps penetrating at start (graspkit / MuJoCo) | disagreements (graspkit, MuJoCo) |")
+    print("|---|---|---|---|---|---|---|")
     all_agree = all_total = 0
-    for name, (matrix, mass) in table.items():
+    for name, (matrix, mass, inside) in table.items():
         total = sum(matrix.values())
         agree = sum(n for (a, b), n in matrix.items() if (a == "held") == (b == "held"))
         ours_held = sum(n for (a, _), n in matrix.items() if a == "held")
         theirs_held = sum(n for (_, b), n in matrix.items() if b == "held")
         dis = ", ".join(f"{n}× ({a}, {b})" for (a, b), n in disagreements[name].most_common())
-        print(f"| {name} | {mass:.3f} | {total} | {100 * agree / total:.0f} % | {ours_held} / {theirs_held} | {dis or '-'} |")
+        print(f"| {name} | {mass:.3f} | {total} | {100 * agree / total:.0f} % | {ours_held} / {theirs_held} | {inside[0]} / {inside[1]} | {dis or '-'} |")
         all_agree += agree
         all_total += total
     print(f"\nAll: {all_agree}/{all_total} verdicts agree on held or not ({100 * all_agree / all_total:.1f} %).")

@@ -13,6 +13,7 @@ use rapier3d_f64::prelude::*;
 /// An empty world with graspkit's integration settings.
 pub(crate) fn physics_world(gripper: &Gripper, settings: &SimSettings) -> PhysicsWorld {
     let mut world = PhysicsWorld::new();
+    world.narrow_phase = NarrowPhase::with_query_dispatcher(crate::face_contacts::dispatcher());
     world.gravity = Vec3::ZERO;
     world.integration_parameters.dt = settings.dt;
     world.integration_parameters.num_solver_iterations = settings.solver_iterations.max(1);

@@ -20,6 +20,8 @@ mod build;
 pub mod cable_close;
 mod contacts;
 mod drive;
+mod face_clip;
+mod face_contacts;
 pub mod holding;
 mod hooks;
 pub mod lift;

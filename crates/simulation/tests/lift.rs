@@ -153,3 +153,23 @@ fn a_recorded_run_plays_back_as_an_animated_gltf() {
     let p0 = &tr.frames[0].object.position;
     assert!((t[2] as f64 - p0.z).abs() < 1e-6);
 }
+
+#[test]
+fn pads_on_the_sixteen_gon_ends_of_a_prism_hold_it() {
+    // Regression (issue 14): parry clips a contact against only four vertices of a
+    // polyhedron's face, so pads on a low-poly loaf's 16-gon ends touched at one point,
+    // sank through it and let it slip or drop (27 of 58 planned grasps; MuJoCo held 57).
+    let g = builtin("robotiq-2f85").unwrap();
+    // Axis along y: the jaws close on its ends.
+    let turn = Pose::from_parts(
+        Vec3::ZERO,
+        Rotation::from_axis_angle(Vec3::X, std::f64::consts::FRAC_PI_2),
+    );
+    let m = shapes::cylinder(0.03, 0.05, 16).transformed(&turn);
+    let o = SimObject::new(&m, Some(0.3), 1000.0, 64).unwrap();
+    for x in [0.0, 0.012] {
+        let X_OG = Pose::from_parts(Vec3::new(x, 0.0, 0.0), from_above(0.0).rotation);
+        let r = lift_test(&g, &o, &X_OG, &g.open_posture(), &LiftOptions::default());
+        assert!(r.success && r.slip < 0.005, "x {x}: {r:?}");
+    }
+}
