@@ -262,35 +262,44 @@ fn squeeze_out(radius: f64, e: f64, mu: f64) -> f64 {
     run.world.object_pose().translation.x.abs()
 }
 
-/// Known disagreement (issue 14, docs/benchmarks.md "Quasi-static limits"): with the
-/// lift test's settings rapier throws both cylinders out even on the symmetry plane of
-/// the thin one. It holds all six cases only while contacts are recycled, which the lift
-/// test turns off once the hand moves (recycled contacts let held objects creep down the
-/// jaws during the shake: 7 of 30 planned bottle grasps held instead of 28), and the fault
-/// stays with per-point friction, 16–32 substeps on the thin rod, warm-started joints,
-/// friction in the bias pass, no contact clustering and polyhedral tips. Flat pads on the
-/// same thin rod hold.
-#[test]
-#[ignore = "known disagreement: rapier's fresh curved-on-curved contacts (issue 14)"]
-fn round_tips_squeeze_a_cylinder_out_iff_the_normals_leave_the_friction_cone() {
-    // Two parallel cylinders touch along the line joining their axes: off the object's
-    // symmetry plane by e, the normal leans by α with sin α = e / (R + r) from the closing
-    // axis, and friction holds the object iff tan α ≤ μ, whatever the squeeze.
+/// Round fingertips squeeze a vertical cylinder of `radius` off its symmetry plane by e:
+/// two parallel cylinders touch along the line joining their axes, so the normal leans by
+/// α with sin α = e / (R + r) from the closing axis, and friction holds the object iff
+/// tan α ≤ μ, whatever the squeeze. Checked at tan α = 0 and 0.8 μ (held) and 1.2 μ (out).
+fn round_tips_hold_iff_tan_alpha_is_below_mu(radius: f64) {
     let mu: f64 = 0.5;
-    for radius in [0.006, 0.03] {
-        for (k, held) in [(0.0, true), (0.8, true), (1.2, false)] {
-            let alpha = (k * mu).atan();
-            let e = (radius + 0.01) * alpha.sin();
-            let moved = squeeze_out(radius, e, mu);
-            eprintln!("R {radius}: tan α = {k} μ (e {e:.4}): moved {moved:.4} m");
-            if held {
-                assert!(
-                    moved < 2e-3,
-                    "R {radius}, tan α = {k} μ: squeezed out by {moved} m"
-                );
-            } else {
-                assert!(moved > 5e-3, "R {radius}, tan α = {k} μ: held ({moved} m)");
-            }
+    for (k, held) in [(0.0, true), (0.8, true), (1.2, false)] {
+        let alpha = (k * mu).atan();
+        let e = (radius + 0.01) * alpha.sin();
+        let moved = squeeze_out(radius, e, mu);
+        eprintln!("R {radius}: tan α = {k} μ (e {e:.4}): moved {moved:.4} m");
+        if held {
+            assert!(
+                moved < 2e-3,
+                "R {radius}, tan α = {k} μ: squeezed out by {moved} m"
+            );
+        } else {
+            assert!(moved > 5e-3, "R {radius}, tan α = {k} μ: held ({moved} m)");
         }
     }
+}
+
+#[test]
+fn round_tips_squeeze_a_30_mm_cylinder_out_iff_the_normals_leave_the_friction_cone() {
+    // Measured 2026-12-18: moved 0, 0.5 mm and 97 mm.
+    round_tips_hold_iff_tan_alpha_is_below_mu(0.03);
+}
+
+/// Known disagreement (issue 14, docs/benchmarks.md "Quasi-static limits"): the 6 mm rod
+/// holds on its symmetry plane and goes at 1.2 μ, but at 0.8 μ rapier throws it out
+/// (0.85 m in the second; 2026-12-18). It holds while contacts are recycled, which the
+/// lift test turns off once the hand moves (recycled contacts let held objects creep down
+/// the jaws during the shake: 7 of 30 planned bottle grasps held instead of 28), and the
+/// fault stays with per-point friction, 16–32 substeps, contacts at 1–3 kHz instead of
+/// 300 Hz, warm-started joints, friction in the bias pass, no contact clustering and
+/// polyhedral tips. Flat pads on the same thin rod hold.
+#[test]
+#[ignore = "known disagreement: rapier's fresh curved-on-curved contacts on a thin rod (issue 14)"]
+fn round_tips_squeeze_a_6_mm_rod_out_iff_the_normals_leave_the_friction_cone() {
+    round_tips_hold_iff_tan_alpha_is_below_mu(0.006);
 }
