@@ -14,7 +14,7 @@
 //! replaces the points. Feature ids follow parry's (face, edge and vertex of each shape),
 //! so rapier's warm start matches the points from one step to the next.
 
-use crate::face_clip::{FaceContact, big_face, clip_on};
+use crate::face_clip::{big_face, clip_on};
 use graspkit_spatial::{Pose, Vec3};
 use parry3d_f64::query::details::{
     NormalConstraints, contact_manifolds_composite_shape_composite_shape,
@@ -215,27 +215,20 @@ where
         let (n1, n2) = (manifold.local_n1, manifold.local_n2);
         let face1 = p1.and_then(|p| big_face(p, manifold.points.iter().map(|c| c.fid1), n1));
         let face2 = p2.and_then(|p| big_face(p, manifold.points.iter().map(|c| c.fid2), n2));
-        let clipped = match (face1, face2) {
-            (Some(face), _) => clip_on(face, g2, &pos12.inverse(), n1, n2, prediction),
-            (None, Some(face)) => clip_on(face, g1, pos12, n2, n1, prediction).map(|points| {
-                points
-                    .into_iter()
-                    .map(|c| FaceContact {
-                        on_face: c.on_other,
-                        on_other: c.on_face,
-                        face_id: c.other_id,
-                        other_id: c.face_id,
-                        dist: c.dist,
-                    })
-                    .collect()
-            }),
-            (None, None) => None,
+        // The points of the face's shape come first unless the face is on shape 2.
+        let (clipped, flipped) = match (face1, face2) {
+            (Some(face), _) => (
+                clip_on(face, g2, &pos12.inverse(), n1, n2, prediction),
+                false,
+            ),
+            (None, Some(face)) => (clip_on(face, g1, pos12, n2, n1, prediction), true),
+            (None, None) => (None, false),
         };
         if let Some(points) = clipped.filter(|p| !p.is_empty()) {
             manifold.points.clear();
             for c in points {
-                manifold.points.push(TrackedContact::new(
-                    c.on_face, c.on_other, c.face_id, c.other_id, c.dist,
+                manifold.points.push(TrackedContact::flipped(
+                    c.on_face, c.on_other, c.face_id, c.other_id, c.dist, flipped,
                 ));
             }
             manifold.match_contacts(&old);
