@@ -316,6 +316,61 @@ mod tests {
         assert!(xs.iter().any(|&x| (x - 0.019).abs() < 1e-9), "{xs:?}");
     }
 
+    /// The pad's contact points on the prism pressed 1 mm into its +y end, computed with
+    /// the prism as the second shape, and as a part of a compound: in the prism's frame,
+    /// with their depths.
+    fn points_flipped_and_compound() -> (Vec<(Vec3, f64)>, Vec<(Vec3, f64)>) {
+        let body = prism(16, 0.03, 0.05);
+        let X_BP = Pose::translation(0.0, 0.025 + 0.003 - 0.001, 0.0);
+        let mut flipped: Vec<ContactManifold<(), ()>> = Vec::new();
+        dispatcher_for_tests()
+            .contact_manifolds(
+                &X_BP.inverse(),
+                &pad(),
+                &body,
+                0.002,
+                &mut flipped,
+                &mut None,
+            )
+            .unwrap();
+        let flipped = flipped
+            .iter()
+            .flat_map(|m| m.points.iter().map(|p| (p.local_p2, p.dist)))
+            .collect();
+        // The prism and a second one far away, as a V-HACD decomposition is built.
+        let far = Pose::translation(1.0, 0.0, 0.0);
+        let compound = parry3d_f64::shape::Compound::new(vec![
+            (
+                Pose::IDENTITY,
+                parry3d_f64::shape::SharedShape::new(body.clone()),
+            ),
+            (far, parry3d_f64::shape::SharedShape::new(body)),
+        ]);
+        let mut parts: Vec<ContactManifold<(), ()>> = Vec::new();
+        let mut workspace = None;
+        dispatcher_for_tests()
+            .contact_manifolds(&X_BP, &compound, &pad(), 0.002, &mut parts, &mut workspace)
+            .unwrap();
+        let parts = parts
+            .iter()
+            .flat_map(|m| m.points.iter().map(|p| (p.local_p1, p.dist)))
+            .collect();
+        (flipped, parts)
+    }
+
+    #[test]
+    fn the_face_is_clipped_whole_when_it_is_the_second_shape_or_in_a_compound() {
+        let (flipped, parts) = points_flipped_and_compound();
+        for (name, points) in [("second shape", flipped), ("compound part", parts)] {
+            assert_eq!(points.len(), 4, "{name}: {points:?}");
+            for (p, dist) in &points {
+                assert!((dist + 0.001).abs() < 1e-9, "{name}: depth {dist}");
+                assert!((p.y - 0.025).abs() < 1e-9, "{name}: off the face: {p:?}");
+                assert!((p.x.abs() - 0.011).abs() < 1e-9 && (p.z.abs() - 0.019).abs() < 1e-9);
+            }
+        }
+    }
+
     proptest! {
         /// Flat on the end, centred anywhere within 1 mm of its inscribed circle (so that
         /// the end, not a side, is the shallowest way out) and turned any way, the pad's
