@@ -256,6 +256,9 @@ mod tests {
         ConvexPolyhedron::from_convex_hull(&points).unwrap()
     }
 
+    /// Contact points on the prism (its frame) with their signed distances.
+    type Points = Vec<(Vec3, f64)>;
+
     /// The robotiq-2f85's pad (22 × 6 × 38 mm).
     fn pad() -> Cuboid {
         Cuboid::new(Vec3::new(0.011, 0.003, 0.019))
@@ -263,7 +266,7 @@ mod tests {
 
     /// The contact points on the prism (its frame) of the pad pressed `depth` into its
     /// +y end, centred at (x, z) of the end and turned `turn` about y.
-    fn points_on_end(x: f64, z: f64, turn: f64, depth: f64) -> Vec<(Vec3, f64)> {
+    fn points_on_end(x: f64, z: f64, turn: f64, depth: f64) -> Points {
         let body = prism(16, 0.03, 0.05);
         let pos12 = Pose::from_parts(
             Vec3::new(x, 0.025 + 0.003 - depth, z),
@@ -319,7 +322,7 @@ mod tests {
     /// The pad's contact points on the prism pressed 1 mm into its +y end, computed with
     /// the prism as the second shape, and as a part of a compound: in the prism's frame,
     /// with their depths.
-    fn points_flipped_and_compound() -> (Vec<(Vec3, f64)>, Vec<(Vec3, f64)>) {
+    fn points_flipped_and_compound() -> (Points, Points) {
         let body = prism(16, 0.03, 0.05);
         let X_BP = Pose::translation(0.0, 0.025 + 0.003 - 0.001, 0.0);
         let mut flipped: Vec<ContactManifold<(), ()>> = Vec::new();
