@@ -130,3 +130,65 @@ fn main() {
         std::process::exit(exit_code(&e));
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Cli;
+    use clap::{CommandFactory, Parser};
+
+    /// Every `graspkit ...` command of every command's examples (lines ending in `\\`
+    /// continued; a `#` comment, the shell's `&&`, `>` and `|` end a command).
+    fn examples(cmd: &clap::Command, out: &mut Vec<String>) {
+        if let Some(help) = cmd.get_after_help() {
+            let text = help.to_string().replace("\\\n", " ");
+            for line in text.lines() {
+                let line = line.split(" #").next().unwrap_or("");
+                for part in line.trim().split("&&") {
+                    let part = part.split(['>', '|']).next().unwrap_or("").trim();
+                    if part.starts_with("graspkit ") && !part.contains("...") {
+                        out.push(part.to_string());
+                    }
+                }
+            }
+        }
+        for sub in cmd.get_subcommands() {
+            examples(sub, out);
+        }
+    }
+
+    /// A command line split into words as a shell would, quotes removed.
+    fn words(line: &str) -> Vec<String> {
+        let (mut out, mut word, mut quote) = (Vec::new(), String::new(), None);
+        for c in line.chars() {
+            match (quote, c) {
+                (Some(q), c) if c == q => quote = None,
+                (None, '"' | '\'') => quote = Some(c),
+                (None, ' ') => {
+                    if !word.is_empty() {
+                        out.push(std::mem::take(&mut word));
+                    }
+                }
+                _ => word.push(c),
+            }
+        }
+        if !word.is_empty() {
+            out.push(word);
+        }
+        out
+    }
+
+    #[test]
+    fn every_example_in_the_help_parses() {
+        let mut lines = Vec::new();
+        examples(&Cli::command(), &mut lines);
+        assert!(lines.len() > 40, "only {} examples found", lines.len());
+        let failures: Vec<String> = lines
+            .iter()
+            .filter_map(|line| {
+                let e = Cli::try_parse_from(words(line)).err()?;
+                Some(format!("{line}\n  {e}"))
+            })
+            .collect();
+        assert!(failures.is_empty(), "{}", failures.join("\n"));
+    }
+}
