@@ -24,8 +24,10 @@ if [ ${#objects[@]} -eq 0 ]; then
   "$gk" mesh make cup -o "$work/cup.stl" 2>/dev/null
   "$gk" mesh make box --size 0.15,0.1,0.012 -o "$work/flat.stl" 2>/dev/null
   "$gk" mesh make sphere --radius 0.012 -o "$work/small.stl" 2>/dev/null
+  "$gk" mesh make banana -o "$work/banana.stl" 2>/dev/null
   objects=(box="$work/box.stl@1" cylinder="$work/cylinder.stl@1" sphere="$work/sphere.stl@1"
-    bottle="$work/bottle.stl@1" cup="$work/cup.stl@1" flat="$work/flat.stl@1" small="$work/small.stl@1")
+    bottle="$work/bottle.stl@1" cup="$work/cup.stl@1" flat="$work/flat.stl@1" small="$work/small.stl@1"
+    banana="$work/banana.stl@1")
   shared=../shared/data/objects
   if [ -d "$shared" ]; then
     for o in bottle bread can cereal lemon; do objects+=("rs-$o=$shared/robosuite/$o.stl@1"); done

@@ -17,9 +17,9 @@ pub enum MeshCommand {
         after_help = "Examples:\n  graspkit mesh info mug.obj\n  graspkit mesh info part.stl --scale 0.001 --json\n  graspkit mesh info scan.ply --density 700"
     )]
     Info(InfoArgs),
-    /// Write a parametric object (box, sphere, cylinder, capsule, bottle, cup, a test part, or one of the design paper's objects) as STL or OBJ.
+    /// Write a parametric object (box, sphere, cylinder, capsule, bottle, cup, banana, a test part, or one of the design paper's objects) as STL or OBJ.
     #[command(
-        after_help = "Examples:\n  graspkit mesh make bottle -o bottle.stl\n  graspkit mesh make box --size 0.05,0.08,0.12 -o box.obj\n  graspkit mesh make cylinder --radius 0.033 --height 0.12 --segments 128 -o can.stl\n  graspkit mesh make capsule --radius 0.02 --length 0.06 -o capsule.stl\n  graspkit mesh make l-bracket -o bracket.stl"
+        after_help = "Examples:\n  graspkit mesh make bottle -o bottle.stl\n  graspkit mesh make box --size 0.05,0.08,0.12 -o box.obj\n  graspkit mesh make cylinder --radius 0.033 --height 0.12 --segments 128 -o can.stl\n  graspkit mesh make capsule --radius 0.02 --length 0.06 -o capsule.stl\n  graspkit mesh make banana -o banana.stl\n  graspkit mesh make l-bracket -o bracket.stl"
     )]
     Make(MakeArgs),
 }
@@ -49,6 +49,7 @@ pub enum Shape {
     Capsule,
     Bottle,
     Cup,
+    Banana,
     /// Fixed sizes; docs/synthesis-table.md.
     Part(Part),
     /// One of the modular-grasping paper's objects, fixed sizes (its cup is `cup` with
@@ -56,13 +57,14 @@ pub enum Shape {
     Household(Household),
 }
 
-const SHAPES: [Shape; 18] = [
+const SHAPES: [Shape; 19] = [
     Shape::Box,
     Shape::Sphere,
     Shape::Cylinder,
     Shape::Capsule,
     Shape::Bottle,
     Shape::Cup,
+    Shape::Banana,
     Shape::Part(Part::ALL[0]),
     Shape::Part(Part::ALL[1]),
     Shape::Part(Part::ALL[2]),
@@ -93,6 +95,10 @@ impl ValueEnum for Shape {
                 "cup",
                 "a mug without its handle: --radius, --height, --wall",
             ),
+            Shape::Banana => (
+                "banana",
+                "a thin curved object: --radius (0.018), --length along it (0.18), --bend (1.2 rad)",
+            ),
             Shape::Part(p) => (p.name(), "a test part of the synthesis table (fixed size)"),
             Shape::Household(h) => (
                 h.name(),
@@ -112,7 +118,8 @@ pub struct MakeArgs {
     /// Box edge lengths X,Y,Z in metres.
     #[arg(long, value_name = "X,Y,Z", value_delimiter = ',', default_values_t = [0.05, 0.05, 0.05], value_parser = positive)]
     pub size: Vec<f64>,
-    /// Radius in metres (sphere 0.03, cylinder 0.03, capsule 0.02, cup 0.04 by default).
+    /// Radius in metres (sphere 0.03, cylinder 0.03, capsule 0.02, cup 0.04, banana 0.018 by
+    /// default).
     #[arg(long, value_parser = positive)]
     pub radius: Option<f64>,
     /// Cylinder or cup height in metres.
@@ -121,9 +128,13 @@ pub struct MakeArgs {
     /// Cup wall and base thickness, metres.
     #[arg(long, default_value_t = 0.005, value_parser = positive)]
     pub wall: f64,
-    /// Capsule: distance between the hemisphere centres, metres.
-    #[arg(long, default_value_t = 0.08, value_parser = positive)]
-    pub length: f64,
+    /// Capsule: distance between the hemisphere centres (0.08); banana: tip to tip along
+    /// its arc (0.18); metres.
+    #[arg(long, value_parser = positive)]
+    pub length: Option<f64>,
+    /// Banana: how far its axis turns from tip to tip, radians.
+    #[arg(long, default_value_t = 1.2, value_parser = positive)]
+    pub bend: f64,
     /// Vertices around each ring of a round shape.
     #[arg(long, default_value_t = DEFAULT_SEGMENTS, value_parser = segments)]
     pub segments: usize,
@@ -198,7 +209,7 @@ fn shape(a: &MakeArgs) -> ShapeSpec {
         },
         Shape::Capsule => ShapeSpec::Capsule {
             radius: a.radius.unwrap_or(0.02),
-            length: a.length,
+            length: a.length.unwrap_or(0.08),
             segments,
             rings,
         },
@@ -210,6 +221,13 @@ fn shape(a: &MakeArgs) -> ShapeSpec {
                 neck_radius: a.neck_radius,
                 neck_height: a.neck_height,
             },
+            segments,
+            rings,
+        },
+        Shape::Banana => ShapeSpec::Banana {
+            radius: a.radius.unwrap_or(0.018),
+            length: a.length.unwrap_or(0.18),
+            bend: a.bend,
             segments,
             rings,
         },

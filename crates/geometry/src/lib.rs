@@ -13,7 +13,7 @@
 //! - [`sample_surface`]: seeded area-weighted surface samples.
 //! - [`Patches`]: the smooth surfaces of a mesh, split where it bends by more than a
 //!   crease angle.
-//! - [`shapes`]: box, sphere, cylinder, capsule and bottle meshes.
+//! - [`shapes`]: box, sphere, cylinder, capsule, bottle and banana meshes.
 //!
 //! ```
 //! use graspkit_geometry::{shapes, validate, mass};

@@ -163,6 +163,52 @@ pub fn capsule(r: f64, length: f64, segments: usize, rings: usize) -> Mesh {
     revolve("capsule", &profile, segments)
 }
 
+/// A thin curved object like a banana: a prolate spheroid `length` long (its axis measured
+/// along the arc) and `2 r` thick, its axis bent onto a circular arc of `bend` radians in the
+/// x–z plane, the arc's midpoint at the origin, tangent to x there and curving up (+z)
+/// towards both ends. `rings` from tip to tip. The bend keeps every cross-section a disc
+/// centred on the arc and normal to it, so the volume is the straight spheroid's,
+/// (4/3) π r² (length / 2) (Pappus); it needs `r < length / bend`, the arc's radius.
+///
+/// # Panics
+/// If `bend` is not in (0, 2π) or `r` is not below the arc's radius (a programming error:
+/// the CLI checks).
+pub fn banana(r: f64, length: f64, bend: f64, segments: usize, rings: usize) -> Mesh {
+    assert!(bend > 0.0 && bend < 2.0 * PI, "bend must be in (0, 2π)");
+    let radius = length / bend;
+    assert!(r < radius, "the bend folds the object onto itself");
+    let rings = rings.max(2);
+    let profile: Vec<(f64, f64)> = (0..=rings)
+        .map(|k| {
+            let t = PI * k as f64 / rings as f64;
+            let z = -0.5 * length * t.cos();
+            (
+                if k == 0 || k == rings {
+                    0.0
+                } else {
+                    r * t.sin()
+                },
+                z,
+            )
+        })
+        .collect();
+    let straight = revolve("banana", &profile, segments);
+    // z (arc length from the midpoint) → angle φ on the arc; the section's x and y go to
+    // the arc's normal n = (−sin φ, 0, cos φ) and to −y, so that (n, −y, tangent) is
+    // right-handed like (x, y, z) and the surface stays outward.
+    let vertices: Vec<Vec3> = straight
+        .vertices()
+        .iter()
+        .map(|v| {
+            let phi = v.z / radius;
+            let (s, c) = phi.sin_cos();
+            let centre = Vec3::new(radius * s, 0.0, radius * (1.0 - c));
+            centre + Vec3::new(-s, 0.0, c) * v.x - Vec3::Y * v.y
+        })
+        .collect();
+    Mesh::new("banana", vertices, straight.triangles().to_vec()).expect("a valid bent spheroid")
+}
+
 /// A cup (a mug without its handle) standing on z = 0: outer radius `r`, height `h`,
 /// wall and base `wall` thick, open at the top (metres). Closed and outward-oriented: the
 /// solid is the wall, so the inside of the cup is outside the mesh.

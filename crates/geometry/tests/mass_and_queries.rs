@@ -379,3 +379,33 @@ fn bottle_bounding_sphere_is_the_minimal_one() {
     assert!((r - minimal).abs() < 1e-12, "{r} vs {minimal}");
     assert!(c.distance(Vec3::new(0.0, 0.0, 0.115)) < 1e-12);
 }
+
+#[test]
+fn a_bent_banana_keeps_its_straight_volume_and_curves_up() {
+    let (r, l, bend) = (0.018, 0.18, 1.2);
+    let straight = props(&shapes::banana(r, l, 1e-9, 512, 256)).volume;
+    let bent_mesh = shapes::banana(r, l, bend, 512, 256);
+    // Watertight and outward (props checks), positive volume, the straight spheroid's.
+    let bent = props(&bent_mesh);
+    let spheroid = 4.0 / 3.0 * PI * r * r * (l / 2.0);
+    assert!(rel(straight, spheroid) < 1e-3, "{straight} vs {spheroid}");
+    assert!(
+        rel(bent.volume, straight) < 1e-4,
+        "{} vs {straight}",
+        bent.volume
+    );
+    // The tips lie on the arc: (±R sin(bend/2), 0, R (1 − cos(bend/2))) with R = l / bend.
+    let radius = l / bend;
+    let tip = Vec3::new(
+        radius * (bend / 2.0).sin(),
+        0.0,
+        radius * (1.0 - (bend / 2.0).cos()),
+    );
+    let far = |p: Vec3| bent_mesh.vertices().iter().any(|v| v.distance(p) < 1e-9);
+    assert!(
+        far(tip) && far(Vec3::new(-tip.x, 0.0, tip.z)),
+        "tips not on the arc"
+    );
+    // The centre of mass sits above the midpoint, inside the bend.
+    assert!(bent.center_of_mass.z > 0.0 && bent.center_of_mass.x.abs() < 1e-9);
+}

@@ -243,6 +243,17 @@ pub enum ShapeSpec {
         #[serde(default = "default_rings")]
         rings: usize,
     },
+    /// A thin curved object: a spheroid `length` long along its arc and `2 radius` thick,
+    /// bent by `bend` radians (see `shapes::banana`); `rings` from tip to tip.
+    Banana {
+        radius: f64,
+        length: f64,
+        bend: f64,
+        #[serde(default = "default_segments")]
+        segments: usize,
+        #[serde(default = "default_rings")]
+        rings: usize,
+    },
     /// `rings` in the shoulder.
     Bottle {
         size: shapes::BottleSize,
@@ -287,6 +298,9 @@ pub fn shape_mesh(spec: &ShapeSpec) -> Result<Mesh> {
         }
         | ShapeSpec::Bottle {
             segments, rings, ..
+        }
+        | ShapeSpec::Banana {
+            segments, rings, ..
         } => (segments, rings),
         ShapeSpec::Cylinder { segments, .. } | ShapeSpec::Cup { segments, .. } => (segments, 1),
     };
@@ -327,6 +341,26 @@ pub fn shape_mesh(spec: &ShapeSpec) -> Result<Mesh> {
             segments,
             rings,
         ),
+        ShapeSpec::Banana {
+            radius,
+            length,
+            bend,
+            ..
+        } => {
+            let (radius, length) = (extent("radius", radius)?, extent("length", length)?);
+            if !(bend > 0.0 && bend < std::f64::consts::TAU) {
+                return Err(Error::bad_input(format!(
+                    "bend must be between 0 and 2π radians, got {bend}"
+                )));
+            }
+            if radius >= length / bend {
+                return Err(Error::bad_input(format!(
+                    "radius {radius} m must be below the arc's radius length / bend = {} m",
+                    length / bend
+                )));
+            }
+            shapes::banana(radius, length, bend, segments, rings)
+        }
         ShapeSpec::Bottle { size, .. } => {
             for (what, v) in [
                 ("body-radius", size.body_radius),
