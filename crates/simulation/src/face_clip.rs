@@ -99,8 +99,8 @@ enum Along {
 }
 
 /// The other shape's support feature toward the face (`n_other`: the contact normal in its
-/// frame, toward the face), clipped against `face`. `X_FO` maps the other shape's frame to
-/// the face's; `n_face` is the contact normal in the face's frame. None when the other
+/// frame, toward the face), clipped against `face`. `X_OF` is the pose of the face's shape
+/// F in the other shape's frame O; `n_face` is the contact normal in F. None when the other
 /// shape has no polygonal feature (a ball) or a rounded one.
 pub(crate) fn clip_on(
     face: Face<'_>,
