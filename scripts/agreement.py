@@ -41,11 +41,18 @@ JAW_DAMPING = 0.1
 JAW_ARMATURE = 1.0
 
 
+# Contact dimensionality: 3, sliding friction only. MuJoCo's multi-point convex collision
+# gives a pad several contact points whose lever arms already resist spin — 1.7–1.8 times
+# the pads' limit surface on the torsion test (scripts/agreement_torsion.py) — and condim
+# 4's torsional coefficient (μ times the pad's mean lever arm, 12 mm) adds to it at every
+# point (2.0–2.1 times).
+CONDIM = 3
+
+
 def contact_attrs():
-    """Sliding friction only (condim 3): MuJoCo's multi-point convex collision gives a pad
-    several contact points whose lever arms already resist spin — 1.85 times the pads'
-    limit surface on the torsion test of docs/benchmarks.md — and a torsional coefficient
-    (condim 4) adds to it at every point (2.0–2.2 times)."""
+    """The friction attributes of every geom."""
+    if CONDIM == 4:
+        return f'friction="{MU} {MU * 0.012} 0.0001" condim="4"'
     return f'friction="{MU}" condim="3"'
 
 
@@ -78,7 +85,7 @@ def object_xml(mesh_file, scale, props, parts):
     mass and inertia, not its hull's, which MuJoCo would compute for a concave mesh), and
     as collision geometry the mesh (MuJoCo collides with its convex hull) or, for a grasp
     graspkit tested against its V-HACD decomposition, the same convex parts."""
-    friction = f'{contact_attrs()}'
+    friction = contact_attrs()
     if parts is None:
         assets = f'<mesh name="object" file="{os.path.abspath(mesh_file)}" scale="{scale} {scale} {scale}"/>'
         geoms = f'<geom name="object" type="mesh" mesh="object" {friction}/>'
