@@ -45,28 +45,41 @@ pub(crate) fn big_face(
     fids: impl Iterator<Item = PackedFeatureId>,
     n: Vec3,
 ) -> Option<Face<'_>> {
-    let mut candidates: Vec<u32> = Vec::new();
+    // The best candidate so far (index, n · normal); no allocation on this hot path.
+    let mut best: Option<(usize, f64)> = None;
+    let consider = |best: &mut Option<(usize, f64)>, i: u32| {
+        let d = poly.faces()[i as usize].normal.dot(n);
+        if best.is_none_or(|(_, b)| d >= b) {
+            *best = Some((i as usize, d));
+        }
+    };
     for fid in fids {
         match fid.unpack() {
-            FeatureId::Face(i) => candidates.push(i),
-            FeatureId::Edge(e) => candidates.extend(poly.edges()[e as usize].faces),
+            FeatureId::Face(i) => consider(&mut best, i),
+            FeatureId::Edge(e) => {
+                for f in poly.edges()[e as usize].faces {
+                    consider(&mut best, f);
+                }
+            }
             FeatureId::Vertex(v) => {
                 let v = &poly.vertices()[v as usize];
                 let first = v.first_adj_face_or_edge as usize;
                 let count = v.num_adj_faces_or_edge as usize;
-                candidates.extend(&poly.faces_adj_to_vertex()[first..first + count]);
+                for &f in &poly.faces_adj_to_vertex()[first..first + count] {
+                    consider(&mut best, f);
+                }
             }
             FeatureId::Unknown => {}
         }
     }
-    if candidates.is_empty() {
+    if best.is_none() {
         // Only GJK's point, of unknown feature (parry's clipping found nothing, as on a
         // face whose first four vertices lie away from the contact): every face.
-        candidates.extend(0..poly.faces().len() as u32);
+        for i in 0..poly.faces().len() as u32 {
+            consider(&mut best, i);
+        }
     }
-    let dot = |&i: &u32| poly.faces()[i as usize].normal.dot(n);
-    let index = *candidates.iter().max_by(|a, b| dot(a).total_cmp(&dot(b)))? as usize;
-    let dot = poly.faces()[index].normal.dot(n);
+    let (index, dot) = best?;
     (poly.faces()[index].num_vertices_or_edges > 4 && dot >= FACE_COS)
         .then_some(Face { poly, index })
 }
